@@ -1,0 +1,21 @@
+// sdnav: train, evaluate and draw UAV navigation policies (see README.md).
+#include <cstdio>
+#include <exception>
+
+#include "tools/cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sdnav: UAV navigation policies in 3-D cluttered worlds (SDDPG-NAV, DDPG, TD3)"};
+  app.require_subcommand(1);
+  sdnav::cli::add_bench_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    // The one-line contract for bad input: name the problem, exit non-zero.
+    std::fprintf(stderr, "sdnav: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
