@@ -1,0 +1,1 @@
+sdnav_add_test_suite(tools_tests sdnav_tools)
