@@ -1,0 +1,60 @@
+// Uniform experience replay (Algorithm 1, lines 14-15).
+//
+// Transitions live in flat float arrays (one row each) so that a minibatch is a handful of row
+// copies into preallocated matrices. `terminated` is stored apart from time-limit truncation: a
+// truncated transition is stored with terminated = false, so its target still bootstraps.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/rng.h"
+#include "core/tensor.h"
+
+namespace sdnav::nets {
+
+struct Transition {
+  const float* observation;       // obs_size floats
+  const float* action;            // action_size floats
+  float reward;
+  const float* next_observation;  // obs_size floats
+  bool terminated;
+};
+
+struct Batch {
+  core::Matrix observation, action, reward, next_observation, not_terminated;  // reward etc.: B x 1
+};
+
+class ReplayBuffer {
+ public:
+  ReplayBuffer(int64_t capacity, int observation_size, int action_size);
+
+  void push(const Transition& t);
+  // Uniform with replacement, indices drawn from `rng`; fills `batch` (resized on first use).
+  void sample(int batch_size, core::Rng& rng, Batch& batch) const;
+
+  int64_t size() const { return size_; }
+  int64_t capacity() const { return capacity_; }
+  int64_t cursor() const { return cursor_; }
+  int observation_size() const { return obs_size_; }
+  int action_size() const { return action_size_; }
+
+  // Checkpointing: the stored rows (oldest storage slot first) and the cursor.
+  struct Contents {
+    std::vector<float> observations, actions, rewards, next_observations, terminated;
+    int64_t size = 0, cursor = 0;
+  };
+  Contents contents() const;
+  void restore(const Contents& c);  // throws when sizes do not fit this buffer
+
+ private:
+  void reserve_for(int64_t rows);
+
+  int64_t capacity_;
+  int obs_size_, action_size_;
+  int64_t size_ = 0, cursor_ = 0;
+  // Grown on demand (doubling) up to capacity: a short run does not pay for 1e6 rows.
+  std::vector<float> obs_, action_, reward_, next_obs_, terminated_;
+};
+
+}  // namespace sdnav::nets
