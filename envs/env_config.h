@@ -1,0 +1,92 @@
+// Every constant of the world as a named setting, with the paper's value as the default where the
+// paper gives one (docs/paper-notes.md, sections "World" and "Observation and reward", give the
+// reason for each default the paper does not fix). JSON keys are the field names.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "envs/observation.h"
+
+namespace sdnav::envs {
+
+enum class RewardMode { shaped, sparse };
+
+// Evenly around the UAV, the first straight ahead, counter-clockwise, 30 degrees apart (radians,
+// relative to the heading).
+constexpr std::array<double, kRangeFinderCount> default_range_finder_angles() {
+  std::array<double, kRangeFinderCount> angles{};
+  for (int i = 0; i < kRangeFinderCount; ++i) angles[i] = 2.0 * 3.14159265358979323846 * i / kRangeFinderCount;
+  return angles;
+}
+
+struct EnvConfig {
+  // --- world (§IV-A) ---
+  double area_side = 1800.0;        // m, side of the square training area (x_a = 1)
+  double area_factor = 1.0;         // x_a: multiplies the AREA, so side = area_side * sqrt(x_a)
+  double density = 0.4;             // x_d: fraction of grid cells (period grid_period) holding an obstacle
+  int refresh_interval = 0;         // x_f: obstacles re-sampled every x_f steps; 0 = static
+  double grid_period = 180.0;       // m, obstacle grid period = minimum centre spacing
+  double position_jitter = 0.0;     // m, uniform offset of an obstacle from its cell centre (spacing kept)
+  double cylinder_radius = 60.0;    // m
+  double box_half_size = 60.0;      // m, half the side of a cube's footprint
+  double box_fraction = 0.5;        // probability that an obstacle is a box rather than a cylinder
+  bool box_random_yaw = false;      // boxes axis-aligned unless set
+  double height_base = 30.0;        // m: heights are height_base + height_step * k, k uniform in
+  double height_step = 23.0;        //    1..height_levels (gym-uav: 53..237 m, the paper's 30-240 m)
+  int height_levels = 9;
+  double ceiling = 150.0;           // m, highest allowed altitude (below the tallest obstacles)
+  double start_goal_altitude_min = 30.0;   // m, altitude band of start and goal
+  double start_goal_altitude_max = 120.0;
+  double min_start_goal_distance = 200.0;  // m, horizontal
+  double task_clearance = 20.0;     // m, start/goal to obstacle surfaces and to the world boundary
+  double refresh_clearance = 100.0; // m, a refreshed obstacle's surface to the UAV and to the goal
+  // --- UAV kinematics, eq. (1); per-step maxima scale the actions ---
+  double max_speed = 50.0;          // m/step
+  double min_speed = 0.0;           // m/step (a multicopter may hover)
+  double initial_speed = 0.0;       // m/step
+  double max_speed_change = 5.0;    // m/step per step
+  double max_heading_change = 0.7853981633974483;  // rad per step (45 deg)
+  double max_climb_rate = 10.0;     // m/step
+  double max_climb_rate_change = 2.0;  // m/step per step
+  // --- range finders ---
+  int range_finder_count = kRangeFinderCount;  // fixed by the observation layout
+  double range_finder_max_range = 100.0;       // m, D_r
+  std::array<double, kRangeFinderCount> range_finder_angles = default_range_finder_angles();  // rad
+  bool sense_boundary = true;       // the world's boundary is a wall the range finders see
+  // --- target and termination ---
+  double arrival_radius = 10.0;     // m, 3-D distance from the goal that counts as arrival
+  double stray_distance = 10000.0;  // m, d_0: farther than this from the goal ends the episode (stray)
+  int max_steps = 300;              // steps; reaching it truncates the episode (outcome stray)
+  double target_distance_scale = 1800.0;  // m, divides the horizontal goal distance in s_g
+  // --- reward, eq. (11-13) and Table II, plus terminal terms the paper lacks ---
+  RewardMode reward_mode = RewardMode::shaped;  // sparse: only the terminal terms
+  double approach_exponent = 0.05;  // r_tag = sign(Δd) exp(approach_exponent |Δd|)
+  double stray_penalty = -30.0;     // r_tag when d_t > d_0
+  double obstacle_penalty_scale = 50.0;  // σ in r_obs = σ (min_i d_i / D_r - 1)
+  double step_reward = -5.0;        // r_step
+  double arrival_reward = 100.0;    // terminal term on arrival
+  double collision_reward = -100.0; // terminal term on collision
+
+  double world_side() const;        // area_side * sqrt(area_factor)
+
+  // "ENV-I".."ENV-IV" (§IV-D); an unknown name throws naming it and the known ones.
+  static EnvConfig preset(std::string_view name);
+  nlohmann::json to_json() const;
+  // Fields of j override base; an unknown key or a value of the wrong type throws naming it.
+  // The result is validated.
+  // (Two overloads rather than a default argument `base = {}`, which GCC 12 rejects inside the class.)
+  static EnvConfig from_json(const nlohmann::json& j, EnvConfig base);
+  static EnvConfig from_json(const nlohmann::json& j);
+  // Throws naming the field and value of an impossible setting.
+  void validate() const;
+};
+
+std::string_view to_string(RewardMode mode);
+RewardMode reward_mode_from_string(std::string_view text);
+
+}  // namespace sdnav::envs

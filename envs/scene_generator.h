@@ -1,0 +1,53 @@
+// Random scenes and tasks (§IV-A).
+//
+// Density x_d: the world is cut into a grid of floor(side / grid_period) cells per axis (each cell
+// at least grid_period wide); round(x_d * cells) distinct cells, drawn uniformly, hold one obstacle
+// each, at the cell centre plus an optional jitter that never brings two centres closer than
+// grid_period. So the measured density is the occupied fraction of that grid.
+// Start and goal: uniform in the area, task_clearance from every obstacle's footprint and from the
+// boundary, altitudes uniform in the start/goal band, at least min_start_goal_distance apart
+// horizontally.
+#pragma once
+
+#include <vector>
+
+#include "envs/env_config.h"
+#include "envs/geometry.h"
+#include "envs/rng.h"
+#include "envs/scene.h"
+#include "envs/spatial_grid.h"
+
+namespace sdnav::envs {
+
+struct ObstacleGrid {
+  int cells_x = 0, cells_y = 0;
+  double cell_x = 0, cell_y = 0;  // m
+  int cell_count() const { return cells_x * cells_y; }
+};
+ObstacleGrid obstacle_grid(const EnvConfig& config);
+
+// A point an obstacle's footprint must stay `clearance` away from (horizontally).
+struct KeepOut {
+  double x = 0, y = 0, clearance = 0;
+};
+
+// round(density * cells) obstacles, fewer only when keep-outs rule cells out.
+std::vector<Obstacle> generate_obstacles(const EnvConfig& config, Rng& rng, const std::vector<KeepOut>& keep_outs = {});
+
+struct Task {
+  Vec3 start, goal;
+  double start_heading = 0;
+};
+// Throws when no valid start/goal is found in 100,000 draws (an impossibly dense setting).
+Task sample_task(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, Rng& rng);
+
+// Smallest horizontal clearance from (x, y) to any obstacle's footprint (+infinity if none near).
+double nearest_clearance(const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, double x, double y,
+                         double search_radius);
+
+// A whole static scene: obstacles, then the task (the order of draws the env uses).
+Scene generate_scene(const EnvConfig& config, Rng& rng);
+// The world part of a scene (size, ceiling, range finders) from the config.
+Scene empty_scene(const EnvConfig& config);
+
+}  // namespace sdnav::envs

@@ -1,0 +1,233 @@
+#include "envs/uav_env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "envs/reward.h"
+#include "envs/scene_generator.h"
+
+namespace sdnav::envs {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2.0 * kPi);  // [-π, π]
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+float clamp_action(float a) { return std::isnan(a) ? 0.0f : std::clamp(a, -1.0f, 1.0f); }
+
+}  // namespace
+
+std::string_view to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::none: return "none";
+    case Outcome::success: return "success";
+    case Outcome::collision: return "collision";
+    case Outcome::stray: return "stray";
+  }
+  return "none";
+}
+
+Outcome outcome_from_string(std::string_view text) {
+  for (Outcome o : {Outcome::none, Outcome::success, Outcome::collision, Outcome::stray})
+    if (text == to_string(o)) return o;
+  throw std::runtime_error("outcome must be none, success, collision or stray, got '" + std::string(text) + "'");
+}
+
+UavEnv::UavEnv(EnvConfig config, uint64_t seed) : config_(std::move(config)), rng_(seed) {
+  config_.validate();
+  scene_ = empty_scene(config_);
+  scene_.obstacle_sets.push_back({});
+}
+
+ResetResult UavEnv::reset(uint64_t seed) {
+  rng_.seed_with(seed);
+  return reset();
+}
+
+ResetResult UavEnv::reset() {
+  scene_ = generate_scene(config_, rng_);
+  replaying_ = false;
+  return begin_episode();
+}
+
+ResetResult UavEnv::reset(const Scene& scene) {
+  if (scene.obstacle_sets.empty() || scene.obstacle_sets.front().from_step != 0)
+    throw std::runtime_error("scene must have an obstacle set with from_step 0");
+  if (!(scene.size_x > 0 && scene.size_y > 0 && scene.ceiling > 0 && scene.max_range > 0))
+    throw std::runtime_error("scene world size, ceiling and range must be positive");
+  // The scene's world settings govern this episode (and any refresh drawn beyond its sets).
+  config_.ceiling = scene.ceiling;
+  config_.range_finder_max_range = scene.max_range;
+  config_.range_finder_angles = scene.angles_rad;
+  if (scene.size_x == scene.size_y) config_.area_factor = std::pow(scene.size_x / config_.area_side, 2);
+  scene_ = scene;
+  replaying_ = true;
+  return begin_episode();
+}
+
+ResetResult UavEnv::begin_episode() {
+  activate_set(0);
+  uav_ = UavState{scene_.start, wrap_angle(scene_.start_heading), config_.initial_speed, 0.0};
+  step_ = 0;
+  done_ = false;
+  previous_distance_ = norm(scene_.goal - uav_.position);
+  const auto ranges = read_ranges();
+  return {observe(ranges), make_info(ranges)};
+}
+
+void UavEnv::activate_set(size_t index) {
+  active_set_ = index;
+  grid_.build(scene_.obstacle_sets[index].obstacles, scene_.size_x, scene_.size_y, config_.grid_period);
+}
+
+void UavEnv::refresh_obstacles() {
+  const std::vector<KeepOut> keep_outs{{uav_.position.x, uav_.position.y, config_.refresh_clearance},
+                                       {scene_.goal.x, scene_.goal.y, config_.refresh_clearance}};
+  scene_.obstacle_sets.push_back({step_, generate_obstacles(config_, rng_, keep_outs)});
+  activate_set(scene_.obstacle_sets.size() - 1);
+}
+
+StepResult UavEnv::step(const Action& action) {
+  if (done_) throw std::runtime_error("step called on a finished episode (call reset first)");
+  // Eq. (1): the new speed, heading and climb rate are used for this step's move.
+  uav_.speed = std::clamp(uav_.speed + clamp_action(action[kSpeedChange]) * config_.max_speed_change,
+                          config_.min_speed, config_.max_speed);
+  uav_.heading = wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
+  uav_.climb = std::clamp(uav_.climb + clamp_action(action[kClimbRateChange]) * config_.max_climb_rate_change,
+                          -config_.max_climb_rate, config_.max_climb_rate);
+  const Vec3 from = uav_.position;
+  Vec3 to{from.x + uav_.speed * std::cos(uav_.heading), from.y + uav_.speed * std::sin(uav_.heading),
+          from.z + uav_.climb};
+  if (to.z > scene_.ceiling) {  // the autopilot holds the ceiling: no collision, climb stops
+    to.z = scene_.ceiling;
+    uav_.climb = 0.0;
+  }
+
+  const Vec3 move = to - from;
+  const double length = norm(move);
+  const double hit = length > 0 ? first_contact(from, (1.0 / length) * move, length) : length + 1;
+  const auto arrival = segment_enters_sphere(from, to, scene_.goal, config_.arrival_radius);
+  Outcome outcome = Outcome::none;
+  double travelled = 1.0;  // fraction of the move actually flown
+  if (arrival && *arrival * length <= hit) {
+    outcome = Outcome::success;
+    travelled = *arrival;
+  } else if (hit <= length) {
+    outcome = Outcome::collision;
+    travelled = length > 0 ? hit / length : 0.0;
+  }
+  uav_.position = from + travelled * move;
+  ++step_;
+
+  bool refreshed = false;
+  if (outcome == Outcome::none) refreshed = maybe_refresh();
+
+  const auto ranges = read_ranges();
+  const double distance = norm(scene_.goal - uav_.position);
+  if (outcome == Outcome::none && distance > config_.stray_distance) outcome = Outcome::stray;
+  StepResult result;
+  result.terminated = outcome != Outcome::none;
+  result.truncated = !result.terminated && step_ >= config_.max_steps;
+  if (result.truncated) outcome = Outcome::stray;
+  const double min_range = *std::min_element(ranges.begin(), ranges.end());
+  result.info = make_info(ranges);
+  result.info.outcome = outcome;
+  result.info.refreshed = refreshed;
+  result.info.reward = compute_reward(config_, previous_distance_, distance, min_range, outcome);
+  result.reward = result.info.reward.total();
+  result.observation = observe(ranges);
+  previous_distance_ = distance;
+  done_ = result.terminated || result.truncated;
+  return result;
+}
+
+bool UavEnv::maybe_refresh() {
+  // A saved scene's next set takes effect at its own step; past the saved sets (or in a fresh
+  // episode) a dynamic world draws a new set every refresh_interval steps.
+  if (active_set_ + 1 < scene_.obstacle_sets.size()) {
+    if (scene_.obstacle_sets[active_set_ + 1].from_step > step_) return false;
+    activate_set(active_set_ + 1);
+    return true;
+  }
+  if (config_.refresh_interval <= 0 || step_ % config_.refresh_interval != 0) return false;
+  refresh_obstacles();
+  return true;
+}
+
+double UavEnv::first_contact(Vec3 from, Vec3 dir, double length) const {
+  double hit = std::numeric_limits<double>::infinity();
+  // The ground: z = 0 reached along the move.
+  if (dir.z < 0) {
+    const double t = from.z / -dir.z;
+    if (t <= length) hit = t;
+  }
+  if (auto t = ray_exit_rectangle(scene_.size_x, scene_.size_y, from, dir, length)) hit = std::min(hit, *t);
+  const double half = 0.5 * length;
+  grid_.query(from.x + half * dir.x, from.y + half * dir.y, half, nearby_);
+  const double lowest = std::min(from.z, from.z + length * dir.z);
+  const auto& obstacles = this->obstacles();
+  for (int i : nearby_) {
+    if (obstacles[i].height < lowest) continue;  // the whole move passes above it
+    if (auto t = ray_hit(obstacles[i], from, dir, std::min(hit, length))) hit = std::min(hit, *t);
+  }
+  return hit;
+}
+
+std::array<double, kRangeFinderCount> UavEnv::read_ranges() const {
+  const double range = scene_.max_range;
+  std::array<double, kRangeFinderCount> ranges;
+  ranges.fill(range);
+  std::array<Vec3, kRangeFinderCount> dirs;
+  for (int i = 0; i < kRangeFinderCount; ++i) {
+    const double a = uav_.heading + scene_.angles_rad[i];
+    dirs[i] = {std::cos(a), std::sin(a), 0.0};
+  }
+  const Vec3 p = uav_.position;
+  if (config_.sense_boundary)
+    for (int i = 0; i < kRangeFinderCount; ++i)
+      if (auto t = ray_exit_rectangle(scene_.size_x, scene_.size_y, p, dirs[i], ranges[i])) ranges[i] = *t;
+  grid_.query(p.x, p.y, range, nearby_);
+  const auto& obstacles = this->obstacles();
+  for (int k : nearby_) {
+    const Obstacle& o = obstacles[k];
+    // Horizontal rays see only obstacles that reach the UAV's altitude, and only within range.
+    if (o.height < p.z || o.horizontal_clearance(p.x, p.y) > range) continue;
+    for (int i = 0; i < kRangeFinderCount; ++i)
+      if (auto t = ray_hit(o, p, dirs[i], ranges[i])) ranges[i] = *t;
+  }
+  return ranges;
+}
+
+Observation UavEnv::observe(const std::array<double, kRangeFinderCount>& ranges) const {
+  Observation obs{};
+  obs[kInternal.begin + 0] = static_cast<float>(uav_.speed / config_.max_speed);
+  obs[kInternal.begin + 1] = static_cast<float>(uav_.heading / kPi);
+  obs[kInternal.begin + 2] = static_cast<float>(uav_.climb / config_.max_climb_rate);
+  for (int i = 0; i < kRangeFinderCount; ++i)
+    obs[kRanges.begin + i] = static_cast<float>(ranges[i] / scene_.max_range);
+  const Vec3 d = scene_.goal - uav_.position;
+  const double horizontal = std::hypot(d.x, d.y);
+  const double bearing = horizontal > 0 ? wrap_angle(std::atan2(d.y, d.x) - uav_.heading) : 0.0;
+  obs[kTarget.begin + 0] = static_cast<float>(horizontal / config_.target_distance_scale);
+  obs[kTarget.begin + 1] = static_cast<float>(std::clamp(d.z / scene_.ceiling, -1.0, 1.0));
+  obs[kTarget.begin + 2] = static_cast<float>(bearing / kPi);
+  obs[kTarget.begin + 3] = static_cast<float>(std::atan2(d.z, horizontal) / (kPi / 2));
+  return obs;
+}
+
+StepInfo UavEnv::make_info(const std::array<double, kRangeFinderCount>& ranges) const {
+  StepInfo info;
+  info.distance_to_goal = norm(scene_.goal - uav_.position);
+  info.step = step_;
+  info.uav = uav_;
+  info.ranges = ranges;
+  return info;
+}
+
+}  // namespace sdnav::envs

@@ -1,0 +1,115 @@
+// The UAV navigation world with a Gymnasium-shaped API: reset(seed) -> (observation, info),
+// step(action) -> (observation, reward, terminated, truncated, info).
+//
+// Each reset draws a new scene and task from the env's own RNG; reset(scene) replays a saved task.
+// A step applies eq. (1), moves along the swept segment p_t -> p_{t+1} (stopping at the first contact
+// with an obstacle, the ground or the world's boundary, or at entry into the arrival sphere),
+// refreshes a dynamic scene every refresh_interval steps, reads the range finders and computes the
+// reward of eq. (11-13) plus the terminal terms.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "envs/env_config.h"
+#include "envs/observation.h"
+#include "envs/rng.h"
+#include "envs/scene.h"
+#include "envs/spatial_grid.h"
+
+namespace sdnav::envs {
+
+enum class Outcome { none, success, collision, stray };
+std::string_view to_string(Outcome outcome);
+Outcome outcome_from_string(std::string_view text);
+
+struct RewardTerms {
+  double target = 0;    // r_tag, eq. (11)
+  double obstacle = 0;  // r_obs, eq. (12)
+  double step = 0;      // r_step
+  double terminal = 0;  // arrival / collision term (not in the paper)
+  double total() const { return target + obstacle + step + terminal; }
+};
+
+// The UAV's state after eq. (1).
+struct UavState {
+  Vec3 position;
+  double heading = 0;  // rad, from the +x axis, in (-π, π]
+  double speed = 0;    // m/step
+  double climb = 0;    // m/step (ω)
+};
+
+struct StepInfo {
+  Outcome outcome = Outcome::none;
+  RewardTerms reward;
+  double distance_to_goal = 0;  // m, 3-D
+  int step = 0;                 // steps taken so far in this episode
+  UavState uav;
+  std::array<double, kRangeFinderCount> ranges{};  // m
+  bool refreshed = false;       // the obstacles were re-sampled before this observation
+};
+
+struct ResetResult {
+  Observation observation;
+  StepInfo info;
+};
+
+struct StepResult {
+  Observation observation;
+  double reward = 0;
+  bool terminated = false;  // success, collision, or d_t > d_0
+  bool truncated = false;   // step limit reached (outcome stray)
+  StepInfo info;
+};
+
+class UavEnv {
+ public:
+  explicit UavEnv(EnvConfig config, uint64_t seed = 0);
+
+  ResetResult reset(uint64_t seed);  // reseed, then a new scene and task
+  ResetResult reset();               // a new scene and task from the env's RNG stream
+  // Replays a saved task (world size, range finders, start, goal and obstacle sets from `scene`;
+  // everything else from the config). Refreshes beyond the saved sets are drawn from the RNG.
+  ResetResult reset(const Scene& scene);
+  StepResult step(const Action& action);  // components clamped to [-1, 1]
+
+  const EnvConfig& config() const { return config_; }
+  std::string rng_state() const { return rng_.state(); }
+  void set_rng_state(const std::string& state) { rng_.set_state(state); }
+
+  // The current episode's scene: every obstacle set used so far, for scene.json and figures.
+  const Scene& scene() const { return scene_; }
+  const std::vector<Obstacle>& obstacles() const { return scene_.obstacle_sets[active_set_].obstacles; }
+  const UavState& uav() const { return uav_; }
+  int steps() const { return step_; }
+  bool episode_over() const { return done_; }
+
+ private:
+  ResetResult begin_episode();
+  void activate_set(size_t index);
+  void refresh_obstacles();
+  bool maybe_refresh();
+  // Distance along the unit direction `dir` from `from` to the first obstacle, the ground or the
+  // world's boundary, or +infinity if none within `length`.
+  double first_contact(Vec3 from, Vec3 dir, double length) const;
+  std::array<double, kRangeFinderCount> read_ranges() const;
+  Observation observe(const std::array<double, kRangeFinderCount>& ranges) const;
+  StepInfo make_info(const std::array<double, kRangeFinderCount>& ranges) const;
+
+  EnvConfig config_;
+  Rng rng_;
+  Scene scene_;
+  SpatialGrid grid_;
+  mutable std::vector<int> nearby_;  // scratch for grid queries, kept to avoid allocation per step
+  size_t active_set_ = 0;
+  UavState uav_;
+  int step_ = 0;
+  bool done_ = true;
+  bool replaying_ = false;
+  double previous_distance_ = 0;
+};
+
+}  // namespace sdnav::envs
