@@ -24,6 +24,10 @@ foreach(layer core envs nets tools)
   endif()
 endforeach()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)  # libFuzzer targets (need clang)
+  add_subdirectory(fuzz)
+endif()
+
 # The layering rule of docs/architecture.md, checked on every run.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
