@@ -1,0 +1,52 @@
+// The two helpers every op uses: make_result (record a node, or not under NoGradGuard / when no
+// input needs a gradient) and accumulate_grad (add a contribution into an input's grad).
+// Included by op implementations only; users include core/ops.h.
+#pragma once
+
+#include <initializer_list>
+#include <string>
+#include <utility>
+
+#include "core/no_grad.h"
+#include "core/tensor.h"
+
+namespace sdnav::core::detail {
+
+// True when an op on these inputs must record a node.
+inline bool needs_graph(std::initializer_list<const Tensor*> inputs) {
+  if (!grad_mode_enabled()) return false;
+  for (const Tensor* t : inputs)
+    if (t->requires_grad()) return true;
+  return false;
+}
+
+// Wraps a computed value as the op's output. `backward` runs only if the graph is recorded; it
+// finds the op's inputs in self.inputs, in the order given here.
+inline Tensor make_result(Matrix value, std::initializer_list<const Tensor*> inputs, BackwardFn backward) {
+  auto impl = std::make_shared<TensorImpl>();
+  impl->value = std::move(value);
+  if (needs_graph(inputs)) {
+    impl->requires_grad = true;
+    impl->inputs.reserve(inputs.size());
+    for (const Tensor* t : inputs) impl->inputs.push_back(t->impl());
+    impl->backward = std::move(backward);
+  }
+  return Tensor::from_impl(std::move(impl));
+}
+
+// grad += contribution, or grad = contribution on the first visit (saves a zero fill and a pass).
+// `contribution` may be any Eigen expression, products included (evaluated without aliasing).
+template <class Expr>
+void accumulate_grad(TensorImpl& t, const Expr& contribution) {
+  if (t.grad.size() == 0)
+    t.grad.noalias() = contribution;
+  else
+    t.grad.noalias() += contribution;
+}
+
+// "op: shapes 3x4 and 5x6 ..." messages for std::invalid_argument.
+inline std::string shapes_message(const std::string& op, const Tensor& a, const Tensor& b, const std::string& rule) {
+  return op + ": " + rule + ", got " + a.shape_string() + " and " + b.shape_string();
+}
+
+}  // namespace sdnav::core::detail

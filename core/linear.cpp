@@ -1,0 +1,49 @@
+#include "core/linear.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/ops.h"
+
+namespace sdnav::core {
+
+namespace {
+
+Matrix uniform_matrix(Index rows, Index cols, double bound, Rng& rng) {
+  Matrix m(rows, cols);
+  for (Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-bound, bound));
+  return m;
+}
+
+void check_features(Index in, Index out) {
+  if (in <= 0 || out <= 0)
+    throw std::invalid_argument("Linear: in and out features must be > 0, got in " + std::to_string(in) + " and out " +
+                                std::to_string(out));
+}
+
+}  // namespace
+
+Linear::Linear(Index in, Index out, Rng& rng) {
+  check_features(in, out);
+  const double bound = 1.0 / std::sqrt(static_cast<double>(in));
+  weight_ = register_parameter("weight", uniform_matrix(out, in, bound, rng));
+  bias_ = register_parameter("bias", uniform_matrix(1, out, bound, rng));
+}
+
+Linear::Linear(Index in, Index out) {
+  check_features(in, out);
+  weight_ = register_parameter("weight", Matrix::Zero(out, in));
+  bias_ = register_parameter("bias", Matrix::Zero(1, out));
+}
+
+Tensor Linear::forward(const Tensor& x) { return linear(x, weight_, bias_); }
+
+std::shared_ptr<Module> Linear::clone() const {
+  std::shared_ptr<Linear> copy(new Linear(in_features(), out_features()));
+  copy_parameters(*this, *copy);
+  copy->train(is_training());
+  return copy;
+}
+
+}  // namespace sdnav::core

@@ -1,0 +1,32 @@
+// Linear: y = x W^T + b with PyTorch's layout and default initialisation.
+#pragma once
+
+#include <memory>
+
+#include "core/module.h"
+#include "core/rng.h"
+
+namespace sdnav::core {
+
+class Linear : public UnaryModule {
+ public:
+  // weight (out x in, "weight") and bias (1 x out, "bias") drawn like torch.nn.Linear:
+  // kaiming_uniform(a = sqrt 5) = U(-1/sqrt(in), 1/sqrt(in)) for the weight, then the bias from the
+  // same interval; weight row-major first, then bias, as floats from rng.uniform(lo, hi).
+  Linear(Index in, Index out, Rng& rng);
+
+  Tensor forward(const Tensor& x) override;
+  std::shared_ptr<Module> clone() const override;
+
+  const Tensor& weight() const { return weight_; }
+  const Tensor& bias() const { return bias_; }
+  Index in_features() const { return weight_.cols(); }
+  Index out_features() const { return weight_.rows(); }
+
+ private:
+  Linear(Index in, Index out);  // zero parameters: clone() fills them
+  Tensor weight_;
+  Tensor bias_;
+};
+
+}  // namespace sdnav::core

@@ -1,0 +1,74 @@
+// Module: the LibTorch-style container of parameters and sub-modules.
+//
+// A concrete module registers its parameters and children in its constructor and keeps the
+// returned handles as members. clone() must return an independent deep copy; the simple recipe
+// is: construct a fresh module of the same configuration, then copy_parameters(*this, *fresh)
+// (see Linear::clone and Sequential::clone).
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/tensor.h"
+
+namespace sdnav::core {
+
+class Module {
+ public:
+  Module() = default;
+  virtual ~Module();
+  // Copying a module would share its parameter handles; clone() is the deep copy.
+  Module(const Module&) = delete;
+  Module& operator=(const Module&) = delete;
+
+  // Adds a requires-grad leaf. Names are non-empty, contain no '.', and are unique among this
+  // module's parameters and children; else std::invalid_argument. The reference stays valid.
+  Tensor& register_parameter(const std::string& name, Matrix init);
+
+  template <class M>
+  std::shared_ptr<M> register_module(const std::string& name, std::shared_ptr<M> module) {
+    add_child(name, module);
+    return module;
+  }
+
+  // Own parameters in registration order, then each child's, recursively (torch's order).
+  std::vector<Tensor> parameters() const;
+  // Dotted names: "sub_obstacle.0.weight".
+  std::vector<std::pair<std::string, Tensor>> named_parameters() const;
+  const std::vector<std::pair<std::string, std::shared_ptr<Module>>>& named_children() const { return children_; }
+
+  void zero_grad();  // sets every allocated parameter grad to zero (keeps the storage)
+  void train(bool on = true);  // recursive
+  void eval() { train(false); }
+  bool is_training() const { return training_; }
+
+  virtual std::shared_ptr<Module> clone() const = 0;
+
+ private:
+  void add_child(const std::string& name, std::shared_ptr<Module> module);
+  void check_new_name(const std::string& name) const;
+  void collect(const std::string& prefix, std::vector<std::pair<std::string, Tensor>>& out) const;
+
+  std::deque<std::pair<std::string, Tensor>> parameters_;  // deque: references survive push_back
+  std::vector<std::pair<std::string, std::shared_ptr<Module>>> children_;
+  bool training_ = true;
+};
+
+// A module with one input and one output: the element type of Sequential.
+class UnaryModule : public Module {
+ public:
+  virtual Tensor forward(const Tensor& x) = 0;
+};
+
+// target's parameters <- source's (a hard update). The two must have the same parameter names
+// and shapes in the same order, else std::invalid_argument naming the first mismatch.
+void copy_parameters(const Module& source, Module& target);
+
+// Polyak averaging: target <- tau * source + (1 - tau) * target, parameter by parameter.
+// Same checks as copy_parameters; tau must be in [0, 1].
+void soft_update(const Module& source, Module& target, float tau);
+
+}  // namespace sdnav::core

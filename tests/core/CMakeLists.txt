@@ -1,0 +1,1 @@
+sdnav_add_test_suite(core_tests sdnav_core)
