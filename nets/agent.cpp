@@ -1,0 +1,220 @@
+#include "nets/agent.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/loss.h"
+#include "core/no_grad.h"
+#include "core/ops.h"
+
+namespace sdnav::nets {
+namespace {
+
+// Seeds of the agent's streams, derived from one run seed so that no two streams coincide.
+constexpr uint64_t kInitStream = 0x9e3779b97f4a7c15ULL;
+constexpr uint64_t kExploreStream = 0xbf58476d1ce4e5b9ULL;
+constexpr uint64_t kSmoothingStream = 0x94d049bb133111ebULL;
+
+NetworkSpec actor_spec(const AgentConfig& c) {
+  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor) : mlp_actor_spec(c.actor_hidden);
+}
+
+core::Tensor row_tensor(const envs::Observation& obs) {
+  core::Matrix m(1, envs::kObservationSize);
+  std::copy(obs.begin(), obs.end(), m.data());
+  return core::Tensor(std::move(m));
+}
+
+core::Tensor critic_loss(const AgentConfig& c, const core::Tensor& q, const core::Tensor& target) {
+  return c.critic_loss == "mse" ? core::mse_loss(q, target) : core::smooth_l1_loss(q, target, c.smooth_l1_beta);
+}
+
+// The optimiser's state under "<prefix>step" (metadata) and "<prefix>slot.<i>" (tensors).
+void save_optimizer(const core::Optimizer& opt, core::TensorFile& file, const std::string& prefix) {
+  const core::OptimizerState s = opt.state();
+  file.metadata[prefix + "step"] = std::to_string(s.step);
+  for (size_t i = 0; i < s.slots.size(); ++i) {
+    const core::Matrix& m = s.slots[i];
+    file.tensors.push_back({prefix + "slot." + std::to_string(i), {m.rows(), m.cols()},
+                            std::vector<float>(m.data(), m.data() + m.size())});
+  }
+}
+
+void load_optimizer(core::Optimizer& opt, const core::TensorFile& file, const std::string& prefix) {
+  core::OptimizerState s = opt.state();  // the right number and shapes of slots
+  s.step = std::stoll(file.meta(prefix + "step"));
+  for (size_t i = 0; i < s.slots.size(); ++i) {
+    const core::TensorRecord& r = file.at(prefix + "slot." + std::to_string(i));
+    if (r.numel() != s.slots[i].size()) throw std::runtime_error("checkpoint tensor " + r.name + " has the wrong size");
+    std::copy(r.data.begin(), r.data.end(), s.slots[i].data());
+  }
+  opt.load_state(s);
+}
+
+void save_module(const core::Module& m, core::TensorFile& file, const std::string& prefix) {
+  for (const auto& [name, t] : m.named_parameters()) {
+    const core::Matrix& v = t.value();
+    file.tensors.push_back({prefix + name, {v.rows(), v.cols()}, std::vector<float>(v.data(), v.data() + v.size())});
+  }
+}
+
+void load_module(core::Module& m, const core::TensorFile& file, const std::string& prefix) {
+  for (auto& [name, t] : m.named_parameters()) {
+    const core::TensorRecord& r = file.at(prefix + name);
+    if (r.numel() != t.value().size()) throw std::runtime_error("checkpoint tensor " + r.name + " has the wrong size");
+    std::copy(r.data.begin(), r.data.end(), t.mutable_value().data());
+  }
+}
+
+}  // namespace
+
+Agent::Agent(AgentConfig config, uint64_t seed)
+    : config_(std::move(config)),
+      init_rng_(seed ^ kInitStream),
+      explore_rng_(seed ^ kExploreStream),
+      smoothing_rng_(seed ^ kSmoothingStream),
+      ou_(envs::kActionSize, config_.ou),
+      epsilon_(config_.epsilon_start) {
+  config_.validate();
+  actor_ = std::make_shared<Network>(actor_spec(config_), init_rng_);
+  actor_target_ = std::static_pointer_cast<Network>(actor_->clone());
+  actor_optimizer_ = std::make_unique<core::Adam>(actor_->parameters(), core::AdamOptions{.lr = float(config_.actor_lr)});
+  const int n_critics = config_.twin_critics ? 2 : 1;
+  for (int i = 0; i < n_critics; ++i) {
+    critics_.push_back(std::make_shared<Network>(critic_spec(config_.critic_hidden), init_rng_));
+    critic_targets_.push_back(std::static_pointer_cast<Network>(critics_.back()->clone()));
+    critic_optimizers_.push_back(
+        std::make_unique<core::Adam>(critics_.back()->parameters(), core::AdamOptions{.lr = float(config_.critic_lr)}));
+  }
+}
+
+envs::Action Agent::act(const envs::Observation& observation) const {
+  core::NoGradGuard no_grad;
+  const core::Matrix a = actor_->forward({row_tensor(observation)}).value();
+  envs::Action action;
+  for (int i = 0; i < envs::kActionSize; ++i) action[i] = a(0, i);
+  return action;
+}
+
+envs::Action Agent::explore(const envs::Observation& observation) {
+  envs::Action action = act(observation);
+  const std::vector<double> noise = config_.noise == "ou" ? ou_.sample(explore_rng_)
+                                                          : gaussian_noise(envs::kActionSize, config_.gaussian_sigma,
+                                                                           explore_rng_);
+  for (int i = 0; i < envs::kActionSize; ++i)
+    action[i] = std::clamp(static_cast<float>(action[i] + epsilon_ * noise[i]), -1.0f, 1.0f);
+  return action;
+}
+
+void Agent::begin_episode() { ou_.reset(); }
+
+void Agent::end_episode() {
+  if (config_.decay_epsilon) epsilon_ = std::max(epsilon_ - config_.epsilon_decay, config_.epsilon_min);
+}
+
+core::Tensor Agent::q_target(const Batch& batch) {
+  core::NoGradGuard no_grad;
+  const core::Tensor next_obs(batch.next_observation);
+  core::Tensor next_action = actor_target_->forward({next_obs});
+  if (config_.target_noise > 0) {  // TD3's target policy smoothing
+    core::Matrix eps(next_action.rows(), next_action.cols());
+    const float clip = static_cast<float>(config_.target_noise_clip);
+    for (Eigen::Index i = 0; i < eps.size(); ++i)
+      eps.data()[i] = std::clamp(static_cast<float>(config_.target_noise * smoothing_rng_.normal()), -clip, clip);
+    next_action = core::clamp(next_action + core::Tensor(std::move(eps)), -1.0f, 1.0f);
+  }
+  core::Tensor next_q = critic_targets_[0]->forward({next_obs, next_action});
+  for (size_t i = 1; i < critic_targets_.size(); ++i)  // clipped double-Q
+    next_q = core::minimum(next_q, critic_targets_[i]->forward({next_obs, next_action}));
+  const core::Tensor discount(batch.not_terminated * static_cast<float>(config_.gamma));
+  return core::Tensor(batch.reward) + discount * next_q;
+}
+
+float Agent::critic_step(const Batch& batch, const core::Tensor& target) {
+  const core::Tensor obs(batch.observation), action(batch.action);
+  float total = 0;
+  for (size_t i = 0; i < critics_.size(); ++i) {
+    core::Tensor loss = critic_loss(config_, critics_[i]->forward({obs, action}), target);
+    critic_optimizers_[i]->zero_grad();
+    loss.backward();
+    critic_optimizers_[i]->step();
+    total += loss.item();
+  }
+  return total / static_cast<float>(critics_.size());
+}
+
+float Agent::actor_step(const Batch& batch) {
+  const core::Tensor obs(batch.observation);
+  core::Tensor loss = -core::mean(critics_[0]->forward({obs, actor_->forward({obs})}));
+  actor_optimizer_->zero_grad();
+  loss.backward();
+  actor_optimizer_->step();
+  return loss.item();
+}
+
+void Agent::soft_update_targets() {
+  const float tau = static_cast<float>(config_.tau);
+  core::soft_update(*actor_, *actor_target_, tau);
+  for (size_t i = 0; i < critics_.size(); ++i) core::soft_update(*critics_[i], *critic_targets_[i], tau);
+}
+
+UpdateStats Agent::update(const Batch& batch) {
+  UpdateStats stats;
+  stats.critic_loss = critic_step(batch, q_target(batch));
+  ++updates_;
+  if (updates_ % config_.policy_delay == 0) {
+    stats.actor_loss = actor_step(batch);
+    soft_update_targets();
+  }
+  return stats;
+}
+
+std::vector<std::pair<std::string, const core::Matrix*>> Agent::all_parameters() const {
+  std::vector<std::pair<std::string, const core::Matrix*>> out;
+  auto add = [&out](const std::string& net, const core::Module& m) {
+    for (const auto& [name, t] : m.named_parameters()) out.emplace_back(net + "." + name, &t.value());
+  };
+  add("actor", *actor_);
+  add("actor_target", *actor_target_);
+  for (size_t i = 0; i < critics_.size(); ++i) {
+    add("critic" + std::to_string(i), *critics_[i]);
+    add("critic" + std::to_string(i) + "_target", *critic_targets_[i]);
+  }
+  return out;
+}
+
+void Agent::save_state(core::TensorFile& file, const std::string& prefix) const {
+  save_module(*actor_, file, prefix + "actor.");
+  save_module(*actor_target_, file, prefix + "actor_target.");
+  save_optimizer(*actor_optimizer_, file, prefix + "actor_adam.");
+  for (size_t i = 0; i < critics_.size(); ++i) {
+    const std::string c = prefix + "critic" + std::to_string(i);
+    save_module(*critics_[i], file, c + ".");
+    save_module(*critic_targets_[i], file, c + "_target.");
+    save_optimizer(*critic_optimizers_[i], file, c + "_adam.");
+  }
+  file.metadata[prefix + "explore_rng"] = explore_rng_.state();
+  file.metadata[prefix + "smoothing_rng"] = smoothing_rng_.state();
+  file.metadata[prefix + "ou"] = nlohmann::json(ou_.value()).dump();
+  file.metadata[prefix + "epsilon"] = nlohmann::json(epsilon_).dump();
+  file.metadata[prefix + "updates"] = std::to_string(updates_);
+}
+
+void Agent::load_state(const core::TensorFile& file, const std::string& prefix) {
+  load_module(*actor_, file, prefix + "actor.");
+  load_module(*actor_target_, file, prefix + "actor_target.");
+  load_optimizer(*actor_optimizer_, file, prefix + "actor_adam.");
+  for (size_t i = 0; i < critics_.size(); ++i) {
+    const std::string c = prefix + "critic" + std::to_string(i);
+    load_module(*critics_[i], file, c + ".");
+    load_module(*critic_targets_[i], file, c + "_target.");
+    load_optimizer(*critic_optimizers_[i], file, c + "_adam.");
+  }
+  explore_rng_.set_state(file.meta(prefix + "explore_rng"));
+  smoothing_rng_.set_state(file.meta(prefix + "smoothing_rng"));
+  ou_.set_value(nlohmann::json::parse(file.meta(prefix + "ou")).get<std::vector<double>>());
+  epsilon_ = nlohmann::json::parse(file.meta(prefix + "epsilon")).get<double>();
+  updates_ = std::stoll(file.meta(prefix + "updates"));
+}
+
+}  // namespace sdnav::nets

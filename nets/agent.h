@@ -1,0 +1,72 @@
+// The actor-critic agent of SDDPG-NAV, DDPG and TD3 (Algorithm 1, lines 10-22).
+//
+// One class for all three: AgentConfig decides the actor's shape, the critic loss, the noise, twin
+// critics, the policy delay and target smoothing. The agent owns its networks, optimisers and
+// its two random streams (exploration, target smoothing); the replay buffer and the world belong
+// to the training loop.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/optim.h"
+#include "core/rng.h"
+#include "core/safetensors.h"
+#include "envs/observation.h"
+#include "nets/agent_config.h"
+#include "nets/network.h"
+#include "nets/noise.h"
+#include "nets/replay_buffer.h"
+
+namespace sdnav::nets {
+
+struct UpdateStats {
+  float critic_loss = 0;
+  std::optional<float> actor_loss;  // absent on steps where a delayed actor does not update
+};
+
+class Agent {
+ public:
+  Agent(AgentConfig config, uint64_t seed);
+
+  // The deterministic policy mu(s), in [-1, 1]^3.
+  envs::Action act(const envs::Observation& observation) const;
+  // mu(s) + epsilon * N, clipped to [-1, 1]^3 (eq. 10).
+  envs::Action explore(const envs::Observation& observation);
+  void begin_episode();  // a fresh noise process
+  void end_episode();    // epsilon <- max(epsilon - decay, min)
+
+  // One gradient step on a minibatch: critic(s), then (every policy_delay steps) actor and targets.
+  UpdateStats update(const Batch& batch);
+
+  const AgentConfig& config() const { return config_; }
+  double epsilon() const { return epsilon_; }
+  int64_t update_count() const { return updates_; }
+  const Network& actor() const { return *actor_; }
+  // Every parameter tensor of every network, named "<net>.<param>", for the divergence check.
+  std::vector<std::pair<std::string, const core::Matrix*>> all_parameters() const;
+
+  // Checkpoint: every piece of state that continues training exactly.
+  void save_state(core::TensorFile& file, const std::string& prefix) const;
+  void load_state(const core::TensorFile& file, const std::string& prefix);
+
+ private:
+  core::Tensor q_target(const Batch& batch);
+  float critic_step(const Batch& batch, const core::Tensor& target);
+  float actor_step(const Batch& batch);
+  void soft_update_targets();
+
+  AgentConfig config_;
+  core::Rng init_rng_, explore_rng_, smoothing_rng_;
+  std::shared_ptr<Network> actor_, actor_target_;
+  std::vector<std::shared_ptr<Network>> critics_, critic_targets_;  // one, or two for TD3
+  std::unique_ptr<core::Adam> actor_optimizer_;
+  std::vector<std::unique_ptr<core::Adam>> critic_optimizers_;
+  OuNoise ou_;
+  double epsilon_;
+  int64_t updates_ = 0;
+};
+
+}  // namespace sdnav::nets

@@ -1,0 +1,64 @@
+// Every setting of the learning side, with Table II's values as defaults.
+//
+// SDDPG-NAV, DDPG and TD3 are three configurations of one agent: the switches below (decomposed
+// actor, critic loss, noise kind and decay, twin critics, policy delay, target smoothing) are what
+// distinguish them, so each ingredient can also be ablated on its own.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "nets/network.h"
+#include "nets/noise.h"
+
+namespace sdnav::nets {
+
+struct AgentConfig {
+  std::string algorithm = "sddpg";  // label written to files: sddpg | ddpg | td3
+
+  // Networks (§III-B, Fig. 4). The global network's and the critic's hidden sizes are not in the
+  // paper; 64-64 is the anchors' reference shape (docs/paper-notes.md).
+  bool decomposed_actor = true;
+  SddpgActorSizes sddpg_actor;
+  std::vector<int> actor_hidden{64, 64};  // the single MLP actor when decomposed_actor is false
+  std::vector<int> critic_hidden{64, 64};
+
+  // Optimisation (Table II).
+  double actor_lr = 4e-4;
+  double critic_lr = 4e-3;
+  double gamma = 0.99;
+  int batch_size = 128;
+  int64_t replay_capacity = 1'000'000;
+  double tau = 1e-3;
+  std::string critic_loss = "smooth_l1";  // smooth_l1 (eq. 9) | mse (eq. 6)
+  double smooth_l1_beta = 1.0;
+  int64_t learning_starts = 128;  // transitions stored before the first update
+  int updates_per_step = 1;       // Algorithm 1: one minibatch per environment step
+
+  // Exploration (eq. 10, Algorithm 1 line 23).
+  std::string noise = "ou";  // ou | gaussian
+  OuNoiseOptions ou;
+  double gaussian_sigma = 0.1;
+  bool decay_epsilon = true;  // false: epsilon stays at epsilon_start
+  double epsilon_start = 0.7;
+  double epsilon_decay = 0.002;  // subtracted once per episode
+  double epsilon_min = 0.001;
+
+  // TD3 (Fujimoto et al. 2018).
+  bool twin_critics = false;
+  int policy_delay = 1;
+  double target_noise = 0.0;  // std of the target policy smoothing noise; 0 = off
+  double target_noise_clip = 0.5;
+
+  // The defaults of one algorithm: "sddpg" (Table II), "ddpg", "td3" (docs/paper-notes.md).
+  static AgentConfig defaults(const std::string& algorithm);
+  nlohmann::json to_json() const;
+  // Keys absent from `j` keep `base`'s value; an unknown key or a bad value throws naming it.
+  static AgentConfig from_json(const nlohmann::json& j, const AgentConfig& base);
+  void validate() const;
+};
+
+}  // namespace sdnav::nets

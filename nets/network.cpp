@@ -1,0 +1,250 @@
+#include "nets/network.h"
+
+#include <map>
+#include <stdexcept>
+
+#include "core/activation.h"
+#include "core/linear.h"
+#include "core/ops.h"
+#include "envs/observation.h"
+
+namespace sdnav::nets {
+namespace {
+
+const char* const kActivations[] = {"relu", "tanh", "sigmoid", "identity"};
+
+bool is_activation(const std::string& name) {
+  for (const char* a : kActivations)
+    if (name == a) return true;
+  return false;
+}
+
+std::shared_ptr<core::UnaryModule> make_activation(const std::string& name) {
+  if (name == "relu") return std::make_shared<core::ReLU>();
+  if (name == "tanh") return std::make_shared<core::Tanh>();
+  if (name == "sigmoid") return std::make_shared<core::Sigmoid>();
+  return std::make_shared<core::Identity>();
+}
+
+// Linear, activation, Linear, activation, ... so parameter indices match nn.Sequential's.
+std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, core::Rng& rng) {
+  auto seq = std::make_shared<core::Sequential>();
+  const size_t layers = block.sizes.size() - 1;
+  for (size_t i = 0; i < layers; ++i) {
+    seq->push_back(std::make_shared<core::Linear>(block.sizes[i], block.sizes[i + 1], rng));
+    const bool last = i + 1 == layers;
+    seq->push_back(make_activation(last ? block.output_activation : block.hidden_activation));
+  }
+  return seq;
+}
+
+void fail(const std::string& what) { throw std::runtime_error("network spec: " + what); }
+
+template <class T>
+T required(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) fail(where + " has no \"" + key + "\"");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    fail(where + "." + key + " has the wrong type: " + j.at(key).dump());
+  }
+  return T{};
+}
+
+InputRef input_from_json(const nlohmann::json& j, const std::string& where) {
+  InputRef ref;
+  ref.from = required<std::string>(j, "from", where);
+  if (j.contains("begin")) ref.begin = required<int>(j, "begin", where);
+  if (j.contains("end")) ref.end = required<int>(j, "end", where);
+  return ref;
+}
+
+BlockSpec block_from_json(const nlohmann::json& j, const std::string& where) {
+  BlockSpec block;
+  block.name = required<std::string>(j, "name", where);
+  for (const auto& in : required<nlohmann::json>(j, "inputs", where))
+    block.inputs.push_back(input_from_json(in, where + ".inputs"));
+  block.sizes = required<std::vector<int>>(j, "sizes", where);
+  block.hidden_activation = required<std::string>(j, "hidden_activation", where);
+  block.output_activation = required<std::string>(j, "output_activation", where);
+  return block;
+}
+
+std::pair<int, int> columns(const envs::Block& b) { return {b.begin, b.end}; }
+
+}  // namespace
+
+nlohmann::json NetworkSpec::to_json() const {
+  nlohmann::json j;
+  j["kind"] = kind;
+  j["inputs"] = nlohmann::json::array();
+  for (const auto& [name, width] : inputs) j["inputs"].push_back({name, width});
+  j["output"] = output;
+  j["blocks"] = nlohmann::json::array();
+  for (const BlockSpec& b : blocks) {
+    nlohmann::json refs = nlohmann::json::array();
+    for (const InputRef& r : b.inputs) {
+      nlohmann::json ref = {{"from", r.from}};
+      if (r.begin >= 0) ref["begin"] = r.begin;
+      if (r.end >= 0) ref["end"] = r.end;
+      refs.push_back(ref);
+    }
+    j["blocks"].push_back({{"name", b.name},
+                           {"inputs", refs},
+                           {"sizes", b.sizes},
+                           {"hidden_activation", b.hidden_activation},
+                           {"output_activation", b.output_activation}});
+  }
+  return j;
+}
+
+NetworkSpec NetworkSpec::from_json(const nlohmann::json& j) {
+  NetworkSpec spec;
+  spec.kind = required<std::string>(j, "kind", "network");
+  spec.output = required<std::string>(j, "output", "network");
+  for (const auto& in : required<nlohmann::json>(j, "inputs", "network")) {
+    if (!in.is_array() || in.size() != 2 || !in[0].is_string() || !in[1].is_number_integer())
+      fail("network.inputs entries must be [name, width], got " + in.dump());
+    spec.inputs.emplace_back(in[0].get<std::string>(), in[1].get<int>());
+  }
+  for (const auto& b : required<nlohmann::json>(j, "blocks", "network"))
+    spec.blocks.push_back(block_from_json(b, "network.blocks"));
+  spec.validate();
+  return spec;
+}
+
+void NetworkSpec::validate() const {
+  if (kind != "sddpg_actor" && kind != "mlp_actor" && kind != "critic") fail("unknown kind \"" + kind + "\"");
+  std::map<std::string, int> widths;  // every name a block may read, with its width
+  for (const auto& [name, width] : inputs) {
+    if (width <= 0) fail("input \"" + name + "\" has width " + std::to_string(width));
+    if (!widths.emplace(name, width).second) fail("duplicate input name \"" + name + "\"");
+  }
+  if (blocks.empty()) fail("no blocks");
+  for (const BlockSpec& b : blocks) {
+    if (widths.count(b.name)) fail("duplicate name \"" + b.name + "\"");
+    if (b.sizes.size() < 2) fail("block \"" + b.name + "\" needs at least an input and an output size");
+    for (int s : b.sizes)
+      if (s <= 0 || s > 1 << 16) fail("block \"" + b.name + "\" has layer size " + std::to_string(s));
+    if (!is_activation(b.hidden_activation)) fail("unknown activation \"" + b.hidden_activation + "\"");
+    if (!is_activation(b.output_activation)) fail("unknown activation \"" + b.output_activation + "\"");
+    int width = 0;
+    for (const InputRef& r : b.inputs) {
+      auto it = widths.find(r.from);
+      if (it == widths.end()) fail("block \"" + b.name + "\" reads unknown \"" + r.from + "\"");
+      const int begin = r.begin < 0 ? 0 : r.begin, end = r.end < 0 ? it->second : r.end;
+      if (begin >= end || end > it->second)
+        fail("block \"" + b.name + "\" slices [" + std::to_string(begin) + ", " + std::to_string(end) +
+             ") of \"" + r.from + "\" of width " + std::to_string(it->second));
+      width += end - begin;
+    }
+    if (width != b.sizes.front())
+      fail("block \"" + b.name + "\" receives " + std::to_string(width) + " columns but sizes[0] is " +
+           std::to_string(b.sizes.front()));
+    widths.emplace(b.name, b.sizes.back());
+  }
+  bool found = false;
+  for (const BlockSpec& b : blocks) found = found || b.name == output;
+  if (!found) fail("output \"" + output + "\" is not a block");
+}
+
+int NetworkSpec::output_size() const {
+  for (const BlockSpec& b : blocks)
+    if (b.name == output) return b.sizes.back();
+  fail("output \"" + output + "\" is not a block");
+  return 0;
+}
+
+Network::Network(NetworkSpec spec, core::Rng& rng) : Network(std::move(spec), Uninitialised{}) {
+  for (const BlockSpec& block : spec_.blocks) blocks_.push_back(register_module(block.name, make_mlp(block, rng)));
+}
+
+Network::Network(NetworkSpec spec, Uninitialised) : spec_(std::move(spec)) { spec_.validate(); }
+
+std::shared_ptr<core::Module> Network::clone() const {
+  auto copy = std::shared_ptr<Network>(new Network(spec_, Uninitialised{}));
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    auto block = std::dynamic_pointer_cast<core::Sequential>(blocks_[i]->clone());
+    copy->blocks_.push_back(copy->register_module(spec_.blocks[i].name, block));
+  }
+  copy->train(is_training());
+  return copy;
+}
+
+core::Tensor Network::gather_inputs(const BlockSpec& block, const std::vector<core::Tensor>& inputs,
+                                    const std::vector<core::Tensor>& outputs) const {
+  std::vector<core::Tensor> parts;
+  for (const InputRef& ref : block.inputs) {
+    core::Tensor source;
+    for (size_t i = 0; i < spec_.inputs.size() && !source.defined(); ++i)
+      if (spec_.inputs[i].first == ref.from) source = inputs[i];
+    for (size_t i = 0; i < outputs.size() && !source.defined(); ++i)
+      if (spec_.blocks[i].name == ref.from) source = outputs[i];
+    const bool whole = (ref.begin <= 0) && (ref.end < 0 || ref.end == source.cols());
+    parts.push_back(whole ? source : core::slice_cols(source, ref.begin < 0 ? 0 : ref.begin,
+                                                      ref.end < 0 ? source.cols() : ref.end));
+  }
+  return parts.size() == 1 ? parts.front() : core::concat(parts);
+}
+
+core::Tensor Network::forward(const std::vector<core::Tensor>& inputs) {
+  if (inputs.size() != spec_.inputs.size())
+    throw std::invalid_argument("Network::forward: expected " + std::to_string(spec_.inputs.size()) +
+                                " inputs, got " + std::to_string(inputs.size()));
+  for (size_t i = 0; i < inputs.size(); ++i)
+    if (inputs[i].cols() != spec_.inputs[i].second)
+      throw std::invalid_argument("Network::forward: input \"" + spec_.inputs[i].first + "\" has " +
+                                  std::to_string(inputs[i].cols()) + " columns, expected " +
+                                  std::to_string(spec_.inputs[i].second));
+  std::vector<core::Tensor> outputs;
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    outputs.push_back(blocks_[i]->forward(gather_inputs(spec_.blocks[i], inputs, outputs)));
+    if (spec_.blocks[i].name == spec_.output) return outputs.back();
+  }
+  return outputs.back();  // validate() guarantees the output block exists
+}
+
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes) {
+  const auto [r0, r1] = columns(envs::kRanges);
+  const auto [t0, t1] = columns(envs::kTarget);
+  const auto [i0, i1] = columns(envs::kInternal);
+  auto mlp = [](int in, const std::vector<int>& hidden, int out) {
+    std::vector<int> s{in};
+    s.insert(s.end(), hidden.begin(), hidden.end());
+    s.push_back(out);
+    return s;
+  };
+  BlockSpec obstacle{"sub_obstacle", {{"obs", r0, r1}}, mlp(r1 - r0, sizes.obstacle_hidden, sizes.branch_output)};
+  BlockSpec target{"sub_target", {{"obs", t0, t1}}, mlp(t1 - t0, sizes.target_hidden, sizes.branch_output)};
+  if (sizes.target_branch_sees_internal) {
+    target.inputs.insert(target.inputs.begin(), InputRef{"obs", i0, i1});
+    target.sizes.front() += i1 - i0;
+  }
+  const int global_in = 2 * sizes.branch_output + envs::kObservationSize;
+  BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}},
+                   mlp(global_in, sizes.global_hidden, envs::kActionSize)};
+  NetworkSpec spec{"sddpg_actor", {{"obs", envs::kObservationSize}}, {obstacle, target, global}, "global"};
+  spec.validate();
+  return spec;
+}
+
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden) {
+  std::vector<int> sizes{envs::kObservationSize};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(envs::kActionSize);
+  NetworkSpec spec{"mlp_actor", {{"obs", envs::kObservationSize}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
+  spec.validate();
+  return spec;
+}
+
+NetworkSpec critic_spec(const std::vector<int>& hidden) {
+  std::vector<int> sizes{envs::kObservationSize + envs::kActionSize};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(1);
+  BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity"};
+  NetworkSpec spec{"critic", {{"obs", envs::kObservationSize}, {"action", envs::kActionSize}}, {q}, "q"};
+  spec.validate();
+  return spec;
+}
+
+}  // namespace sdnav::nets

@@ -1,0 +1,89 @@
+// A network described by data: a small DAG of MLP blocks.
+//
+// Every network of sdnav — the SDDPG-NAV actor (two sub-networks feeding a global network), the plain
+// DDPG/TD3 actor and the critics — is one NetworkSpec. The same spec builds the module for training,
+// is written into a model file's metadata, and rebuilds the module (or a numpy forward pass) from
+// that file alone, so there is exactly one description of each architecture.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/module.h"
+#include "core/rng.h"
+#include "core/sequential.h"
+#include "core/tensor.h"
+
+namespace sdnav::nets {
+
+// One input of a block: a named network input or an earlier block's output, optionally a column
+// slice [begin, end) of it (-1 = all columns).
+struct InputRef {
+  std::string from;
+  int begin = -1;
+  int end = -1;
+};
+
+// An MLP: sizes[0] is the width of the concatenated inputs, sizes.back() the output width.
+struct BlockSpec {
+  std::string name;
+  std::vector<InputRef> inputs;
+  std::vector<int> sizes;
+  std::string hidden_activation = "relu";  // relu | tanh | sigmoid | identity
+  std::string output_activation = "tanh";
+};
+
+struct NetworkSpec {
+  std::string kind;                                  // sddpg_actor | mlp_actor | critic
+  std::vector<std::pair<std::string, int>> inputs;   // named inputs and their widths, in call order
+  std::vector<BlockSpec> blocks;                     // in evaluation order
+  std::string output;                                // the block whose output the network returns
+
+  nlohmann::json to_json() const;
+  static NetworkSpec from_json(const nlohmann::json& j);  // throws naming the malformed field
+  void validate() const;                                  // widths, references, activations
+  int output_size() const;
+};
+
+// A NetworkSpec made into parameters. Parameter names follow PyTorch's nn.Sequential with the
+// activations interleaved: "<block>.0.weight", "<block>.0.bias", "<block>.2.weight", ...
+class Network : public core::Module {
+ public:
+  Network(NetworkSpec spec, core::Rng& rng);
+
+  // One tensor per spec input, in spec order, each batch x width.
+  core::Tensor forward(const std::vector<core::Tensor>& inputs);
+  const NetworkSpec& spec() const { return spec_; }
+  std::shared_ptr<core::Module> clone() const override;
+
+ private:
+  struct Uninitialised {};
+  Network(NetworkSpec spec, Uninitialised);
+  core::Tensor gather_inputs(const BlockSpec& block, const std::vector<core::Tensor>& inputs,
+                             const std::vector<core::Tensor>& outputs) const;
+
+  NetworkSpec spec_;
+  std::vector<std::shared_ptr<core::Sequential>> blocks_;
+};
+
+// SDDPG-NAV's actor (Fig. 4): sub-network 1 on the range finders, sub-network 2 on the target
+// state (optionally with the internal state), global network on [a_o, a_g, s].
+struct SddpgActorSizes {
+  std::vector<int> obstacle_hidden{32, 16};
+  std::vector<int> target_hidden{32, 16};
+  int branch_output = 3;
+  std::vector<int> global_hidden{64, 64};
+  bool target_branch_sees_internal = false;
+};
+// The specs below are laid out on envs/observation.h's blocks and action size.
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes);
+// DDPG's and TD3's actor: one MLP on the whole state, tanh output.
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden);
+// Q(s, a): one MLP on [s, a] with the global network's structure, linear output.
+NetworkSpec critic_spec(const std::vector<int>& hidden);
+
+}  // namespace sdnav::nets

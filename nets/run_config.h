@@ -1,0 +1,41 @@
+// One training run's whole configuration: the world, the agent, the loop.
+//
+// A config file (data/configs/<algo>.json) is this struct as JSON:
+//   {"env_preset": "ENV-I", "env": {...}, "agent": {...}, "train": {...}}
+// "env" overrides the preset's fields; every key of every section is documented in
+// docs/configuration.md, and an unknown key or an out-of-range value is refused naming it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "envs/env_config.h"
+#include "nets/agent_config.h"
+
+namespace sdnav::nets {
+
+struct TrainSettings {
+  int episodes = 2000;        // E in Algorithm 1 (§IV-A)
+  uint64_t seed = 0;
+  int checkpoint_every = 100;  // episodes; 0 = only the final checkpoint
+  int keep_checkpoints = 2;    // older checkpoints are deleted (each holds the replay buffer)
+};
+
+struct RunConfig {
+  std::string env_preset = "ENV-I";
+  envs::EnvConfig env = envs::EnvConfig::preset("ENV-I");
+  AgentConfig agent;
+  TrainSettings train;
+
+  // Built-in defaults of an algorithm (equal to data/configs/<algo>.json; a test keeps them so).
+  static RunConfig defaults(const std::string& algorithm);
+  nlohmann::json to_json() const;
+  // Sections absent from j keep the defaults of j's "agent.algorithm" (or sddpg).
+  static RunConfig from_json(const nlohmann::json& j);
+  static RunConfig load(const std::string& path);  // errors name the file
+  void validate() const;
+};
+
+}  // namespace sdnav::nets

@@ -1,0 +1,1 @@
+sdnav_add_test_suite(nets_tests NEEDS_CLI sdnav_nets)

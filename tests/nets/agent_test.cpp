@@ -1,0 +1,111 @@
+#include "nets/agent.h"
+
+#include <gtest/gtest.h>
+
+namespace sdnav::nets {
+namespace {
+
+AgentConfig small(const std::string& algorithm) {
+  AgentConfig c = AgentConfig::defaults(algorithm);
+  c.sddpg_actor.global_hidden = {16, 16};
+  c.actor_hidden = {16, 16};
+  c.critic_hidden = {16, 16};
+  c.batch_size = 8;
+  c.learning_starts = 8;
+  return c;
+}
+
+envs::Observation observation(uint64_t seed) {
+  core::Rng rng(seed);
+  envs::Observation o;
+  for (float& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+  return o;
+}
+
+Batch random_batch(uint64_t seed, int rows = 8) {
+  core::Rng rng(seed);
+  Batch b;
+  auto fill = [&](core::Matrix& m, int cols, double lo, double hi) {
+    m.resize(rows, cols);
+    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(lo, hi));
+  };
+  fill(b.observation, envs::kObservationSize, -1, 1);
+  fill(b.next_observation, envs::kObservationSize, -1, 1);
+  fill(b.action, envs::kActionSize, -1, 1);
+  fill(b.reward, 1, -5, 5);
+  b.not_terminated = core::Matrix::Ones(rows, 1);
+  return b;
+}
+
+TEST(Agent, ActionsStayInTheUnitBoxWithAndWithoutNoise) {
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    AgentConfig c = small(algo);
+    c.epsilon_start = 10;  // noise far larger than the box
+    c.ou.sigma = 5;
+    c.gaussian_sigma = 5;
+    Agent agent(c, 1);
+    for (int i = 0; i < 50; ++i) {
+      for (float a : agent.explore(observation(i))) EXPECT_TRUE(a >= -1 && a <= 1) << algo << " " << a;
+      for (float a : agent.act(observation(i))) EXPECT_TRUE(a >= -1 && a <= 1) << algo << " " << a;
+    }
+  }
+}
+
+TEST(Agent, EpsilonDecaysPerEpisodeToItsFloor) {
+  Agent agent(small("sddpg"), 0);
+  EXPECT_DOUBLE_EQ(agent.epsilon(), 0.7);
+  agent.end_episode();
+  EXPECT_DOUBLE_EQ(agent.epsilon(), 0.7 - 0.002);
+  for (int i = 0; i < 1000; ++i) agent.end_episode();
+  EXPECT_DOUBLE_EQ(agent.epsilon(), 0.001);
+  Agent ddpg(small("ddpg"), 0);
+  ddpg.end_episode();
+  EXPECT_DOUBLE_EQ(ddpg.epsilon(), 1.0);  // constant noise for the baselines
+}
+
+TEST(Agent, CriticLearnsAFixedBatch) {
+  Agent agent(small("sddpg"), 2);
+  const Batch batch = random_batch(3);
+  const float first = agent.update(batch).critic_loss;
+  float last = first;
+  for (int i = 0; i < 300; ++i) last = agent.update(batch).critic_loss;
+  EXPECT_LT(last, 0.2f * first);
+}
+
+TEST(Agent, Td3UpdatesTheActorEverySecondStep) {
+  Agent agent(small("td3"), 4);
+  const Batch batch = random_batch(5);
+  EXPECT_FALSE(agent.update(batch).actor_loss.has_value());
+  EXPECT_TRUE(agent.update(batch).actor_loss.has_value());
+  EXPECT_FALSE(agent.update(batch).actor_loss.has_value());
+}
+
+TEST(Agent, SameSeedSameAgentDifferentSeedDifferentAgent) {
+  Agent a(small("sddpg"), 7), b(small("sddpg"), 7), c(small("sddpg"), 8);
+  EXPECT_EQ(a.act(observation(1)), b.act(observation(1)));
+  EXPECT_NE(a.act(observation(1)), c.act(observation(1)));
+}
+
+// A restored agent continues exactly: same exploration, same losses, same parameters.
+TEST(Agent, SavedStateContinuesIdentically) {
+  Agent a(small("td3"), 11);
+  for (int i = 0; i < 5; ++i) {
+    a.update(random_batch(20 + i));
+    a.explore(observation(i));
+    a.end_episode();
+  }
+  core::TensorFile file;
+  a.save_state(file, "agent.");
+  Agent b(small("td3"), 999);
+  b.load_state(core::parse_safetensors(core::serialize_safetensors(file)), "agent.");
+  for (int i = 0; i < 5; ++i) {
+    const Batch batch = random_batch(40 + i);
+    EXPECT_EQ(a.update(batch).critic_loss, b.update(batch).critic_loss);
+    EXPECT_EQ(a.explore(observation(i)), b.explore(observation(i)));
+  }
+  EXPECT_EQ(a.epsilon(), b.epsilon());
+  EXPECT_EQ(a.act(observation(77)), b.act(observation(77)));
+}
+
+}  // namespace
+}  // namespace sdnav::nets

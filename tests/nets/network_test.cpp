@@ -1,0 +1,112 @@
+#include "nets/network.h"
+
+#include <gtest/gtest.h>
+
+#include "core/no_grad.h"
+#include "core/ops.h"
+#include "envs/observation.h"
+
+namespace sdnav::nets {
+namespace {
+
+core::Tensor random_batch(int rows, int cols, uint64_t seed) {
+  core::Rng rng(seed);
+  core::Matrix m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1, 1));
+  return core::Tensor(m);
+}
+
+TEST(Network, SddpgActorHasThePapersBlocksAndPyTorchNames) {
+  core::Rng rng(0);
+  Network actor(sddpg_actor_spec({}), rng);
+  std::vector<std::string> names;
+  for (const auto& [name, t] : actor.named_parameters()) names.push_back(name + ":" + t.shape_string());
+  const std::vector<std::string> expected = {
+      "sub_obstacle.0.weight:32x12", "sub_obstacle.0.bias:1x32", "sub_obstacle.2.weight:16x32",
+      "sub_obstacle.2.bias:1x16",    "sub_obstacle.4.weight:3x16", "sub_obstacle.4.bias:1x3",
+      "sub_target.0.weight:32x4",    "sub_target.0.bias:1x32",   "sub_target.2.weight:16x32",
+      "sub_target.2.bias:1x16",      "sub_target.4.weight:3x16", "sub_target.4.bias:1x3",
+      "global.0.weight:64x25",       "global.0.bias:1x64",       "global.2.weight:64x64",
+      "global.2.bias:1x64",          "global.4.weight:3x64",     "global.4.bias:1x3"};
+  EXPECT_EQ(names, expected);
+}
+
+// The decomposed forward pass equals the same computation written out by hand from the blocks.
+TEST(Network, SddpgForwardIsTheCompositionOfItsBlocks) {
+  core::Rng rng(1);
+  Network actor(sddpg_actor_spec({}), rng);
+  core::NoGradGuard no_grad;
+  const core::Tensor s = random_batch(5, envs::kObservationSize, 2);
+  auto p = [&](const std::string& n) {
+    for (const auto& [name, t] : actor.named_parameters())
+      if (name == n) return t;
+    throw std::logic_error(n);
+  };
+  auto mlp3 = [&](const std::string& b, core::Tensor x) {
+    x = core::relu(core::linear(x, p(b + ".0.weight"), p(b + ".0.bias")));
+    x = core::relu(core::linear(x, p(b + ".2.weight"), p(b + ".2.bias")));
+    return core::tanh(core::linear(x, p(b + ".4.weight"), p(b + ".4.bias")));
+  };
+  const core::Tensor a_o = mlp3("sub_obstacle", core::slice_cols(s, envs::kRanges.begin, envs::kRanges.end));
+  const core::Tensor a_g = mlp3("sub_target", core::slice_cols(s, envs::kTarget.begin, envs::kTarget.end));
+  const core::Tensor expected = mlp3("global", core::concat({a_o, a_g, s}));
+  const core::Tensor got = actor.forward({s});
+  ASSERT_EQ(got.rows(), 5);
+  ASSERT_EQ(got.cols(), envs::kActionSize);
+  EXPECT_TRUE(got.value().isApprox(expected.value(), 1e-6f));
+  EXPECT_LE(got.value().cwiseAbs().maxCoeff(), 1.0f);
+}
+
+TEST(Network, TargetBranchCanSeeTheInternalState) {
+  SddpgActorSizes sizes;
+  sizes.target_branch_sees_internal = true;
+  const NetworkSpec spec = sddpg_actor_spec(sizes);
+  EXPECT_EQ(spec.blocks[1].sizes.front(), envs::kTarget.size() + envs::kInternal.size());
+  core::Rng rng(3);
+  Network actor(spec, rng);
+  EXPECT_EQ(actor.forward({random_batch(2, envs::kObservationSize, 4)}).cols(), envs::kActionSize);
+}
+
+TEST(Network, CriticReadsStateAndAction) {
+  core::Rng rng(5);
+  Network critic(critic_spec({64, 64}), rng);
+  const core::Tensor q = critic.forward({random_batch(7, envs::kObservationSize, 6), random_batch(7, 3, 7)});
+  EXPECT_EQ(q.rows(), 7);
+  EXPECT_EQ(q.cols(), 1);
+  EXPECT_THROW(critic.forward({random_batch(7, envs::kObservationSize, 6)}), std::invalid_argument);
+  EXPECT_THROW(critic.forward({random_batch(7, 18, 6), random_batch(7, 3, 7)}), std::invalid_argument);
+}
+
+TEST(Network, SpecSurvivesJsonAndRejectsBrokenOnes) {
+  const NetworkSpec spec = sddpg_actor_spec({});
+  EXPECT_EQ(NetworkSpec::from_json(spec.to_json()).to_json(), spec.to_json());
+  nlohmann::json j = spec.to_json();
+  j["blocks"][2]["sizes"][0] = 24;
+  EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
+  j = spec.to_json();
+  j["blocks"][0]["inputs"][0]["end"] = 30;
+  EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
+  j = spec.to_json();
+  j["blocks"][1]["hidden_activation"] = "swish";
+  EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
+  j = spec.to_json();
+  j["output"] = "nowhere";
+  EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
+  j = spec.to_json();
+  j["blocks"][2]["inputs"][0]["from"] = "global";  // reads itself
+  EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
+}
+
+TEST(Network, CloneIsDeepAndEqual) {
+  core::Rng rng(8);
+  Network actor(mlp_actor_spec({16, 16}), rng);
+  auto copy = std::static_pointer_cast<Network>(actor.clone());
+  core::NoGradGuard no_grad;
+  const core::Tensor s = random_batch(3, envs::kObservationSize, 9);
+  EXPECT_EQ(actor.forward({s}).value(), copy->forward({s}).value());
+  actor.parameters()[0].mutable_value().setZero();
+  EXPECT_NE(copy->parameters()[0].value().norm(), 0.0f);
+}
+
+}  // namespace
+}  // namespace sdnav::nets
