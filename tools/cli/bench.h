@@ -7,4 +7,6 @@
 
 namespace sdnav::cli {
 
+void add_bench_update(CLI::App& bench);  // bench_update.cpp
+
 }  // namespace sdnav::cli
