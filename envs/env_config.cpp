@@ -17,6 +17,7 @@ void visit_fields(Config& c, Visitor&& f) {
   f("density", c.density);
   f("refresh_interval", c.refresh_interval);
   f("grid_period", c.grid_period);
+  f("min_spacing", c.min_spacing);
   f("position_jitter", c.position_jitter);
   f("cylinder_radius", c.cylinder_radius);
   f("box_half_size", c.box_half_size);
@@ -159,9 +160,10 @@ void EnvConfig::validate() const {
   require(cylinder_radius > 0, "cylinder_radius", "must be > 0 m", cylinder_radius);
   require(box_half_size > 0, "box_half_size", "must be > 0 m", box_half_size);
   const double footprint = std::max(cylinder_radius, box_half_size * (box_random_yaw ? std::sqrt(2.0) : 1.0));
-  require(2 * footprint < grid_period, "grid_period", "must exceed two obstacle footprint radii", grid_period);
-  require(position_jitter >= 0 && position_jitter <= grid_period / 2, "position_jitter",
-          "must be in [0, grid_period / 2]", position_jitter);
+  require(min_spacing <= grid_period, "min_spacing", "must be <= grid_period", min_spacing);
+  require(2 * footprint < min_spacing, "min_spacing", "must exceed two obstacle footprint radii", min_spacing);
+  require(position_jitter >= 0 && position_jitter <= (grid_period - min_spacing) / 2 + 1e-9, "position_jitter",
+          "must be in [0, (grid_period - min_spacing) / 2]", position_jitter);
   require(box_fraction >= 0 && box_fraction <= 1, "box_fraction", "must be in [0, 1]", box_fraction);
   require(height_base + height_step > 0, "height_step", "must give obstacles a positive height", height_step);
   require(height_step >= 0, "height_step", "must be >= 0 m", height_step);

@@ -30,8 +30,10 @@ struct EnvConfig {
   double area_factor = 1.0;         // x_a: multiplies the AREA, so side = area_side * sqrt(x_a)
   double density = 0.4;             // x_d: fraction of grid cells (period grid_period) holding an obstacle
   int refresh_interval = 0;         // x_f: obstacles re-sampled every x_f steps; 0 = static
-  double grid_period = 180.0;       // m, obstacle grid period = minimum centre spacing
-  double position_jitter = 0.0;     // m, uniform offset of an obstacle from its cell centre (spacing kept)
+  double grid_period = 180.0;       // m, side of the obstacle grid's cells (at least; see scene_generator.h)
+  double min_spacing = 180.0;       // m, minimum distance between obstacle centres (<= grid_period)
+  double position_jitter = 0.0;     // m, uniform offset of an obstacle from its cell centre per axis;
+                                    //   at most (grid_period - min_spacing) / 2, which keeps the spacing
   double cylinder_radius = 60.0;    // m
   double box_half_size = 60.0;      // m, half the side of a cube's footprint
   double box_fraction = 0.5;        // probability that an obstacle is a box rather than a cylinder

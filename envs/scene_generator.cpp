@@ -26,29 +26,14 @@ bool respects_keep_outs(const Obstacle& o, const std::vector<KeepOut>& keep_outs
   return true;
 }
 
-// Jittered position in cell (cx, cy) at least grid_period from the centres already placed in the
-// neighbouring cells; falls back to the cell centre, which always keeps the spacing.
-void place_in_cell(const EnvConfig& config, const ObstacleGrid& g, int cx, int cy, const std::vector<int>& occupant,
-                   const std::vector<Obstacle>& placed, Rng& rng, Obstacle& o) {
-  const double centre_x = (cx + 0.5) * g.cell_x, centre_y = (cy + 0.5) * g.cell_y;
-  o.x = centre_x;
-  o.y = centre_y;
+// Cell centre plus a jitter of at most (grid_period - min_spacing) / 2 per axis: centres in
+// neighbouring cells then differ by at least min_spacing along some axis, so no rejection is needed.
+void place_in_cell(const EnvConfig& config, const ObstacleGrid& g, int cx, int cy, Rng& rng, Obstacle& o) {
+  o.x = (cx + 0.5) * g.cell_x;
+  o.y = (cy + 0.5) * g.cell_y;
   if (config.position_jitter == 0.0) return;
-  for (int attempt = 0; attempt < 16; ++attempt) {
-    const double x = centre_x + rng.uniform(-config.position_jitter, config.position_jitter);
-    const double y = centre_y + rng.uniform(-config.position_jitter, config.position_jitter);
-    bool spaced = true;
-    for (int ny = std::max(0, cy - 1); ny <= std::min(g.cells_y - 1, cy + 1) && spaced; ++ny)
-      for (int nx = std::max(0, cx - 1); nx <= std::min(g.cells_x - 1, cx + 1) && spaced; ++nx) {
-        const int other = occupant[ny * g.cells_x + nx];
-        if (other >= 0 && std::hypot(placed[other].x - x, placed[other].y - y) < config.grid_period) spaced = false;
-      }
-    if (spaced) {
-      o.x = x;
-      o.y = y;
-      return;
-    }
-  }
+  o.x += rng.uniform(-config.position_jitter, config.position_jitter);
+  o.y += rng.uniform(-config.position_jitter, config.position_jitter);
 }
 
 bool valid_point(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid,
@@ -79,7 +64,6 @@ std::vector<Obstacle> generate_obstacles(const EnvConfig& config, Rng& rng, cons
   const int wanted = static_cast<int>(std::lround(config.density * cells));
   std::vector<int> order(cells);
   for (int c = 0; c < cells; ++c) order[c] = c;
-  std::vector<int> occupant(cells, -1);
   std::vector<Obstacle> placed;
   placed.reserve(wanted);
   // A partial Fisher-Yates shuffle: the next cell is drawn uniformly from those not yet drawn.
@@ -88,9 +72,8 @@ std::vector<Obstacle> generate_obstacles(const EnvConfig& config, Rng& rng, cons
     std::swap(order[i], order[j]);
     const int cell = order[i];
     Obstacle o = draw_obstacle_shape(config, rng);
-    place_in_cell(config, g, cell % g.cells_x, cell / g.cells_x, occupant, placed, rng, o);
+    place_in_cell(config, g, cell % g.cells_x, cell / g.cells_x, rng, o);
     if (!respects_keep_outs(o, keep_outs)) continue;
-    occupant[cell] = static_cast<int>(placed.size());
     placed.push_back(o);
   }
   return placed;

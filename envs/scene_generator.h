@@ -3,7 +3,7 @@
 // Density x_d: the world is cut into a grid of floor(side / grid_period) cells per axis (each cell
 // at least grid_period wide); round(x_d * cells) distinct cells, drawn uniformly, hold one obstacle
 // each, at the cell centre plus an optional jitter that never brings two centres closer than
-// grid_period. So the measured density is the occupied fraction of that grid.
+// min_spacing. So the measured density is the occupied fraction of that grid.
 // Start and goal: uniform in the area, task_clearance from every obstacle's footprint and from the
 // boundary, altitudes uniform in the start/goal band, at least min_start_goal_distance apart
 // horizontally.

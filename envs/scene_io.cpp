@@ -1,0 +1,142 @@
+#include "envs/scene_io.h"
+
+#include <stdexcept>
+
+#include "envs/atomic_file.h"
+
+namespace sdnav::envs {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& where, const std::string& rule, const json& value) {
+  throw std::runtime_error("scene.json: " + where + " " + rule + ", got " + value.dump());
+}
+
+const json& member(const json& j, const std::string& where, const char* key) {
+  if (!j.is_object()) bad(where, "must be an object", j);
+  auto it = j.find(key);
+  if (it == j.end()) bad(where, std::string("lacks \"") + key + "\"", j);
+  return *it;
+}
+
+double number(const json& j, const std::string& where, const char* key) {
+  const json& v = member(j, where, key);
+  if (!v.is_number()) bad(where + "." + key, "must be a number", v);
+  return v.get<double>();
+}
+
+Vec3 point(const json& j, const char* key) {
+  const json& v = member(j, "scene", key);
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+    bad(key, "must be [x, y, z]", v);
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+json obstacle_to_json(const Obstacle& o) {
+  json j;
+  j["shape"] = o.shape == Shape::cylinder ? "cylinder" : "box";
+  j["x"] = o.x;
+  j["y"] = o.y;
+  j[o.shape == Shape::cylinder ? "radius" : "half_size"] = o.size;
+  j["height"] = o.height;
+  if (o.shape == Shape::box && o.yaw != 0.0) j["yaw"] = o.yaw;
+  return j;
+}
+
+Obstacle obstacle_from_json(const json& j, const std::string& where) {
+  Obstacle o;
+  const json& shape = member(j, where, "shape");
+  if (shape == "cylinder") {
+    o.shape = Shape::cylinder;
+    o.size = number(j, where, "radius");
+  } else if (shape == "box") {
+    o.shape = Shape::box;
+    o.size = number(j, where, "half_size");
+    if (j.contains("yaw")) o.yaw = number(j, where, "yaw");
+  } else {
+    bad(where + ".shape", "must be \"cylinder\" or \"box\"", shape);
+  }
+  o.x = number(j, where, "x");
+  o.y = number(j, where, "y");
+  o.height = number(j, where, "height");
+  if (!(o.size > 0)) bad(where, "must have a positive radius / half_size", j);
+  if (!(o.height > 0)) bad(where + ".height", "must be > 0", j["height"]);
+  return o;
+}
+
+}  // namespace
+
+json scene_to_json(const Scene& s) {
+  json j;
+  j["world"] = {{"size_x", s.size_x}, {"size_y", s.size_y}, {"ceiling", s.ceiling}};
+  j["range_finder"] = {{"count", s.angles_rad.size()}, {"max_range", s.max_range}, {"angles_rad", s.angles_rad}};
+  j["start"] = {s.start.x, s.start.y, s.start.z};
+  j["goal"] = {s.goal.x, s.goal.y, s.goal.z};
+  j["start_heading_rad"] = s.start_heading;
+  json sets = json::array();
+  for (const ObstacleSet& set : s.obstacle_sets) {
+    json obstacles = json::array();
+    for (const Obstacle& o : set.obstacles) obstacles.push_back(obstacle_to_json(o));
+    sets.push_back({{"from_step", set.from_step}, {"obstacles", std::move(obstacles)}});
+  }
+  j["obstacle_sets"] = std::move(sets);
+  return j;
+}
+
+Scene scene_from_json(const json& j) {
+  Scene s;
+  const json& world = member(j, "scene", "world");
+  s.size_x = number(world, "world", "size_x");
+  s.size_y = number(world, "world", "size_y");
+  s.ceiling = number(world, "world", "ceiling");
+  if (!(s.size_x > 0 && s.size_y > 0 && s.ceiling > 0)) bad("world", "must have positive sizes and ceiling", world);
+  const json& rf = member(j, "scene", "range_finder");
+  const json& count = member(rf, "range_finder", "count");
+  if (count != static_cast<int>(s.angles_rad.size())) bad("range_finder.count", "must be 12", count);
+  s.max_range = number(rf, "range_finder", "max_range");
+  if (!(s.max_range > 0)) bad("range_finder.max_range", "must be > 0", rf["max_range"]);
+  const json& angles = member(rf, "range_finder", "angles_rad");
+  if (!angles.is_array() || angles.size() != s.angles_rad.size()) bad("range_finder.angles_rad", "must list 12 angles", angles);
+  for (size_t i = 0; i < s.angles_rad.size(); ++i) {
+    if (!angles[i].is_number()) bad("range_finder.angles_rad", "must list 12 numbers", angles);
+    s.angles_rad[i] = angles[i].get<double>();
+  }
+  s.start = point(j, "start");
+  s.goal = point(j, "goal");
+  if (j.contains("start_heading_rad")) s.start_heading = number(j, "scene", "start_heading_rad");
+  const json& sets = member(j, "scene", "obstacle_sets");
+  if (!sets.is_array() || sets.empty()) bad("obstacle_sets", "must be a non-empty list", sets);
+  for (size_t k = 0; k < sets.size(); ++k) {
+    const std::string where = "obstacle_sets[" + std::to_string(k) + "]";
+    ObstacleSet set;
+    const json& from = member(sets[k], where, "from_step");
+    if (!from.is_number_integer()) bad(where + ".from_step", "must be an integer", from);
+    set.from_step = from.get<int>();
+    const int previous = k == 0 ? -1 : s.obstacle_sets.back().from_step;
+    if ((k == 0 && set.from_step != 0) || (k > 0 && set.from_step <= previous))
+      bad(where + ".from_step", "must be 0 for the first set and increase", from);
+    const json& obstacles = member(sets[k], where, "obstacles");
+    if (!obstacles.is_array()) bad(where + ".obstacles", "must be a list", obstacles);
+    for (size_t i = 0; i < obstacles.size(); ++i)
+      set.obstacles.push_back(obstacle_from_json(obstacles[i], where + ".obstacles[" + std::to_string(i) + "]"));
+    s.obstacle_sets.push_back(std::move(set));
+  }
+  return s;
+}
+
+void write_scene_json(const std::string& path, const Scene& scene) {
+  write_file_atomically(path, scene_to_json(scene).dump(1) + "\n");
+}
+
+Scene read_scene_json(const std::string& path) {
+  json j;
+  try {
+    j = json::parse(read_text_file(path));
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error("scene.json '" + path + "' is not valid JSON: " + e.what());
+  }
+  return scene_from_json(j);
+}
+
+}  // namespace sdnav::envs

@@ -1,0 +1,1 @@
+sdnav_add_test_suite(envs_tests sdnav_envs)
