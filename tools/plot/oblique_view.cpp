@@ -1,0 +1,255 @@
+#include "tools/plot/oblique_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "tools/plot/legend.h"
+#include "tools/plot/palette.h"
+#include "tools/plot/scene_marks.h"
+#include "tools/plot/ticks.h"
+
+namespace sdnav::tools::plot {
+namespace {
+
+constexpr double kPad = 8.0;
+constexpr double kGap = 6.0;
+constexpr int kCircleSegments = 36;
+constexpr double kPathWidth = 2.0;
+const cv::Scalar kGround(246, 246, 246);
+const cv::Scalar kWire(200, 200, 200);
+
+struct Vec3 {
+  double x, y, z;
+};
+
+double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// Orthographic camera: world metres -> image pixels, with a depth for painter's ordering.
+class Projection {
+ public:
+  Projection(const ObliqueView& v) : z_scale_(v.z_scale) {
+    const double az = v.azimuth_deg * std::numbers::pi / 180.0;
+    const double el = v.elevation_deg * std::numbers::pi / 180.0;
+    toward_viewer_ = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+    right_ = {-std::sin(az), std::cos(az), 0.0};
+    up_ = {-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el)};
+    centre_ = {v.scene.x_min + v.scene.size_x / 2, v.scene.y_min + v.scene.size_y / 2, 0.0};
+  }
+  // Unscaled screen coordinates (u right, v up), metres.
+  cv::Point2d screen(double x, double y, double z) const {
+    const Vec3 p{x - centre_.x, y - centre_.y, z * z_scale_};
+    return {dot(p, right_), dot(p, up_)};
+  }
+  double depth(double x, double y, double z) const {
+    return dot({x - centre_.x, y - centre_.y, z * z_scale_}, toward_viewer_);
+  }
+  // Fits the screen box [lo, hi] into `area`, preserving the aspect ratio.
+  void fit(cv::Point2d lo, cv::Point2d hi, cv::Rect2d area) {
+    pixels_per_m_ = std::min(area.width / (hi.x - lo.x), area.height / (hi.y - lo.y));
+    offset_ = {area.x + (area.width - (hi.x - lo.x) * pixels_per_m_) / 2 - lo.x * pixels_per_m_,
+               area.y + (area.height - (hi.y - lo.y) * pixels_per_m_) / 2 + hi.y * pixels_per_m_};
+  }
+  cv::Point2d px(double x, double y, double z) const {
+    const cv::Point2d s = screen(x, y, z);
+    return {offset_.x + s.x * pixels_per_m_, offset_.y - s.y * pixels_per_m_};
+  }
+  const Vec3& toward_viewer() const { return toward_viewer_; }
+
+ private:
+  double z_scale_;
+  Vec3 toward_viewer_{}, right_{}, up_{}, centre_{};
+  double pixels_per_m_ = 1.0;
+  cv::Point2d offset_;
+};
+
+std::vector<std::array<double, 2>> footprint(const ObstacleView& o) {
+  std::vector<std::array<double, 2>> ring;
+  if (o.shape == ObstacleShape::kBox) {
+    for (const auto& p : box_corners(o)) ring.push_back(p);
+    return ring;
+  }
+  for (int i = 0; i < kCircleSegments; ++i) {
+    const double a = 2 * std::numbers::pi * i / kCircleSegments;
+    ring.push_back({o.x + o.radius_or_half * std::cos(a), o.y + o.radius_or_half * std::sin(a)});
+  }
+  return ring;
+}
+
+// Side faces that face the viewer, then the top; flat shading from a fixed light direction.
+void draw_prism(Canvas& c, const Projection& pr, const ObstacleView& o, double ceiling) {
+  const auto ring = footprint(o);
+  const cv::Scalar base = obstacle_color(o.height, ceiling);
+  const Vec3 light{-0.5, -0.7, 0.5};
+  const Vec3& view = pr.toward_viewer();
+  const std::size_t n = ring.size();
+  std::vector<bool> visible(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = ring[i];
+    const auto& b = ring[(i + 1) % n];
+    // Outward normal of a counter-clockwise ring edge.
+    const Vec3 normal{b[1] - a[1], a[0] - b[0], 0.0};
+    visible[i] = dot(normal, view) > 0.0;
+    if (!visible[i]) continue;
+    const double len = std::hypot(normal.x, normal.y);
+    const double lambert = std::max(0.0, dot(normal, light) / len / std::sqrt(dot(light, light)));
+    const cv::Scalar shade = base * (0.62 + 0.33 * lambert);
+    c.fill_polygon({pr.px(a[0], a[1], 0), pr.px(b[0], b[1], 0), pr.px(b[0], b[1], o.height),
+                    pr.px(a[0], a[1], o.height)},
+                   shade, 1.0, false);
+  }
+  std::vector<cv::Point2d> top;
+  for (const auto& p : ring) top.push_back(pr.px(p[0], p[1], o.height));
+  c.fill_polygon(top, base * 1.04, 1.0, false);
+  // Anti-aliased outline: the top rim and the vertical silhouette edges.
+  const cv::Scalar edge = base * 0.55;
+  c.polyline(top, edge, 1.0, true);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool prev = visible[(i + n - 1) % n];
+    const bool boundary = o.shape == ObstacleShape::kBox ? (visible[i] || prev) : (visible[i] != prev);
+    if (boundary) c.line(pr.px(ring[i][0], ring[i][1], 0), pr.px(ring[i][0], ring[i][1], o.height), edge, 1.0);
+  }
+  std::vector<cv::Point2d> bottom;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (visible[i]) {
+      const auto& a = ring[i];
+      const auto& b = ring[(i + 1) % n];
+      c.line(pr.px(a[0], a[1], 0), pr.px(b[0], b[1], 0), edge, 1.0);
+    }
+  }
+}
+
+struct Box {
+  double x0, x1, y0, y1, z1;
+};
+
+void draw_ground_and_axes(Canvas& c, const Projection& pr, const Box& b) {
+  c.fill_polygon({pr.px(b.x0, b.y0, 0), pr.px(b.x1, b.y0, 0), pr.px(b.x1, b.y1, 0), pr.px(b.x0, b.y1, 0)}, kGround);
+  const Ticks tx = ticks_within(b.x0, b.x1, 5);
+  const Ticks ty = ticks_within(b.y0, b.y1, 5);
+  for (double x : tx.values) c.line(pr.px(x, b.y0, 0), pr.px(x, b.y1, 0), kGridColor, 1.0);
+  for (double y : ty.values) c.line(pr.px(b.x0, y, 0), pr.px(b.x1, y, 0), kGridColor, 1.0);
+  // The airspace's wire box (its far edges; the near ones would cross the obstacles).
+  c.line(pr.px(b.x0, b.y1, 0), pr.px(b.x0, b.y1, b.z1), kWire, 1.0);
+  c.line(pr.px(b.x1, b.y1, 0), pr.px(b.x1, b.y1, b.z1), kWire, 1.0);
+  c.line(pr.px(b.x0, b.y1, b.z1), pr.px(b.x1, b.y1, b.z1), kWire, 1.0);
+  c.line(pr.px(b.x0, b.y0, b.z1), pr.px(b.x0, b.y1, b.z1), kWire, 1.0);
+  c.polyline({pr.px(b.x0, b.y0, 0), pr.px(b.x1, b.y0, 0), pr.px(b.x1, b.y1, 0), pr.px(b.x0, b.y1, 0)}, kInk, 1.0, true);
+
+  // Tick labels along the two front edges, and a z axis on the left vertical edge.
+  const double gap = c.pxd(kGap);
+  for (double x : tx.values) {
+    const cv::Point2d p = pr.px(x, b.y0, 0);
+    c.line(p, {p.x, p.y + gap * 0.7}, kInk, 1.0);
+    c.text(format_tick(x, tx.decimals), {p.x, p.y + gap}, TextRole::kTick, HAlign::kCenter, VAlign::kTop, kInk);
+  }
+  for (double y : ty.values) {
+    const cv::Point2d p = pr.px(b.x1, y, 0);
+    c.line(p, {p.x + gap * 0.7, p.y}, kInk, 1.0);
+    c.text(format_tick(y, ty.decimals), {p.x + gap, p.y}, TextRole::kTick, HAlign::kLeft, VAlign::kMiddle, kInk);
+  }
+  const Ticks tz = ticks_within(0.0, b.z1, 3);
+  c.line(pr.px(b.x0, b.y0, 0), pr.px(b.x0, b.y0, b.z1), kInk, 1.0);
+  for (double z : tz.values) {
+    const cv::Point2d p = pr.px(b.x0, b.y0, z);
+    c.line({p.x - gap * 0.7, p.y}, p, kInk, 1.0);
+    c.text(format_tick(z, tz.decimals), {p.x - gap, p.y}, TextRole::kTick, HAlign::kRight, VAlign::kMiddle, kInk);
+  }
+  const cv::Point2d xm = pr.px((b.x0 + b.x1) / 2, b.y0, 0);
+  const int tick_h = c.text_size("0", TextRole::kTick).height;
+  c.text("x (m)", {xm.x - c.pxd(20), xm.y + 2 * gap + tick_h}, TextRole::kLabel, HAlign::kRight, VAlign::kTop, kInk);
+  const cv::Point2d ym = pr.px(b.x1, (b.y0 + b.y1) / 2, 0);
+  c.text("y (m)", {ym.x + c.pxd(42), ym.y + gap}, TextRole::kLabel, HAlign::kLeft, VAlign::kTop, kInk);
+  const cv::Point2d zt = pr.px(b.x0, b.y0, b.z1);
+  c.text("z (m)", {zt.x, zt.y - tick_h / 2.0 - gap}, TextRole::kLabel, HAlign::kCenter, VAlign::kBottom, kInk);
+}
+
+}  // namespace
+
+void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
+  const SceneView& s = view.scene;
+  validate(s, view.paths);
+  if (!(view.z_scale > 0.0) || !(view.elevation_deg > 0.0 && view.elevation_deg < 90.0)) {
+    throw std::runtime_error("oblique view: z_scale must be positive and elevation in (0, 90) degrees, got " +
+                             std::to_string(view.z_scale) + " and " + std::to_string(view.elevation_deg));
+  }
+  const Box box{s.x_min, s.x_min + s.size_x, s.y_min, s.y_min + s.size_y, s.ceiling > 0 ? s.ceiling : 1.0};
+  const std::vector<LegendEntry> legend = view.legend ? scene_legend(s, view.paths) : std::vector<LegendEntry>{};
+  const cv::Size legend_box = legend_size(c, legend, LegendLayout::kRow);
+
+  // Room for the title above, the legend below, and tick labels around the projected box.
+  const double pad = c.pxd(kPad);
+  double top = pad;
+  if (!view.title.empty()) top += c.text_size(view.title, TextRole::kTitle).height + c.pxd(2 * kGap);
+  top += c.text_size("z (m)", TextRole::kLabel).height + c.pxd(kGap);
+  double bottom = pad + 2 * c.text_size("0", TextRole::kTick).height + c.text_size("x (m)", TextRole::kLabel).height + c.pxd(3 * kGap);
+  if (!legend.empty()) bottom += legend_box.height + c.pxd(kGap);
+  // The z tick labels hang left of the box, the y tick labels and the y title right of it.
+  const double left = pad + c.text_size("000", TextRole::kTick).width + c.pxd(2 * kGap);
+  const double right = pad + c.text_size("0000", TextRole::kTick).width + c.pxd(2 * kGap) +
+                       c.text_size("y (m)", TextRole::kLabel).width;
+  const cv::Rect2d area(region.x + left, region.y + top, region.width - left - right, region.height - top - bottom);
+  if (area.width < 20 || area.height < 20) {
+    throw std::runtime_error("oblique view: the panel is too small (" + std::to_string(region.width) + "x" +
+                             std::to_string(region.height) + " px)");
+  }
+
+  Projection pr(view);
+  cv::Point2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (double x : {box.x0, box.x1}) {
+    for (double y : {box.y0, box.y1}) {
+      for (double z : {0.0, box.z1}) {
+        const cv::Point2d p = pr.screen(x, y, z);
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+      }
+    }
+  }
+  pr.fit(lo, hi, area);
+  draw_ground_and_axes(c, pr, box);
+
+  // Shadows on the ground first, so obstacles hide them as they would hide the real path.
+  for (const auto& p : view.paths) {
+    std::vector<cv::Point2d> shadow;
+    for (const auto& q : p.points) shadow.push_back(pr.px(q[0], q[1], 0));
+    c.polyline(shadow, series_style(p.series).color * 0.35 + cv::Scalar(255, 255, 255) * 0.65, 1.0);
+  }
+  std::vector<const ObstacleView*> order;
+  for (const auto& o : s.obstacles) order.push_back(&o);
+  std::sort(order.begin(), order.end(), [&](const ObstacleView* a, const ObstacleView* b) {
+    return pr.depth(a->x, a->y, 0) < pr.depth(b->x, b->y, 0);
+  });
+  for (const ObstacleView* o : order) draw_prism(c, pr, *o, box.z1);
+
+  // The paths in the air, drawn over the obstacles (an orthographic view has no better cue).
+  const auto start = start_of(s, view.paths);
+  for (const auto* end : {&start, &s.goal}) {
+    if (*end) c.line(pr.px((**end)[0], (**end)[1], 0), pr.px((**end)[0], (**end)[1], (**end)[2]), kInk, 1.0);
+  }
+  for (const auto& p : view.paths) {
+    std::vector<cv::Point2d> air;
+    for (const auto& q : p.points) air.push_back(pr.px(q[0], q[1], q[2]));
+    c.polyline(air, series_style(p.series).color, kPathWidth);
+  }
+  if (start) draw_start(c, pr.px((*start)[0], (*start)[1], (*start)[2]));
+  if (s.goal) draw_goal(c, pr.px((*s.goal)[0], (*s.goal)[1], (*s.goal)[2]));
+  for (const auto& p : view.paths) {
+    if (!p.points.empty()) draw_outcome(c, pr.px(p.points.back()[0], p.points.back()[1], p.points.back()[2]), p);
+  }
+
+  if (!view.title.empty()) {
+    c.text(view.title, {region.x + region.width / 2.0, region.y + pad}, TextRole::kTitle, HAlign::kCenter,
+           VAlign::kTop, kInk);
+  }
+  if (!legend.empty()) {
+    // Right under the drawing and its axis labels rather than at the bottom of the panel.
+    const double drawing_bottom = std::max(pr.px(box.x1, box.y0, 0).y, pr.px(box.x0, box.y0, 0).y);
+    const double below = drawing_bottom + c.text_size("0", TextRole::kTick).height + c.pxd(3 * kGap);
+    const int y = static_cast<int>(std::min<double>(below, region.y + region.height - legend_box.height));
+    const cv::Point tl(static_cast<int>(std::max<double>(region.x, region.x + (region.width - legend_box.width) / 2.0)), y);
+    draw_legend(c, legend, tl, LegendLayout::kRow);
+  }
+}
+
+}  // namespace sdnav::tools::plot

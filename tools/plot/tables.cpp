@@ -1,0 +1,231 @@
+#include "tools/plot/tables.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <unistd.h>
+
+#include "tools/plot/palette.h"
+
+namespace sdnav::tools::plot {
+namespace {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// Shortest text that reads back as the same double; empty for NaN (a missing value).
+std::string exact(double v) {
+  if (std::isnan(v)) return "";
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string display_name(const std::string& key) { return series_style(key).display_name; }
+
+int decimals_of(const ComparisonTable& t, CellFormat f) {
+  return f == CellFormat::kPercent ? t.percent_decimals : t.plain_decimals;
+}
+
+// Index set of the best cells of a row (ties all best); empty when the row has no preference.
+std::vector<bool> best_cells(const MetricRow& row, bool enabled) {
+  std::vector<bool> best(row.cells.size(), false);
+  if (!enabled || row.better == Better::kNone) return best;
+  double target = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& c : row.cells) {
+    if (std::isnan(c.value)) continue;
+    if (std::isnan(target) || (row.better == Better::kHigher ? c.value > target : c.value < target)) target = c.value;
+  }
+  for (std::size_t i = 0; i < row.cells.size(); ++i) best[i] = !std::isnan(target) && row.cells[i].value == target;
+  return best;
+}
+
+std::string markdown_cell(const ComparisonTable& t, const MetricRow& row, std::size_t i, bool best) {
+  const std::string text = format_cell(row.cells[i], row.format, decimals_of(t, row.format));
+  if (!best) return text;
+  // Bold the value only, not its interval.
+  const std::size_t cut = text.find(" [");
+  return cut == std::string::npos ? "**" + text + "**" : "**" + text.substr(0, cut) + "**" + text.substr(cut);
+}
+
+std::string markdown_row(const std::vector<std::string>& fields) {
+  std::string line = "|";
+  for (const auto& f : fields) line += " " + f + " |";
+  return line + "\n";
+}
+
+std::string markdown_rule(std::size_t n) {
+  std::string line = "|";
+  for (std::size_t i = 0; i < n; ++i) line += " --- |";
+  return line + "\n";
+}
+
+std::string csv_row(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) line += ',';
+    line += csv_field(fields[i]);
+  }
+  return line + "\n";
+}
+
+void append_csv_cell(std::vector<std::string>& fields, const TableCell& c) {
+  fields.push_back(exact(c.value));
+  fields.push_back(c.interval ? exact(c.interval->lo) : "");
+  fields.push_back(c.interval ? exact(c.interval->hi) : "");
+}
+
+void append_csv_headers(std::vector<std::string>& fields, const std::string& prefix) {
+  fields.push_back(prefix);
+  fields.push_back(prefix + " lo");
+  fields.push_back(prefix + " hi");
+}
+
+}  // namespace
+
+std::string format_cell(const TableCell& cell, CellFormat format, int decimals) {
+  if (std::isnan(cell.value)) return "n/a";
+  const double k = format == CellFormat::kPercent ? 100.0 : 1.0;
+  std::string s = fixed(cell.value * k, decimals);
+  if (format == CellFormat::kPercent) s += " %";
+  if (cell.interval) s += " [" + fixed(cell.interval->lo * k, decimals) + ", " + fixed(cell.interval->hi * k, decimals) + "]";
+  return s;
+}
+
+void validate(const ComparisonTable& t) {
+  for (const auto& b : t.blocks) {
+    for (const auto& m : b.metrics) {
+      if (m.cells.size() != t.algorithms.size()) {
+        throw std::runtime_error("table: row '" + b.label + " / " + m.metric + "' needs " +
+                                 std::to_string(t.algorithms.size()) + " cells (one per algorithm), got " +
+                                 std::to_string(m.cells.size()));
+      }
+    }
+  }
+}
+
+std::string markdown_metric_rows(const ComparisonTable& t) {
+  validate(t);
+  std::vector<std::string> header = {t.block_header, t.metric_header};
+  for (const auto& a : t.algorithms) header.push_back(display_name(a));
+  std::string out = markdown_row(header) + markdown_rule(header.size());
+  for (const auto& b : t.blocks) {
+    for (std::size_t r = 0; r < b.metrics.size(); ++r) {
+      const MetricRow& row = b.metrics[r];
+      // The block label only on its first row, as in the paper.
+      std::vector<std::string> fields = {r == 0 ? b.label : "", row.metric};
+      const std::vector<bool> best = best_cells(row, t.bold_best);
+      for (std::size_t i = 0; i < row.cells.size(); ++i) fields.push_back(markdown_cell(t, row, i, best[i]));
+      out += markdown_row(fields);
+    }
+  }
+  return out;
+}
+
+std::string markdown_metric_columns(const ComparisonTable& t) {
+  validate(t);
+  if (t.blocks.empty()) return "";
+  const auto& metrics = t.blocks.front().metrics;
+  for (const auto& b : t.blocks) {
+    if (b.metrics.size() != metrics.size()) {
+      throw std::runtime_error("table: block '" + b.label + "' has " + std::to_string(b.metrics.size()) +
+                               " metrics, the first block has " + std::to_string(metrics.size()));
+    }
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      if (b.metrics[m].metric != metrics[m].metric) {
+        throw std::runtime_error("table: block '" + b.label + "' lists metric '" + b.metrics[m].metric +
+                                 "' where the first block has '" + metrics[m].metric + "'");
+      }
+    }
+  }
+  std::vector<std::string> header = {t.block_header};
+  for (const auto& m : metrics) {
+    for (const auto& a : t.algorithms) header.push_back(m.metric + ": " + display_name(a));
+  }
+  std::string out = markdown_row(header) + markdown_rule(header.size());
+  for (const auto& b : t.blocks) {
+    std::vector<std::string> fields = {b.label};
+    for (const auto& row : b.metrics) {
+      const std::vector<bool> best = best_cells(row, t.bold_best);
+      for (std::size_t i = 0; i < row.cells.size(); ++i) fields.push_back(markdown_cell(t, row, i, best[i]));
+    }
+    out += markdown_row(fields);
+  }
+  return out;
+}
+
+std::string csv_metric_rows(const ComparisonTable& t) {
+  validate(t);
+  std::vector<std::string> header = {t.block_header, t.metric_header};
+  for (const auto& a : t.algorithms) append_csv_headers(header, display_name(a));
+  std::string out = csv_row(header);
+  for (const auto& b : t.blocks) {
+    for (const auto& row : b.metrics) {
+      std::vector<std::string> fields = {b.label, row.metric};
+      for (const auto& c : row.cells) append_csv_cell(fields, c);
+      out += csv_row(fields);
+    }
+  }
+  return out;
+}
+
+std::string csv_metric_columns(const ComparisonTable& t) {
+  markdown_metric_columns(t);  // the same consistency rules
+  if (t.blocks.empty()) return "";
+  std::vector<std::string> header = {t.block_header};
+  for (const auto& m : t.blocks.front().metrics) {
+    for (const auto& a : t.algorithms) append_csv_headers(header, m.metric + ": " + display_name(a));
+  }
+  std::string out = csv_row(header);
+  for (const auto& b : t.blocks) {
+    std::vector<std::string> fields = {b.label};
+    for (const auto& row : b.metrics) {
+      for (const auto& c : row.cells) append_csv_cell(fields, c);
+    }
+    out += csv_row(fields);
+  }
+  return out;
+}
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  std::string tmp_name = ".";
+  tmp_name += path.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  const std::filesystem::path tmp = dir / tmp_name;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("write_text_atomically: cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("write_text_atomically: cannot rename the temporary file onto " + path.string());
+  }
+}
+
+}  // namespace sdnav::tools::plot
