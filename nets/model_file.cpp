@@ -1,0 +1,198 @@
+#include "nets/model_file.h"
+
+#include <algorithm>
+#include <charconv>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "core/rng.h"
+#include "envs/observation.h"
+
+#ifndef SDNAV_GIT_REVISION
+#define SDNAV_GIT_REVISION "unknown"
+#endif
+
+namespace sdnav::nets {
+namespace {
+
+using core::FormatError;
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& message) { throw FormatError(message); }
+
+std::string shape_text(const std::vector<int64_t>& shape) {
+  std::string out = "[";
+  for (size_t i = 0; i < shape.size(); ++i) out += (i ? ", " : "") + std::to_string(shape[i]);
+  return out + "]";
+}
+
+// Biases are 1 x out in memory and [out] in the file, as PyTorch stores them.
+bool is_bias(const std::string& name) {
+  const std::string suffix = ".bias";
+  return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<int64_t> file_shape(const std::string& name, const core::Matrix& value) {
+  if (is_bias(name) && value.rows() == 1) return {value.cols()};
+  return {value.rows(), value.cols()};
+}
+
+json json_entry(const core::TensorFile& file, const std::string& key) {
+  const std::string& text = file.meta(key);
+  try {
+    return json::parse(text);
+  } catch (const json::exception&) {
+    fail("metadata malformed: '" + key + "' is not JSON: " + text.substr(0, 80));
+  }
+}
+
+json json_object_entry(const core::TensorFile& file, const std::string& key) {
+  json j = json_entry(file, key);
+  if (!j.is_object()) fail("metadata malformed: '" + key + "' must be a JSON object, got " + j.type_name());
+  return j;
+}
+
+template <class Int>
+Int integer_entry(const core::TensorFile& file, const std::string& key) {
+  const std::string& text = file.meta(key);
+  Int value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty() || value < 0) {
+    fail("metadata malformed: '" + key + "' must be a non-negative integer, got '" + text.substr(0, 40) + "'");
+  }
+  return value;
+}
+
+void check_format(const core::TensorFile& file) {
+  if (file.meta("format") != kModelFormat) {
+    fail("metadata 'format' is '" + file.meta("format").substr(0, 40) + "', expected '" + kModelFormat + "'");
+  }
+  if (file.meta("format_version") != std::to_string(kModelFormatVersion)) {
+    fail("unsupported format_version '" + file.meta("format_version").substr(0, 40) + "' (this build reads " +
+         std::to_string(kModelFormatVersion) + ")");
+  }
+}
+
+NetworkSpec network_entry(const core::TensorFile& file) {
+  const json j = json_entry(file, "network");
+  try {
+    NetworkSpec spec = NetworkSpec::from_json(j);
+    spec.validate();
+    return spec;
+  } catch (const FormatError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(std::string("metadata malformed: 'network': ") + e.what());
+  }
+}
+
+// A network on the observation must have been laid out on the same blocks as this build's env,
+// or its column slices would feed it the wrong features without any error.
+void check_observation_layout(const NetworkSpec& spec, const json& layout) {
+  const bool reads_observation = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
+    return in.second == envs::kObservationSize;
+  });
+  if (reads_observation && layout != observation_layout_json()) {
+    fail("observation_layout " + layout.dump() + " differs from this build's " + observation_layout_json().dump());
+  }
+}
+
+// The file's tensors must be exactly the network's parameters, same names and shapes.
+void load_parameters(const core::TensorFile& file, Network& network) {
+  std::set<std::string> expected;
+  for (auto& [name, tensor] : network.named_parameters()) {
+    expected.insert(name);
+    const core::TensorRecord* record = file.find(name);
+    if (record == nullptr) fail("missing tensor '" + name + "' required by the network");
+    const std::vector<int64_t> shape = file_shape(name, tensor.value());
+    if (record->shape != shape) {
+      fail("tensor '" + name + "' has shape " + shape_text(record->shape) + ", the network needs " + shape_text(shape));
+    }
+    core::Matrix& value = tensor.mutable_value();
+    std::copy(record->data.begin(), record->data.end(), value.data());  // row-major, as stored
+  }
+  for (const core::TensorRecord& t : file.tensors) {
+    if (!expected.count(t.name)) fail("unexpected tensor '" + t.name + "' is not a parameter of the network");
+  }
+}
+
+}  // namespace
+
+nlohmann::json action_scale_json(const envs::EnvConfig& env) {
+  return {{"speed_change", env.max_speed_change},
+          {"heading_change", env.max_heading_change},
+          {"climb_rate_change", env.max_climb_rate_change}};
+}
+
+nlohmann::json observation_layout_json() {
+  const auto range = [](const envs::Block& b) { return json::array({b.begin, b.end}); };
+  return {{"internal", range(envs::kInternal)}, {"ranges", range(envs::kRanges)}, {"target", range(envs::kTarget)}};
+}
+
+std::string source_revision() { return SDNAV_GIT_REVISION; }
+
+ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes) {
+  ModelInfo info;
+  info.action_scale = action_scale_json(env);
+  info.env = env.to_json();
+  info.algorithm = std::move(algorithm);
+  info.seed = seed;
+  info.episodes = episodes;
+  return info;
+}
+
+core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& info) {
+  core::TensorFile file;
+  file.metadata = {
+      {"format", kModelFormat},
+      {"format_version", std::to_string(kModelFormatVersion)},
+      {"network", network.spec().to_json().dump()},
+      {"observation_layout", observation_layout_json().dump()},
+      {"action_scale", info.action_scale.dump()},
+      {"env", info.env.dump()},
+      {"algorithm", info.algorithm},
+      {"seed", std::to_string(info.seed)},
+      {"episodes", std::to_string(info.episodes)},
+      {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
+  };
+  for (const auto& [name, tensor] : network.named_parameters()) {
+    const core::Matrix& value = tensor.value();
+    file.tensors.push_back({name, file_shape(name, value), std::vector<float>(value.data(), value.data() + value.size())});
+  }
+  return file;
+}
+
+LoadedModel model_from_tensor_file(const core::TensorFile& file) {
+  check_format(file);
+  LoadedModel model;
+  NetworkSpec spec = network_entry(file);
+  model.observation_layout = json_object_entry(file, "observation_layout");
+  check_observation_layout(spec, model.observation_layout);
+  model.info.action_scale = json_object_entry(file, "action_scale");
+  model.info.env = json_object_entry(file, "env");
+  model.info.algorithm = file.meta("algorithm");
+  model.info.seed = integer_entry<uint64_t>(file, "seed");
+  model.info.episodes = integer_entry<int64_t>(file, "episodes");
+  model.info.source_revision = file.meta("source_revision");
+  // The initial values are overwritten below; the generator only satisfies the constructor.
+  core::Rng unused(0);
+  model.network = std::make_shared<Network>(std::move(spec), unused);
+  load_parameters(file, *model.network);
+  return model;
+}
+
+void save_model(const std::string& path, const Network& network, const ModelInfo& info) {
+  core::write_safetensors_atomic(path, model_to_tensor_file(network, info));
+}
+
+LoadedModel load_model(const std::string& path) {
+  const core::TensorFile file = core::read_safetensors(path);
+  try {
+    return model_from_tensor_file(file);
+  } catch (const FormatError& e) {
+    throw FormatError(path + ": " + e.what());
+  }
+}
+
+}  // namespace sdnav::nets

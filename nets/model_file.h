@@ -1,0 +1,59 @@
+// Model files: one network's parameters plus everything needed to rebuild and use it, in one
+// safetensors file (docs/model-format.md). `sdnav act` / `sdnav eval` need nothing else, and
+// tools/read_model.py reads the same file with numpy alone.
+//
+// Tensor names are Network::named_parameters() ("sub_obstacle.0.weight"); weights are stored
+// [out, in], biases [out] (PyTorch's shapes, though core keeps biases 1 x out in memory).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/safetensors.h"
+#include "envs/env_config.h"
+#include "nets/network.h"
+
+namespace sdnav::nets {
+
+inline constexpr const char* kModelFormat = "sdnav-model";
+inline constexpr int kModelFormatVersion = 1;
+
+// How the network was made: the metadata besides the network and the observation layout.
+struct ModelInfo {
+  nlohmann::json action_scale = nlohmann::json::object();  // per-step maxima of the env's actions
+  nlohmann::json env = nlohmann::json::object();           // the EnvConfig trained on
+  std::string algorithm;                                   // e.g. "sddpg_nav", "ddpg", "td3"
+  uint64_t seed = 0;
+  int64_t episodes = 0;                                    // episodes trained
+  std::string source_revision;  // empty: save_model writes this build's git revision
+};
+
+// action_scale and env filled from the env config trained on.
+ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes);
+// {"speed_change": .., "heading_change": .., "climb_rate_change": ..}: what an action of 1 means.
+nlohmann::json action_scale_json(const envs::EnvConfig& env);
+// {"internal":[0,3],"ranges":[3,15],"target":[15,19]}, from envs/observation.h.
+nlohmann::json observation_layout_json();
+// The git revision this binary was built from (SDNAV_GIT_REVISION), "unknown" outside git.
+std::string source_revision();
+
+struct LoadedModel {
+  std::shared_ptr<Network> network;
+  ModelInfo info;
+  nlohmann::json observation_layout;
+};
+
+// The container image of a model, and back. from_tensor_file checks every metadata key and that
+// the tensors are exactly the parameters the described network has (a missing, extra or
+// mis-shaped tensor is named); it throws core::FormatError.
+core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& info);
+LoadedModel model_from_tensor_file(const core::TensorFile& file);
+
+// Atomic write (temporary file, fsync, rename). Errors name the path.
+void save_model(const std::string& path, const Network& network, const ModelInfo& info);
+LoadedModel load_model(const std::string& path);
+
+}  // namespace sdnav::nets

@@ -1,0 +1,212 @@
+// Model files: a saved network comes back bit for bit from the file alone, and every way the
+// metadata or the tensors can disagree with the architecture is refused by name.
+#include "nets/model_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "core/no_grad.h"
+#include "core/rng.h"
+#include "envs/observation.h"
+
+namespace sdnav::nets {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+core::Matrix random_batch(core::Rng& rng, int rows, int cols) {
+  core::Matrix m(rows, cols);
+  for (int i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
+  return m;
+}
+
+core::Matrix run(Network& net, core::Rng& rng) {
+  core::NoGradGuard no_grad;
+  std::vector<core::Tensor> inputs;
+  for (const auto& [name, width] : net.spec().inputs) inputs.emplace_back(random_batch(rng, 5, width));
+  return net.forward(inputs).value();
+}
+
+ModelInfo sample_info() {
+  ModelInfo info = model_info_for(envs::EnvConfig{}, "sddpg_nav", 12345678901234ull, 2000);
+  info.source_revision = "abc123";
+  return info;
+}
+
+void expect_same_parameters(const Network& a, const Network& b) {
+  const auto pa = a.named_parameters();
+  const auto pb = b.named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].first, pb[i].first);
+    const core::Matrix& x = pa[i].second.value();
+    const core::Matrix& y = pb[i].second.value();
+    ASSERT_EQ(x.rows(), y.rows());
+    ASSERT_EQ(x.cols(), y.cols());
+    EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(float)), 0) << pa[i].first;
+  }
+}
+
+class ModelFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (std::string("sdnav_model_file_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  core::Rng rng_{7};
+  Network actor_{sddpg_actor_spec(SddpgActorSizes{}), rng_};
+  std::filesystem::path dir_;
+};
+
+TEST_F(ModelFileTest, SaveLoadRebuildsTheSameNetworkFromTheFileAlone) {
+  save_model(path("actor.safetensors"), actor_, sample_info());
+  const LoadedModel loaded = load_model(path("actor.safetensors"));
+  EXPECT_EQ(loaded.network->spec().to_json(), actor_.spec().to_json());
+  expect_same_parameters(actor_, *loaded.network);
+  core::Rng a(3), b(3);
+  const core::Matrix expected = run(actor_, a);
+  const core::Matrix actual = run(*loaded.network, b);
+  EXPECT_EQ(std::memcmp(expected.data(), actual.data(), expected.size() * sizeof(float)), 0);
+
+  EXPECT_EQ(loaded.info.algorithm, "sddpg_nav");
+  EXPECT_EQ(loaded.info.seed, 12345678901234ull);
+  EXPECT_EQ(loaded.info.episodes, 2000);
+  EXPECT_EQ(loaded.info.source_revision, "abc123");
+  EXPECT_EQ(loaded.info.env, envs::EnvConfig{}.to_json());
+  EXPECT_EQ(loaded.info.action_scale, action_scale_json(envs::EnvConfig{}));
+  EXPECT_EQ(loaded.observation_layout, observation_layout_json());
+}
+
+TEST_F(ModelFileTest, EveryNetworkKindRoundTrips) {
+  for (const NetworkSpec& spec : {mlp_actor_spec({16, 8}), critic_spec({16, 8})}) {
+    Network net(spec, rng_);
+    save_model(path(spec.kind), net, sample_info());
+    const LoadedModel loaded = load_model(path(spec.kind));
+    EXPECT_EQ(loaded.network->spec().kind, spec.kind);
+    expect_same_parameters(net, *loaded.network);
+  }
+}
+
+TEST_F(ModelFileTest, FileHoldsPyTorchShapesAndEveryDocumentedKey) {
+  const core::TensorFile file = model_to_tensor_file(actor_, sample_info());
+  EXPECT_EQ(file.at("sub_obstacle.0.weight").shape, (std::vector<int64_t>{32, 12}));
+  EXPECT_EQ(file.at("sub_obstacle.0.bias").shape, (std::vector<int64_t>{32}));
+  EXPECT_EQ(file.at("global.4.weight").shape, (std::vector<int64_t>{3, 64}));
+  for (const char* key : {"format", "format_version", "network", "observation_layout", "action_scale", "env",
+                          "algorithm", "seed", "episodes", "source_revision"}) {
+    EXPECT_TRUE(file.metadata.count(key)) << key;
+  }
+  EXPECT_EQ(file.meta("format"), "sdnav-model");
+  EXPECT_EQ(file.meta("observation_layout"), R"({"internal":[0,3],"ranges":[3,15],"target":[15,19]})");
+}
+
+TEST_F(ModelFileTest, EmptySourceRevisionBecomesTheBuildRevision) {
+  ModelInfo info = sample_info();
+  info.source_revision.clear();
+  EXPECT_EQ(model_to_tensor_file(actor_, info).meta("source_revision"), source_revision());
+  EXPECT_FALSE(source_revision().empty());
+}
+
+class ModelFileRules : public ModelFileTest {
+ protected:
+  core::TensorFile file_ = model_to_tensor_file(actor_, sample_info());
+  void expect_rejected(const std::string& part) {
+    EXPECT_THAT([&] { model_from_tensor_file(file_); }, ThrowsMessage<core::FormatError>(HasSubstr(part)));
+  }
+};
+
+TEST_F(ModelFileRules, MissingTensor) {
+  file_.tensors.erase(file_.tensors.begin() + 3);
+  expect_rejected("missing tensor 'sub_obstacle.2.bias' required by the network");
+}
+
+TEST_F(ModelFileRules, ExtraTensor) {
+  file_.tensors.push_back({"global.6.weight", {3, 3}, std::vector<float>(9, 0.0f)});
+  expect_rejected("unexpected tensor 'global.6.weight' is not a parameter of the network");
+}
+
+TEST_F(ModelFileRules, WrongShape) {
+  for (auto& t : file_.tensors) {
+    if (t.name == "sub_target.0.weight") t.shape = {4, 32};  // transposed: same numel
+  }
+  expect_rejected("tensor 'sub_target.0.weight' has shape [4, 32], the network needs [32, 4]");
+  core::TensorFile bias_as_matrix = model_to_tensor_file(actor_, sample_info());
+  for (auto& t : bias_as_matrix.tensors) {
+    if (t.name == "global.0.bias") t.shape = {1, 64};
+  }
+  EXPECT_THAT([&] { model_from_tensor_file(bias_as_matrix); },
+              ThrowsMessage<core::FormatError>(HasSubstr("'global.0.bias' has shape [1, 64], the network needs [64]")));
+}
+
+TEST_F(ModelFileRules, WrongFormatOrVersion) {
+  file_.metadata["format"] = "something-else";
+  expect_rejected("metadata 'format' is 'something-else', expected 'sdnav-model'");
+  file_.metadata["format"] = "sdnav-model";
+  file_.metadata["format_version"] = "2";
+  expect_rejected("unsupported format_version '2'");
+}
+
+TEST_F(ModelFileRules, MissingKey) {
+  file_.metadata.erase("env");
+  expect_rejected("missing metadata key 'env'");
+}
+
+TEST_F(ModelFileRules, NetworkNotJsonOrInvalid) {
+  file_.metadata["network"] = "{not json";
+  expect_rejected("metadata malformed: 'network' is not JSON");
+  nlohmann::json spec = actor_.spec().to_json();
+  spec["blocks"][2]["sizes"][0] = 24;
+  file_.metadata["network"] = spec.dump();
+  expect_rejected("metadata malformed: 'network': network spec: block \"global\" receives 25 columns but sizes[0] is 24");
+}
+
+TEST_F(ModelFileRules, MalformedScalarsAndObjects) {
+  file_.metadata["seed"] = "-3";
+  expect_rejected("'seed' must be a non-negative integer, got '-3'");
+  file_.metadata["seed"] = "7";
+  file_.metadata["episodes"] = "12abc";
+  expect_rejected("'episodes' must be a non-negative integer, got '12abc'");
+  file_.metadata["episodes"] = "12";
+  file_.metadata["action_scale"] = "[2, 0.7, 1]";
+  expect_rejected("'action_scale' must be a JSON object, got array");
+}
+
+TEST_F(ModelFileRules, ObservationLayoutFromAnotherBuild) {
+  file_.metadata["observation_layout"] = R"({"internal":[0,3],"ranges":[3,19],"target":[19,23]})";
+  expect_rejected("observation_layout {\"internal\":[0,3],\"ranges\":[3,19],\"target\":[19,23]} differs");
+}
+
+TEST_F(ModelFileTest, LoadErrorsNameTheFile) {
+  const std::string file = path("actor.safetensors");
+  save_model(file, actor_, sample_info());
+  std::string bytes = core::read_file_bytes(file);
+  bytes[bytes.size() - 1] ^= 0x40;
+  core::write_file_atomic(file, bytes);
+  EXPECT_THAT([&] { load_model(file); }, ThrowsMessage<core::FormatError>(HasSubstr(file + ": checksum mismatch")));
+  core::TensorFile no_network = model_to_tensor_file(actor_, sample_info());
+  no_network.metadata.erase("network");
+  core::write_safetensors_atomic(file, no_network);
+  EXPECT_THAT([&] { load_model(file); },
+              ThrowsMessage<core::FormatError>(HasSubstr(file + ": missing metadata key 'network'")));
+}
+
+// The fixture written by tests/data/models/make_fixtures.py (Python, random weights) loads too.
+TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
+  const LoadedModel loaded = load_model(std::string(SDNAV_TEST_DATA_DIR) + "/models/tiny_actor.safetensors");
+  EXPECT_EQ(loaded.network->spec().kind, "sddpg_actor");
+  EXPECT_EQ(loaded.network->spec().output_size(), envs::kActionSize);
+  EXPECT_EQ(loaded.info.seed, 4u);
+  EXPECT_EQ(loaded.network->named_parameters().size(), 18u);
+}
+
+}  // namespace
+}  // namespace sdnav::nets

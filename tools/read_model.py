@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""Open an sdnav model file with numpy alone, print it, and run the actor on a CSV of states.
+
+    python3 tools/read_model.py MODEL.safetensors
+    python3 tools/read_model.py MODEL.safetensors --input states.csv --output actions.csv
+
+The file is safetensors (docs/model-format.md): an 8-byte little-endian header length, a UTF-8
+JSON header, then little-endian float32 data. The network is rebuilt from the "network" metadata
+entry alone, so this script is an independent check of `sdnav act` (tests/tools/read_model_*).
+No safetensors, torch or sdnav package is needed.
+"""
+import argparse
+import json
+import os
+import struct
+import sys
+
+import numpy as np
+
+MAX_HEADER_BYTES = 100_000_000
+CHECKSUM_KEY = "data_checksum"
+CHECKSUM_PREFIX = "fnv1a64:"
+ACTION_NAMES = ["speed_change", "heading_change", "climb_rate_change"]
+
+
+class ModelFileError(Exception):
+    pass
+
+
+def fnv1a64(data: bytes) -> int:
+    """The checksum of the data buffer (FNV-1a, 64 bit); pure Python, about 1 s per 5 MB."""
+    h = 0xCBF29CE484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def no_duplicate_keys(pairs):
+    keys = [k for k, _ in pairs]
+    if len(keys) != len(set(keys)):
+        dup = next(k for k in keys if keys.count(k) > 1)
+        raise ModelFileError("duplicate name %r in header" % dup)
+    return dict(pairs)
+
+
+def read_safetensors(path):
+    """Returns (metadata: dict of str, tensors: dict name -> float32 array, table: list of rows)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if len(data) < 8:
+        raise ModelFileError("file shorter than 8 bytes: %d bytes" % len(data))
+    (n,) = struct.unpack("<Q", data[:8])
+    if n > MAX_HEADER_BYTES:
+        raise ModelFileError("header length %d exceeds the 100 MB limit" % n)
+    if 8 + n > len(data):
+        raise ModelFileError("header length %d runs past the end of the file (%d bytes)" % (n, len(data)))
+    text = data[8:8 + n]
+    if not text.startswith(b"{"):
+        raise ModelFileError("header is not JSON starting with '{'")
+    try:
+        header = json.loads(text.decode("utf-8"), object_pairs_hook=no_duplicate_keys)
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise ModelFileError("header is not valid UTF-8 JSON: %s" % e)
+    buffer = data[8 + n:]
+    metadata = header.pop("__metadata__", None)
+    if not isinstance(metadata, dict) or not all(isinstance(v, str) for v in metadata.values()):
+        raise ModelFileError("metadata missing or malformed: __metadata__ must map strings to strings")
+
+    entries = sorted(header.items(), key=lambda kv: tuple(kv[1]["data_offsets"]))
+    cursor, tensors, table = 0, {}, []
+    for name, info in entries:
+        if info.get("dtype") != "F32":
+            raise ModelFileError("tensor %r: dtype %r is not F32" % (name, info.get("dtype")))
+        shape = info["shape"]
+        begin, end = info["data_offsets"]
+        if any((not isinstance(d, int)) or d < 0 for d in shape):
+            raise ModelFileError("tensor %r: bad shape %r" % (name, shape))
+        if begin != cursor or end < begin:
+            raise ModelFileError("tensor %r: data_offsets %r leave a hole or overlap" % (name, [begin, end]))
+        if end - begin != 4 * int(np.prod(shape, dtype=np.int64)):
+            raise ModelFileError("span mismatch: tensor %r spans %d bytes for shape %r" % (name, end - begin, shape))
+        values = np.frombuffer(buffer, dtype="<f4", count=(end - begin) // 4, offset=begin).reshape(shape)
+        if not np.all(np.isfinite(values)):
+            raise ModelFileError("non-finite value in tensor %r" % name)
+        tensors[name] = values
+        table.append((name, "F32", shape, [begin, end]))
+        cursor = end
+    if cursor != len(buffer):
+        raise ModelFileError("offsets do not cover the buffer exactly: %d of %d bytes" % (cursor, len(buffer)))
+    if CHECKSUM_KEY in metadata:
+        actual = CHECKSUM_PREFIX + "%016x" % fnv1a64(buffer)
+        if metadata[CHECKSUM_KEY] != actual:
+            raise ModelFileError("checksum mismatch: metadata says %s, data buffer hashes to %s"
+                                 % (metadata[CHECKSUM_KEY], actual))
+    return metadata, tensors, table
+
+
+ACTIVATIONS = {
+    "relu": lambda x: np.maximum(x, 0.0),
+    "tanh": np.tanh,
+    "sigmoid": lambda x: 1.0 / (1.0 + np.exp(-x)),
+    "identity": lambda x: x,
+}
+
+
+def forward(network, tensors, inputs):
+    """network: the "network" metadata as a dict; inputs: name -> (batch, width) float arrays."""
+    outputs = dict(inputs)
+    for block in network["blocks"]:
+        parts = []
+        for ref in block["inputs"]:
+            x = outputs[ref["from"]]
+            begin, end = ref.get("begin", -1), ref.get("end", -1)  # -1: from the first / to the last column
+            parts.append(x[:, (0 if begin < 0 else begin):(x.shape[1] if end < 0 else end)])
+        x = np.concatenate(parts, axis=1)
+        sizes = block["sizes"]
+        for i in range(len(sizes) - 1):
+            w = tensors["%s.%d.weight" % (block["name"], 2 * i)].astype(np.float64)
+            b = tensors["%s.%d.bias" % (block["name"], 2 * i)].astype(np.float64)
+            last = i == len(sizes) - 2
+            x = ACTIVATIONS[block["output_activation"] if last else block["hidden_activation"]](x @ w.T + b)
+        outputs[block["name"]] = x
+    return outputs[network["output"]]
+
+
+def read_states(path, width):
+    """A CSV of `width` numbers per row; a first line that does not start with a number is a header."""
+    rows = []
+    with open(path, encoding="utf-8") as f:
+        for number, line in enumerate(f, start=1):
+            fields = [s.strip() for s in line.strip().split(",")]
+            if fields == [""]:
+                continue
+            if number == 1 and not rows:
+                try:
+                    float(fields[0])
+                except ValueError:
+                    continue  # header line
+            if len(fields) != width:
+                raise ModelFileError("%s line %d: %d columns, expected %d" % (path, number, len(fields), width))
+            try:
+                rows.append([float(s) for s in fields])
+            except ValueError as e:
+                raise ModelFileError("%s line %d: %s" % (path, number, e))
+    return np.array(rows, dtype=np.float64).reshape(len(rows), width)
+
+
+def write_atomic(path, text):
+    """Temporary file in the same folder, flushed and fsync'ed, then renamed over `path`."""
+    tmp = "%s.tmp.%d" % (path, os.getpid())
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def print_model(path, metadata, table):
+    print("file:", path)
+    print("metadata:")
+    for key in sorted(metadata):
+        print("  %-18s %s" % (key, metadata[key]))
+    print("tensors:")
+    print("  %-28s %-5s %-12s %s" % ("name", "dtype", "shape", "data_offsets"))
+    for name, dtype, shape, offsets in table:
+        print("  %-28s %-5s %-12s %s" % (name, dtype, "x".join(map(str, shape)) or "scalar", offsets))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("model")
+    parser.add_argument("--input", help="CSV of states, one row each (docs/model-format.md)")
+    parser.add_argument("--output", help="CSV of actions to write (needs --input)")
+    parser.add_argument("--quiet", action="store_true", help="do not print the metadata and tensor table")
+    args = parser.parse_args(argv)
+    try:
+        metadata, tensors, table = read_safetensors(args.model)
+        if not args.quiet:
+            print_model(args.model, metadata, table)
+        if args.input:
+            if metadata.get("format") != "sdnav-model":
+                raise ModelFileError("metadata 'format' is %r, expected 'sdnav-model'" % metadata.get("format"))
+            network = json.loads(metadata["network"])
+            if len(network["inputs"]) != 1:
+                raise ModelFileError("only single-input networks (actors) run on a states CSV")
+            name, width = network["inputs"][0]
+            actions = forward(network, tensors, {name: read_states(args.input, width)})
+            header = ",".join(ACTION_NAMES if actions.shape[1] == len(ACTION_NAMES)
+                              else ["a%d" % i for i in range(actions.shape[1])])
+            text = header + "\n" + "".join(",".join("%.9g" % v for v in row) + "\n" for row in actions)
+            if args.output:
+                write_atomic(args.output, text)
+            else:
+                sys.stdout.write(text)
+    except (ModelFileError, OSError, KeyError, ValueError) as e:
+        print("read_model.py: error: %s" % e, file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
