@@ -8,5 +8,6 @@
 namespace sdnav::cli {
 
 void add_bench_commands(CLI::App& app);  // sdnav bench update|env
+void add_act_command(CLI::App& app);     // sdnav act (batch inference from a model file)
 
 }  // namespace sdnav::cli

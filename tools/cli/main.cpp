@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sdnav: UAV navigation policies in 3-D cluttered worlds (SDDPG-NAV, DDPG, TD3)"};
   app.require_subcommand(1);
   sdnav::cli::add_bench_commands(app);
+  sdnav::cli::add_act_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,146 @@
+// sdnav act --model FILE --input states.csv --output actions.csv
+//
+// Batch inference with a model file and nothing else: one observation per CSV row (19 numbers in
+// envs/observation.h's order), one action row out (3 numbers in [-1, 1], header
+// speed_change,heading_change,climb_rate_change). The input may start with a header line: a first
+// line whose first field is not a number is skipped. Blank lines are skipped. Any other bad row is
+// an error naming the file, line and column. See docs/model-format.md.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/no_grad.h"
+#include "core/safetensors.h"
+#include "core/tensor.h"
+#include "envs/observation.h"
+#include "nets/model_file.h"
+#include "tools/cli/commands.h"
+
+namespace sdnav::cli {
+namespace {
+
+struct ActOptions {
+  std::string model;
+  std::string input;
+  std::string output;
+};
+
+std::string trim(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) fields.push_back(trim(field));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();  // "a,b," has an empty last field
+  return fields;
+}
+
+// The whole field must be one finite number ("1e3" yes, "1e3x", "", "nan" no).
+bool parse_number(const std::string& field, float& value) {
+  if (field.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(field.c_str(), &end);
+  if (end != field.c_str() + field.size() || errno == ERANGE || !std::isfinite(v)) return false;
+  value = static_cast<float>(v);
+  return std::isfinite(value);
+}
+
+core::Matrix read_states_csv(const std::string& path, int width) {
+  const std::string text = core::read_file_bytes(path);
+  std::vector<float> values;
+  std::stringstream lines(text);
+  std::string line;
+  int line_number = 0;
+  while (std::getline(lines, line)) {
+    ++line_number;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> fields = split_fields(line);
+    float v = 0.0f;
+    if (values.empty() && line_number == 1 && !parse_number(fields.front(), v)) continue;  // header
+    if (static_cast<int>(fields.size()) != width) {
+      throw std::runtime_error(path + " line " + std::to_string(line_number) + ": " +
+                               std::to_string(fields.size()) + " columns, expected " + std::to_string(width));
+    }
+    for (int c = 0; c < width; ++c) {
+      if (!parse_number(fields[c], v)) {
+        throw std::runtime_error(path + " line " + std::to_string(line_number) + " column " +
+                                 std::to_string(c + 1) + ": '" + fields[c].substr(0, 40) +
+                                 "' is not a finite number");
+      }
+      values.push_back(v);
+    }
+  }
+  if (values.empty()) throw std::runtime_error(path + ": no state rows");
+  core::Matrix states(static_cast<core::Index>(values.size() / width), width);
+  std::copy(values.begin(), values.end(), states.data());
+  return states;
+}
+
+// `act` is for actors on this build's observation: refuse anything else before reading states.
+void check_is_actor(const std::string& path, const nets::NetworkSpec& spec) {
+  const auto reject = [&](const std::string& why) { throw std::runtime_error(path + ": " + why); };
+  if (spec.kind != "sddpg_actor" && spec.kind != "mlp_actor") reject("network kind '" + spec.kind + "' is not an actor");
+  if (spec.inputs.size() != 1 || spec.inputs[0].second != envs::kObservationSize) {
+    reject("the actor must take one input of " + std::to_string(envs::kObservationSize) + " columns");
+  }
+  if (spec.output_size() != envs::kActionSize) {
+    reject("the actor outputs " + std::to_string(spec.output_size()) + " values, expected " +
+           std::to_string(envs::kActionSize));
+  }
+  for (const nets::BlockSpec& b : spec.blocks) {
+    // tanh is what keeps every action in [-1, 1] without a silent clamp.
+    if (b.name == spec.output && b.output_activation != "tanh") {
+      reject("the actor's output activation is '" + b.output_activation + "', expected 'tanh'");
+    }
+  }
+}
+
+std::string actions_csv(const core::Matrix& actions) {
+  std::string out = "speed_change,heading_change,climb_rate_change\n";
+  char number[32];
+  for (core::Index r = 0; r < actions.rows(); ++r) {
+    for (core::Index c = 0; c < actions.cols(); ++c) {
+      // %.9g: enough digits that the float read back is the float written.
+      std::snprintf(number, sizeof number, "%.9g", actions(r, c));
+      out += (c ? "," : "") + std::string(number);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void run_act(const ActOptions& options) {
+  const nets::LoadedModel model = nets::load_model(options.model);
+  check_is_actor(options.model, model.network->spec());
+  const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
+  core::NoGradGuard no_grad;
+  model.network->eval();
+  const core::Matrix actions = model.network->forward({core::Tensor(states)}).value();
+  core::write_file_atomic(options.output, actions_csv(actions));
+}
+
+}  // namespace
+
+void add_act_command(CLI::App& app) {
+  auto options = std::make_shared<ActOptions>();
+  CLI::App* act = app.add_subcommand("act", "Actions of a model file's actor for a CSV of observations");
+  act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train")->required();
+  act->add_option("--input", options->input, "CSV of states: 19 columns per row, optional header line")->required();
+  act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
+  act->callback([options] { run_act(*options); });
+}
+
+}  // namespace sdnav::cli
