@@ -130,7 +130,9 @@ cv::Mat render(const PanelGrid& g, const RenderOptions& o) {
 
 void write_png(const cv::Mat& image, const std::filesystem::path& path) {
   std::vector<std::uint8_t> bytes;
-  if (image.empty() || !cv::imencode(".png", image, bytes)) {
+  // Full zlib effort: figures are few, and anti-aliased charts shrink by about half.
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 9};
+  if (image.empty() || !cv::imencode(".png", image, bytes, params)) {
     throw std::runtime_error("write_png: cannot encode the image for " + path.string());
   }
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";

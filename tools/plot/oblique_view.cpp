@@ -56,6 +56,7 @@ class Projection {
     return {offset_.x + s.x * pixels_per_m_, offset_.y - s.y * pixels_per_m_};
   }
   const Vec3& toward_viewer() const { return toward_viewer_; }
+  void shift_down(double pixels) { offset_.y += pixels; }
 
  private:
   double z_scale_;
@@ -124,10 +125,17 @@ struct Box {
   double x0, x1, y0, y1, z1;
 };
 
+// As many ticks as fit along a projected edge with room for their labels (at most `most`).
+int ticks_along(cv::Point2d a, cv::Point2d b, double label_px, int most) {
+  const double length = std::hypot(b.x - a.x, b.y - a.y);
+  return std::clamp(static_cast<int>(length / (2.2 * label_px)), 2, most);
+}
+
 void draw_ground_and_axes(Canvas& c, const Projection& pr, const Box& b) {
   c.fill_polygon({pr.px(b.x0, b.y0, 0), pr.px(b.x1, b.y0, 0), pr.px(b.x1, b.y1, 0), pr.px(b.x0, b.y1, 0)}, kGround);
-  const Ticks tx = ticks_within(b.x0, b.x1, 5);
-  const Ticks ty = ticks_within(b.y0, b.y1, 5);
+  const double label_w = c.text_size("0000", TextRole::kTick).width;
+  const Ticks tx = ticks_within(b.x0, b.x1, ticks_along(pr.px(b.x0, b.y0, 0), pr.px(b.x1, b.y0, 0), label_w, 5));
+  const Ticks ty = ticks_within(b.y0, b.y1, ticks_along(pr.px(b.x1, b.y0, 0), pr.px(b.x1, b.y1, 0), label_w, 5));
   for (double x : tx.values) c.line(pr.px(x, b.y0, 0), pr.px(x, b.y1, 0), kGridColor, 1.0);
   for (double y : ty.values) c.line(pr.px(b.x0, y, 0), pr.px(b.x1, y, 0), kGridColor, 1.0);
   // The airspace's wire box (its far edges; the near ones would cross the obstacles).
@@ -149,7 +157,8 @@ void draw_ground_and_axes(Canvas& c, const Projection& pr, const Box& b) {
     c.line(p, {p.x + gap * 0.7, p.y}, kInk, 1.0);
     c.text(format_tick(y, ty.decimals), {p.x + gap, p.y}, TextRole::kTick, HAlign::kLeft, VAlign::kMiddle, kInk);
   }
-  const Ticks tz = ticks_within(0.0, b.z1, 3);
+  const double label_h = c.text_size("0", TextRole::kTick).height;
+  const Ticks tz = ticks_within(0.0, b.z1, ticks_along(pr.px(b.x0, b.y0, 0), pr.px(b.x0, b.y0, b.z1), label_h * 1.4, 3));
   c.line(pr.px(b.x0, b.y0, 0), pr.px(b.x0, b.y0, b.z1), kInk, 1.0);
   for (double z : tz.values) {
     const cv::Point2d p = pr.px(b.x0, b.y0, z);
@@ -163,6 +172,38 @@ void draw_ground_and_axes(Canvas& c, const Projection& pr, const Box& b) {
   c.text("y (m)", {ym.x + c.pxd(42), ym.y + gap}, TextRole::kLabel, HAlign::kLeft, VAlign::kTop, kInk);
   const cv::Point2d zt = pr.px(b.x0, b.y0, b.z1);
   c.text("z (m)", {zt.x, zt.y - tick_h / 2.0 - gap}, TextRole::kLabel, HAlign::kCenter, VAlign::kBottom, kInk);
+}
+
+// Lowest pixel row of the drawing with its bottom tick labels.
+double drawing_bottom(const Canvas& c, const Projection& pr, const Box& b) {
+  double y = -1e300;
+  for (double x : {b.x0, b.x1}) {
+    for (double yy : {b.y0, b.y1}) y = std::max(y, pr.px(x, yy, 0).y);
+  }
+  return y + c.text_size("0", TextRole::kTick).height + c.pxd(3 * kGap);
+}
+
+// Highest pixel row of the drawing with the z axis title above it.
+double drawing_top(const Canvas& c, const Projection& pr, const Box& b) {
+  double y = 1e300;
+  for (double x : {b.x0, b.x1}) {
+    for (double yy : {b.y0, b.y1}) y = std::min(y, pr.px(x, yy, b.z1).y);
+  }
+  return y - c.text_size("0", TextRole::kTick).height / 2.0 - c.text_size("z (m)", TextRole::kLabel).height -
+         c.pxd(kGap);
+}
+
+// The fit is limited by the panel's width; spread the spare height evenly above the drawing and
+// below its legend instead of leaving it all at the bottom.
+void center_vertically(const Canvas& c, Projection& pr, const Box& b, cv::Rect region, const std::string& title,
+                       int legend_height) {
+  double space_top = region.y + c.pxd(kPad);
+  if (!title.empty()) space_top += c.text_size(title, TextRole::kTitle).height + c.pxd(2 * kGap);
+  const double space_bottom = region.y + region.height - c.pxd(kPad);
+  const double top = drawing_top(c, pr, b);
+  const double bottom = drawing_bottom(c, pr, b) + legend_height;
+  const double dy = std::max(space_top - top, ((space_top + space_bottom) - (top + bottom)) / 2);
+  pr.shift_down(dy);
 }
 
 }  // namespace
@@ -207,6 +248,7 @@ void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
     }
   }
   pr.fit(lo, hi, area);
+  center_vertically(c, pr, box, region, view.title, legend.empty() ? 0 : legend_box.height);
   draw_ground_and_axes(c, pr, box);
 
   // Shadows on the ground first, so obstacles hide them as they would hide the real path.
@@ -244,8 +286,7 @@ void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
   }
   if (!legend.empty()) {
     // Right under the drawing and its axis labels rather than at the bottom of the panel.
-    const double drawing_bottom = std::max(pr.px(box.x1, box.y0, 0).y, pr.px(box.x0, box.y0, 0).y);
-    const double below = drawing_bottom + c.text_size("0", TextRole::kTick).height + c.pxd(3 * kGap);
+    const double below = drawing_bottom(c, pr, box);
     const int y = static_cast<int>(std::min<double>(below, region.y + region.height - legend_box.height));
     const cv::Point tl(static_cast<int>(std::max<double>(region.x, region.x + (region.width - legend_box.width) / 2.0)), y);
     draw_legend(c, legend, tl, LegendLayout::kRow);
