@@ -150,6 +150,13 @@ TEST(Ticks, KnownExamples) {
   EXPECT_THROW(nice_ticks(0, INFINITY), std::runtime_error);
 }
 
+TEST(Text, NonAsciiBecomesReadableAscii) {
+  EXPECT_EQ(hershey_safe("mean \u00B1 std"), "mean +/- std");
+  EXPECT_EQ(hershey_safe("30\u00B0 \u2013 x"), "30 deg - x");
+  EXPECT_EQ(hershey_safe("\u4E2D"), "?");
+  EXPECT_EQ(hershey_safe("plain"), "plain");
+}
+
 // ---- palette ----------------------------------------------------------------------------
 
 TEST(Palette, KnownSeriesHaveDistinctColoursAndNames) {
@@ -198,9 +205,10 @@ TEST(LineChart, DrawsEachSeriesWhereItsDataIs) {
   // Below every band: plain background.
   EXPECT_TRUE(all_background(img, axes.to_pixel(0.55, 15)));  // between grid lines
   // The band is a tint of the series colour: neither white nor the full colour.
-  const cv::Vec3b band = img.at<cv::Vec3b>(cv::Point(axes.to_pixel(0.7, 66.5)));  // ddpg 0.6..0.8 band
+  // At x = 0.65 (between grid lines) td3's band runs from 67 to 78.25 around its line at 73.
+  const cv::Vec3b band = img.at<cv::Vec3b>(cv::Point(axes.to_pixel(0.65, 68.5)));
   EXPECT_GT(distance(band, kBackground), 10);
-  EXPECT_GT(distance(band, series_style("ddpg").color), 40);
+  EXPECT_GT(distance(band, series_style("td3").color), 40);
 }
 
 TEST(LineChart, ClipsDataToThePlotArea) {

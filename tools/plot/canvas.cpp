@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sdnav::tools::plot {
 namespace {
@@ -13,7 +14,39 @@ namespace {
 constexpr int kShift = 4;
 constexpr double kOne = 1 << kShift;
 
+// Length of the UTF-8 sequence that starts with byte c (1 for ASCII and stray bytes).
+std::size_t utf8_length(unsigned char c) {
+  if (c >= 0xF0) return 4;
+  if (c >= 0xE0) return 3;
+  if (c >= 0xC0) return 2;
+  return 1;
+}
+
 }  // namespace
+
+std::string hershey_safe(std::string_view text) {
+  static const std::pair<std::string_view, std::string_view> kReplacements[] = {
+      {"\u00B1", "+/-"}, {"\u00D7", "x"}, {"\u2013", "-"}, {"\u2014", "-"}, {"\u2212", "-"},
+      {"\u00B0", " deg"}, {"\u03BC", "u"}, {"\u00B5", "u"}, {"\u2248", "~"}};
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    const std::size_t n = std::min(utf8_length(c), text.size() - i);
+    const std::string_view seq = text.substr(i, n);
+    std::string_view replacement = "?";
+    for (const auto& [from, to] : kReplacements) {
+      if (seq == from) replacement = to;
+    }
+    out += replacement;
+    i += n;
+  }
+  return out;
+}
 
 Canvas::Canvas(cv::Mat image, double scale) : image_(image), scale_(scale), origin_(0, 0) {
   if (image.type() != CV_8UC3) throw std::runtime_error("Canvas: the image must be 8-bit BGR");
@@ -56,7 +89,7 @@ int Canvas::font_thickness(TextRole) const { return std::max(1, static_cast<int>
 
 cv::Size Canvas::text_size(std::string_view text, TextRole role) const {
   int baseline = 0;
-  const cv::Size s = cv::getTextSize(std::string(text), font_face(role), font_scale(role),
+  const cv::Size s = cv::getTextSize(hershey_safe(text), font_face(role), font_scale(role),
                                      font_thickness(role), &baseline);
   return {s.width, s.height + baseline};
 }
@@ -64,7 +97,7 @@ cv::Size Canvas::text_size(std::string_view text, TextRole role) const {
 void Canvas::text(std::string_view text, cv::Point2d anchor, TextRole role, HAlign h, VAlign v,
                   const cv::Scalar& color) {
   int baseline = 0;
-  const std::string s(text);
+  const std::string s = hershey_safe(text);
   const cv::Size size = cv::getTextSize(s, font_face(role), font_scale(role), font_thickness(role),
                                         &baseline);
   double x = anchor.x;
@@ -84,7 +117,7 @@ void Canvas::text_vertical(std::string_view text, cv::Point2d center, TextRole r
                            const cv::Scalar& color) {
   // putText cannot rotate: draw the text as a coverage mask, turn the mask, blend the colour.
   int baseline = 0;
-  const std::string s(text);
+  const std::string s = hershey_safe(text);
   const cv::Size size = cv::getTextSize(s, font_face(role), font_scale(role), font_thickness(role),
                                         &baseline);
   const int pad = 2 + font_thickness(role);

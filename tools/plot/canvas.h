@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -13,6 +14,10 @@ namespace sdnav::tools::plot {
 enum class TextRole { kTick, kLabel, kLegend, kTitle, kFigureTitle, kNote };
 enum class HAlign { kLeft, kCenter, kRight };
 enum class VAlign { kTop, kMiddle, kBottom };  // of the text's box, descenders included
+
+// Hershey fonts cover printable ASCII only: common symbols become ASCII ("±" -> "+/-",
+// "×" -> "x", dashes -> "-", "°" -> " deg", "μ" -> "u"), anything else outside ASCII -> "?".
+std::string hershey_safe(std::string_view text);
 
 class Canvas {
  public:

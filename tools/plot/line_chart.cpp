@@ -112,7 +112,12 @@ Axes draw_line_chart(Canvas& c, cv::Rect region, const LineChart& chart) {
   Canvas plot = c.clipped(axes.clip_rect());
   std::vector<cv::Point2d> occupied;
   for (const auto& s : chart.series) {
-    if (!s.band_lo.empty()) draw_band(plot, axes, s, series_style(s.key).color);
+    if (s.band_lo.empty()) continue;
+    draw_band(plot, axes, s, series_style(s.key).color);
+    // The legend should not hide a band either.
+    for (const auto* edge : {&s.band_lo, &s.band_hi}) {
+      for (const auto& run : pixel_runs(axes, s.x, *edge)) add_samples(occupied, run, c.pxd(4));
+    }
   }
   for (const auto& s : chart.series) {
     const cv::Scalar color = series_style(s.key).color;
