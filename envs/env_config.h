@@ -71,8 +71,8 @@ struct EnvConfig {
   double stray_penalty = -30.0;     // r_tag when d_t > d_0
   double obstacle_penalty_scale = 50.0;  // σ in r_obs = σ (min_i d_i / D_r - 1)
   double step_reward = -5.0;        // r_step
-  double arrival_reward = 100.0;    // terminal term on arrival
-  double collision_reward = -100.0; // terminal term on collision
+  double arrival_reward = 500.0;    // terminal term on arrival (docs/paper-notes.md: why 500)
+  double collision_reward = -500.0; // terminal term on collision
 
   double world_side() const;        // area_side * sqrt(area_factor)
 

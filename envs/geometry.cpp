@@ -66,7 +66,6 @@ void to_box_frame(const Obstacle& box, Vec3& origin, Vec3& dir) {
 
 }  // namespace
 
-double Obstacle::footprint_radius() const { return shape == Shape::cylinder ? size : size * std::sqrt(2.0); }
 
 double Obstacle::horizontal_clearance(double px, double py) const {
   if (shape == Shape::cylinder) return std::hypot(px - x, py - y) - size;

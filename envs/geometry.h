@@ -29,7 +29,7 @@ struct Obstacle {
   double yaw = 0;           // box only: rotation of its footprint about z, rad
 
   // Radius of the smallest vertical cylinder around the obstacle (for the spatial index).
-  double footprint_radius() const;
+  double footprint_radius() const { return shape == Shape::cylinder ? size : size * 1.4142135623730951; }
   // Horizontal distance from (px, py) to the footprint's surface; negative inside.
   double horizontal_clearance(double px, double py) const;
   bool contains(Vec3 p) const;

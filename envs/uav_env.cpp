@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "envs/range_finder.h"
 #include "envs/reward.h"
 #include "envs/scene_generator.h"
 
@@ -15,8 +16,10 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * kPi);  // [-π, π]
-  return a <= -kPi ? a + 2.0 * kPi : a;
+  if (std::abs(a) > 3.0 * kPi) a = std::remainder(a, 2.0 * kPi);  // rare: only far-off inputs
+  while (a > kPi) a -= 2.0 * kPi;
+  while (a <= -kPi) a += 2.0 * kPi;
+  return a;
 }
 
 float clamp_action(float a) { return std::isnan(a) ? 0.0f : std::clamp(a, -1.0f, 1.0f); }
@@ -74,6 +77,11 @@ ResetResult UavEnv::reset(const Scene& scene) {
 ResetResult UavEnv::begin_episode() {
   activate_set(0);
   uav_ = UavState{scene_.start, wrap_angle(scene_.start_heading), config_.initial_speed, 0.0};
+  for (int i = 0; i < kRangeFinderCount; ++i) {
+    angle_cos_[i] = std::cos(scene_.angles_rad[i]);
+    angle_sin_[i] = std::sin(scene_.angles_rad[i]);
+  }
+  update_heading_trig();
   step_ = 0;
   done_ = false;
   previous_distance_ = norm(scene_.goal - uav_.position);
@@ -99,11 +107,11 @@ StepResult UavEnv::step(const Action& action) {
   uav_.speed = std::clamp(uav_.speed + clamp_action(action[kSpeedChange]) * config_.max_speed_change,
                           config_.min_speed, config_.max_speed);
   uav_.heading = wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
+  update_heading_trig();
   uav_.climb = std::clamp(uav_.climb + clamp_action(action[kClimbRateChange]) * config_.max_climb_rate_change,
                           -config_.max_climb_rate, config_.max_climb_rate);
   const Vec3 from = uav_.position;
-  Vec3 to{from.x + uav_.speed * std::cos(uav_.heading), from.y + uav_.speed * std::sin(uav_.heading),
-          from.z + uav_.climb};
+  Vec3 to{from.x + uav_.speed * heading_cos_, from.y + uav_.speed * heading_sin_, from.z + uav_.climb};
   if (to.z > scene_.ceiling) {  // the autopilot holds the ceiling: no collision, climb stops
     to.z = scene_.ceiling;
     uav_.climb = 0.0;
@@ -179,27 +187,28 @@ double UavEnv::first_contact(Vec3 from, Vec3 dir, double length) const {
   return hit;
 }
 
+void UavEnv::update_heading_trig() {
+  heading_cos_ = std::cos(uav_.heading);
+  heading_sin_ = std::sin(uav_.heading);
+}
+
 std::array<double, kRangeFinderCount> UavEnv::read_ranges() const {
   const double range = scene_.max_range;
-  std::array<double, kRangeFinderCount> ranges;
+  Ranges ranges;
   ranges.fill(range);
-  std::array<Vec3, kRangeFinderCount> dirs;
-  for (int i = 0; i < kRangeFinderCount; ++i) {
-    const double a = uav_.heading + scene_.angles_rad[i];
-    dirs[i] = {std::cos(a), std::sin(a), 0.0};
-  }
+  const RayFan fan = RayFan::rotated(angle_cos_, angle_sin_, heading_cos_, heading_sin_);
   const Vec3 p = uav_.position;
-  if (config_.sense_boundary)
-    for (int i = 0; i < kRangeFinderCount; ++i)
-      if (auto t = ray_exit_rectangle(scene_.size_x, scene_.size_y, p, dirs[i], ranges[i])) ranges[i] = *t;
+  const bool near_wall = std::min({p.x, p.y, scene_.size_x - p.x, scene_.size_y - p.y}) < range;
+  if (config_.sense_boundary && near_wall) cast_fan_to_walls(scene_.size_x, scene_.size_y, p, fan, ranges);
   grid_.query(p.x, p.y, range, nearby_);
   const auto& obstacles = this->obstacles();
   for (int k : nearby_) {
     const Obstacle& o = obstacles[k];
     // Horizontal rays see only obstacles that reach the UAV's altitude, and only within range.
-    if (o.height < p.z || o.horizontal_clearance(p.x, p.y) > range) continue;
-    for (int i = 0; i < kRangeFinderCount; ++i)
-      if (auto t = ray_hit(o, p, dirs[i], ranges[i])) ranges[i] = *t;
+    const double reach = range + o.footprint_radius();
+    const double dx = o.x - p.x, dy = o.y - p.y;
+    if (o.height < p.z || dx * dx + dy * dy > reach * reach) continue;
+    cast_fan(o, p, fan, ranges);
   }
   return ranges;
 }
@@ -212,7 +221,7 @@ Observation UavEnv::observe(const std::array<double, kRangeFinderCount>& ranges)
   for (int i = 0; i < kRangeFinderCount; ++i)
     obs[kRanges.begin + i] = static_cast<float>(ranges[i] / scene_.max_range);
   const Vec3 d = scene_.goal - uav_.position;
-  const double horizontal = std::hypot(d.x, d.y);
+  const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
   const double bearing = horizontal > 0 ? wrap_angle(std::atan2(d.y, d.x) - uav_.heading) : 0.0;
   obs[kTarget.begin + 0] = static_cast<float>(horizontal / config_.target_distance_scale);
   obs[kTarget.begin + 1] = static_cast<float>(std::clamp(d.z / scene_.ceiling, -1.0, 1.0));

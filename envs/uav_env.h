@@ -95,6 +95,7 @@ class UavEnv {
   // Distance along the unit direction `dir` from `from` to the first obstacle, the ground or the
   // world's boundary, or +infinity if none within `length`.
   double first_contact(Vec3 from, Vec3 dir, double length) const;
+  void update_heading_trig();
   std::array<double, kRangeFinderCount> read_ranges() const;
   Observation observe(const std::array<double, kRangeFinderCount>& ranges) const;
   StepInfo make_info(const std::array<double, kRangeFinderCount>& ranges) const;
@@ -110,6 +111,8 @@ class UavEnv {
   bool done_ = true;
   bool replaying_ = false;
   double previous_distance_ = 0;
+  double heading_cos_ = 1, heading_sin_ = 0;  // of uav_.heading, shared by the move and the rays
+  std::array<double, kRangeFinderCount> angle_cos_{}, angle_sin_{};  // of the range finder angles
 };
 
 }  // namespace sdnav::envs

@@ -8,5 +8,6 @@
 namespace sdnav::cli {
 
 void add_bench_update(CLI::App& bench);  // bench_update.cpp
+void add_bench_env(CLI::App& bench);     // bench_env.cpp
 
 }  // namespace sdnav::cli
