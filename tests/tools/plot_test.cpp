@@ -15,6 +15,7 @@
 
 #include "tools/plot/figure.h"
 #include "tools/plot/palette.h"
+#include "tools/plot/paper_figures.h"
 #include "tools/plot/tables.h"
 #include "tools/plot/ticks.h"
 
@@ -474,6 +475,53 @@ TEST(Tables, RejectsARowWithTheWrongCellCount) {
   t.blocks[0].metrics[0].cells.pop_back();
   EXPECT_THROW(markdown_metric_rows(t), std::runtime_error);
   EXPECT_THROW(csv_metric_rows(t), std::runtime_error);
+}
+
+// ---- the paper's metric figures and tables ---------------------------------------------
+
+MetricPoint point(int success, int collision, int stray, double path) {
+  const int n = success + collision + stray;
+  return {proportion(success, n), proportion(collision, n), proportion(stray, n), path, std::nullopt};
+}
+
+std::vector<AlgorithmMetrics> two_algorithms() {
+  return {{"sddpg", {point(936, 58, 6, 1176.11), point(893, 90, 17, 2387.69)}},
+          {"ddpg", {point(358, 360, 282, 1217.89), point(0, 900, 100, NAN)}}};
+}
+
+TEST(PaperFigures, TableCarriesTheEvaluationNumbers) {
+  const ComparisonTable t = metric_table("Environment", {"ENV-II", "ENV-III"}, two_algorithms());
+  ASSERT_EQ(t.blocks.size(), 2u);
+  ASSERT_EQ(t.blocks[0].metrics.size(), 4u);
+  EXPECT_EQ(t.blocks[0].metrics[0].cells[0].value, 0.936);
+  EXPECT_EQ(t.blocks[0].metrics[0].cells[0].interval->lo, wilson_interval(936, 1000).lo);
+  EXPECT_EQ(t.blocks[1].metrics[2].cells[1].value, 0.1);
+  const std::string md = markdown_metric_rows(t);
+  EXPECT_NE(md.find("| ENV-II | Success rate | **93.6 %** [91.9, 95.0] | 35.8 % [32.9, 38.8] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("|  | Path length (m) | **2387.7** | n/a |"), std::string::npos) << md;
+  EXPECT_NE(csv_metric_rows(t).find("ENV-II,Collision rate,0.058,"), std::string::npos);
+  EXPECT_THROW(metric_table("Environment", {"ENV-II"}, two_algorithms()), std::runtime_error);
+}
+
+TEST(PaperFigures, BarsAndLinesShowRatesInPercent) {
+  const PanelGrid bars = metric_bars("Fig. 7", {"ENV-II", "ENV-III"}, two_algorithms());
+  ASSERT_EQ(bars.panels.size(), 4u);
+  const auto& success = std::get<BarChart>(bars.panels[0]);
+  EXPECT_DOUBLE_EQ(success.series[0].values[0], 93.6);
+  EXPECT_DOUBLE_EQ(success.series[1].hi[0], 100 * wilson_interval(358, 1000).hi);
+  EXPECT_TRUE(std::isnan(std::get<BarChart>(bars.panels[3]).series[1].values[1]));  // no success: no bar
+  const PanelGrid lines = metric_lines("Fig. 9", "Obstacle density x_d", {0.4, 0.8}, two_algorithms());
+  EXPECT_DOUBLE_EQ(std::get<LineChart>(lines.panels[1]).series[1].y[1], 90.0);
+  EXPECT_EQ(render(bars, {320, 240, 1.0}).cols, 640);
+  EXPECT_EQ(render(lines, {320, 240, 1.0}).cols, 640);
+}
+
+TEST(PaperFigures, ConvergenceUsesTheEpisodesEverySeedReached) {
+  const LineChart chart = convergence_chart("Fig. 5", {{"td3", {{0, 2, 4, 6}, {2, 4, 6}}}}, 1);
+  ASSERT_EQ(chart.series.size(), 1u);
+  EXPECT_EQ(chart.series[0].x, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(chart.series[0].y, (std::vector<double>{1, 3, 5}));
+  EXPECT_THROW(convergence_chart("Fig. 5", {{"td3", {}}}, 1), std::runtime_error);
 }
 
 }  // namespace

@@ -37,11 +37,24 @@ std::vector<std::vector<cv::Point2d>> pixel_runs(const Axes& axes, const std::ve
   return runs;
 }
 
+// One polygon per run of points whose x and both band ends are finite (NaN breaks the band).
 void draw_band(Canvas& c, const Axes& axes, const LineSeries& s, const cv::Scalar& color) {
-  std::vector<cv::Point2d> poly;
-  for (std::size_t i = 0; i < s.x.size(); ++i) poly.push_back(axes.to_pixel(s.x[i], s.band_hi[i]));
-  for (std::size_t i = s.x.size(); i-- > 0;) poly.push_back(axes.to_pixel(s.x[i], s.band_lo[i]));
-  c.fill_polygon(poly, color, kBandOpacity);
+  const auto finite = [&](std::size_t i) {
+    return std::isfinite(s.x[i]) && std::isfinite(s.band_lo[i]) && std::isfinite(s.band_hi[i]);
+  };
+  for (std::size_t begin = 0; begin < s.x.size();) {
+    if (!finite(begin)) {
+      ++begin;
+      continue;
+    }
+    std::size_t end = begin;
+    while (end < s.x.size() && finite(end)) ++end;
+    std::vector<cv::Point2d> poly;
+    for (std::size_t i = begin; i < end; ++i) poly.push_back(axes.to_pixel(s.x[i], s.band_hi[i]));
+    for (std::size_t i = end; i-- > begin;) poly.push_back(axes.to_pixel(s.x[i], s.band_lo[i]));
+    c.fill_polygon(poly, color, kBandOpacity);
+    begin = end;
+  }
 }
 
 }  // namespace

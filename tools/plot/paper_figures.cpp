@@ -1,0 +1,166 @@
+#include "tools/plot/paper_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sdnav::tools::plot {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct MetricInfo {
+  const char* title;
+  const char* axis;
+  const char* row;
+  Better better;
+};
+
+const MetricInfo kMetrics[4] = {
+    {"(a) Success rate", "Success rate (%)", "Success rate", Better::kHigher},
+    {"(b) Collision rate", "Collision rate (%)", "Collision rate", Better::kLower},
+    {"(c) Stray rate", "Stray rate (%)", "Stray rate", Better::kLower},
+    {"(d) Path length", "Path length (m)", "Path length (m)", Better::kLower},
+};
+
+const Proportion& rate(const MetricPoint& p, int metric) {
+  return metric == 0 ? p.success : metric == 1 ? p.collision : p.stray;
+}
+
+// Value and interval of a metric in display units (rates in %).
+struct Shown {
+  double value, lo, hi;
+};
+
+Shown shown(const MetricPoint& p, int metric) {
+  if (metric < 3) {
+    const Proportion& r = rate(p, metric);
+    return {100 * r.rate, 100 * r.ci.lo, 100 * r.ci.hi};
+  }
+  // No value, no interval: a band or error bar without its line or bar would mislead.
+  if (p.path_length_ci && std::isfinite(p.path_length)) {
+    return {p.path_length, p.path_length_ci->lo, p.path_length_ci->hi};
+  }
+  return {p.path_length, kNaN, kNaN};
+}
+
+void require_points(const std::vector<AlgorithmMetrics>& algorithms, std::size_t n, const char* what) {
+  for (const auto& a : algorithms) {
+    if (a.points.size() != n) {
+      throw std::runtime_error(std::string(what) + ": algorithm '" + a.key + "' needs " + std::to_string(n) +
+                               " metric points, got " + std::to_string(a.points.size()));
+    }
+  }
+}
+
+AxisSpec metric_axis(int metric) {
+  AxisSpec axis;
+  axis.label = kMetrics[metric].axis;
+  if (metric < 3) {
+    axis.min = 0.0;
+    axis.max = 100.0;
+  }
+  return axis;
+}
+
+}  // namespace
+
+PanelGrid metric_bars(const std::string& title, const std::vector<std::string>& categories,
+                      const std::vector<AlgorithmMetrics>& algorithms) {
+  require_points(algorithms, categories.size(), "metric_bars");
+  PanelGrid grid;
+  grid.title = title;
+  for (int m = 0; m < 4; ++m) {
+    BarChart chart;
+    chart.axes.title = kMetrics[m].title;
+    chart.axes.x_categories = categories;
+    chart.axes.y = metric_axis(m);
+    for (const auto& a : algorithms) {
+      BarSeries s{a.key, "", {}, {}, {}};
+      for (const auto& p : a.points) {
+        const Shown v = shown(p, m);
+        s.values.push_back(v.value);
+        s.lo.push_back(v.lo);
+        s.hi.push_back(v.hi);
+      }
+      chart.series.push_back(s);
+    }
+    grid.panels.push_back(chart);
+  }
+  return grid;
+}
+
+PanelGrid metric_lines(const std::string& title, const std::string& x_label, const std::vector<double>& x,
+                       const std::vector<AlgorithmMetrics>& algorithms) {
+  require_points(algorithms, x.size(), "metric_lines");
+  PanelGrid grid;
+  grid.title = title;
+  for (int m = 0; m < 4; ++m) {
+    LineChart chart;
+    chart.axes.title = kMetrics[m].title;
+    chart.axes.x.label = x_label;
+    chart.axes.y = metric_axis(m);
+    for (const auto& a : algorithms) {
+      LineSeries s{a.key, "", x, {}, {}, {}, true};
+      bool has_band = false;
+      for (const auto& p : a.points) {
+        const Shown v = shown(p, m);
+        s.y.push_back(v.value);
+        s.band_lo.push_back(v.lo);
+        s.band_hi.push_back(v.hi);
+        has_band = has_band || (std::isfinite(v.lo) && std::isfinite(v.hi));
+      }
+      if (!has_band) s.band_lo.clear(), s.band_hi.clear();
+      chart.series.push_back(s);
+    }
+    grid.panels.push_back(chart);
+  }
+  return grid;
+}
+
+ComparisonTable metric_table(const std::string& block_header, const std::vector<std::string>& block_labels,
+                             const std::vector<AlgorithmMetrics>& algorithms) {
+  require_points(algorithms, block_labels.size(), "metric_table");
+  ComparisonTable table;
+  table.block_header = block_header;
+  for (const auto& a : algorithms) table.algorithms.push_back(a.key);
+  for (std::size_t b = 0; b < block_labels.size(); ++b) {
+    TableBlock block{block_labels[b], {}};
+    for (int m = 0; m < 4; ++m) {
+      MetricRow row{kMetrics[m].row, m < 3 ? CellFormat::kPercent : CellFormat::kPlain, kMetrics[m].better, {}};
+      for (const auto& a : algorithms) {
+        const MetricPoint& p = a.points[b];
+        if (m < 3) {
+          row.cells.push_back({rate(p, m).rate, rate(p, m).ci});
+        } else {
+          row.cells.push_back({p.path_length, p.path_length_ci});
+        }
+      }
+      block.metrics.push_back(row);
+    }
+    table.blocks.push_back(block);
+  }
+  return table;
+}
+
+LineChart convergence_chart(const std::string& title, const std::vector<SeedCurves>& algorithms,
+                            int smoothing_window) {
+  LineChart chart;
+  chart.axes.title = title;
+  chart.axes.x.label = "Episode";
+  chart.axes.y.label = "Episode reward";
+  for (const auto& a : algorithms) {
+    if (a.runs.empty()) throw std::runtime_error("convergence_chart: algorithm '" + a.key + "' has no runs");
+    // Seeds may have stopped at different episodes (an interrupted run): use the common part.
+    std::size_t episodes = a.runs.front().size();
+    for (const auto& r : a.runs) episodes = std::min(episodes, r.size());
+    std::vector<std::vector<double>> runs;
+    for (const auto& r : a.runs) runs.emplace_back(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(episodes));
+    std::vector<double> x(episodes);
+    for (std::size_t i = 0; i < episodes; ++i) x[i] = static_cast<double>(i + 1);
+    chart.series.push_back(series_over_seeds(a.key, x, runs, smoothing_window));
+  }
+  return chart;
+}
+
+}  // namespace sdnav::tools::plot
