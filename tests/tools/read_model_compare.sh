@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# CTest driver for `sdnav act` (tests/tools/read_model_compare.cmake registers both modes).
+#   read_model_compare.sh errors  SDNAV FIXTURE WORK
+#       bad inputs: exit 1 and exactly one stderr line naming the problem.
+#   read_model_compare.sh compare SDNAV FIXTURE WORK PYTHON READ_MODEL_PY
+#       tools/read_model.py's actions equal sdnav act's to 1e-5 on random models and states;
+#       exits 77 (CTest SKIP_RETURN_CODE) when PYTHON is empty or has no numpy.
+set -euo pipefail
+mode=$1 sdnav=$2 fixture=$3 work=$4
+mkdir -p "$work"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# expect_error DESCRIPTION MESSAGE_PART sdnav-args...
+expect_error() {
+  local what=$1 part=$2; shift 2
+  local rc=0
+  "$sdnav" "$@" 2>"$work/stderr" >/dev/null || rc=$?
+  [ "$rc" -eq 1 ] || fail "$what: exit code $rc, expected 1"
+  [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "$what: stderr is not one line: $(cat "$work/stderr")"
+  grep -qF -- "$part" "$work/stderr" || fail "$what: stderr lacks '$part': $(cat "$work/stderr")"
+  echo "ok: $what -> $(cat "$work/stderr")"
+}
+
+if [ "$mode" = errors ]; then
+  "$fixture" sddpg_actor "$work/m.safetensors" "$work/good.csv" 4 1
+  good="$work/good.csv" model="$work/m.safetensors" out="$work/out.csv"
+  printf '0.5,0.1\n' >"$work/short.csv"
+  { head -n 2 "$good"; tail -n 1 "$good" | sed 's/^[^,]*,[^,]*,/0,oops,/'; } >"$work/nan.csv"
+  printf 'v\n' >"$work/empty.csv"
+  head -c 100 "$model" >"$work/truncated.safetensors"
+  expect_error "missing model" "cannot open" act --model "$work/absent" --input "$good" --output "$out"
+  expect_error "truncated model" "runs past the end of the file" act --model "$work/truncated.safetensors" --input "$good" --output "$out"
+  expect_error "wrong column count" "short.csv line 1: 2 columns, expected 19" act --model "$model" --input "$work/short.csv" --output "$out"
+  expect_error "bad number" "nan.csv line 3 column 2: 'oops' is not a finite number" act --model "$model" --input "$work/nan.csv" --output "$out"
+  expect_error "no rows" "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
+  expect_error "unwritable output" "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
+  [ ! -e "$out" ] || fail "an output file was written despite the errors"
+  exit 0
+fi
+
+[ "$mode" = compare ] || fail "unknown mode '$mode'"
+python=${5:-} read_model=$6
+if [ -z "$python" ] || ! "$python" -c "import numpy" 2>/dev/null; then
+  echo "skipped: no python3 with numpy (configure with -DSDNAV_NUMPY_PYTHON=/path/to/python3)"
+  exit 77
+fi
+for kind in sddpg_actor mlp_actor; do
+  "$fixture" "$kind" "$work/$kind.safetensors" "$work/$kind-states.csv" 500 11
+  "$sdnav" act --model "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-cli.csv"
+  "$python" "$read_model" --quiet "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-py.csv"
+  "$python" - "$kind" "$work/$kind-cli.csv" "$work/$kind-py.csv" <<'PY'
+import sys
+import numpy as np
+kind, cli_path, py_path = sys.argv[1:]
+with open(cli_path) as f, open(py_path) as g:
+    assert f.readline() == g.readline(), "headers differ"
+cli = np.loadtxt(cli_path, delimiter=",", skiprows=1, ndmin=2)
+py = np.loadtxt(py_path, delimiter=",", skiprows=1, ndmin=2)
+assert cli.shape == py.shape == (500, 3), (cli.shape, py.shape)
+assert np.all(np.abs(cli) <= 1.0), "sdnav act wrote an action outside [-1, 1]"
+diff = np.max(np.abs(cli - py))
+print("%s: %d actions, max |sdnav act - read_model.py| = %.3g" % (kind, cli.size, diff))
+sys.exit(0 if diff <= 1e-5 else 1)
+PY
+done

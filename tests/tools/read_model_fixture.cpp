@@ -1,0 +1,63 @@
+// Test helper for tests/tools/read_model_compare.sh: writes a model file with seeded random
+// weights and a CSV of seeded random observations, so `sdnav act` and tools/read_model.py can be
+// compared on the same inputs without training anything.
+//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED      (KIND: sddpg_actor | mlp_actor)
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "core/rng.h"
+#include "core/safetensors.h"
+#include "envs/env_config.h"
+#include "envs/observation.h"
+#include "nets/model_file.h"
+#include "nets/network.h"
+
+namespace {
+
+using namespace sdnav;
+
+// Each block of the observation in its documented range, and now and then well outside it,
+// so the comparison also covers saturated tanh units.
+std::string random_states_csv(core::Rng& rng, int rows) {
+  std::string out = "v,theta,omega";
+  for (int i = 0; i < envs::kRangeFinderCount; ++i) out += ",range" + std::to_string(i);
+  out += ",d_h,d_v,bearing,elevation\n";
+  char number[32];
+  for (int r = 0; r < rows; ++r) {
+    const double spread = (r % 10 == 9) ? 20.0 : 1.0;
+    for (int c = 0; c < envs::kObservationSize; ++c) {
+      const bool unit = (c == 0) || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kTarget.begin;
+      const double v = unit ? rng.uniform(0.0, spread) : rng.uniform(-spread, spread);
+      std::snprintf(number, sizeof number, "%.9g", v);
+      out += (c ? "," : "") + std::string(number);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED\n");
+    return 2;
+  }
+  try {
+    const std::string kind = argv[1];
+    if (kind != "mlp_actor" && kind != "sddpg_actor") throw std::runtime_error("unknown kind '" + kind + "'");
+    core::Rng rng(std::strtoull(argv[5], nullptr, 10));
+    const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
+                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{});
+    nets::Network network(spec, rng);
+    nets::save_model(argv[2], network, nets::model_info_for(envs::EnvConfig{}, "none (random init)", 0, 0));
+    core::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
