@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <set>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -98,22 +99,52 @@ void check_observation_layout(const NetworkSpec& spec, const json& layout) {
   }
 }
 
-// The file's tensors must be exactly the network's parameters, same names and shapes.
-void load_parameters(const core::TensorFile& file, Network& network) {
+// The parameters the spec implies, by the documented naming (<block>.<2i>.weight [out, in],
+// <block>.<2i>.bias [out]). Checked against the file BEFORE the network is built: a few bytes of
+// hostile metadata may claim layers of 65536 x 65536, and only a file that really holds that
+// much data may make the loader allocate it.
+std::vector<std::pair<std::string, std::vector<int64_t>>> expected_parameters(const NetworkSpec& spec) {
+  std::vector<std::pair<std::string, std::vector<int64_t>>> out;
+  for (const BlockSpec& block : spec.blocks) {
+    for (size_t i = 0; i + 1 < block.sizes.size(); ++i) {
+      const std::string prefix = block.name + "." + std::to_string(2 * i);
+      out.push_back({prefix + ".weight", {block.sizes[i + 1], block.sizes[i]}});
+      out.push_back({prefix + ".bias", {block.sizes[i + 1]}});
+    }
+  }
+  return out;
+}
+
+void check_tensors_match(const core::TensorFile& file, const NetworkSpec& spec) {
   std::set<std::string> expected;
-  for (auto& [name, tensor] : network.named_parameters()) {
+  for (const auto& [name, shape] : expected_parameters(spec)) {
     expected.insert(name);
     const core::TensorRecord* record = file.find(name);
     if (record == nullptr) fail("missing tensor '" + name + "' required by the network");
-    const std::vector<int64_t> shape = file_shape(name, tensor.value());
     if (record->shape != shape) {
       fail("tensor '" + name + "' has shape " + shape_text(record->shape) + ", the network needs " + shape_text(shape));
     }
-    core::Matrix& value = tensor.mutable_value();
-    std::copy(record->data.begin(), record->data.end(), value.data());  // row-major, as stored
   }
   for (const core::TensorRecord& t : file.tensors) {
     if (!expected.count(t.name)) fail("unexpected tensor '" + t.name + "' is not a parameter of the network");
+  }
+}
+
+// Copies the (already checked) tensors into the network; re-checks each against the module so
+// that a change of Network's naming can never load values into the wrong place.
+void load_parameters(const core::TensorFile& file, Network& network) {
+  const auto parameters = network.named_parameters();
+  if (parameters.size() != file.tensors.size()) {
+    throw std::logic_error("Network has " + std::to_string(parameters.size()) + " parameters, its spec implies " +
+                           std::to_string(file.tensors.size()));
+  }
+  for (const auto& [name, tensor] : parameters) {
+    const core::TensorRecord* record = file.find(name);
+    if (record == nullptr || record->shape != file_shape(name, tensor.value())) {
+      throw std::logic_error("Network parameter '" + name + "' does not follow the documented naming");
+    }
+    core::Tensor handle = tensor;  // shares the parameter's storage
+    std::copy(record->data.begin(), record->data.end(), handle.mutable_value().data());  // row-major, as stored
   }
 }
 
@@ -175,6 +206,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   model.info.seed = integer_entry<uint64_t>(file, "seed");
   model.info.episodes = integer_entry<int64_t>(file, "episodes");
   model.info.source_revision = file.meta("source_revision");
+  check_tensors_match(file, spec);
   // The initial values are overwritten below; the generator only satisfies the constructor.
   core::Rng unused(0);
   model.network = std::make_shared<Network>(std::move(spec), unused);

@@ -147,6 +147,17 @@ TEST_F(ModelFileRules, WrongShape) {
               ThrowsMessage<core::FormatError>(HasSubstr("'global.0.bias' has shape [1, 64], the network needs [64]")));
 }
 
+// A few bytes of metadata claiming huge layers must not make the loader allocate them: the
+// tensors are checked against the spec before the network is built.
+TEST_F(ModelFileRules, HugeClaimedLayersAreRefusedBeforeAllocation) {
+  Network small(mlp_actor_spec({64, 64}), rng_);
+  file_ = model_to_tensor_file(small, sample_info());
+  nlohmann::json spec = small.spec().to_json();
+  spec["blocks"][0]["sizes"] = {19, 65536, 65536, 3};  // 16 GiB of floats if it were built
+  file_.metadata["network"] = spec.dump();
+  expect_rejected("tensor 'actor.0.weight' has shape [64, 19], the network needs [65536, 19]");
+}
+
 TEST_F(ModelFileRules, WrongFormatOrVersion) {
   file_.metadata["format"] = "something-else";
   expect_rejected("metadata 'format' is 'something-else', expected 'sdnav-model'");
