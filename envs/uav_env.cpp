@@ -42,8 +42,9 @@ Outcome outcome_from_string(std::string_view text) {
   throw std::runtime_error("outcome must be none, success, collision or stray, got '" + std::string(text) + "'");
 }
 
-UavEnv::UavEnv(EnvConfig config, uint64_t seed) : config_(std::move(config)), rng_(seed) {
-  config_.validate();
+UavEnv::UavEnv(EnvConfig config, uint64_t seed) : base_config_(std::move(config)), rng_(seed) {
+  base_config_.validate();
+  config_ = base_config_;
   scene_ = empty_scene(config_);
   scene_.obstacle_sets.push_back({});
 }
@@ -54,6 +55,7 @@ ResetResult UavEnv::reset(uint64_t seed) {
 }
 
 ResetResult UavEnv::reset() {
+  config_ = base_config_;
   scene_ = generate_scene(config_, rng_);
   replaying_ = false;
   return begin_episode();
@@ -65,6 +67,7 @@ ResetResult UavEnv::reset(const Scene& scene) {
   if (!(scene.size_x > 0 && scene.size_y > 0 && scene.ceiling > 0 && scene.max_range > 0))
     throw std::runtime_error("scene world size, ceiling and range must be positive");
   // The scene's world settings govern this episode (and any refresh drawn beyond its sets).
+  config_ = base_config_;
   config_.ceiling = scene.ceiling;
   config_.range_finder_max_range = scene.max_range;
   config_.range_finder_angles = scene.angles_rad;

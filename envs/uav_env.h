@@ -73,10 +73,12 @@ class UavEnv {
   ResetResult reset();               // a new scene and task from the env's RNG stream
   // Replays a saved task (world size, range finders, start, goal and obstacle sets from `scene`;
   // everything else from the config). Refreshes beyond the saved sets are drawn from the RNG.
+  // The scene's world settings hold until the next reset(seed) / reset(), which restore the
+  // configuration given to the constructor.
   ResetResult reset(const Scene& scene);
   StepResult step(const Action& action);  // components clamped to [-1, 1]
 
-  const EnvConfig& config() const { return config_; }
+  const EnvConfig& config() const { return config_; }  // the settings of the current episode
   std::string rng_state() const { return rng_.state(); }
   void set_rng_state(const std::string& state) { rng_.set_state(state); }
 
@@ -100,7 +102,8 @@ class UavEnv {
   Observation observe(const std::array<double, kRangeFinderCount>& ranges) const;
   StepInfo make_info(const std::array<double, kRangeFinderCount>& ranges) const;
 
-  EnvConfig config_;
+  EnvConfig base_config_;  // as constructed
+  EnvConfig config_;       // in force: base_config_ with a replayed scene's world settings
   Rng rng_;
   Scene scene_;
   SpatialGrid grid_;

@@ -106,6 +106,10 @@ TEST(SceneFile, FixtureLoadsAndReadsAnalyticRanges) {
   const StepResult second = env.step({-1, 0, 0});  // the empty set takes over at step 2
   EXPECT_TRUE(second.info.refreshed);
   EXPECT_DOUBLE_EQ(second.info.ranges[0], 100.0);
+  // A fresh episode forgets the replayed world and draws from the constructor's settings again.
+  env.reset();
+  EXPECT_EQ(env.scene().size_x, 1800.0);
+  EXPECT_EQ(env.config().ceiling, EnvConfig{}.ceiling);
 }
 
 TEST(SceneFile, MalformedScenesNameTheProblem) {
