@@ -50,6 +50,10 @@ void Module::zero_grad() {
     if (p.grad().size() != 0) p.mutable_grad().setZero();
 }
 
+void Module::set_requires_grad(bool on) {
+  for (Tensor& p : parameters()) p.set_requires_grad(on);
+}
+
 void Module::train(bool on) {
   training_ = on;
   for (auto& [_, child] : children_) child->train(on);

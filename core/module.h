@@ -41,6 +41,9 @@ class Module {
   const std::vector<std::pair<std::string, std::shared_ptr<Module>>>& named_children() const { return children_; }
 
   void zero_grad();  // sets every allocated parameter grad to zero (keeps the storage)
+  // Freezes (false) or unfreezes every parameter, recursively; see Tensor::set_requires_grad.
+  // The DDPG actor step backpropagates through a frozen critic: same result, fewer GEMMs.
+  void set_requires_grad(bool on);
   void train(bool on = true);  // recursive
   void eval() { train(false); }
   bool is_training() const { return training_; }

@@ -47,23 +47,26 @@ Tensor linear_activation(const char* op, const Tensor& x, const Tensor& weight, 
   Matrix pre(x.rows(), weight.rows());
   pre.noalias() = x.value() * weight.value().transpose();
   if (bias.defined()) pre.rowwise() += bias.value().row(0);
+  const bool has_bias = bias.defined();
+  const bool record = has_bias ? detail::needs_graph({&x, &weight, &bias}) : detail::needs_graph({&x, &weight});
+  if (!record) {  // no backward: activate in place, keep nothing
+    for (Index i = 0; i < pre.size(); ++i) pre.data()[i] = f(pre.data()[i]);
+    return Tensor(std::move(pre));
+  }
   Matrix out(pre.rows(), pre.cols());
   for (Index i = 0; i < pre.size(); ++i) out.data()[i] = f(pre.data()[i]);
-  const bool has_bias = bias.defined();
   Tensor result = has_bias ? detail::make_result(std::move(out), {&x, &weight, &bias}, nullptr)
                            : detail::make_result(std::move(out), {&x, &weight}, nullptr);
   const auto& impl = result.impl();
-  if (impl->requires_grad) {
-    impl->saved = std::move(pre);
-    impl->backward = [f](TensorImpl& self) {
-      using Jet = ceres::Jet<float, 1>;
-      float* g = self.grad.data();
-      const float* p = self.saved.data();
-      for (Index i = 0; i < self.grad.size(); ++i) g[i] *= f(Jet(p[i], 0)).v[0];
-      linear_backward(self.grad, *self.inputs[0], *self.inputs[1],
-                      self.inputs.size() > 2 ? self.inputs[2].get() : nullptr);
-    };
-  }
+  impl->saved = std::move(pre);
+  impl->backward = [f](TensorImpl& self) {
+    using Jet = ceres::Jet<float, 1>;
+    float* g = self.grad.data();
+    const float* p = self.saved.data();
+    for (Index i = 0; i < self.grad.size(); ++i) g[i] *= f(Jet(p[i], 0)).v[0];
+    linear_backward(self.grad, *self.inputs[0], *self.inputs[1],
+                    self.inputs.size() > 2 ? self.inputs[2].get() : nullptr);
+  };
   return result;
 }
 

@@ -51,6 +51,12 @@ float Tensor::item() const {
   return t.value(0, 0);
 }
 
+void Tensor::set_requires_grad(bool on) {
+  TensorImpl& t = checked();
+  if (!t.is_leaf()) throw std::logic_error("Tensor::set_requires_grad: only leaves can change it, this tensor is an op's output");
+  t.requires_grad = on;
+}
+
 Tensor Tensor::detach() const { return Tensor(checked().value, false); }
 
 void Tensor::reset_grad() { checked().grad.resize(0, 0); }

@@ -59,6 +59,10 @@ class Tensor {
   // leaf grads, then frees the graph and every non-leaf grad.
   void backward();
 
+  // Leaves only (else std::logic_error): whether later ops record gradients flowing into this
+  // tensor. Freezing a network's parameters while another loss backpropagates through it skips
+  // the weight-gradient GEMMs whose results would be discarded anyway.
+  void set_requires_grad(bool on);
   // A new leaf holding a copy of the value, outside any graph.
   Tensor detach() const;
   // Drops this handle's grad (leaf or not); the next accumulation starts from zero again.
