@@ -209,7 +209,11 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   check_tensors_match(file, spec);
   // The initial values are overwritten below; the generator only satisfies the constructor.
   core::Rng unused(0);
-  model.network = std::make_shared<Network>(std::move(spec), unused);
+  try {
+    model.network = std::make_shared<Network>(std::move(spec), unused);
+  } catch (const std::invalid_argument& e) {  // e.g. a block name the module tree cannot hold
+    fail(std::string("metadata malformed: 'network': ") + e.what());
+  }
   load_parameters(file, *model.network);
   return model;
 }

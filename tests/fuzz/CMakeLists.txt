@@ -14,7 +14,9 @@ endif()
 get_target_property(json_includes nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
 set(include_flags -I${PROJECT_SOURCE_DIR})
 foreach(dir ${json_includes})
-  list(APPEND include_flags -I${dir})
+  if(NOT dir STREQUAL "/usr/include")  # a system dir given as -I breaks libstdc++'s include_next
+    list(APPEND include_flags -I${dir})
+  endif()
 endforeach()
 
 set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_safetensors)
@@ -45,3 +47,40 @@ add_test(NAME fuzz_safetensors
                  -dict=${CMAKE_CURRENT_SOURCE_DIR}/safetensors.dict
                  -artifact_prefix=${artifacts}/ ${work_corpus} ${corpus})
 set_tests_properties(fuzz_safetensors PROPERTIES TIMEOUT 300)
+
+# The whole model loader (container + nets::model_from_tensor_file + a forward pass): core/, the
+# two nets/ files and Eigen, compiled again with clang. envs/env_config.cpp is left out (see the
+# link shim in fuzz_model_file.cpp).
+file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
+set(model_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_model_file)
+set(model_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model_file.cpp ${core_sources}
+                  ${PROJECT_SOURCE_DIR}/nets/network.cpp ${PROJECT_SOURCE_DIR}/nets/model_file.cpp)
+get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(ceres_includes Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
+set(model_include_flags ${include_flags})
+foreach(dir ${eigen_includes} ${ceres_includes})
+  if(NOT dir MATCHES "^\\$<" AND NOT dir STREQUAL "/usr/include")  # no genexes, no system dir
+    list(APPEND model_include_flags -I${dir})
+  endif()
+endforeach()
+file(GLOB model_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.h ${PROJECT_SOURCE_DIR}/nets/network.h
+     ${PROJECT_SOURCE_DIR}/nets/model_file.h ${PROJECT_SOURCE_DIR}/envs/*.h)
+add_custom_command(
+  OUTPUT ${model_fuzzer}
+  COMMAND ${SDNAV_CLANGXX} -std=c++20 -g -O1 -fno-omit-frame-pointer -DEIGEN_DONT_PARALLELIZE
+          -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          ${model_include_flags} ${model_sources} -o ${model_fuzzer}
+  DEPENDS ${model_sources} ${model_headers}
+  COMMENT "Building libFuzzer target fuzz_model_file with ${SDNAV_CLANGXX}"
+  VERBATIM)
+add_custom_target(fuzz_model_file ALL DEPENDS ${model_fuzzer})
+
+set(model_work_corpus ${CMAKE_CURRENT_BINARY_DIR}/model_corpus)
+file(MAKE_DIRECTORY ${model_work_corpus})
+add_test(NAME fuzz_model_file_replay COMMAND ${model_fuzzer} -runs=0 ${corpus})
+add_test(NAME fuzz_model_file
+         COMMAND ${model_fuzzer} -max_total_time=${SDNAV_FUZZ_SECONDS} -max_len=8192 -timeout=10
+                 -rss_limit_mb=2048 -print_final_stats=1
+                 -dict=${CMAKE_CURRENT_SOURCE_DIR}/safetensors.dict
+                 -artifact_prefix=${artifacts}/model- ${model_work_corpus} ${corpus})
+set_tests_properties(fuzz_model_file PROPERTIES TIMEOUT 300)

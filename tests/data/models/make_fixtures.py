@@ -84,6 +84,25 @@ def tiny_actor():
     return container(tensors, metadata)
 
 
+def tiny_model(kind, checksum):
+    """A 2-unit MLP actor or critic: small seeds let the fuzzer reach the model checks quickly;
+    without a checksum, mutated weights get past the container too."""
+    inputs = [["obs", 19]] if kind == "mlp_actor" else [["obs", 19], ["action", 3]]
+    refs = [{"from": name} for name, _ in inputs]
+    width = sum(w for _, w in inputs)
+    out, act = (3, "tanh") if kind == "mlp_actor" else (1, "identity")
+    network = {"kind": kind, "inputs": inputs, "output": "net", "blocks": [
+        {"name": "net", "inputs": refs, "sizes": [width, 2, out], "hidden_activation": "relu",
+         "output_activation": act}]}
+    tensors = mlp_block(random.Random(5), "net", [width, 2, out])
+    metadata = {"format": "sdnav-model", "format_version": "1",
+                "network": json.dumps(network, separators=(",", ":")),
+                "observation_layout": '{"internal":[0,3],"ranges":[3,15],"target":[15,19]}',
+                "action_scale": "{}", "env": "{}", "algorithm": "none", "seed": "5", "episodes": "0",
+                "source_revision": "fixture"}
+    return container(tensors, metadata, checksum=checksum)
+
+
 def broken_files():
     """One file per reader rule, named after it: the fuzzer starts next to every error path."""
     ok_entry = '"w":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}'
@@ -129,6 +148,8 @@ def main():
     (CORPUS / "valid_actor").write_bytes(actor)
     (CORPUS / "valid_empty").write_bytes(container([], {}))
     (CORPUS / "valid_scalar_and_zero").write_bytes(container([("s", [], [3.5]), ("z", [0, 4], [])], {"a": "b"}))
+    (CORPUS / "valid_model_mlp_tiny").write_bytes(tiny_model("mlp_actor", checksum=False))
+    (CORPUS / "valid_model_critic_tiny").write_bytes(tiny_model("critic", checksum=True))
     for name, data in broken_files().items():
         (CORPUS / name).write_bytes(data)
     print("wrote", HERE)
