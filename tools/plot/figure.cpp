@@ -1,12 +1,10 @@
 #include "tools/plot/figure.h"
 
 #include <cmath>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
-#include <system_error>
-#include <unistd.h>
 
+#include "tools/plot/atomic_write.h"
 #include "tools/plot/legend.h"
 #include "tools/plot/palette.h"
 #include "tools/plot/scene_marks.h"
@@ -135,29 +133,7 @@ void write_png(const cv::Mat& image, const std::filesystem::path& path) {
   if (image.empty() || !cv::imencode(".png", image, bytes, params)) {
     throw std::runtime_error("write_png: cannot encode the image for " + path.string());
   }
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  // A hidden name in the same folder, so the rename stays on one file system.
-  std::string tmp_name = ".";
-  tmp_name += path.filename().string();
-  tmp_name += ".tmp.";
-  tmp_name += std::to_string(::getpid());
-  const std::filesystem::path tmp = dir / tmp_name;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("write_png: cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("write_png: cannot rename the temporary file onto " + path.string());
-  }
+  write_file_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 void save_png(const Panel& panel, const std::filesystem::path& path, const RenderOptions& o) {

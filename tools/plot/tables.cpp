@@ -3,11 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
-#include <system_error>
-#include <unistd.h>
 
+#include "tools/plot/atomic_write.h"
 #include "tools/plot/palette.h"
 
 namespace sdnav::tools::plot {
@@ -204,28 +202,7 @@ std::string csv_metric_columns(const ComparisonTable& t) {
 }
 
 void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string tmp_name = ".";
-  tmp_name += path.filename().string();
-  tmp_name += ".tmp.";
-  tmp_name += std::to_string(::getpid());
-  const std::filesystem::path tmp = dir / tmp_name;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("write_text_atomically: cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("write_text_atomically: cannot rename the temporary file onto " + path.string());
-  }
+  write_file_atomically(path, text);
 }
 
 }  // namespace sdnav::tools::plot
