@@ -73,7 +73,13 @@ add_custom_command(
   DEPENDS ${model_sources} ${model_headers}
   COMMENT "Building libFuzzer target fuzz_model_file with ${SDNAV_CLANGXX}"
   VERBATIM)
-add_custom_target(fuzz_model_file ALL DEPENDS ${model_fuzzer})
+# Not part of ALL: it recompiles all of core/ with sanitizers (minutes on 2 cores), and a
+# clang-only compile error in core/ should fail this test, not everyone's build. The first
+# test builds it (a CTest fixture); `cmake --build . --target fuzz_model_file` does it by hand.
+add_custom_target(fuzz_model_file DEPENDS ${model_fuzzer})
+add_test(NAME fuzz_model_file_build
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target fuzz_model_file)
+set_tests_properties(fuzz_model_file_build PROPERTIES FIXTURES_SETUP fuzz_model_file_binary TIMEOUT 1200)
 
 set(model_work_corpus ${CMAKE_CURRENT_BINARY_DIR}/model_corpus)
 file(MAKE_DIRECTORY ${model_work_corpus})
@@ -84,3 +90,4 @@ add_test(NAME fuzz_model_file
                  -dict=${CMAKE_CURRENT_SOURCE_DIR}/safetensors.dict
                  -artifact_prefix=${artifacts}/model- ${model_work_corpus} ${corpus})
 set_tests_properties(fuzz_model_file PROPERTIES TIMEOUT 300)
+set_tests_properties(fuzz_model_file_replay fuzz_model_file PROPERTIES FIXTURES_REQUIRED fuzz_model_file_binary)
