@@ -173,6 +173,8 @@ def main(argv=None):
     parser.add_argument("--output", help="CSV of actions to write (needs --input)")
     parser.add_argument("--quiet", action="store_true", help="do not print the metadata and tensor table")
     args = parser.parse_args(argv)
+    if args.output and not args.input:
+        parser.error("--output needs --input")
     try:
         metadata, tensors, table = read_safetensors(args.model)
         if not args.quiet:
