@@ -4,15 +4,20 @@
     /usr/bin/python3 tests/bench/compare_update.py --sdnav build/tools/sdnav \
         --libtorch /tmp/libtorch-bench/libtorch_update_bench --hidden 64 --updates 1000
 
-Each engine runs twice, with N and 2N timed updates (same warm-up); the difference of the child
-processes' CPU time (user + sys, getrusage) divided by N is the CPU time of one update, free of
-start-up, imports and warm-up. CPU time, not wall time, because the machine may be shared: wall
-time grows with other people's load, CPU time much less. Repeats keep the minimum. The wall-clock
-numbers the engines print themselves are reported next to it.
+CPU time, not wall time, because the machine may be shared: wall time grows with other people's
+load, CPU time much less. Each engine's CPU time of the timed loop alone is taken as directly as
+it allows:
+- sdnav prints it (cpu_us_per_update, thread CPU time around the timed loop);
+- the PyTorch anchor runs unchanged in this interpreter's child with time.perf_counter replaced by
+  time.thread_time (its single compute thread's CPU time);
+- the LibTorch binary runs twice, with N and 2N timed updates; the difference of the child's CPU
+  time (getrusage, user + sys) over N removes start-up and warm-up.
+Repeats keep the median. The wall-clock numbers the engines print themselves are reported too.
 """
 import argparse
 import os
 import resource
+import statistics
 import subprocess
 import sys
 
@@ -27,19 +32,41 @@ def child_cpu_seconds():
 def run(cmd):
     before = child_cpu_seconds()
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    cpu = child_cpu_seconds() - before
-    wall = float(out.strip().splitlines()[-1].split()[-1])
-    return cpu, wall
+    return child_cpu_seconds() - before, out
 
 
-def measure(make_cmd, updates, repeats):
-    best_cpu, best_wall = float("inf"), float("inf")
-    for _ in range(repeats):
-        cpu_short, wall_short = run(make_cmd(updates))
-        cpu_long, wall_long = run(make_cmd(2 * updates))
-        best_cpu = min(best_cpu, (cpu_long - cpu_short) / updates * 1e6)
-        best_wall = min(best_wall, wall_short, wall_long)
-    return best_cpu, best_wall
+def last_value(out, key):
+    values = [float(line.split()[-1]) for line in out.splitlines() if line.split() and line.split()[0] == key]
+    return values[-1]
+
+
+PYTORCH_WITH_CPU_CLOCK = (
+    "import runpy, sys, time; time.perf_counter = time.thread_time; "
+    "sys.argv = sys.argv[1:]; runpy.run_path(sys.argv[0], run_name='__main__')")
+
+
+def measure_pytorch(script, h, b, n):
+    _, out = run(["/usr/bin/python3", "-c", PYTORCH_WITH_CPU_CLOCK, script, "--hidden", str(h), "--batch", str(b),
+                  "--updates", str(n)])
+    return last_value(out, "torch_update_us_per_update"), None
+
+
+def measure_libtorch(binary, h, b, n):
+    cpu_short, out_short = run([binary, str(n), str(b), str(h), "1"])
+    cpu_long, _ = run([binary, str(2 * n), str(b), str(h), "1"])
+    return (cpu_long - cpu_short) / n * 1e6, last_value(out_short, "libtorch_update_us_per_update")
+
+
+def measure_sdnav(binary, h, b, n):
+    _, out = run([binary, "bench", "update", "--hidden", str(h), "--batch", str(b), "--updates", str(n)])
+    return last_value(out, "cpu_us_per_update"), last_value(out, "us_per_update")
+
+
+def median_of(repeats, measure):
+    runs = [measure() for _ in range(repeats)]
+    cpu = statistics.median(r[0] for r in runs)
+    walls = [r[1] for r in runs if r[1] is not None]
+    return cpu, (statistics.median(walls) if walls else float("nan"))
 
 
 def main():
@@ -50,20 +77,17 @@ def main():
     ap.add_argument("--hidden", type=int, default=64)
     ap.add_argument("--batch", type=int, default=128)
     ap.add_argument("--updates", type=int, default=1000)
-    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
     h, b = args.hidden, args.batch
-    engines = [
-        ("pytorch", lambda n: ["/usr/bin/python3", os.path.join(args.anchors, "torch_update_bench.py"),
-                               "--hidden", str(h), "--batch", str(b), "--updates", str(n)]),
-        ("libtorch", lambda n: [args.libtorch, str(n), str(b), str(h), "1"]),
-    ]
+    script = os.path.join(args.anchors, "torch_update_bench.py")
+    n, r = args.updates, args.repeats
+    results = {
+        "pytorch": median_of(r, lambda: measure_pytorch(script, h, b, n)),
+        "libtorch": median_of(r, lambda: measure_libtorch(args.libtorch, h, b, n)),
+    }
     for path in args.sdnav.split(","):
-        engines.append((path, lambda n, path=path: [path, "bench", "update", "--hidden", str(h), "--batch", str(b),
-                                                    "--updates", str(n)]))
-    results = {}
-    for name, make_cmd in engines:
-        results[name] = measure(make_cmd, args.updates, args.repeats)
+        results[path] = median_of(r, lambda path=path: measure_sdnav(path, h, b, n))
     libtorch_cpu = results["libtorch"][0]
     pytorch_cpu = results["pytorch"][0]
     print(f"hidden={h} batch={b} updates={args.updates} repeats={args.repeats} load={os.getloadavg()[0]:.1f}")
