@@ -383,6 +383,22 @@ TEST(Figure, ScaledChartKeepsItsLayout) {
   EXPECT_NEAR(two.area.height, 2 * one.area.height, 4);
 }
 
+TEST(Figure, SmallChartsGetFewerTicksSoLabelsDoNotTouch) {
+  LineChart chart;
+  chart.axes.x.label = "Episode";
+  chart.series.push_back({"td3", "", {1, 2000}, {-1200.5, 150.25}, {}, {}, false});
+  chart.legend = false;
+  cv::Mat img = blank(180, 120);
+  Canvas canvas(img, 1.0);
+  const Axes axes = draw_line_chart(canvas, {0, 0, 180, 120}, chart);
+  int widest = 0;
+  for (double v : axes.x_ticks.values) widest = std::max(widest, canvas.text_size(format_tick(v, axes.x_ticks.decimals), TextRole::kTick).width);
+  EXPECT_GE(axes.x_ticks.step * axes.pixels_per_x(), widest);
+  EXPECT_GE(axes.y_ticks.step * axes.pixels_per_y(), canvas.text_size("0", TextRole::kTick).height);
+  EXPECT_LE(axes.x_ticks.lo, 1);
+  EXPECT_GE(axes.x_ticks.hi, 2000);
+}
+
 TEST(Figure, PanelGridDrawsEveryPanelAndOneSharedLegend) {
   const PanelGrid grid = four_panels();
   const cv::Mat img = render(grid);

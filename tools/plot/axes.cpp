@@ -96,12 +96,10 @@ void Axes::set_area(cv::Rect2d plot_area) {
   sy_ = area.height / (y_ticks.hi - y_ticks.lo);
 }
 
-Axes layout_axes(const Canvas& c, cv::Rect region, const AxesSpec& spec, Extent x, Extent y) {
-  Axes axes;
-  axes.x_categories = spec.x_categories;
-  axes.x_ticks = spec.x_categories.empty() ? ticks_for(spec.x, x) : categorical_ticks(spec.x_categories.size());
-  axes.y_ticks = ticks_for(spec.y, y);
+namespace {
 
+// The plot area left inside `region` once the margins for these ticks' labels are taken.
+cv::Rect2d plot_area(const Canvas& c, cv::Rect region, const AxesSpec& spec, const Axes& axes) {
   const double pad = c.pxd(kPad);
   const double gap = c.pxd(kTextGap);
   const double tick = c.pxd(kTickLength);
@@ -115,13 +113,44 @@ Axes layout_axes(const Canvas& c, cv::Rect region, const AxesSpec& spec, Extent 
   double top = pad + tick_h / 2.0;  // the top y tick label is centred on the spine's end
   if (!spec.title.empty()) top = pad + c.text_size(spec.title, TextRole::kTitle).height + 2 * gap;
   // The last x tick label is centred on the right spine: leave half of it.
-  double right = pad + (xl.empty() ? 0.0 : c.text_size(xl.back(), TextRole::kTick).width / 2.0);
+  const double right = pad + (xl.empty() ? 0.0 : c.text_size(xl.back(), TextRole::kTick).width / 2.0);
+  return {region.x + left, region.y + top, region.width - left - right, region.height - top - bottom};
+}
 
-  cv::Rect2d area(region.x + left, region.y + top, region.width - left - right,
-                  region.height - top - bottom);
-  if (area.width < 10 || area.height < 10) {
-    throw std::runtime_error("layout_axes: the chart is too small for its labels (" +
-                             std::to_string(region.width) + "x" + std::to_string(region.height) + " px)");
+// Whether neighbouring tick labels would touch: x labels need their width plus a gap, y labels
+// one and a half text heights.
+bool x_crowded(const Canvas& c, const Axes& axes, cv::Rect2d area) {
+  const double room = area.width / std::max<std::size_t>(1, axes.x_ticks.values.size());
+  return axes.x_categories.empty() && room < widest(c, x_labels(axes), TextRole::kTick) + c.pxd(3 * kTextGap);
+}
+
+bool y_crowded(const Canvas& c, const Axes& axes, cv::Rect2d area) {
+  const double room = area.height / std::max<std::size_t>(1, axes.y_ticks.values.size());
+  return room < 1.5 * c.text_size("0", TextRole::kTick).height;
+}
+
+}  // namespace
+
+Axes layout_axes(const Canvas& c, cv::Rect region, const AxesSpec& spec, Extent x, Extent y) {
+  Axes axes;
+  axes.x_categories = spec.x_categories;
+  AxisSpec xs = spec.x;
+  AxisSpec ys = spec.y;
+  cv::Rect2d area;
+  // Fewer ticks until their labels fit (a small panel, wide labels such as "-1200").
+  for (;;) {
+    axes.x_ticks = spec.x_categories.empty() ? ticks_for(xs, x) : categorical_ticks(spec.x_categories.size());
+    axes.y_ticks = ticks_for(ys, y);
+    area = plot_area(c, region, spec, axes);
+    if (area.width < 10 || area.height < 10) {
+      throw std::runtime_error("layout_axes: the chart is too small for its labels (" +
+                               std::to_string(region.width) + "x" + std::to_string(region.height) + " px)");
+    }
+    const bool fewer_x = x_crowded(c, axes, area) && xs.target_ticks > 1;
+    const bool fewer_y = y_crowded(c, axes, area) && ys.target_ticks > 1;
+    if (!fewer_x && !fewer_y) break;
+    if (fewer_x) --xs.target_ticks;
+    if (fewer_y) --ys.target_ticks;
   }
   if (spec.equal_aspect) area = equalize_aspect(area, axes.x_ticks, axes.y_ticks);
   axes.set_area(area);
