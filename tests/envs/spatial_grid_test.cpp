@@ -26,9 +26,11 @@ TEST(SpatialGrid, QueryFindsEveryObstacleWithinReachOfBruteForce) {
       grid.query(x, y, r, found);
       std::sort(found.begin(), found.end());
       EXPECT_EQ(std::adjacent_find(found.begin(), found.end()), found.end()) << "duplicates";
-      for (int i = 0; i < int(obstacles.size()); ++i)
-        if (obstacles[i].horizontal_clearance(x, y) <= r)
+      for (int i = 0; i < int(obstacles.size()); ++i) {
+        if (obstacles[i].horizontal_clearance(x, y) <= r) {
           ASSERT_TRUE(std::binary_search(found.begin(), found.end(), i)) << "missed obstacle " << i;
+        }
+      }
     }
   }
 }
