@@ -3,6 +3,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -289,7 +290,8 @@ class SafetensorsFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("sdnav_safetensors_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           // pid: other build trees may run the same test at the same time.
+           ("sdnav_safetensors_test_" + std::to_string(::getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
