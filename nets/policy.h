@@ -1,0 +1,42 @@
+// A policy maps what the UAV observes to an action: a trained actor from a model file, or one of
+// the non-learning controllers (straight, apf) that use the same observations. Evaluation, `act`,
+// sweeps, figures and reproduction take any of them, so a baseline stands wherever a model does.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "envs/env_config.h"
+#include "envs/observation.h"
+
+namespace sdnav::nets {
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  // Deterministic: the same observation sequence since reset() gives the same actions.
+  virtual envs::Action act(const envs::Observation& observation) = 0;
+  // Called at the start of every mission (for controllers that keep state between steps).
+  virtual void reset() {}
+  // The series key used for colours and table rows: sddpg, ddpg, td3, straight, apf, ...
+  virtual std::string series() const = 0;
+  // What a results file records about where the policy came from (model path and metadata, or
+  // the controller's settings).
+  virtual nlohmann::json describe() const = 0;
+};
+
+// A model file's actor (nets/model_file.h); throws core::FormatError naming what is wrong.
+std::unique_ptr<Policy> load_model_policy(const std::string& path);
+
+// "straight" or "apf" with their settings from data/configs/baselines.json (or built-in defaults)
+// for the world `env` (the controllers need its scales to read the normalised observation).
+// Defined with the controllers (nets/baselines.h).
+std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env);
+
+// --model FILE or --policy NAME, exactly one of them, as every command that runs a policy takes.
+std::unique_ptr<Policy> make_policy(const std::string& model_path, const std::string& policy_name,
+                                    const envs::EnvConfig& env);
+
+}  // namespace sdnav::nets
