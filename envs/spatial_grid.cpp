@@ -26,20 +26,18 @@ void SpatialGrid::build(const std::vector<Obstacle>& obstacles, double size_x, d
   for (size_t i = 0; i < obstacles.size(); ++i) items_[fill[cell_of[i]]++] = static_cast<int>(i);
 }
 
-void SpatialGrid::query(double x, double y, double radius, std::vector<int>& out) const {
-  out.clear();
-  if (items_.empty()) return;
+void SpatialGrid::cell_range(double x, double y, double radius, int& x0, int& x1, int& y0, int& y1) const {
   // A centre farther than radius + the largest footprint cannot matter.
   const double reach = radius + max_footprint_;
-  const int x0 = std::clamp(static_cast<int>(std::floor((x - reach) * inv_cell_)), 0, nx_ - 1);
-  const int x1 = std::clamp(static_cast<int>(std::floor((x + reach) * inv_cell_)), 0, nx_ - 1);
-  const int y0 = std::clamp(static_cast<int>(std::floor((y - reach) * inv_cell_)), 0, ny_ - 1);
-  const int y1 = std::clamp(static_cast<int>(std::floor((y + reach) * inv_cell_)), 0, ny_ - 1);
-  for (int cy = y0; cy <= y1; ++cy) {
-    const int row = cy * nx_;
-    for (int c = row + x0; c <= row + x1; ++c)
-      out.insert(out.end(), items_.begin() + cell_start_[c], items_.begin() + cell_start_[c + 1]);
-  }
+  x0 = std::clamp(static_cast<int>(std::floor((x - reach) * inv_cell_)), 0, nx_ - 1);
+  x1 = std::clamp(static_cast<int>(std::floor((x + reach) * inv_cell_)), 0, nx_ - 1);
+  y0 = std::clamp(static_cast<int>(std::floor((y - reach) * inv_cell_)), 0, ny_ - 1);
+  y1 = std::clamp(static_cast<int>(std::floor((y + reach) * inv_cell_)), 0, ny_ - 1);
+}
+
+void SpatialGrid::query(double x, double y, double radius, std::vector<int>& out) const {
+  out.clear();
+  for_each_near(x, y, radius, [&](int i) { out.push_back(i); });
 }
 
 }  // namespace sdnav::envs

@@ -18,9 +18,21 @@ class SpatialGrid {
   // vertical line through (x, y) (a superset; callers test exactly). `out` is cleared first.
   void query(double x, double y, double radius, std::vector<int>& out) const;
 
+  // Calls f(index) for the same obstacles as query(), without collecting them (the hot path).
+  template <class F>
+  void for_each_near(double x, double y, double radius, F&& f) const {
+    if (items_.empty()) return;
+    int x0, x1, y0, y1;
+    cell_range(x, y, radius, x0, x1, y0, y1);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int i = cell_start_[cy * nx_ + x0]; i < cell_start_[cy * nx_ + x1 + 1]; ++i) f(items_[i]);
+  }
+
   double max_footprint_radius() const { return max_footprint_; }
 
  private:
+  void cell_range(double x, double y, double radius, int& x0, int& x1, int& y0, int& y1) const;
+
   double cell_ = 1, inv_cell_ = 1;
   int nx_ = 0, ny_ = 0;
   double max_footprint_ = 0;

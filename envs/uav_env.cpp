@@ -180,13 +180,12 @@ double UavEnv::first_contact(Vec3 from, Vec3 dir, double length) const {
   }
   if (auto t = ray_exit_rectangle(scene_.size_x, scene_.size_y, from, dir, length)) hit = std::min(hit, *t);
   const double half = 0.5 * length;
-  grid_.query(from.x + half * dir.x, from.y + half * dir.y, half, nearby_);
   const double lowest = std::min(from.z, from.z + length * dir.z);
   const auto& obstacles = this->obstacles();
-  for (int i : nearby_) {
-    if (obstacles[i].height < lowest) continue;  // the whole move passes above it
+  grid_.for_each_near(from.x + half * dir.x, from.y + half * dir.y, half, [&](int i) {
+    if (obstacles[i].height < lowest) return;  // the whole move passes above it
     if (auto t = ray_hit(obstacles[i], from, dir, std::min(hit, length))) hit = std::min(hit, *t);
-  }
+  });
   return hit;
 }
 
@@ -203,16 +202,15 @@ std::array<double, kRangeFinderCount> UavEnv::read_ranges() const {
   const Vec3 p = uav_.position;
   const bool near_wall = std::min({p.x, p.y, scene_.size_x - p.x, scene_.size_y - p.y}) < range;
   if (config_.sense_boundary && near_wall) cast_fan_to_walls(scene_.size_x, scene_.size_y, p, fan, ranges);
-  grid_.query(p.x, p.y, range, nearby_);
   const auto& obstacles = this->obstacles();
-  for (int k : nearby_) {
+  grid_.for_each_near(p.x, p.y, range, [&](int k) {
     const Obstacle& o = obstacles[k];
     // Horizontal rays see only obstacles that reach the UAV's altitude, and only within range.
     const double reach = range + o.footprint_radius();
     const double dx = o.x - p.x, dy = o.y - p.y;
-    if (o.height < p.z || dx * dx + dy * dy > reach * reach) continue;
+    if (o.height < p.z || dx * dx + dy * dy > reach * reach) return;
     cast_fan(o, p, fan, ranges);
-  }
+  });
   return ranges;
 }
 

@@ -107,7 +107,6 @@ class UavEnv {
   Rng rng_;
   Scene scene_;
   SpatialGrid grid_;
-  mutable std::vector<int> nearby_;  // scratch for grid queries, kept to avoid allocation per step
   size_t active_set_ = 0;
   UavState uav_;
   int step_ = 0;

@@ -3,6 +3,7 @@
 // rate, since how often resets happen depends on the policy; both rates are printed.
 // The last line is `steps_per_second <float>`.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,13 @@
 
 namespace sdnav::cli {
 namespace {
+
+// CPU seconds of this thread: on a shared machine this shows what the wall clock loses to others.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 struct EnvBenchOptions {
   std::string env = "ENV-I";
@@ -33,6 +41,7 @@ void run_bench_env(const EnvBenchOptions& o) {
     ++episodes;
   };
   const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
   timed_reset();
   for (long i = 0; i < o.steps; ++i) {
     const envs::Action a{float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1))};
@@ -41,10 +50,12 @@ void run_bench_env(const EnvBenchOptions& o) {
     if (r.terminated || r.truncated) timed_reset();
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
+  const double cpu_total = thread_cpu_seconds() - cpu_start;
   const double step_seconds = total - reset_seconds;
   std::printf("env %s steps %ld episodes %ld mean_reward %.4f\n", o.env.c_str(), o.steps, episodes,
               checksum / double(o.steps));
   std::printf("total_seconds %.4f reset_seconds %.4f step_seconds %.4f\n", total, reset_seconds, step_seconds);
+  std::printf("cpu_seconds %.4f (%.0f%% of wall time)\n", cpu_total, 100.0 * cpu_total / total);
   std::printf("resets_per_second %.1f\n", double(episodes) / reset_seconds);
   std::printf("steps_per_second %.1f\n", double(o.steps) / step_seconds);
 }
