@@ -152,6 +152,11 @@ void run_update_bench(const UpdateBenchOptions& options) {
   for (int i = 0; i < options.updates; ++i) update();
   const std::chrono::duration<double, std::micro> elapsed = std::chrono::steady_clock::now() - start;
   const double cpu_us = (thread_cpu_seconds() - cpu_start) * 1e6;
+  // Bit-level fingerprint of the trained actor: equal across runs of one build (determinism),
+  // different between the portable and the -march=native build (FMA / vector width).
+  double checksum = 0.0;
+  for (const Tensor& p : actor.parameters()) checksum += p.value().cast<double>().sum();
+  std::printf("actor_parameter_sum %.17g\n", checksum);
   std::printf("config engine=sdnav-core batch=%d hidden=%d updates=%d warmup=%d\n", options.batch, options.hidden,
               options.updates, options.warmup);
   // Wall time last, as the anchors measure it; CPU time is the fairer number on a shared machine.
