@@ -1,0 +1,91 @@
+// Two non-learning controllers that see exactly what the agents see (issue 7), so that the
+// difficulty of the world is visible beside the learned policies:
+//
+//   straight  climb to the cruise altitude, turn toward the goal, fly at cruise speed, brake to a
+//             stop above the goal and descend onto it. Reads only s_u and s_g.
+//   apf       the same flight envelope, but the horizontal direction comes from an artificial
+//             potential field: attraction to the goal, repulsion from short range-finder readings,
+//             and a tangential escape term (side kept with hysteresis) against the local minimum
+//             in front of an obstacle that lies between the UAV and the goal.
+//
+// The UAV does not observe its altitude, only the goal's vertical offset. Both controllers bound
+// it from the start/goal altitude band and calibrate it exactly when the autopilot's ceiling hold
+// shows (a commanded climb observed as climb rate 0 means the UAV is at the ceiling).
+//
+// Every gain is a named setting; data/configs/baselines.json holds the tuned values, which are also
+// the built-in defaults below (a test checks that they agree). docs/results.md gives the tuning
+// seeds and the numbers.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "envs/env_config.h"
+#include "envs/observation.h"
+#include "nets/policy.h"
+
+namespace sdnav::nets {
+
+// The flight envelope both controllers share: cruise altitude, speeds, the stop above the goal.
+struct FlightSettings {
+  double cruise_below_ceiling = 0.0;  // m: cruise altitude = ceiling - this (0: the ceiling hold)
+  double climb_speed = 0.0;           // m/step horizontal speed while still below cruise altitude
+  double cruise_speed = 50.0;         // m/step (the world's max_speed caps it)
+  double turn_angle_deg = 90.0;       // desired direction farther off than this: fly at turn_speed
+  double turn_speed = 5.0;            // m/step
+  double braking_margin = 0.8;        // fraction of the world's max deceleration used to plan the stop
+  double descent_radius = 20.0;       // m: descend to the goal's altitude once horizontally this close
+  double vertical_braking_margin = 0.8;  // the same for the climb rate
+};
+
+struct StraightSettings : FlightSettings {};
+
+struct ApfSettings : FlightSettings {
+  ApfSettings() { cruise_speed = 30.0; }  // tuned: slower than straight, so it can turn in time
+  double attraction_gain = 1.0;       // weight of the unit vector toward the goal
+  double influence_distance = 50.0;   // m: readings shorter than this repel
+  double repulsion_gain = 0.25;       // repulsion of ray i: gain * (influence / range_i - 1)
+  double tangential_gain = 1.0;       // escape term along the obstacle, times the repulsion's size
+  int release_steps = 3;              // steps without repulsion before the escape side is forgotten
+  double goal_relief_distance = 50.0; // m: repulsion scaled by min(1, goal distance / this)
+  double slow_distance = 120.0;       // m: clearance along the chosen direction below which it slows
+  double stop_distance = 20.0;        // m: clearance at which it flies at min_speed
+  double min_speed = 5.0;             // m/step
+};
+
+struct BaselineSettings {
+  StraightSettings straight;
+  ApfSettings apf;
+
+  nlohmann::json to_json() const;
+  // {"straight": {...}, "apf": {...}}; keys absent keep the built-in default; an unknown key, a
+  // wrong type or an out-of-range value throws naming it.
+  static BaselineSettings from_json(const nlohmann::json& j);
+  void validate() const;
+};
+
+// Reads a baselines.json (data/configs/baselines.json is the tuned one).
+BaselineSettings read_baseline_settings(const std::string& path);
+
+// A normalised observation in metres and radians, using the world's scales.
+struct Perception {
+  double speed = 0;         // m/step
+  double heading = 0;       // rad
+  double climb = 0;         // m/step
+  std::array<double, envs::kRangeFinderCount> ranges{};  // m
+  double goal_distance = 0; // m, horizontal
+  double goal_dz = 0;       // m, goal altitude - own altitude
+  double goal_bearing = 0;  // rad, relative to the heading, positive to the left
+};
+Perception perceive(const envs::Observation& observation, const envs::EnvConfig& env);
+
+std::unique_ptr<Policy> make_straight_policy(const StraightSettings& settings, const envs::EnvConfig& env);
+std::unique_ptr<Policy> make_apf_policy(const ApfSettings& settings, const envs::EnvConfig& env);
+// "straight" or "apf" with the given settings; an unknown name throws naming it.
+std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env,
+                                             const BaselineSettings& settings);
+
+}  // namespace sdnav::nets
