@@ -1,0 +1,256 @@
+// Missions x scenes with a deterministic policy, and result.json.
+#include "tools/eval/missions.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "envs/atomic_file.h"
+#include "envs/rng.h"
+#include "envs/scene_generator.h"
+#include "envs/scene_io.h"
+#include "envs/spatial_grid.h"
+#include "envs/trajectory.h"
+
+namespace sdnav::tools {
+namespace {
+
+// Seeds derived by hashing (seed, stream, index): independent streams for scenes and missions.
+std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
+  SplitMix64 mix(seed ^ (stream * 0x9E3779B97F4A7C15ULL) ^ (index * 0xBF58476D1CE4E5B9ULL));
+  mix.next();
+  return mix.next();
+}
+
+constexpr std::uint64_t kSceneStream = 1, kTaskStream = 2, kRefreshStream = 3;
+
+std::string mission_dir(const std::string& root, int scene, int mission) {
+  char name[64];
+  std::snprintf(name, sizeof name, "scene_%02d/mission_%03d", scene, mission);
+  return (std::filesystem::path(root) / name).string();
+}
+
+// A new start and goal in the obstacle field of `field` (a static scene: one obstacle set).
+envs::Scene with_new_task(const envs::Scene& field, const envs::EnvConfig& env, envs::Rng& rng) {
+  envs::Scene s = field;
+  envs::SpatialGrid grid;
+  const auto& obstacles = s.obstacle_sets.at(0).obstacles;
+  grid.build(obstacles, s.size_x, s.size_y, env.grid_period);
+  const envs::Task task = envs::sample_task(env, obstacles, grid, rng);
+  s.start = task.start;
+  s.goal = task.goal;
+  s.start_heading = task.start_heading;
+  return s;
+}
+
+MissionRow fly(nets::Policy& policy, envs::UavEnv& world, const envs::Scene& task, envs::EpisodeRecorder& recorder) {
+  policy.reset();
+  envs::ResetResult start = world.reset(task);
+  recorder.start(start);
+  envs::Observation observation = start.observation;
+  MissionRow row;
+  row.straight_distance = envs::norm(task.goal - task.start);
+  for (;;) {
+    envs::StepResult r = world.step(policy.act(observation));
+    recorder.record(r);
+    observation = r.observation;
+    if (r.terminated || r.truncated) {
+      row.outcome = r.info.outcome;
+      row.steps = r.info.step;
+      row.final_distance = r.info.distance_to_goal;
+      break;
+    }
+  }
+  row.path_length = recorder.path_length();
+  row.total_reward = recorder.total_reward();
+  return row;
+}
+
+envs::Outcome required_outcome(const std::string& text) {
+  const envs::Outcome o = envs::outcome_from_string(text);
+  if (o == envs::Outcome::none) throw std::runtime_error("mission outcome must be success|collision|stray, not none");
+  return o;
+}
+
+}  // namespace
+
+void EvalProtocol::validate() const {
+  if (scenes < 1) throw std::runtime_error("eval scenes must be >= 1, got " + std::to_string(scenes));
+  if (missions < 1) throw std::runtime_error("eval missions per scene must be >= 1, got " + std::to_string(missions));
+}
+
+EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const EvalProtocol& protocol,
+                        const MissionProgress& progress) {
+  protocol.validate();
+  env.validate();
+  EvalResult result;
+  result.series = policy.series();
+  result.policy = policy.describe();
+  result.env = env;
+  result.protocol = protocol;
+  envs::UavEnv world(env, protocol.seed);
+  envs::EpisodeRecorder recorder;
+  const int total = protocol.scenes * protocol.missions;
+  for (int s = 0; s < protocol.scenes; ++s) {
+    envs::Rng scene_rng(derive_seed(protocol.seed, kSceneStream, s));
+    const envs::Scene field = envs::generate_scene(env, scene_rng);
+    for (int m = 0; m < protocol.missions; ++m) {
+      const std::uint64_t id = static_cast<std::uint64_t>(s) * 1000003ULL + m;
+      envs::Rng task_rng(derive_seed(protocol.seed, kTaskStream, id));
+      const envs::Scene task = with_new_task(field, env, task_rng);
+      // A dynamic scene's refreshes come from the env's RNG: seed it per mission too.
+      world.set_rng_state(envs::Rng(derive_seed(protocol.seed, kRefreshStream, id)).state());
+      MissionRow row = fly(policy, world, task, recorder);
+      row.scene = s;
+      row.mission = m;
+      const bool keep = protocol.trajectory_limit < 0 || static_cast<int>(result.rows.size()) < protocol.trajectory_limit;
+      if (!protocol.trajectories_dir.empty() && keep) {
+        const std::string dir = mission_dir(protocol.trajectories_dir, s, m);
+        std::filesystem::create_directories(dir);
+        envs::write_scene_json(dir + "/scene.json", world.scene());
+        envs::write_trajectory_csv(dir + "/trajectory.csv", recorder.rows());
+      }
+      result.rows.push_back(row);
+      if (progress) progress(static_cast<int>(result.rows.size()), total);
+    }
+  }
+  result.summary = summarize_missions(result.rows);
+  return result;
+}
+
+EvalSummary summarize_missions(const std::vector<MissionRow>& rows) {
+  if (rows.empty()) throw std::runtime_error("cannot summarise an evaluation with 0 missions");
+  EvalSummary out;
+  out.missions = static_cast<int>(rows.size());
+  std::int64_t success = 0, collision = 0, stray = 0;
+  std::vector<double> paths, success_straight, straight;
+  for (const MissionRow& r : rows) {
+    straight.push_back(r.straight_distance);
+    switch (r.outcome) {
+      case envs::Outcome::success:
+        ++success;
+        paths.push_back(r.path_length);
+        success_straight.push_back(r.straight_distance);
+        break;
+      case envs::Outcome::collision: ++collision; break;
+      default: ++stray; break;
+    }
+  }
+  const auto n = static_cast<std::int64_t>(rows.size());
+  out.success = proportion(success, n);
+  out.collision = proportion(collision, n);
+  out.stray = proportion(stray, n);
+  out.mean_straight_distance = mean(straight);
+  if (!paths.empty()) {
+    out.mean_path_length = mean(paths);
+    out.mean_straight_distance_success = mean(success_straight);
+    if (paths.size() >= 2) out.path_length_ci = bootstrap_interval(paths, [](std::span<const double> x) { return mean(x); });
+  }
+  return out;
+}
+
+// ---- JSON ----
+
+namespace {
+
+nlohmann::json proportion_json(const Proportion& p) {
+  return {{"count", p.successes}, {"missions", p.trials}, {"rate", p.rate}, {"ci95", {p.ci.lo, p.ci.hi}}};
+}
+
+Proportion proportion_from_json(const nlohmann::json& j) {
+  Proportion p;
+  p.successes = j.at("count").get<std::int64_t>();
+  p.trials = j.at("missions").get<std::int64_t>();
+  p.rate = j.at("rate").get<double>();
+  p.ci = {j.at("ci95").at(0).get<double>(), j.at("ci95").at(1).get<double>()};
+  return p;
+}
+
+// JSON has no NaN: a missing value is null.
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+nlohmann::json row_json(const MissionRow& r) {
+  return {{"scene", r.scene},
+          {"mission", r.mission},
+          {"outcome", std::string(envs::to_string(r.outcome))},
+          {"steps", r.steps},
+          {"path_length", r.path_length},
+          {"straight_distance", r.straight_distance},
+          {"final_distance", r.final_distance},
+          {"total_reward", r.total_reward}};
+}
+
+MissionRow row_from_json(const nlohmann::json& j) {
+  MissionRow r;
+  r.scene = j.at("scene").get<int>();
+  r.mission = j.at("mission").get<int>();
+  r.outcome = required_outcome(j.at("outcome").get<std::string>());
+  r.steps = j.at("steps").get<int>();
+  r.path_length = j.at("path_length").get<double>();
+  r.straight_distance = j.at("straight_distance").get<double>();
+  r.final_distance = j.at("final_distance").get<double>();
+  r.total_reward = j.at("total_reward").get<double>();
+  return r;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const EvalSummary& s) {
+  nlohmann::json j = {{"missions", s.missions},
+                      {"success", proportion_json(s.success)},
+                      {"collision", proportion_json(s.collision)},
+                      {"stray", proportion_json(s.stray)},
+                      {"mean_path_length", number_or_null(s.mean_path_length)},
+                      {"path_length_ci95", nullptr},
+                      {"mean_straight_distance_success", number_or_null(s.mean_straight_distance_success)},
+                      {"mean_straight_distance", s.mean_straight_distance}};
+  if (s.path_length_ci) j["path_length_ci95"] = {s.path_length_ci->lo, s.path_length_ci->hi};
+  return j;
+}
+
+nlohmann::json to_json(const EvalResult& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const MissionRow& row : r.rows) rows.push_back(row_json(row));
+  return {{"series", r.series},
+          {"policy", r.policy},
+          {"env_name", r.env_name},
+          {"env", r.env.to_json()},
+          {"protocol", {{"scenes", r.protocol.scenes}, {"missions_per_scene", r.protocol.missions}, {"seed", r.protocol.seed}}},
+          {"summary", to_json(r.summary)},
+          {"missions", rows}};
+}
+
+EvalResult eval_result_from_json(const nlohmann::json& j) {
+  try {
+    EvalResult r;
+    r.series = j.at("series").get<std::string>();
+    r.policy = j.at("policy");
+    r.env_name = j.value("env_name", std::string());
+    r.env = envs::EnvConfig::from_json(j.at("env"));
+    const auto& p = j.at("protocol");
+    r.protocol.scenes = p.at("scenes").get<int>();
+    r.protocol.missions = p.at("missions_per_scene").get<int>();
+    r.protocol.seed = p.at("seed").get<std::uint64_t>();
+    for (const auto& row : j.at("missions")) r.rows.push_back(row_from_json(row));
+    // The summary is recomputed from the rows, so the file's numbers and its rows cannot disagree.
+    r.summary = summarize_missions(r.rows);
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("eval result JSON: ") + e.what());
+  }
+}
+
+void write_eval_json(const std::string& path, const EvalResult& result) {
+  envs::write_file_atomically(path, to_json(result).dump(1) + "\n");
+}
+
+EvalResult read_eval_json(const std::string& path) {
+  try {
+    return eval_result_from_json(nlohmann::json::parse(envs::read_text_file(path)));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace sdnav::tools

@@ -1,0 +1,84 @@
+// The paper's evaluation protocol (§IV-B): `missions` navigation tasks in each of `scenes` random
+// scenes, flown by a deterministic policy. A scene is one obstacle field drawn from the world's
+// config; each mission of that scene draws a new start and goal in it (same rules as training:
+// envs::sample_task). Outcomes give success / collision / stray rates with Wilson 95 % intervals;
+// successful missions give the mean path length beside the mean straight-line start-goal distance.
+//
+// Every draw is seeded from (protocol seed, scene, mission) alone, so one mission's result does not
+// depend on which missions ran before it, and two policies are evaluated on exactly the same tasks.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "envs/env_config.h"
+#include "envs/uav_env.h"
+#include "nets/policy.h"
+#include "tools/eval/stats.h"
+
+namespace sdnav::tools {
+
+struct EvalProtocol {
+  int scenes = 10;             // random obstacle fields
+  int missions = 100;          // start/goal tasks per scene
+  std::uint64_t seed = 1000;   // evaluation seed (keep it apart from training seeds)
+  std::string trajectories_dir;  // non-empty: DIR/scene_SS/mission_MMM/{scene.json,trajectory.csv}
+  int trajectory_limit = -1;     // write files for the first N missions only (-1: every mission)
+  void validate() const;       // throws naming a non-positive count
+};
+
+struct MissionRow {
+  int scene = 0;
+  int mission = 0;
+  envs::Outcome outcome = envs::Outcome::none;
+  int steps = 0;
+  double path_length = 0;        // m, 3-D, as flown
+  double straight_distance = 0;  // m, 3-D start-goal distance
+  double final_distance = 0;     // m, to the goal when the mission ended
+  double total_reward = 0;
+};
+
+struct EvalSummary {
+  int missions = 0;
+  Proportion success, collision, stray;  // Wilson 95 %
+  // Successful missions only; NaN when none succeeded.
+  double mean_path_length = std::numeric_limits<double>::quiet_NaN();
+  std::optional<Interval> path_length_ci;  // percentile bootstrap of the mean (>= 2 successes)
+  double mean_straight_distance_success = std::numeric_limits<double>::quiet_NaN();
+  double mean_straight_distance = 0;     // over all missions
+};
+
+struct EvalResult {
+  std::string series;       // palette key of the policy
+  nlohmann::json policy;    // Policy::describe()
+  std::string env_name;     // preset name or "" (informational)
+  envs::EnvConfig env;      // the world as evaluated (overrides applied)
+  EvalProtocol protocol;
+  std::vector<MissionRow> rows;
+  EvalSummary summary;
+};
+
+// Called after each mission with (missions done, missions total).
+using MissionProgress = std::function<void(int, int)>;
+
+EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const EvalProtocol& protocol,
+                        const MissionProgress& progress = {});
+
+// Summary of any set of rows (also used to re-summarise a JSON file's rows).
+EvalSummary summarize_missions(const std::vector<MissionRow>& rows);
+
+// result.json: {"series", "policy", "env_name", "env", "protocol", "summary", "missions": [rows]}.
+nlohmann::json to_json(const EvalResult& result);
+nlohmann::json to_json(const EvalSummary& summary);
+// Throws naming a missing or malformed key.
+EvalResult eval_result_from_json(const nlohmann::json& j);
+void write_eval_json(const std::string& path, const EvalResult& result);  // atomic
+EvalResult read_eval_json(const std::string& path);
+
+}  // namespace sdnav::tools
