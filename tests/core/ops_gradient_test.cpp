@@ -1,6 +1,8 @@
 // Every op's backward against central differences (tests/core/gradcheck.h), broadcasting included.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include "core/autograd.h"
 #include "core/loss.h"
 #include "core/ops.h"
 #include "gradcheck.h"
@@ -18,6 +20,21 @@ Matrix away_from_zero(Index rows, Index cols, Rng& rng) {
   for (Index i = 0; i < m.size(); i += 2) m.data()[i] = -m.data()[i];
   return m;
 }
+
+// y = 2x with a backward that forgets the factor 2: the checker must notice.
+Tensor doubled_with_wrong_backward(const Tensor& x) {
+  return detail::make_result(x.value() * 2.0f, {&x}, [](detail::TensorImpl& self) {
+    detail::accumulate_grad(*self.inputs[0], self.grad);
+  });
+}
+
+void check_wrong_backward() {
+  Rng rng(0);
+  expect_gradients_match([](const Inputs& in) { return doubled_with_wrong_backward(in[0]); },
+                         {random_matrix(1, 1, rng)});  // one element: exactly one reported failure
+}
+
+TEST(GradCheck, CatchesAWrongBackward) { EXPECT_NONFATAL_FAILURE(check_wrong_backward(), "input 0"); }
 
 TEST(OpGradients, Matmul) {
   Rng rng(1);
