@@ -1,0 +1,191 @@
+// sdnav reproduce: train the three algorithms over seeds (parallel `sdnav train` processes),
+// evaluate every model and baseline in ENV-I..IV, run the sweeps, draw every figure and table, and
+// write DIR/README.md. Re-running skips finished work: a finished training run (all its episodes
+// in episodes.csv and a model file) and an existing result file; an interrupted run resumes
+// (`sdnav train --resume`). Result files are written atomically, so one that exists is complete.
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tools/cli/commands.h"
+#include "tools/eval/job_pool.h"
+#include "tools/eval/paper_outputs.h"
+#include "tools/eval/run_layout.h"
+
+namespace sdnav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Budget {
+  std::string name;
+  int seeds, episodes, checkpoint_every;
+  int scenes, missions;  // per evaluation
+  std::vector<double> density, area, refresh;
+};
+
+Budget budget_named(const std::string& name) {
+  // quick: about 10 minutes on 2 cores (docs/evaluation.md has the measurement behind it).
+  if (name == "tiny") return {"tiny", 2, 3, 0, 1, 2, {0.2, 0.8}, {1, 2}, {10, 50}};
+  if (name == "quick") return {"quick", 2, 200, 50, 4, 10, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
+  if (name == "paper")
+    return {"paper", 10, 2000, 100, 10, 100, tools::default_sweep_values(tools::SweepKind::density),
+            tools::default_sweep_values(tools::SweepKind::area), tools::default_sweep_values(tools::SweepKind::refresh)};
+  throw std::runtime_error("budget must be tiny|quick|paper, got '" + name + "'");
+}
+
+struct ReproduceArgs {
+  std::string budget = "quick";
+  std::string out;
+  int jobs = 0;
+  bool quiet = false;
+};
+
+int csv_rows(const fs::path& csv) {
+  std::ifstream in(csv);
+  int n = -1;  // the header
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) ++n;
+  return std::max(0, n);
+}
+
+bool training_finished(const fs::path& dir, int episodes) {
+  return fs::exists(dir / "model.safetensors") && csv_rows(dir / "episodes.csv") >= episodes;
+}
+
+std::vector<tools::Job> training_jobs(const std::string& self, const fs::path& root, const Budget& b) {
+  std::vector<tools::Job> jobs;
+  for (int seed = 0; seed < b.seeds; ++seed)
+    for (const auto& algo : tools::kLearnedAlgorithms) {
+      const fs::path dir = tools::run_dir(root, algo, seed);
+      if (training_finished(dir, b.episodes)) continue;
+      jobs.push_back({"train " + tools::run_name(algo, seed),
+                      {self, "train", "--algo", algo, "--env", "ENV-I", "--seed", std::to_string(seed), "--episodes",
+                       std::to_string(b.episodes), "--checkpoint-every", std::to_string(b.checkpoint_every), "--out",
+                       dir.string(), "--resume", "--quiet"},
+                      root / "logs" / ("train_" + tools::run_name(algo, seed) + ".log")});
+    }
+  return jobs;
+}
+
+struct Evaluee {
+  std::string name;                 // sddpg_seed0, straight, ...
+  std::vector<std::string> source;  // --model FILE or --policy NAME
+  bool keeps_trajectories;          // seed 0 and the baselines draw the map figures
+};
+
+std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
+  std::vector<Evaluee> out;
+  for (int seed = 0; seed < b.seeds; ++seed)
+    for (const auto& algo : tools::kLearnedAlgorithms)
+      out.push_back({tools::run_name(algo, seed), {"--model", (tools::run_dir(root, algo, seed) / "model.safetensors").string()},
+                     seed == 0});
+  for (const auto& p : tools::kBaselines) out.push_back({p, {"--policy", p}, true});
+  return out;
+}
+
+std::string joined(const std::vector<double>& xs) {
+  std::string s;
+  for (double x : xs) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    s += (s.empty() ? "" : ",") + std::string(buf);
+  }
+  return s;
+}
+
+const std::vector<double>& sweep_values(const Budget& b, tools::SweepKind k) {
+  return k == tools::SweepKind::density ? b.density : k == tools::SweepKind::area ? b.area : b.refresh;
+}
+
+std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root, const Budget& b) {
+  std::vector<tools::Job> jobs;
+  const std::vector<std::string> protocol = {"--scenes", std::to_string(b.scenes), "--missions", std::to_string(b.missions),
+                                             "--seed", "1000", "--quiet"};
+  for (const Evaluee& e : evaluees(root, b)) {
+    for (const auto& env : tools::kEnvironments) {
+      const fs::path out = tools::eval_path(root, env, e.name);
+      if (fs::exists(out)) continue;
+      std::vector<std::string> argv = {self, "eval", "--env", env, "--out", out.string()};
+      argv.insert(argv.end(), e.source.begin(), e.source.end());
+      argv.insert(argv.end(), protocol.begin(), protocol.end());
+      if (e.keeps_trajectories) {
+        for (const std::string& a : {std::string("--trajectories"), tools::trajectory_dir(root, env, e.name).string(),
+                                     std::string("--trajectory-limit"), std::string("1")})
+          argv.push_back(a);
+      }
+      jobs.push_back({"eval " + e.name + " " + env, argv, root / "logs" / ("eval_" + e.name + "_" + env + ".log")});
+    }
+    for (tools::SweepKind k : tools::kSweeps) {
+      const fs::path out = tools::sweep_path(root, k, e.name);
+      if (fs::exists(out)) continue;
+      fs::create_directories(out.parent_path());
+      std::vector<std::string> argv = {self, "eval", "--env", "ENV-I", "--sweep", std::string(tools::to_string(k)),
+                                       "--values", joined(sweep_values(b, k)), "--out", out.string()};
+      argv.insert(argv.end(), e.source.begin(), e.source.end());
+      argv.insert(argv.end(), protocol.begin(), protocol.end());
+      const std::string label = std::string(tools::to_string(k)) + "_" + e.name;
+      jobs.push_back({"sweep " + label, argv, root / "logs" / ("sweep_" + label + ".log")});
+    }
+  }
+  return jobs;
+}
+
+void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::string& phase, bool quiet) {
+  if (jobs.empty()) {
+    if (!quiet) std::fprintf(stderr, "%-10s nothing left to do\n", phase.c_str());
+    return;
+  }
+  for (const auto& j : jobs)
+    for (size_t i = 0; i + 1 < j.argv.size(); ++i)
+      if (j.argv[i] == "--out" && j.argv[0].size()) fs::create_directories(fs::path(j.argv[i + 1]).parent_path());
+  const tools::PoolReport r = tools::run_jobs(jobs, parallel, phase, !quiet);
+  if (!r.failed.empty()) {
+    std::string what = phase + ": " + std::to_string(r.failed.size()) + " job(s) failed:";
+    for (const auto& f : r.failed) what += " " + f + ";";
+    throw std::runtime_error(what);
+  }
+}
+
+std::string preamble(const Budget& b, const fs::path& root) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "# Reproduction (budget: %s)\n\n"
+                "`sdnav reproduce --budget %s --out %s`: SDDPG-NAV, DDPG and TD3 trained in ENV-I, %d seeds x %d episodes; "
+                "each model and the straight/apf baselines evaluated with %d scenes x %d missions (seed 1000); "
+                "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I. Learned algorithms pool the missions of their seeds; "
+                "intervals are Wilson 95 %% (rates) and bootstrap 95 %% (path length, IQM). See docs/evaluation.md.\n\n",
+                b.name.c_str(), b.name.c_str(), root.string().c_str(), b.seeds, b.episodes, b.scenes, b.missions,
+                joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str());
+  return buf;
+}
+
+void run(const ReproduceArgs& a) {
+  const Budget b = budget_named(a.budget);
+  const fs::path root = a.out;
+  fs::create_directories(root / "logs");
+  const int parallel = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const std::string self = tools::self_executable();
+  run_phase(training_jobs(self, root, b), parallel, "train", a.quiet);
+  run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);
+  const auto entries = tools::write_paper_outputs(root, root);
+  tools::write_index(root, entries, preamble(b, root));
+  std::printf("%s\n", (root / "README.md").string().c_str());
+}
+
+}  // namespace
+
+void add_reproduce_command(CLI::App& app) {
+  auto a = std::make_shared<ReproduceArgs>();
+  CLI::App* cmd = app.add_subcommand("reproduce", "Train, evaluate, sweep and draw everything into one folder with an index");
+  cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (~10 min on 2 cores) | paper (2000 episodes x 10 seeds)")
+      ->check(CLI::IsMember({"tiny", "quick", "paper"}));
+  cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
+  cmd->add_option("--jobs", a->jobs, "parallel processes (default: the number of cores)");
+  cmd->add_flag("--quiet", a->quiet, "no progress display");
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace sdnav::cli

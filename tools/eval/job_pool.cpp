@@ -1,0 +1,101 @@
+// fork/exec job pool with a progress line.
+#include "tools/eval/job_pool.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+namespace sdnav::tools {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+pid_t spawn(const Job& job) {
+  std::filesystem::create_directories(job.log.parent_path());
+  const int fd = ::open(job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open job log " + job.log.string());
+  std::vector<char*> argv;
+  for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed for job " + job.label);
+  if (pid == 0) {  // child: only async-signal-safe calls until exec
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(fd);
+  return pid;
+}
+
+void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel) {
+  std::string eta = "?";
+  if (done > 0) {
+    // Jobs of one phase cost about the same: the mean finished job's time, spread over the slots.
+    const double per_job = elapsed * std::min(parallel, done + running) / done;
+    const double remaining = per_job * (left + running * 0.5) / std::max(1, parallel);
+    eta = std::to_string(static_cast<long>(remaining + 0.5)) + " s";
+  }
+  std::fprintf(stderr, "\r%-10s done %3d  running %2d  left %3d  elapsed %5.0f s  ETA %-8s", phase.c_str(), done, running,
+               left, elapsed, eta.c_str());
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+std::string self_executable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot resolve /proc/self/exe: " + ec.message());
+  return p.string();
+}
+
+PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress) {
+  if (parallel < 1) throw std::runtime_error("parallel jobs must be >= 1, got " + std::to_string(parallel));
+  PoolReport report;
+  std::map<pid_t, size_t> running;
+  size_t next = 0;
+  const auto start = Clock::now();
+  auto last_print = start - std::chrono::seconds(10);
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      running[spawn(jobs[next])] = next;
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running.count(pid)) {
+      const Job& job = jobs[running.at(pid)];
+      running.erase(pid);
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      if (code == 0)
+        ++report.succeeded;
+      else
+        report.failed.push_back(job.label + " (exit " + std::to_string(code) + ", log " + job.log.string() + ")");
+      continue;
+    }
+    const auto now = Clock::now();
+    if (show_progress && now - last_print > std::chrono::seconds(1)) {
+      const int done = report.succeeded + static_cast<int>(report.failed.size());
+      print_progress(phase, done, static_cast<int>(running.size()), static_cast<int>(jobs.size() - next),
+                     std::chrono::duration<double>(now - start).count(), parallel);
+      last_print = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (show_progress) {
+    print_progress(phase, static_cast<int>(jobs.size()), 0, 0, std::chrono::duration<double>(Clock::now() - start).count(),
+                   parallel);
+    std::fprintf(stderr, "\n");
+  }
+  return report;
+}
+
+}  // namespace sdnav::tools

@@ -1,0 +1,29 @@
+// Child processes of the sdnav binary run at most `parallel` at a time, with a progress line
+// (done / running / left, ETA) on stderr. Parallelism lives here, across processes, never inside
+// a numeric computation (docs/architecture.md, Determinism).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sdnav::tools {
+
+struct Job {
+  std::string label;              // shown when it fails
+  std::vector<std::string> argv;  // argv[0] is the program path
+  std::filesystem::path log;      // stdout and stderr of the child
+};
+
+struct PoolReport {
+  int succeeded = 0;
+  std::vector<std::string> failed;  // "label (exit N, log PATH)"
+};
+
+// Runs every job; a failed job does not stop the others. `phase` names the progress line.
+PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress);
+
+// The running program's own path (/proc/self/exe), to spawn sdnav sub-commands.
+std::string self_executable();
+
+}  // namespace sdnav::tools

@@ -1,0 +1,310 @@
+// The paper's figures and tables from a reproduce folder.
+#include "tools/eval/paper_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "envs/scene_io.h"
+#include "tools/eval/run_layout.h"
+#include "tools/plot/palette.h"
+
+namespace sdnav::tools {
+
+namespace fs = std::filesystem;
+
+plot::MetricPoint metric_point(const EvalSummary& s) {
+  plot::MetricPoint p;
+  p.success = s.success;
+  p.collision = s.collision;
+  p.stray = s.stray;
+  p.path_length = s.mean_path_length;
+  p.path_length_ci = s.path_length_ci;
+  return p;
+}
+
+plot::SceneView scene_view(const envs::Scene& scene, size_t obstacle_set) {
+  plot::SceneView v;
+  v.size_x = scene.size_x;
+  v.size_y = scene.size_y;
+  v.ceiling = scene.ceiling;
+  v.start = plot::Point3{scene.start.x, scene.start.y, scene.start.z};
+  v.goal = plot::Point3{scene.goal.x, scene.goal.y, scene.goal.z};
+  for (const envs::Obstacle& o : scene.obstacle_sets.at(obstacle_set).obstacles)
+    v.obstacles.push_back({o.shape == envs::Shape::box ? plot::ObstacleShape::kBox : plot::ObstacleShape::kCircle, o.x,
+                           o.y, o.size, o.height, o.yaw});
+  return v;
+}
+
+plot::PathView path_view(const std::string& series, const std::vector<envs::TrajectoryRow>& rows, size_t up_to_row) {
+  plot::PathView p;
+  p.series = series;
+  const size_t end = std::min(up_to_row + 1, rows.size());
+  for (size_t i = 0; i < end; ++i) p.points.push_back({rows[i].uav.position.x, rows[i].uav.position.y, rows[i].uav.position.z});
+  const bool finished = end == rows.size() && !rows.empty() && rows.back().event != envs::Outcome::none;
+  p.outcome = finished ? std::string(envs::to_string(rows.back().event)) : "";
+  return p;
+}
+
+namespace {
+
+struct Flight {
+  std::string series;
+  envs::Scene scene;
+  std::vector<envs::TrajectoryRow> rows;
+};
+
+// The first mission of the first scene, as every policy flew the same task there.
+std::optional<Flight> load_flight(const fs::path& root, const std::string& env, const std::string& name) {
+  const fs::path dir = trajectory_dir(root, env, name) / "scene_00" / "mission_000";
+  if (!fs::exists(dir / "scene.json") || !fs::exists(dir / "trajectory.csv")) return std::nullopt;
+  return Flight{series_of(name), envs::read_scene_json((dir / "scene.json").string()),
+                envs::read_trajectory_csv((dir / "trajectory.csv").string())};
+}
+
+std::vector<std::string> flight_names(bool learned_only) {
+  std::vector<std::string> names;
+  for (const auto& a : kLearnedAlgorithms) names.push_back(run_name(a, 0));
+  if (!learned_only) names.insert(names.end(), kBaselines.begin(), kBaselines.end());
+  return names;
+}
+
+std::vector<Flight> load_flights(const fs::path& root, const std::string& env, bool learned_only) {
+  std::vector<Flight> out;
+  for (const auto& n : flight_names(learned_only))
+    if (auto f = load_flight(root, env, n)) out.push_back(std::move(*f));
+  return out;
+}
+
+plot::TopView top_view(const std::string& title, const std::vector<Flight>& flights) {
+  plot::TopView v;
+  v.title = title;
+  v.scene = scene_view(flights.front().scene);
+  for (const Flight& f : flights) v.paths.push_back(path_view(f.series, f.rows, f.rows.size()));
+  return v;
+}
+
+IndexEntry skipped(const std::string& caption, const std::string& why) { return {caption, "", why}; }
+
+IndexEntry fig5(const fs::path& root, const fs::path& out, const OutputOptions& o) {
+  const std::string caption = "Fig. 5: training convergence (episode reward, mean +/- std over seeds)";
+  const auto curves = load_training_curves(root);
+  std::vector<plot::SeedCurves> algos;
+  std::vector<std::string> keys;
+  for (const auto& [k, runs] : curves) keys.push_back(k);
+  for (const auto& k : ordered_series(keys)) {
+    std::vector<std::vector<double>> runs;
+    for (const auto& r : curves.at(k))
+      if (!r.empty()) runs.push_back(r);
+    if (!runs.empty()) algos.push_back({k, runs});
+  }
+  if (algos.empty()) return skipped(caption, "no runs/<algo>/seed_*/episodes.csv");
+  const int window = std::max(1, o.smoothing_window);
+  plot::save_png(plot::convergence_chart("Fig. 5: training convergence", algos, window), out / "figures/fig5_convergence.png",
+                 o.render);
+  return {caption, "figures/fig5_convergence.png", "smoothed by a " + std::to_string(window) + "-episode moving average"};
+}
+
+IndexEntry fig6(const fs::path& root, const fs::path& out, const OutputOptions& o) {
+  const std::string caption = "Fig. 6: the three algorithms in one ENV-I task (top view, projected 3-D view)";
+  const auto flights = load_flights(root, "ENV-I", true);
+  if (flights.empty()) return skipped(caption, "no ENV-I trajectories of seed 0");
+  plot::PanelGrid g{"Fig. 6: trajectories in one ENV-I task", 1, 2, {}, true};
+  g.panels.push_back(top_view("(a) top view", flights));
+  plot::ObliqueView v;
+  v.title = "(b) projected 3-D view";
+  v.scene = scene_view(flights.front().scene);
+  for (const Flight& f : flights) v.paths.push_back(path_view(f.series, f.rows, f.rows.size()));
+  g.panels.push_back(v);
+  plot::save_png(g, out / "figures/fig6_trajectories.png", o.render);
+  return {caption, "figures/fig6_trajectories.png", "scene 0, mission 0 of the ENV-I evaluation, seed-0 models"};
+}
+
+IndexEntry fig8(const fs::path& root, const fs::path& out, const OutputOptions& o) {
+  const std::string caption = "Fig. 8: flights in ENV-I..IV (every policy, one task per world)";
+  plot::PanelGrid g{"Fig. 8: trajectories in ENV-I..IV", 2, 2, {}, true};
+  for (const auto& env : kEnvironments) {
+    const auto flights = load_flights(root, env, false);
+    if (!flights.empty()) g.panels.push_back(top_view(env, flights));
+  }
+  if (g.panels.empty()) return skipped(caption, "no trajectories");
+  plot::save_png(g, out / "figures/fig8_environments.png", o.render);
+  return {caption, "figures/fig8_environments.png", "scene 0, mission 0 of each world's evaluation"};
+}
+
+IndexEntry fig11(const fs::path& root, const fs::path& out, const OutputOptions& o) {
+  const std::string caption = "Fig. 11: a flight in a dynamic scene (ENV-IV), four moments";
+  const auto flights = load_flights(root, "ENV-IV", false);
+  if (flights.empty()) return skipped(caption, "no ENV-IV trajectories");
+  const Flight& f = flights.front();
+  plot::PanelGrid g{"Fig. 11: dynamic scene (" + plot::series_style(f.series).display_name + ")", 2, 2, {}, true};
+  const size_t last = f.rows.size() - 1;
+  for (int k = 0; k < 4; ++k) {
+    const size_t row = static_cast<size_t>(std::lround(k * static_cast<double>(last) / 3.0));
+    const int step = f.rows[row].step;
+    size_t set = 0;
+    for (size_t i = 0; i < f.scene.obstacle_sets.size(); ++i)
+      if (f.scene.obstacle_sets[i].from_step <= step) set = i;
+    plot::TopView v;
+    v.title = "t = " + std::to_string(step) + " steps";
+    v.scene = scene_view(f.scene, set);
+    v.paths.push_back(path_view(f.series, f.rows, row));
+    g.panels.push_back(v);
+  }
+  plot::save_png(g, out / "figures/fig11_dynamic.png", o.render);
+  return {caption, "figures/fig11_dynamic.png", "obstacles in force at each moment; path flown so far"};
+}
+
+// One pooled point per series and block; only series present in every block.
+std::vector<plot::AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks) {
+  std::vector<std::string> keys;
+  for (const auto& [k, _] : blocks.front()) {
+    bool everywhere = true;
+    for (const auto& b : blocks) everywhere = everywhere && b.count(k);
+    if (everywhere) keys.push_back(k);
+  }
+  std::vector<plot::AlgorithmMetrics> out;
+  for (const auto& k : ordered_series(keys)) {
+    plot::AlgorithmMetrics a{k, {}};
+    for (const auto& b : blocks) a.points.push_back(metric_point(pooled_summary(b.at(k))));
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+IndexEntry fig7(const fs::path& root, const fs::path& out, const OutputOptions& o) {
+  const std::string caption = "Fig. 7: success, collision, stray rate and path length in the training world (ENV-I)";
+  const auto results = load_env_results(root, "ENV-I");
+  if (results.empty()) return skipped(caption, "no eval/ENV-I/*.json");
+  plot::save_png(plot::metric_bars("Fig. 7: metrics in the training world", {"ENV-I"}, metrics_over({results})),
+                 out / "figures/fig7_metrics.png", o.render);
+  return {caption, "figures/fig7_metrics.png", "learned algorithms pool the missions of all seeds; Wilson 95 % intervals"};
+}
+
+void write_table(const fs::path& out, const std::string& stem, const std::string& md, const std::string& csv) {
+  plot::write_text_atomically(out / ("tables/" + stem + ".md"), md);
+  plot::write_text_atomically(out / ("tables/" + stem + ".csv"), csv);
+}
+
+std::vector<IndexEntry> table3(const fs::path& root, const fs::path& out) {
+  const std::string caption = "Table III: the four worlds";
+  std::vector<std::string> labels;
+  std::vector<std::map<std::string, std::vector<EvalResult>>> blocks;
+  for (const auto& env : kEnvironments) {
+    auto r = load_env_results(root, env);
+    if (!r.empty()) labels.push_back(env), blocks.push_back(std::move(r));
+  }
+  if (blocks.empty()) return {skipped(caption, "no eval/ENV-*/*.json")};
+  const plot::ComparisonTable t = plot::metric_table("Environment", labels, metrics_over(blocks));
+  write_table(out, "table3", plot::markdown_metric_rows(t), plot::csv_metric_rows(t));
+  return {{caption + " (Markdown)", "tables/table3.md", ""}, {caption + " (CSV)", "tables/table3.csv", ""}};
+}
+
+std::string number_label(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// The blocks of a sweep, one per x value, series present at every x.
+std::vector<std::map<std::string, std::vector<EvalResult>>> sweep_blocks(const fs::path& root, SweepKind kind,
+                                                                         std::vector<double>& xs) {
+  const auto sweep = load_sweep(root, kind);
+  xs.clear();
+  for (const auto& [series, points] : sweep)
+    for (const auto& [x, _] : points)
+      if (std::find(xs.begin(), xs.end(), x) == xs.end()) xs.push_back(x);
+  std::sort(xs.begin(), xs.end());
+  std::vector<std::map<std::string, std::vector<EvalResult>>> blocks(xs.size());
+  for (const auto& [series, points] : sweep)
+    for (const auto& [x, results] : points)
+      blocks[std::find(xs.begin(), xs.end(), x) - xs.begin()][series] = results;
+  return blocks;
+}
+
+IndexEntry sweep_figure(const fs::path& root, const fs::path& out, const OutputOptions& o, SweepKind kind,
+                        const std::string& figure, const std::string& stem) {
+  const std::string caption = figure + ": four metrics vs " + sweep_axis_label(kind);
+  std::vector<double> xs;
+  const auto blocks = sweep_blocks(root, kind, xs);
+  if (blocks.empty()) return skipped(caption, "no sweeps/" + std::string(to_string(kind)) + "/*.json");
+  const std::string file = "figures/" + stem + ".png";
+  plot::save_png(plot::metric_lines(figure + ": generalisation to " + std::string(to_string(kind)), sweep_axis_label(kind), xs,
+                                    metrics_over(blocks)),
+                 out / file, o.render);
+  return {caption, file, "base world ENV-I; bands are Wilson 95 % intervals"};
+}
+
+std::vector<IndexEntry> table4(const fs::path& root, const fs::path& out) {
+  const std::string caption = "Table IV: dynamic scenes (refresh interval x_f)";
+  std::vector<double> xs;
+  const auto blocks = sweep_blocks(root, SweepKind::refresh, xs);
+  if (blocks.empty()) return {skipped(caption, "no sweeps/refresh/*.json")};
+  std::vector<std::string> labels;
+  for (double x : xs) labels.push_back(number_label(x));
+  const plot::ComparisonTable t = plot::metric_table("Refresh interval", labels, metrics_over(blocks));
+  write_table(out, "table4", plot::markdown_metric_columns(t), plot::csv_metric_columns(t));
+  return {{caption + " (Markdown)", "tables/table4.md", ""}, {caption + " (CSV)", "tables/table4.csv", ""}};
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+std::string seed_table_markdown(const fs::path& root) {
+  std::string md =
+      "| Environment | Algorithm | Seeds | Success rate mean +/- std (%) | IQM (%) | IQM 95 % CI (bootstrap) |\n"
+      "| --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& env : kEnvironments) {
+    const auto results = load_env_results(root, env);
+    for (const auto& algo : kLearnedAlgorithms) {
+      if (!results.count(algo)) continue;
+      std::vector<double> rates;
+      for (const auto& r : results.at(algo)) rates.push_back(r.summary.success.rate);
+      const SeedSummary s = summarize_seeds(rates);
+      md += "| " + env + " | " + plot::series_style(algo).display_name + " | " + std::to_string(s.n) + " | " +
+            fmt("%.1f +/- %.1f", 100 * s.mean, 100 * s.std) + " | " + fmt("%.1f", 100 * s.iqm) + " | " +
+            fmt("[%.1f, %.1f]", 100 * s.iqm_ci.lo, 100 * s.iqm_ci.hi) + " |\n";
+    }
+  }
+  return md;
+}
+
+std::vector<IndexEntry> write_paper_outputs(const fs::path& root, const fs::path& out, const OutputOptions& o) {
+  fs::create_directories(out / "figures");
+  fs::create_directories(out / "tables");
+  std::vector<IndexEntry> e;
+  e.push_back(fig5(root, out, o));
+  e.push_back(fig6(root, out, o));
+  e.push_back(fig7(root, out, o));
+  e.push_back(fig8(root, out, o));
+  e.push_back(sweep_figure(root, out, o, SweepKind::density, "Fig. 9", "fig9_density"));
+  e.push_back(sweep_figure(root, out, o, SweepKind::area, "Fig. 10", "fig10_area"));
+  e.push_back(fig11(root, out, o));
+  for (auto& t : table3(root, out)) e.push_back(t);
+  for (auto& t : table4(root, out)) e.push_back(t);
+  plot::write_text_atomically(out / "tables/seeds.md", seed_table_markdown(root));
+  e.push_back({"Success rate across training seeds (mean +/- std, IQM with bootstrap 95 % CI)", "tables/seeds.md", ""});
+  return e;
+}
+
+void write_index(const fs::path& out, const std::vector<IndexEntry>& entries, const std::string& preamble) {
+  std::string md = preamble;
+  for (const IndexEntry& e : entries) {
+    if (e.file.empty()) {
+      md += "- " + e.caption + ": not drawn (" + e.note + ")\n\n";
+    } else if (fs::path(e.file).extension() == ".png") {
+      md += "## " + e.caption + "\n\n![" + e.caption + "](" + e.file + ")\n\n" + (e.note.empty() ? "" : e.note + "\n\n");
+    } else {
+      md += "- [" + e.caption + "](" + e.file + ")" + (e.note.empty() ? "" : ": " + e.note) + "\n\n";
+    }
+  }
+  plot::write_text_atomically(out / "README.md", md);
+}
+
+}  // namespace sdnav::tools

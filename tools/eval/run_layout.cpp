@@ -1,0 +1,123 @@
+// Paths of the reproduce layout and the loaders that read it back.
+#include "tools/eval/run_layout.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace sdnav::tools {
+
+namespace fs = std::filesystem;
+
+std::string run_name(const std::string& algorithm, int seed) { return algorithm + "_seed" + std::to_string(seed); }
+
+fs::path run_dir(const fs::path& root, const std::string& algorithm, int seed) {
+  return root / "runs" / algorithm / ("seed_" + std::to_string(seed));
+}
+
+fs::path eval_path(const fs::path& root, const std::string& env, const std::string& name) {
+  return root / "eval" / env / (name + ".json");
+}
+
+fs::path trajectory_dir(const fs::path& root, const std::string& env, const std::string& name) {
+  return root / "trajectories" / env / name;
+}
+
+fs::path sweep_path(const fs::path& root, SweepKind kind, const std::string& name) {
+  return root / "sweeps" / std::string(to_string(kind)) / (name + ".json");
+}
+
+std::string series_of(const std::string& name) {
+  const auto at = name.rfind("_seed");
+  return at == std::string::npos ? name : name.substr(0, at);
+}
+
+std::vector<std::string> ordered_series(const std::vector<std::string>& keys) {
+  std::vector<std::string> order = kLearnedAlgorithms;
+  order.insert(order.end(), kBaselines.begin(), kBaselines.end());
+  std::vector<std::string> out;
+  for (const auto& k : order)
+    if (std::find(keys.begin(), keys.end(), k) != keys.end()) out.push_back(k);
+  for (const auto& k : keys)
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  return out;
+}
+
+namespace {
+
+// The "return" column of an episodes.csv.
+std::vector<double> read_returns(const fs::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error("cannot read " + csv.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  }
+  const auto it = std::find(header.begin(), header.end(), "return");
+  if (it == header.end()) throw std::runtime_error(csv.string() + ": no 'return' column in the header");
+  const auto column = static_cast<size_t>(it - header.begin());
+  std::vector<double> out;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t c = 0; c <= column && std::getline(row, cell, ','); ++c) {}
+    try {
+      out.push_back(std::stod(cell));
+    } catch (const std::exception&) {
+      throw std::runtime_error(csv.string() + ":" + std::to_string(n) + ": return '" + cell + "' is not a number");
+    }
+  }
+  return out;
+}
+
+std::vector<fs::path> sorted_entries(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+std::map<std::string, std::vector<std::vector<double>>> load_training_curves(const fs::path& root) {
+  std::map<std::string, std::vector<std::vector<double>>> out;
+  for (const fs::path& algo : sorted_entries(root / "runs"))
+    for (const fs::path& seed : sorted_entries(algo))
+      if (fs::exists(seed / "episodes.csv")) out[algo.filename().string()].push_back(read_returns(seed / "episodes.csv"));
+  return out;
+}
+
+std::map<std::string, std::vector<EvalResult>> load_env_results(const fs::path& root, const std::string& env) {
+  std::map<std::string, std::vector<EvalResult>> out;
+  for (const fs::path& f : sorted_entries(root / "eval" / env))
+    if (f.extension() == ".json") {
+      EvalResult r = read_eval_json(f.string());
+      out[r.series].push_back(std::move(r));
+    }
+  return out;
+}
+
+std::map<std::string, std::map<double, std::vector<EvalResult>>> load_sweep(const fs::path& root, SweepKind kind) {
+  std::map<std::string, std::map<double, std::vector<EvalResult>>> out;
+  for (const fs::path& f : sorted_entries(root / "sweeps" / std::string(to_string(kind))))
+    if (f.extension() == ".json") {
+      SweepResult s = read_sweep_json(f.string());
+      if (s.kind != kind) throw std::runtime_error(f.string() + ": holds a " + std::string(to_string(s.kind)) + " sweep");
+      for (SweepEntry& e : s.entries) out[e.result.series][e.x].push_back(std::move(e.result));
+    }
+  return out;
+}
+
+EvalSummary pooled_summary(const std::vector<EvalResult>& results) {
+  std::vector<MissionRow> rows;
+  for (const EvalResult& r : results) rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+  return summarize_missions(rows);
+}
+
+}  // namespace sdnav::tools

@@ -1,0 +1,48 @@
+// The folder layout that `sdnav reproduce` writes and `sdnav figures --runs` reads:
+//   runs/<algo>/seed_<k>/            a training run (episodes.csv, model.safetensors, ...)
+//   eval/<ENV>/<name>.json           sdnav eval result; name = <algo>_seed<k> or a baseline (straight, apf)
+//   trajectories/<ENV>/<name>/scene_SS/mission_MMM/{scene.json,trajectory.csv}
+//   sweeps/<kind>/<name>.json|.csv   sdnav eval --sweep for one policy
+// Learned algorithms pool the missions of all their seeds in one MetricPoint (the seed spread is
+// reported separately, as mean +/- std and IQM with bootstrap intervals).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tools/eval/missions.h"
+#include "tools/eval/sweep.h"
+
+namespace sdnav::tools {
+
+inline const std::vector<std::string> kLearnedAlgorithms = {"sddpg", "ddpg", "td3"};
+inline const std::vector<std::string> kBaselines = {"straight", "apf"};
+inline const std::vector<std::string> kEnvironments = {"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
+inline const std::vector<SweepKind> kSweeps = {SweepKind::density, SweepKind::area, SweepKind::refresh};
+
+std::string run_name(const std::string& algorithm, int seed);  // "sddpg_seed0"
+std::filesystem::path run_dir(const std::filesystem::path& root, const std::string& algorithm, int seed);
+std::filesystem::path eval_path(const std::filesystem::path& root, const std::string& env, const std::string& name);
+std::filesystem::path trajectory_dir(const std::filesystem::path& root, const std::string& env, const std::string& name);
+std::filesystem::path sweep_path(const std::filesystem::path& root, SweepKind kind, const std::string& name);
+
+// Series (palette key) of a run or baseline name: "sddpg_seed3" -> "sddpg".
+std::string series_of(const std::string& name);
+// Orders series keys as the figures show them: sddpg, ddpg, td3, straight, apf, then others.
+std::vector<std::string> ordered_series(const std::vector<std::string>& keys);
+
+// Every seed's episode returns per algorithm, from runs/<algo>/seed_*/episodes.csv (rows in file order).
+std::map<std::string, std::vector<std::vector<double>>> load_training_curves(const std::filesystem::path& root);
+
+// Every eval result of one environment, grouped by series (one per seed or baseline).
+std::map<std::string, std::vector<EvalResult>> load_env_results(const std::filesystem::path& root, const std::string& env);
+
+// Every sweep file of one kind, its entries grouped by series, then by x (one result per seed).
+std::map<std::string, std::map<double, std::vector<EvalResult>>> load_sweep(const std::filesystem::path& root, SweepKind kind);
+
+// The summary of the missions of several results (seeds) pooled.
+EvalSummary pooled_summary(const std::vector<EvalResult>& results);
+
+}  // namespace sdnav::tools

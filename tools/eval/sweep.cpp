@@ -1,0 +1,151 @@
+// Generalisation sweeps: one evaluation per (policy, value).
+#include "tools/eval/sweep.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "envs/atomic_file.h"
+
+namespace sdnav::tools {
+
+std::string_view to_string(SweepKind kind) {
+  switch (kind) {
+    case SweepKind::density: return "density";
+    case SweepKind::area: return "area";
+    case SweepKind::refresh: return "refresh";
+  }
+  return "?";
+}
+
+SweepKind sweep_kind_from_string(std::string_view text) {
+  for (SweepKind k : {SweepKind::density, SweepKind::area, SweepKind::refresh})
+    if (text == to_string(k)) return k;
+  throw std::runtime_error("sweep must be density|area|refresh, got '" + std::string(text) + "'");
+}
+
+std::string sweep_axis_label(SweepKind kind) {
+  switch (kind) {
+    case SweepKind::density: return "Obstacle density x_d";
+    case SweepKind::area: return "Area factor x_a";
+    case SweepKind::refresh: return "Refresh interval x_f (steps)";
+  }
+  return "?";
+}
+
+std::vector<double> default_sweep_values(SweepKind kind) {
+  switch (kind) {
+    case SweepKind::density: return {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8};
+    case SweepKind::area: return {1, 2, 4, 6, 8};
+    case SweepKind::refresh: return {10, 20, 30, 40, 50};
+  }
+  return {};
+}
+
+envs::EnvConfig apply_sweep_value(envs::EnvConfig base, SweepKind kind, double x) {
+  switch (kind) {
+    case SweepKind::density: base.density = x; break;
+    case SweepKind::area: base.area_factor = x; break;
+    case SweepKind::refresh:
+      if (x < 1 || x != std::floor(x))
+        throw std::runtime_error("refresh interval sweep values must be whole steps >= 1, got " + std::to_string(x));
+      base.refresh_interval = static_cast<int>(x);
+      break;
+  }
+  base.validate();
+  return base;
+}
+
+SweepResult run_sweep(const std::vector<nets::Policy*>& policies, const envs::EnvConfig& base, const std::string& base_env,
+                      SweepKind kind, const std::vector<double>& values, const EvalProtocol& protocol,
+                      const MissionProgress& progress) {
+  if (policies.empty()) throw std::runtime_error("a sweep needs at least one policy");
+  if (values.empty()) throw std::runtime_error("a sweep needs at least one value");
+  SweepResult out{kind, base_env, values, {}};
+  const int per_eval = protocol.scenes * protocol.missions;
+  const int total = per_eval * static_cast<int>(policies.size() * values.size());
+  int done = 0;
+  for (nets::Policy* policy : policies) {
+    for (double x : values) {
+      EvalProtocol p = protocol;
+      p.trajectories_dir.clear();  // a sweep keeps numbers, not flights
+      const MissionProgress inner = [&](int d, int) { if (progress) progress(done + d, total); };
+      SweepEntry e{x, run_missions(*policy, apply_sweep_value(base, kind, x), p, inner)};
+      e.result.env_name = base_env;
+      done += per_eval;
+      out.entries.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
+nlohmann::json to_json(const SweepResult& sweep) {
+  nlohmann::json entries = nlohmann::json::array();
+  for (const SweepEntry& e : sweep.entries) entries.push_back({{"x", e.x}, {"result", to_json(e.result)}});
+  return {{"sweep", std::string(to_string(sweep.kind))},
+          {"base_env", sweep.base_env},
+          {"values", sweep.values},
+          {"entries", entries}};
+}
+
+SweepResult sweep_from_json(const nlohmann::json& j) {
+  try {
+    SweepResult s;
+    s.kind = sweep_kind_from_string(j.at("sweep").get<std::string>());
+    s.base_env = j.at("base_env").get<std::string>();
+    s.values = j.at("values").get<std::vector<double>>();
+    for (const auto& e : j.at("entries")) s.entries.push_back({e.at("x").get<double>(), eval_result_from_json(e.at("result"))});
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("sweep JSON: ") + e.what());
+  }
+}
+
+namespace {
+
+std::string number(double x) {
+  if (!std::isfinite(x)) return "";
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+void proportion_cells(std::ostringstream& s, const Proportion& p) {
+  s << ',' << number(p.rate) << ',' << number(p.ci.lo) << ',' << number(p.ci.hi);
+}
+
+}  // namespace
+
+std::string sweep_csv(const SweepResult& sweep) {
+  std::ostringstream s;
+  s << "series,policy,x,missions,success,success_lo,success_hi,collision,collision_lo,collision_hi,"
+       "stray,stray_lo,stray_hi,mean_path_length,path_length_lo,path_length_hi,mean_straight_distance\n";
+  for (const SweepEntry& e : sweep.entries) {
+    const EvalSummary& m = e.result.summary;
+    s << e.result.series << ',' << e.result.policy.value("path", e.result.policy.value("name", e.result.series)) << ','
+      << number(e.x) << ',' << m.missions;
+    proportion_cells(s, m.success);
+    proportion_cells(s, m.collision);
+    proportion_cells(s, m.stray);
+    s << ',' << number(m.mean_path_length) << ',' << (m.path_length_ci ? number(m.path_length_ci->lo) : "") << ','
+      << (m.path_length_ci ? number(m.path_length_ci->hi) : "") << ',' << number(m.mean_straight_distance) << '\n';
+  }
+  return s.str();
+}
+
+void write_sweep_files(const std::string& json_path, const SweepResult& sweep) {
+  envs::write_file_atomically(json_path, to_json(sweep).dump(1) + "\n");
+  envs::write_file_atomically(std::filesystem::path(json_path).replace_extension(".csv").string(), sweep_csv(sweep));
+}
+
+SweepResult read_sweep_json(const std::string& path) {
+  try {
+    return sweep_from_json(nlohmann::json::parse(envs::read_text_file(path)));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace sdnav::tools
