@@ -9,6 +9,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sdnav::cli::add_bench_commands(app);
   sdnav::cli::add_act_command(app);
+  sdnav::cli::add_eval_command(app);
+  sdnav::cli::add_figures_command(app);
+  sdnav::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
