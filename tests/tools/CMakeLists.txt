@@ -1,2 +1,2 @@
-sdnav_add_test_suite(tools_tests sdnav_tools)
+sdnav_add_test_suite(tools_tests NEEDS_CLI sdnav_tools)
 include(${CMAKE_CURRENT_SOURCE_DIR}/read_model_compare.cmake)  # sdnav act vs tools/read_model.py

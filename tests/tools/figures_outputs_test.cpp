@@ -1,0 +1,189 @@
+// tools/eval/paper_outputs: every figure kind from a small fixture folder (real missions flown by
+// the baselines, filed under learned series names), pixel checks inside the images, and tables
+// that carry exactly the eval JSON's numbers.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "nets/policy.h"
+#include "tools/eval/paper_outputs.h"
+#include "tools/eval/run_layout.h"
+#include "tools/plot/palette.h"
+
+namespace sdnav::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+EvalResult flown(const std::string& controller, const std::string& series, const std::string& env_name,
+                 const envs::EnvConfig& env, const std::string& trajectories) {
+  auto policy = nets::make_baseline_policy(controller, env);
+  EvalProtocol p;
+  p.scenes = 1;
+  p.missions = 4;
+  p.trajectories_dir = trajectories;
+  p.trajectory_limit = 1;
+  EvalResult r = run_missions(*policy, env, p);
+  r.series = series;
+  r.env_name = env_name;
+  return r;
+}
+
+class FiguresFixture : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("sdnav_figures_test_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    for (const std::string& algo : {"sddpg", "td3"})
+      for (int seed = 0; seed < 2; ++seed) {
+        fs::create_directories(run_dir(root_, algo, seed));
+        std::ofstream csv(run_dir(root_, algo, seed) / "episodes.csv");
+        csv << "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds\n";
+        for (int e = 1; e <= 40; ++e) csv << e << ',' << (algo == "sddpg" ? 10.0 * e : -5.0 * e + seed) << ",10,stray,1,0,0,0,0\n";
+      }
+    for (const auto& env_name : kEnvironments) {
+      const auto env = envs::EnvConfig::preset(env_name);
+      for (const auto& [controller, name] : std::vector<std::pair<std::string, std::string>>{
+               {"apf", "sddpg_seed0"}, {"straight", "sddpg_seed1"}, {"straight", "td3_seed0"}, {"apf", "apf"}}) {
+        const EvalResult r = flown(controller, series_of(name), env_name, env, trajectory_dir(root_, env_name, name).string());
+        fs::create_directories(eval_path(root_, env_name, name).parent_path());
+        write_eval_json(eval_path(root_, env_name, name).string(), r);
+      }
+    }
+    auto apf = nets::make_baseline_policy("apf", envs::EnvConfig::preset("ENV-I"));
+    EvalProtocol p;
+    p.scenes = 1;
+    p.missions = 2;
+    for (SweepKind k : kSweeps) {
+      SweepResult s = run_sweep({apf.get()}, envs::EnvConfig::preset("ENV-I"), "ENV-I", k,
+                                k == SweepKind::density ? std::vector<double>{0.2, 0.6}
+                                : k == SweepKind::area  ? std::vector<double>{1, 2}
+                                                        : std::vector<double>{10, 40},
+                                p);
+      fs::create_directories(sweep_path(root_, k, "apf").parent_path());
+      write_sweep_files(sweep_path(root_, k, "apf").string(), s);
+    }
+    entries_ = write_paper_outputs(root_, root_ / "out");
+    write_index(root_ / "out", entries_, "# test\n\n");
+  }
+  static void TearDownTestSuite() {
+    if (!std::getenv("SDNAV_KEEP_TEST_FILES")) fs::remove_all(root_);
+  }
+
+  static cv::Mat image(const std::string& file) { return cv::imread((root_ / "out" / file).string(), cv::IMREAD_COLOR); }
+
+  // Pixels within 12 of the series colour in every channel, inside the rectangle.
+  static int colour_pixels(const cv::Mat& img, const std::string& series, cv::Rect inside) {
+    const cv::Scalar c = plot::series_style(series).color;
+    int n = 0;
+    for (int y = inside.y; y < inside.y + inside.height; ++y)
+      for (int x = inside.x; x < inside.x + inside.width; ++x) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+        if (std::abs(p[0] - c[0]) < 12 && std::abs(p[1] - c[1]) < 12 && std::abs(p[2] - c[2]) < 12) ++n;
+      }
+    return n;
+  }
+
+  static fs::path root_;
+  static std::vector<IndexEntry> entries_;
+};
+
+fs::path FiguresFixture::root_;
+std::vector<IndexEntry> FiguresFixture::entries_;
+
+TEST_F(FiguresFixture, EveryFigureAndTableIsWrittenAndIndexed) {
+  std::ifstream in(root_ / "out/README.md");
+  std::stringstream index;
+  index << in.rdbuf();
+  for (const IndexEntry& e : entries_) {
+    ASSERT_FALSE(e.file.empty()) << e.caption << " skipped: " << e.note;
+    EXPECT_TRUE(fs::exists(root_ / "out" / e.file)) << e.file;
+    EXPECT_NE(index.str().find("(" + e.file + ")"), std::string::npos) << e.file;
+  }
+  EXPECT_EQ(entries_.size(), 12u);  // 7 figures, Tables III and IV as MD + CSV, the seed table
+}
+
+TEST_F(FiguresFixture, FigureSizesAndSeriesColoursInsideThePlots) {
+  const cv::Mat fig5 = image("figures/fig5_convergence.png");
+  ASSERT_EQ(fig5.size(), cv::Size(640, 480));
+  EXPECT_GT(colour_pixels(fig5, "sddpg", {80, 40, 520, 380}), 100);
+  EXPECT_GT(colour_pixels(fig5, "td3", {80, 40, 520, 380}), 100);
+  for (const std::string f : {"figures/fig7_metrics.png", "figures/fig9_density.png", "figures/fig10_area.png"}) {
+    const cv::Mat m = image(f);
+    ASSERT_EQ(m.size(), cv::Size(1280, 1030)) << f;
+    EXPECT_GT(colour_pixels(m, "apf", {60, 60, 1200, 900}), 200) << f;  // bars or lines and bands
+  }
+  const cv::Mat fig7 = image("figures/fig7_metrics.png");
+  EXPECT_GT(colour_pixels(fig7, "sddpg", {60, 60, 1200, 900}), 200);
+  EXPECT_GT(colour_pixels(fig7, "td3", {60, 60, 1200, 900}), 200);
+  const cv::Mat fig6 = image("figures/fig6_trajectories.png");
+  ASSERT_EQ(fig6.size(), cv::Size(1280, 550));
+  // The flown path on the maps (TD3 is drawn last; in this fixture it covers SDDPG's identical path).
+  EXPECT_GT(colour_pixels(fig6, "td3", {60, 40, 1180, 440}), 20);
+  const cv::Mat fig8 = image("figures/fig8_environments.png");
+  ASSERT_EQ(fig8.size(), cv::Size(1280, 1030));
+  EXPECT_GT(colour_pixels(fig8, "apf", {60, 40, 1180, 940}), 40);
+  const cv::Mat fig11 = image("figures/fig11_dynamic.png");
+  ASSERT_EQ(fig11.size(), cv::Size(1280, 1030));
+  EXPECT_GT(colour_pixels(fig11, "sddpg", {60, 40, 1180, 940}), 20);
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST_F(FiguresFixture, TableThreeCarriesThePooledEvalNumbersExactly) {
+  // SDDPG-NAV's ENV-II success: the missions of both of its eval files pooled.
+  std::vector<EvalResult> seeds = {read_eval_json(eval_path(root_, "ENV-II", "sddpg_seed0").string()),
+                                   read_eval_json(eval_path(root_, "ENV-II", "sddpg_seed1").string())};
+  const EvalSummary pooled = pooled_summary(seeds);
+  EXPECT_EQ(pooled.missions, 8);
+  const auto csv = read_csv(root_ / "out/tables/table3.csv");
+  ASSERT_GT(csv.size(), 1u);
+  const auto& header = csv[0];
+  const auto col = std::find(header.begin(), header.end(), "SDDPG-NAV") - header.begin();
+  ASSERT_LT(col, static_cast<long>(header.size()));
+  bool found = false;
+  for (const auto& row : csv)
+    if (row.size() > 2 && row[0] == "ENV-II" && row[1] == "Success rate") {
+      found = true;
+      EXPECT_DOUBLE_EQ(std::stod(row[col]), pooled.success.rate);
+      EXPECT_DOUBLE_EQ(std::stod(row[col + 1]), pooled.success.ci.lo);
+      EXPECT_DOUBLE_EQ(std::stod(row[col + 2]), pooled.success.ci.hi);
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST_F(FiguresFixture, TableFourHasOneRowPerRefreshInterval) {
+  const auto csv = read_csv(root_ / "out/tables/table4.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[1][0], "10");
+  EXPECT_EQ(csv[2][0], "40");
+  const SweepResult s = read_sweep_json(sweep_path(root_, SweepKind::refresh, "apf").string());
+  EXPECT_DOUBLE_EQ(std::stod(csv[2][1]), s.entries[1].result.summary.success.rate);
+}
+
+TEST(FiguresConversions, PathViewMarksTheOutcomeOnlyWhenTheFlightEnded) {
+  std::vector<envs::TrajectoryRow> rows(3);
+  rows[2].event = envs::Outcome::collision;
+  EXPECT_EQ(path_view("sddpg", rows, 1).outcome, "");
+  EXPECT_EQ(path_view("sddpg", rows, 1).points.size(), 2u);
+  EXPECT_EQ(path_view("sddpg", rows, 2).outcome, "collision");
+}
+
+}  // namespace
+}  // namespace sdnav::tools
