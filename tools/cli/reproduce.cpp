@@ -27,9 +27,10 @@ struct Budget {
 };
 
 Budget budget_named(const std::string& name) {
-  // quick: about 10 minutes on 2 cores (docs/evaluation.md has the measurement behind it).
   if (name == "tiny") return {"tiny", 2, 3, 0, 1, 2, {0.2, 0.8}, {1, 2}, {10, 50}};
-  if (name == "quick") return {"quick", 2, 200, 50, 4, 10, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
+  // Measured: a TD3 run of 200 ENV-I episodes takes 27 s (1.3k env steps/s, episodes grow to the
+  // 300-step limit), later episodes ~0.23 s; 400 episodes x 6 runs on 2 cores ~ 4 min, evaluation ~1 min.
+  if (name == "quick") return {"quick", 2, 400, 50, 5, 20, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
   if (name == "paper")
     return {"paper", 10, 2000, 100, 10, 100, tools::default_sweep_values(tools::SweepKind::density),
             tools::default_sweep_values(tools::SweepKind::area), tools::default_sweep_values(tools::SweepKind::refresh)};
