@@ -9,6 +9,8 @@ namespace sdnav::cli {
 
 void add_bench_commands(CLI::App& app);  // sdnav bench update|env
 void add_act_command(CLI::App& app);     // sdnav act (batch inference from a model file)
+void add_train_command(CLI::App& app);   // sdnav train
+void add_config_command(CLI::App& app);  // sdnav config
 void add_eval_command(CLI::App& app);       // sdnav eval (missions x scenes, sweeps)
 void add_figures_command(CLI::App& app);    // sdnav figures (paper figures and tables)
 void add_reproduce_command(CLI::App& app);  // sdnav reproduce (train, evaluate, draw)

@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sdnav::cli::add_bench_commands(app);
   sdnav::cli::add_act_command(app);
+  sdnav::cli::add_train_command(app);
+  sdnav::cli::add_config_command(app);
   sdnav::cli::add_eval_command(app);
   sdnav::cli::add_figures_command(app);
   sdnav::cli::add_reproduce_command(app);

@@ -1,0 +1,273 @@
+#include "nets/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/safetensors.h"
+#include "nets/model_file.h"
+
+namespace sdnav::nets {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr uint64_t kReplayStream = 0xd6e8feb86659fd93ULL;
+constexpr const char* kCheckpointFormat = "sdnav-checkpoint";
+constexpr const char* kCheckpointVersion = "1";
+
+double now_seconds() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+// Shortest text that reads back to the same double: episodes.csv is compared bit for bit.
+std::string exact(double v) { return nlohmann::json(v).dump(); }
+
+std::string checkpoint_name(int episode) {
+  char name[64];
+  std::snprintf(name, sizeof name, "episode-%07d.ckpt", episode);
+  return name;
+}
+
+void add_tensor(core::TensorFile& file, const std::string& name, int64_t rows, int64_t cols,
+                const std::vector<float>& data) {
+  file.tensors.push_back({name, {rows, cols}, data});
+}
+
+}  // namespace
+
+const char* EpisodeRecord::csv_header() {
+  return "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds";
+}
+
+std::string EpisodeRecord::csv_row() const {
+  std::ostringstream row;
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.3f", wall_seconds);
+  row << episode << ',' << exact(episode_return) << ',' << steps << ',' << envs::to_string(outcome) << ','
+      << exact(final_distance) << ',' << exact(epsilon) << ',' << exact(critic_loss) << ',' << exact(actor_loss)
+      << ',' << wall;
+  return row.str();
+}
+
+Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
+    : config_(std::move(config)),
+      out_dir_(std::move(out_dir)),
+      env_(config_.env, config_.train.seed),
+      agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
+      replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
+      replay_rng_(config_.train.seed ^ kReplayStream) {
+  config_.validate();
+  fs::create_directories(checkpoint_dir());
+  const std::string config_path = out_dir_ + "/config.json";
+  const std::string config_text = config_.to_json().dump(2) + "\n";
+  if (resume && fs::exists(config_path)) {
+    const RunConfig saved = RunConfig::load(config_path);
+    if (saved.to_json() != config_.to_json())
+      throw std::runtime_error("cannot resume " + out_dir_ + ": its config.json differs from this run's settings");
+  }
+  if (!(resume && restore_newest_checkpoint())) truncate_episodes_csv(0);
+  core::write_file_atomic(config_path, config_text);
+  process_start_ = now_seconds();
+  process_start_episode_ = episodes_done_;
+}
+
+Trainer::~Trainer() = default;
+
+std::string Trainer::checkpoint_dir() const { return out_dir_ + "/checkpoints"; }
+
+void Trainer::run(const ProgressFn& progress) {
+  while (episodes_done_ < config_.train.episodes) {
+    const EpisodeRecord record = run_episode();
+    check_parameters_finite();
+    ++episodes_done_;
+    append_episode_row(record);
+    const int every = config_.train.checkpoint_every;
+    if (every > 0 && episodes_done_ % every == 0 && episodes_done_ < config_.train.episodes) write_checkpoint();
+    if (progress) progress(record, progress_after(record));
+  }
+  save_model(out_dir_ + "/model.safetensors", agent_->actor(),
+             model_info_for(config_.env, config_.agent.algorithm, config_.train.seed, episodes_done_));
+  write_checkpoint();
+}
+
+EpisodeRecord Trainer::run_episode() {
+  EpisodeRecord record;
+  record.episode = episodes_done_ + 1;
+  record.epsilon = agent_->epsilon();
+  envs::Observation obs = env_.reset().observation;
+  agent_->begin_episode();
+  double critic_sum = 0, actor_sum = 0;
+  int critic_n = 0, actor_n = 0;
+  while (true) {
+    const envs::Action action = agent_->explore(obs);
+    const envs::StepResult result = env_.step(action);
+    replay_.push({obs.data(), action.data(), static_cast<float>(result.reward), result.observation.data(),
+                  result.terminated});
+    ++total_steps_;
+    ++process_steps_;
+    if (replay_.size() >= config_.agent.learning_starts) {
+      for (int u = 0; u < config_.agent.updates_per_step; ++u) {
+        replay_.sample(config_.agent.batch_size, replay_rng_, batch_);
+        const UpdateStats stats = agent_->update(batch_);
+        check_finite(stats.critic_loss, stats.actor_loss);
+        critic_sum += stats.critic_loss;
+        ++critic_n;
+        if (stats.actor_loss) {
+          actor_sum += *stats.actor_loss;
+          ++actor_n;
+        }
+      }
+    }
+    record.episode_return += result.reward;
+    obs = result.observation;
+    if (result.terminated || result.truncated) {
+      record.steps = result.info.step;
+      record.outcome = result.info.outcome;
+      record.final_distance = result.info.distance_to_goal;
+      break;
+    }
+  }
+  agent_->end_episode();
+  record.critic_loss = critic_n ? critic_sum / critic_n : 0.0;
+  record.actor_loss = actor_n ? actor_sum / actor_n : 0.0;
+  record.wall_seconds = wall_offset_ + (now_seconds() - process_start_);
+  return record;
+}
+
+void Trainer::check_finite(double critic_loss, std::optional<float> actor_loss) const {
+  const int episode = episodes_done_ + 1;
+  if (!std::isfinite(critic_loss))
+    throw TrainingDiverged("training diverged in episode " + std::to_string(episode) + ": critic loss is " +
+                           exact(critic_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
+  if (actor_loss && !std::isfinite(*actor_loss))
+    throw TrainingDiverged("training diverged in episode " + std::to_string(episode) + ": actor loss is " +
+                           exact(*actor_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
+}
+
+void Trainer::check_parameters_finite() const {
+  for (const auto& [name, matrix] : agent_->all_parameters())
+    if (!matrix->allFinite())
+      throw TrainingDiverged("training diverged in episode " + std::to_string(episodes_done_ + 1) + ": tensor " +
+                             name + " holds NaN or Inf; the last checkpoint in " + checkpoint_dir() + " is intact");
+}
+
+void Trainer::write_checkpoint() {
+  core::TensorFile file;
+  file.metadata["format"] = kCheckpointFormat;
+  file.metadata["format_version"] = kCheckpointVersion;
+  file.metadata["config"] = config_.to_json().dump();
+  file.metadata["episodes_done"] = std::to_string(episodes_done_);
+  file.metadata["total_steps"] = std::to_string(total_steps_);
+  file.metadata["wall_seconds"] = exact(wall_offset_ + (now_seconds() - process_start_));
+  file.metadata["env_rng"] = env_.rng_state();
+  file.metadata["replay_rng"] = replay_rng_.state();
+  agent_->save_state(file, "agent.");
+  const ReplayBuffer::Contents replay = replay_.contents();
+  file.metadata["replay.size"] = std::to_string(replay.size);
+  file.metadata["replay.cursor"] = std::to_string(replay.cursor);
+  add_tensor(file, "replay.observations", replay.size, envs::kObservationSize, replay.observations);
+  add_tensor(file, "replay.actions", replay.size, envs::kActionSize, replay.actions);
+  add_tensor(file, "replay.rewards", replay.size, 1, replay.rewards);
+  add_tensor(file, "replay.next_observations", replay.size, envs::kObservationSize, replay.next_observations);
+  add_tensor(file, "replay.terminated", replay.size, 1, replay.terminated);
+  core::write_safetensors_atomic(checkpoint_dir() + "/" + checkpoint_name(episodes_done_), file);
+
+  // Keep the newest few: each one holds the whole replay buffer.
+  std::vector<fs::path> all;
+  for (const auto& entry : fs::directory_iterator(checkpoint_dir()))
+    if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
+  std::sort(all.begin(), all.end());
+  for (size_t i = 0; i + config_.train.keep_checkpoints < all.size(); ++i) fs::remove(all[i]);
+}
+
+bool Trainer::restore_newest_checkpoint() {
+  std::vector<fs::path> all;
+  for (const auto& entry : fs::directory_iterator(checkpoint_dir()))
+    if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
+  std::sort(all.rbegin(), all.rend());
+  for (const fs::path& path : all) {
+    try {
+      restore_checkpoint(path.string());
+      return true;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sdnav: skipping damaged checkpoint %s: %s\n", path.c_str(), e.what());
+    }
+  }
+  return false;
+}
+
+void Trainer::restore_checkpoint(const std::string& path) {
+  const core::TensorFile file = core::read_safetensors(path);
+  if (file.meta("format") != kCheckpointFormat || file.meta("format_version") != kCheckpointVersion)
+    throw std::runtime_error("not an sdnav checkpoint of version " + std::string(kCheckpointVersion));
+  if (nlohmann::json::parse(file.meta("config")) != config_.to_json())
+    throw std::runtime_error("checkpoint was written with a different config");
+  // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
+  auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
+  agent->load_state(file, "agent.");
+  ReplayBuffer::Contents replay;
+  replay.size = std::stoll(file.meta("replay.size"));
+  replay.cursor = std::stoll(file.meta("replay.cursor"));
+  replay.observations = file.at("replay.observations").data;
+  replay.actions = file.at("replay.actions").data;
+  replay.rewards = file.at("replay.rewards").data;
+  replay.next_observations = file.at("replay.next_observations").data;
+  replay.terminated = file.at("replay.terminated").data;
+  ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
+  buffer.restore(replay);
+  const int episodes = std::stoi(file.meta("episodes_done"));
+  env_.set_rng_state(file.meta("env_rng"));
+  replay_rng_.set_state(file.meta("replay_rng"));
+  agent_ = std::move(agent);
+  replay_ = std::move(buffer);
+  episodes_done_ = episodes;
+  total_steps_ = std::stoll(file.meta("total_steps"));
+  wall_offset_ = std::stod(file.meta("wall_seconds"));
+  truncate_episodes_csv(episodes_done_);
+}
+
+void Trainer::append_episode_row(const EpisodeRecord& record) {
+  std::ofstream out(out_dir_ + "/episodes.csv", std::ios::app);
+  out << record.csv_row() << '\n';
+  out.flush();
+  if (!out) throw std::runtime_error("cannot append to " + out_dir_ + "/episodes.csv");
+}
+
+// Keeps the header and the first `rows` episodes; rows after a checkpoint are re-run identically.
+void Trainer::truncate_episodes_csv(int rows) {
+  const std::string path = out_dir_ + "/episodes.csv";
+  std::string kept = std::string(EpisodeRecord::csv_header()) + "\n";
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  for (int i = 0; i < rows; ++i) {
+    if (!std::getline(in, line) || in.eof())
+      throw std::runtime_error(path + " has fewer than the checkpoint's " + std::to_string(rows) + " complete rows");
+    kept += line + "\n";
+  }
+  core::write_file_atomic(path, kept);
+}
+
+TrainProgress Trainer::progress_after(const EpisodeRecord& record) {
+  recent_.push_back(record);
+  if (recent_.size() > 100) recent_.erase(recent_.begin());
+  TrainProgress p;
+  p.episodes_done = episodes_done_;
+  p.episodes_total = config_.train.episodes;
+  for (const EpisodeRecord& r : recent_) {
+    p.mean_return_100 += r.episode_return / static_cast<double>(recent_.size());
+    p.success_rate_100 += (r.outcome == envs::Outcome::success ? 1.0 : 0.0) / static_cast<double>(recent_.size());
+  }
+  const double elapsed = now_seconds() - process_start_;
+  p.steps_per_second = elapsed > 0 ? static_cast<double>(process_steps_) / elapsed : 0;
+  const int episodes_here = episodes_done_ - process_start_episode_;
+  p.eta_seconds = episodes_here > 0 ? elapsed / episodes_here * (config_.train.episodes - episodes_done_) : 0;
+  return p;
+}
+
+}  // namespace sdnav::nets

@@ -1,0 +1,91 @@
+#include "nets/run_config.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace sdnav::nets {
+namespace {
+
+std::string message_of(const nlohmann::json& j) {
+  try {
+    RunConfig::from_json(j);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// data/configs/<algo>.json is what `sdnav train` uses without --config; they must not drift apart.
+TEST(RunConfig, ShippedConfigFilesEqualTheBuiltInDefaults) {
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/configs/" + algo + ".json";
+    EXPECT_EQ(RunConfig::load(path).to_json(), RunConfig::defaults(algo).to_json())
+        << path << " differs from the defaults: regenerate it with `sdnav config --algo " << algo << "`";
+  }
+}
+
+TEST(RunConfig, TableTwoValuesAreTheSddpgDefaults) {
+  const RunConfig c = RunConfig::defaults("sddpg");
+  EXPECT_EQ(c.agent.actor_lr, 4e-4);
+  EXPECT_EQ(c.agent.critic_lr, 4e-3);
+  EXPECT_EQ(c.agent.gamma, 0.99);
+  EXPECT_EQ(c.agent.batch_size, 128);
+  EXPECT_EQ(c.agent.replay_capacity, 1'000'000);
+  EXPECT_EQ(c.agent.tau, 1e-3);
+  EXPECT_EQ(c.agent.epsilon_start, 0.7);
+  EXPECT_EQ(c.env.stray_distance, 10'000.0);
+  EXPECT_EQ(c.env.obstacle_penalty_scale, 50.0);
+  EXPECT_EQ(c.env.step_reward, -5.0);
+  EXPECT_EQ(c.env.range_finder_max_range, 100.0);
+  EXPECT_EQ(c.train.episodes, 2000);
+  EXPECT_EQ(c.agent.critic_loss, "smooth_l1");
+  EXPECT_TRUE(c.agent.decomposed_actor);
+}
+
+TEST(RunConfig, JsonRoundTripKeepsEverySetting) {
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    const RunConfig c = RunConfig::defaults(algo);
+    EXPECT_EQ(RunConfig::from_json(c.to_json()).to_json(), c.to_json()) << algo;
+  }
+}
+
+TEST(RunConfig, UnknownKeysAreNamed) {
+  EXPECT_EQ(message_of({{"agent", {{"actor_lrr", 1e-3}}}}), "unknown config key agent.actor_lrr");
+  EXPECT_EQ(message_of({{"trian", {}}}), "unknown config key config.trian");
+  EXPECT_EQ(message_of({{"agent", {{"ou", {{"thta", 0.1}}}}}}), "unknown config key agent.ou.thta");
+  EXPECT_NE(message_of({{"env", {{"densty", 0.5}}}}).find("densty"), std::string::npos);
+}
+
+TEST(RunConfig, BadValuesAreNamed) {
+  EXPECT_NE(message_of({{"agent", {{"gamma", 1.5}}}}).find("agent.gamma"), std::string::npos);
+  EXPECT_NE(message_of({{"agent", {{"batch_size", "many"}}}}).find("agent.batch_size"), std::string::npos);
+  EXPECT_NE(message_of({{"agent", {{"critic_loss", "huber"}}}}).find("agent.critic_loss"), std::string::npos);
+  EXPECT_NE(message_of({{"train", {{"episodes", 0}}}}).find("train.episodes"), std::string::npos);
+  EXPECT_NE(message_of({{"agent", {{"algorithm", "ppo"}}}}).find("ppo"), std::string::npos);
+  EXPECT_NE(message_of({{"env_preset", "ENV-IX"}}).find("ENV-IX"), std::string::npos);
+}
+
+TEST(RunConfig, AlgorithmDefaultsDifferOnlyInTheirIngredients) {
+  const AgentConfig td3 = RunConfig::from_json({{"agent", {{"algorithm", "td3"}}}}).agent;
+  EXPECT_TRUE(td3.twin_critics);
+  EXPECT_EQ(td3.policy_delay, 2);
+  EXPECT_EQ(td3.noise, "gaussian");
+  EXPECT_FALSE(td3.decomposed_actor);
+  EXPECT_EQ(td3.actor_lr, 4e-4);  // shared Table II optimisation settings
+}
+
+TEST(RunConfig, MissingFileAndBrokenJsonNameTheFile) {
+  try {
+    RunConfig::load("/nonexistent/x.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.json"), std::string::npos);
+  }
+  const std::string path = testing::TempDir() + "/broken.json";
+  std::ofstream(path) << "{\"agent\": ";
+  EXPECT_THROW(RunConfig::load(path), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sdnav::nets

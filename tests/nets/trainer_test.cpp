@@ -1,0 +1,137 @@
+#include "nets/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/safetensors.h"
+#include "nets/model_file.h"
+
+namespace sdnav::nets {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunConfig tiny(const std::string& algorithm, int episodes) {
+  RunConfig c = RunConfig::defaults(algorithm);
+  c.env.max_steps = 40;
+  c.agent.sddpg_actor.global_hidden = {16, 16};
+  c.agent.actor_hidden = {16, 16};
+  c.agent.critic_hidden = {16, 16};
+  c.agent.batch_size = 16;
+  c.agent.learning_starts = 16;
+  c.train.episodes = episodes;
+  c.train.seed = 5;
+  c.train.checkpoint_every = 2;
+  c.train.keep_checkpoints = 100;
+  return c;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("sdnav_trainer_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+// episodes.csv without the wall_seconds column: everything that must be identical.
+std::string deterministic_columns(const fs::path& dir) {
+  std::ifstream in(dir / "episodes.csv");
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+int rows(const fs::path& dir) {
+  std::ifstream in(dir / "episodes.csv");
+  std::string line;
+  int n = -1;  // header
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+std::string train(const RunConfig& c, const fs::path& dir, bool resume = false) {
+  Trainer(c, dir.string(), resume).run();
+  return deterministic_columns(dir);
+}
+
+TEST(Trainer, WritesTheRunDirectory) {
+  const fs::path dir = fresh_dir("files");
+  train(tiny("sddpg", 3), dir);
+  EXPECT_EQ(rows(dir), 3);
+  EXPECT_TRUE(fs::exists(dir / "config.json"));
+  EXPECT_EQ(RunConfig::load((dir / "config.json").string()).to_json(), tiny("sddpg", 3).to_json());
+  const LoadedModel model = load_model((dir / "model.safetensors").string());
+  EXPECT_EQ(model.network->spec().kind, "sddpg_actor");
+  EXPECT_EQ(model.info.episodes, 3);
+  std::ifstream in(dir / "episodes.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, EpisodeRecord::csv_header());
+}
+
+TEST(Trainer, SameSeedSameCurveBitForBit) {
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    const std::string a = train(tiny(algo, 4), fresh_dir(std::string("det_a_") + algo));
+    const std::string b = train(tiny(algo, 4), fresh_dir(std::string("det_b_") + algo));
+    EXPECT_EQ(a, b) << algo;
+    RunConfig other = tiny(algo, 4);
+    other.train.seed = 6;
+    EXPECT_NE(a, train(other, fresh_dir(std::string("det_c_") + algo))) << algo;
+  }
+}
+
+// A run cut off after any checkpoint, with a half-written row, ends identical to an uncut one.
+TEST(Trainer, ResumeFromAMidRunCheckpointIsExact) {
+  const std::string uncut = train(tiny("td3", 6), fresh_dir("uncut"));
+  const fs::path dir = fresh_dir("cut");
+  train(tiny("td3", 6), dir);
+  fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+  std::ofstream(dir / "episodes.csv", std::ios::app) << "7,12.5,3";  // a row cut by the kill
+  EXPECT_EQ(train(tiny("td3", 6), dir, /*resume=*/true), uncut);
+}
+
+TEST(Trainer, ADamagedCheckpointIsSkippedForAnOlderOne) {
+  const std::string uncut = train(tiny("sddpg", 4), fresh_dir("uncut2"));
+  const fs::path dir = fresh_dir("damaged");
+  train(tiny("sddpg", 4), dir);
+  const fs::path newest = dir / "checkpoints" / "episode-0000004.ckpt";
+  std::string bytes = core::read_file_bytes(newest.string());
+  bytes[bytes.size() / 2] ^= 0x5a;
+  core::write_file_atomic(newest.string(), bytes);
+  EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
+}
+
+TEST(Trainer, ResumeRefusesADifferentConfig) {
+  const fs::path dir = fresh_dir("mismatch");
+  train(tiny("sddpg", 2), dir);
+  RunConfig other = tiny("sddpg", 2);
+  other.agent.actor_lr = 1e-3;
+  EXPECT_THROW(Trainer(other, dir.string(), true), std::runtime_error);
+}
+
+TEST(Trainer, DivergenceStopsWithTheEpisodeAndKeepsTheCheckpoint) {
+  const fs::path dir = fresh_dir("nan");
+  RunConfig c = tiny("sddpg", 30);
+  c.agent.critic_lr = 1e30;
+  c.agent.actor_lr = 1e30;
+  c.agent.learning_starts = 100;  // no update, so no divergence, before the episode-2 checkpoint
+  try {
+    Trainer(c, dir.string(), false).run();
+    FAIL() << "expected divergence";
+  } catch (const TrainingDiverged& e) {
+    EXPECT_NE(std::string(e.what()).find("episode"), std::string::npos) << e.what();
+  }
+  int checkpoints = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "checkpoints")) {
+    EXPECT_NO_THROW(core::read_safetensors(entry.path().string())) << entry.path();
+    ++checkpoints;
+  }
+  EXPECT_GE(checkpoints, 1);
+  EXPECT_FALSE(fs::exists(dir / "model.safetensors"));
+}
+
+}  // namespace
+}  // namespace sdnav::nets
