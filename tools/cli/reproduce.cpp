@@ -134,7 +134,19 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
   return jobs;
 }
 
-void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::string& phase, bool quiet) {
+// Episodes trained so far over all runs of the budget, as a fraction of all episodes.
+tools::WorkDone training_work(const fs::path& root, const Budget& b) {
+  return [root, b] {
+    long done = 0;
+    for (int seed = 0; seed < b.seeds; ++seed)
+      for (const auto& algo : tools::kLearnedAlgorithms)
+        done += std::min(b.episodes, csv_rows(tools::run_dir(root, algo, seed) / "episodes.csv"));
+    return static_cast<double>(done) / (static_cast<double>(b.seeds) * b.episodes * tools::kLearnedAlgorithms.size());
+  };
+}
+
+void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::string& phase, bool quiet,
+               const tools::WorkDone& work_done = {}) {
   if (jobs.empty()) {
     if (!quiet) std::fprintf(stderr, "%-10s nothing left to do\n", phase.c_str());
     return;
@@ -142,7 +154,7 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
   for (const auto& j : jobs)
     for (size_t i = 0; i + 1 < j.argv.size(); ++i)
       if (j.argv[i] == "--out" && j.argv[0].size()) fs::create_directories(fs::path(j.argv[i + 1]).parent_path());
-  const tools::PoolReport r = tools::run_jobs(jobs, parallel, phase, !quiet);
+  const tools::PoolReport r = tools::run_jobs(jobs, parallel, phase, !quiet, work_done);
   if (!r.failed.empty()) {
     std::string what = phase + ": " + std::to_string(r.failed.size()) + " job(s) failed:";
     for (const auto& f : r.failed) what += " " + f + ";";
@@ -169,7 +181,7 @@ void run(const ReproduceArgs& a) {
   fs::create_directories(root / "logs");
   const int parallel = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   const std::string self = tools::self_executable();
-  run_phase(training_jobs(self, root, b), parallel, "train", a.quiet);
+  run_phase(training_jobs(self, root, b), parallel, "train", a.quiet, training_work(root, b));
   run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);
   const auto entries = tools::write_paper_outputs(root, root);
   tools::write_index(root, entries, preamble(b, root));

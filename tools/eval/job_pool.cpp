@@ -35,9 +35,12 @@ pid_t spawn(const Job& job) {
   return pid;
 }
 
-void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel) {
+void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
+                    double fraction) {
   std::string eta = "?";
-  if (done > 0) {
+  if (fraction > 0.002) {
+    eta = std::to_string(static_cast<long>(elapsed * (1 - fraction) / fraction + 0.5)) + " s";
+  } else if (fraction < 0 && done > 0) {
     // Jobs of one phase cost about the same: the mean finished job's time, spread over the slots.
     const double per_job = elapsed * std::min(parallel, done + running) / done;
     const double remaining = per_job * (left + running * 0.5) / std::max(1, parallel);
@@ -57,13 +60,17 @@ std::string self_executable() {
   return p.string();
 }
 
-PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress) {
+PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress,
+                    const WorkDone& work_done) {
   if (parallel < 1) throw std::runtime_error("parallel jobs must be >= 1, got " + std::to_string(parallel));
   PoolReport report;
   std::map<pid_t, size_t> running;
   size_t next = 0;
   const auto start = Clock::now();
   auto last_print = start - std::chrono::seconds(10);
+  // Work already done before this call (a resumed phase) does not count towards the speed.
+  const double initial = work_done ? std::min(work_done(), 0.999) : 0.0;
+  const auto fraction = [&] { return work_done ? (work_done() - initial) / (1.0 - initial) : -1.0; };
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       running[spawn(jobs[next])] = next;
@@ -85,14 +92,14 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
     if (show_progress && now - last_print > std::chrono::seconds(1)) {
       const int done = report.succeeded + static_cast<int>(report.failed.size());
       print_progress(phase, done, static_cast<int>(running.size()), static_cast<int>(jobs.size() - next),
-                     std::chrono::duration<double>(now - start).count(), parallel);
+                     std::chrono::duration<double>(now - start).count(), parallel, fraction());
       last_print = now;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   if (show_progress) {
     print_progress(phase, static_cast<int>(jobs.size()), 0, 0, std::chrono::duration<double>(Clock::now() - start).count(),
-                   parallel);
+                   parallel, 1.0);
     std::fprintf(stderr, "\n");
   }
   return report;

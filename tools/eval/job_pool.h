@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,13 @@ struct PoolReport {
   std::vector<std::string> failed;  // "label (exit N, log PATH)"
 };
 
+// Fraction in [0, 1] of the phase's work done so far, read from the jobs' files (e.g. the rows of
+// every episodes.csv), for an ETA before the first job ends. Empty: count finished jobs.
+using WorkDone = std::function<double()>;
+
 // Runs every job; a failed job does not stop the others. `phase` names the progress line.
-PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress);
+PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress,
+                    const WorkDone& work_done = {});
 
 // The running program's own path (/proc/self/exe), to spawn sdnav sub-commands.
 std::string self_executable();
