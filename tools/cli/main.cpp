@@ -16,8 +16,14 @@ int main(int argc, char** argv) {
   sdnav::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // A usage error is bad input too: one line, like every other error.
+    std::fprintf(stderr, "sdnav: error: %s (see --help)\n", e.what());
+    return e.get_exit_code();
   } catch (const std::exception& e) {
     // The one-line contract for bad input: name the problem, exit non-zero.
     std::fprintf(stderr, "sdnav: error: %s\n", e.what());
