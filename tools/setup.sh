@@ -43,5 +43,7 @@ if [ "$mode" = test ]; then
   cd "$build"
   ctest --output-on-failure -j "$(nproc)" --timeout 900
 else
-  "$build/tools/sdnav" --help
+  # The main job: train, evaluate and draw the paper's evidence on the quick budget; re-running
+  # skips finished runs and resumes interrupted ones.
+  "$build/tools/sdnav" reproduce --budget quick --out "$root/results/quick"
 fi
