@@ -9,7 +9,7 @@
 //   fig10_area.png         Fig. 10 four metrics vs area factor
 //   fig11_dynamic.png      Fig. 11 four snapshots of a dynamic (ENV-IV) flight
 //   table3.md|csv          Table III (environments), table4.md|csv Table IV (refresh intervals)
-//   seeds.md|csv           per learned algorithm and environment: success rate across seeds
+//   seeds.md               per learned algorithm and environment: success rate across seeds
 #pragma once
 
 #include <filesystem>
