@@ -35,7 +35,16 @@ if [ "$mode" = errors ]; then
   expect_error "bad number" "nan.csv line 3 column 2: 'oops' is not a finite number" act --model "$model" --input "$work/nan.csv" --output "$out"
   expect_error "no rows" "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
   expect_error "unwritable output" "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
+  expect_error "neither model nor policy" "exactly one of --model" act --input "$good" --output "$out"
+  expect_error "unknown policy" "zigzag" act --policy zigzag --input "$good" --output "$out"
   [ ! -e "$out" ] || fail "an output file was written despite the errors"
+  # A controller stands where a model does: one action row per state, every value in [-1, 1].
+  for policy in straight apf; do
+    "$sdnav" act --policy $policy --input "$good" --output "$work/$policy.csv" || fail "act --policy $policy failed"
+    rows=$(tail -n +2 "$work/$policy.csv" | awk -F, 'NF == 3 && $1 >= -1 && $1 <= 1 && $2 >= -1 && $2 <= 1 && $3 >= -1 && $3 <= 1' | wc -l)
+    [ "$rows" -eq "$(grep -c . "$good")" ] || [ "$rows" -eq "$(($(grep -c . "$good") - 1))" ] ||
+      fail "act --policy $policy wrote $rows valid rows"
+  done
   exit 0
 fi
 

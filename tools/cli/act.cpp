@@ -21,6 +21,7 @@
 #include "core/tensor.h"
 #include "envs/observation.h"
 #include "nets/model_file.h"
+#include "nets/policy.h"
 #include "tools/cli/commands.h"
 
 namespace sdnav::cli {
@@ -28,6 +29,8 @@ namespace {
 
 struct ActOptions {
   std::string model;
+  std::string policy;  // straight | apf instead of a model
+  std::string env = "ENV-I";  // the world whose scales a controller reads the observation with
   std::string input;
   std::string output;
 };
@@ -122,7 +125,29 @@ std::string actions_csv(const core::Matrix& actions) {
   return out;
 }
 
+// A controller acts on each row as the first observation of a mission (reset before every row),
+// since the rows of a CSV are independent states.
+core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states) {
+  core::Matrix actions(states.rows(), envs::kActionSize);
+  for (core::Index r = 0; r < states.rows(); ++r) {
+    envs::Observation obs;
+    std::copy(states.row(r).data(), states.row(r).data() + envs::kObservationSize, obs.begin());
+    policy.reset();
+    const envs::Action a = policy.act(obs);
+    for (int c = 0; c < envs::kActionSize; ++c) actions(r, c) = a[c];
+  }
+  return actions;
+}
+
 void run_act(const ActOptions& options) {
+  if (options.model.empty() == options.policy.empty())
+    throw std::runtime_error("give exactly one of --model FILE and --policy straight|apf");
+  if (!options.policy.empty()) {
+    auto policy = nets::make_baseline_policy(options.policy, envs::EnvConfig::preset(options.env));
+    const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
+    core::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
+    return;
+  }
   const nets::LoadedModel model = nets::load_model(options.model);
   check_is_actor(options.model, model.network->spec());
   const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
@@ -137,7 +162,9 @@ void run_act(const ActOptions& options) {
 void add_act_command(CLI::App& app) {
   auto options = std::make_shared<ActOptions>();
   CLI::App* act = app.add_subcommand("act", "Actions of a model file's actor for a CSV of observations");
-  act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train")->required();
+  act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train");
+  act->add_option("--policy", options->policy, "a non-learning controller instead of a model: straight | apf");
+  act->add_option("--env", options->env, "with --policy: the world preset whose scales it assumes (ENV-I)");
   act->add_option("--input", options->input, "CSV of states: 19 columns per row, optional header line")->required();
   act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
   act->callback([options] { run_act(*options); });
