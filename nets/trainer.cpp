@@ -1,5 +1,6 @@
 #include "nets/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +32,15 @@ std::string checkpoint_name(int episode) {
   char name[64];
   std::snprintf(name, sizeof name, "episode-%07d.ckpt", episode);
   return name;
+}
+
+// The run's checkpoint files, oldest first (their names sort by episode).
+std::vector<fs::path> list_checkpoints(const std::string& dir) {
+  std::vector<fs::path> all;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
+  std::sort(all.begin(), all.end());
+  return all;
 }
 
 void add_tensor(core::TensorFile& file, const std::string& name, int64_t rows, int64_t cols,
@@ -178,19 +188,14 @@ void Trainer::write_checkpoint() {
   core::write_safetensors_atomic(checkpoint_dir() + "/" + checkpoint_name(episodes_done_), file);
 
   // Keep the newest few: each one holds the whole replay buffer.
-  std::vector<fs::path> all;
-  for (const auto& entry : fs::directory_iterator(checkpoint_dir()))
-    if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
-  std::sort(all.begin(), all.end());
+  const std::vector<fs::path> all = list_checkpoints(checkpoint_dir());
   for (size_t i = 0; i + config_.train.keep_checkpoints < all.size(); ++i) fs::remove(all[i]);
 }
 
 bool Trainer::restore_newest_checkpoint() {
-  std::vector<fs::path> all;
-  for (const auto& entry : fs::directory_iterator(checkpoint_dir()))
-    if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
-  std::sort(all.rbegin(), all.rend());
-  for (const fs::path& path : all) {
+  const std::vector<fs::path> all = list_checkpoints(checkpoint_dir());
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    const fs::path& path = *it;
     try {
       restore_checkpoint(path.string());
       return true;

@@ -140,10 +140,9 @@ core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states
 }
 
 void run_act(const ActOptions& options) {
-  if (options.model.empty() == options.policy.empty())
-    throw std::runtime_error("give exactly one of --model FILE and --policy straight|apf");
-  if (!options.policy.empty()) {
-    auto policy = nets::make_baseline_policy(options.policy, envs::EnvConfig::preset(options.env));
+  if (!options.policy.empty() || options.model.empty()) {
+    // make_policy owns the rule "exactly one of --model and --policy" and throws otherwise.
+    auto policy = nets::make_policy(options.model, options.policy, envs::EnvConfig::preset(options.env));
     const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
     core::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
     return;

@@ -1,7 +1,7 @@
 // Whole-file writes that never leave a half file under the final name: the bytes go to a hidden
 // temporary file in the same folder (so the rename stays on one file system), are flushed, and
-// the temporary is renamed over the target. (envs/atomic_file.h does the same for the world's
-// files; plot/ keeps its own so the chart library depends on no other layer.)
+// the temporary is renamed over the target. It forwards to core::write_file_atomic (envs/ has its
+// own, envs/atomic_file.h, because envs/ may not include core/).
 #pragma once
 
 #include <filesystem>
