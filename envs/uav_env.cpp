@@ -219,6 +219,7 @@ Observation UavEnv::observe(const std::array<double, kRangeFinderCount>& ranges)
   obs[kInternal.begin + 0] = static_cast<float>(uav_.speed / config_.max_speed);
   obs[kInternal.begin + 1] = static_cast<float>(uav_.heading / kPi);
   obs[kInternal.begin + 2] = static_cast<float>(uav_.climb / config_.max_climb_rate);
+  obs[kInternal.begin + 3] = static_cast<float>(uav_.position.z / scene_.ceiling);
   for (int i = 0; i < kRangeFinderCount; ++i)
     obs[kRanges.begin + i] = static_cast<float>(ranges[i] / scene_.max_range);
   const Vec3 d = scene_.goal - uav_.position;

@@ -127,7 +127,7 @@ core::Tensor Agent::q_target(const Batch& batch) {
   for (size_t i = 1; i < critic_targets_.size(); ++i)  // clipped double-Q
     next_q = core::minimum(next_q, critic_targets_[i]->forward({next_obs, next_action}));
   const core::Tensor discount(batch.not_terminated * static_cast<float>(config_.gamma));
-  return core::Tensor(batch.reward) + discount * next_q;
+  return core::Tensor(batch.reward * static_cast<float>(config_.reward_scale)) + discount * next_q;
 }
 
 float Agent::critic_step(const Batch& batch, const core::Tensor& target) {

@@ -49,6 +49,7 @@ nlohmann::json AgentConfig::to_json() const {
       {"tau", tau},
       {"critic_loss", critic_loss},
       {"smooth_l1_beta", smooth_l1_beta},
+      {"reward_scale", reward_scale},
       {"learning_starts", learning_starts},
       {"updates_per_step", updates_per_step},
       {"noise", noise},
@@ -87,6 +88,7 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& b
   r.read("tau", c.tau);
   r.read("critic_loss", c.critic_loss);
   r.read("smooth_l1_beta", c.smooth_l1_beta);
+  r.read("reward_scale", c.reward_scale);
   r.read("learning_starts", c.learning_starts);
   r.read("updates_per_step", c.updates_per_step);
   r.read("noise", c.noise);
@@ -141,6 +143,7 @@ void AgentConfig::validate() const {
   require_setting(critic_loss == "smooth_l1" || critic_loss == "mse", "agent.critic_loss", "smooth_l1 or mse",
                   critic_loss);
   require_setting(positive_finite(smooth_l1_beta), "agent.smooth_l1_beta", "> 0", str(smooth_l1_beta));
+  require_setting(positive_finite(reward_scale), "agent.reward_scale", "> 0", str(reward_scale));
   require_setting(learning_starts >= batch_size, "agent.learning_starts", ">= batch_size",
                   std::to_string(learning_starts));
   require_setting(updates_per_step >= 0, "agent.updates_per_step", ">= 0", std::to_string(updates_per_step));

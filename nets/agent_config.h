@@ -35,6 +35,9 @@ struct AgentConfig {
   double tau = 1e-3;
   std::string critic_loss = "smooth_l1";  // smooth_l1 (eq. 9) | mse (eq. 6)
   double smooth_l1_beta = 1.0;
+  // Multiplies every reward before it enters the critic's target, so Q is learnt in units the
+  // network and smooth L1 suit; the policy it ranks is unchanged (docs/paper-notes.md). 1 = paper.
+  double reward_scale = 1.0;
   int64_t learning_starts = 128;  // transitions stored before the first update
   int updates_per_step = 1;       // Algorithm 1: one minibatch per environment step
 

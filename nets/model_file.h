@@ -35,7 +35,7 @@ struct ModelInfo {
 ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes);
 // {"speed_change": .., "heading_change": .., "climb_rate_change": ..}: what an action of 1 means.
 nlohmann::json action_scale_json(const envs::EnvConfig& env);
-// {"internal":[0,3],"ranges":[3,15],"target":[15,19]}, from envs/observation.h.
+// {"internal":[0,4],"ranges":[4,16],"target":[16,20]}, from envs/observation.h.
 nlohmann::json observation_layout_json();
 // The git revision this binary was built from (SDNAV_GIT_REVISION), "unknown" outside git.
 std::string source_revision();

@@ -64,6 +64,28 @@ std::string EpisodeRecord::csv_row() const {
   return row.str();
 }
 
+EpisodeRecord EpisodeRecord::from_csv_row(const std::string& row) {
+  std::vector<std::string> f;
+  std::stringstream fields(row);
+  for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+  if (f.size() != 9) throw std::runtime_error("episodes.csv row has " + std::to_string(f.size()) + " fields, not 9: " + row);
+  EpisodeRecord r;
+  try {
+    r.episode = std::stoi(f[0]);
+    r.episode_return = std::stod(f[1]);
+    r.steps = std::stoi(f[2]);
+    r.outcome = envs::outcome_from_string(f[3]);
+    r.final_distance = std::stod(f[4]);
+    r.epsilon = std::stod(f[5]);
+    r.critic_loss = std::stod(f[6]);
+    r.actor_loss = std::stod(f[7]);
+    r.wall_seconds = std::stod(f[8]);
+  } catch (const std::logic_error&) {  // stoi/stod's invalid_argument and out_of_range
+    throw std::runtime_error("episodes.csv row is not a number where one belongs: " + row);
+  }
+  return r;
+}
+
 Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
     : config_(std::move(config)),
       out_dir_(std::move(out_dir)),
@@ -244,16 +266,20 @@ void Trainer::append_episode_row(const EpisodeRecord& record) {
 }
 
 // Keeps the header and the first `rows` episodes; rows after a checkpoint are re-run identically.
+// The last 100 kept rows seed the progress line, so a resumed run's mean100 and success100 go on
+// from where the killed one stood.
 void Trainer::truncate_episodes_csv(int rows) {
   const std::string path = out_dir_ + "/episodes.csv";
   std::string kept = std::string(EpisodeRecord::csv_header()) + "\n";
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);  // header
+  recent_.clear();
   for (int i = 0; i < rows; ++i) {
     if (!std::getline(in, line) || in.eof())
       throw std::runtime_error(path + " has fewer than the checkpoint's " + std::to_string(rows) + " complete rows");
     kept += line + "\n";
+    if (rows - i <= 100) recent_.push_back(EpisodeRecord::from_csv_row(line));
   }
   core::write_file_atomic(path, kept);
 }

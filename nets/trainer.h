@@ -33,6 +33,7 @@ struct EpisodeRecord {
 
   static const char* csv_header();
   std::string csv_row() const;
+  static EpisodeRecord from_csv_row(const std::string& row);  // throws naming a malformed row
 };
 
 struct TrainProgress {

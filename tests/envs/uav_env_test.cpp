@@ -216,6 +216,7 @@ TEST(UavEnv, TargetObservationIsNormalisedAsDocumented) {
   const Observation& o = r.observation;
   EXPECT_FLOAT_EQ(o[kInternal.begin + 0], 0.0f);
   EXPECT_FLOAT_EQ(o[kInternal.begin + 1], 0.5f);
+  EXPECT_FLOAT_EQ(o[kInternal.begin + 3], float(50.0 / c.ceiling));
   EXPECT_FLOAT_EQ(o[kTarget.begin + 0], float(500.0 / 1800.0));
   EXPECT_FLOAT_EQ(o[kTarget.begin + 1], float(30.0 / c.ceiling));
   EXPECT_FLOAT_EQ(o[kTarget.begin + 2], float((std::atan2(400.0, 300.0) - kPi / 2) / kPi));  // to the right
@@ -232,9 +233,14 @@ TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
     r.observation = env.reset().observation;
     do {
       const Observation& o = r.observation;
-      ASSERT_GE(o[0], 0.0f);
-      ASSERT_LE(o[0], 1.0f);
-      for (int i : {1, 2, 16, 17, 18}) {
+      const int in_unit[] = {kInternal.begin + 0, kInternal.begin + 3};  // speed, altitude: [0, 1]
+      const int signed_unit[] = {kInternal.begin + 1, kInternal.begin + 2, kTarget.begin + 1, kTarget.begin + 2,
+                                 kTarget.begin + 3};  // heading, climb, Δz, bearing, elevation: [-1, 1]
+      for (int i : in_unit) {
+        ASSERT_GE(o[i], 0.0f) << i;
+        ASSERT_LE(o[i], 1.0f) << i;
+      }
+      for (int i : signed_unit) {
         ASSERT_GE(o[i], -1.0f) << i;
         ASSERT_LE(o[i], 1.0f) << i;
       }
@@ -242,7 +248,7 @@ TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
         ASSERT_GE(o[i], 0.0f);
         ASSERT_LE(o[i], 1.0f);
       }
-      ASSERT_GE(o[15], 0.0f);
+      ASSERT_GE(o[kTarget.begin], 0.0f);
       r = env.step({float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1))});
     } while (!r.terminated && !r.truncated);
   }

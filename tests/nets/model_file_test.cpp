@@ -109,7 +109,7 @@ TEST_F(ModelFileTest, FileHoldsPyTorchShapesAndEveryDocumentedKey) {
     EXPECT_TRUE(file.metadata.count(key)) << key;
   }
   EXPECT_EQ(file.meta("format"), "sdnav-model");
-  EXPECT_EQ(file.meta("observation_layout"), R"({"internal":[0,3],"ranges":[3,15],"target":[15,19]})");
+  EXPECT_EQ(file.meta("observation_layout"), R"({"internal":[0,4],"ranges":[4,16],"target":[16,20]})");
 }
 
 TEST_F(ModelFileTest, EmptySourceRevisionBecomesTheBuildRevision) {
@@ -156,9 +156,9 @@ TEST_F(ModelFileRules, HugeClaimedLayersAreRefusedBeforeAllocation) {
   Network small(mlp_actor_spec({64, 64}), rng_);
   file_ = model_to_tensor_file(small, sample_info());
   nlohmann::json spec = small.spec().to_json();
-  spec["blocks"][0]["sizes"] = {19, 65536, 65536, 3};  // 16 GiB of floats if it were built
+  spec["blocks"][0]["sizes"] = {20, 65536, 65536, 3};  // 16 GiB of floats if it were built
   file_.metadata["network"] = spec.dump();
-  expect_rejected("tensor 'actor.0.weight' has shape [64, 19], the network needs [65536, 19]");
+  expect_rejected("tensor 'actor.0.weight' has shape [64, 20], the network needs [65536, 20]");
 }
 
 TEST_F(ModelFileRules, WrongFormatOrVersion) {
@@ -180,7 +180,7 @@ TEST_F(ModelFileRules, NetworkNotJsonOrInvalid) {
   nlohmann::json spec = actor_.spec().to_json();
   spec["blocks"][2]["sizes"][0] = 24;
   file_.metadata["network"] = spec.dump();
-  expect_rejected("metadata malformed: 'network': network spec: block \"global\" receives 25 columns but sizes[0] is 24");
+  expect_rejected("metadata malformed: 'network': network spec: block \"global\" receives 26 columns but sizes[0] is 24");
 }
 
 TEST_F(ModelFileRules, MalformedScalarsAndObjects) {

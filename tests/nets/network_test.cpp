@@ -26,7 +26,7 @@ TEST(Network, SddpgActorHasThePapersBlocksAndPyTorchNames) {
       "sub_obstacle.2.bias:1x16",    "sub_obstacle.4.weight:3x16", "sub_obstacle.4.bias:1x3",
       "sub_target.0.weight:32x4",    "sub_target.0.bias:1x32",   "sub_target.2.weight:16x32",
       "sub_target.2.bias:1x16",      "sub_target.4.weight:3x16", "sub_target.4.bias:1x3",
-      "global.0.weight:64x25",       "global.0.bias:1x64",       "global.2.weight:64x64",
+      "global.0.weight:64x26",       "global.0.bias:1x64",       "global.2.weight:64x64",
       "global.2.bias:1x64",          "global.4.weight:3x64",     "global.4.bias:1x3"};
   EXPECT_EQ(names, expected);
 }

@@ -31,7 +31,7 @@ if [ "$mode" = errors ]; then
   head -c 100 "$model" >"$work/truncated.safetensors"
   expect_error "missing model" "cannot open" act --model "$work/absent" --input "$good" --output "$out"
   expect_error "truncated model" "runs past the end of the file" act --model "$work/truncated.safetensors" --input "$good" --output "$out"
-  expect_error "wrong column count" "short.csv line 1: 2 columns, expected 19" act --model "$model" --input "$work/short.csv" --output "$out"
+  expect_error "wrong column count" "short.csv line 1: 2 columns, expected 20" act --model "$model" --input "$work/short.csv" --output "$out"
   expect_error "bad number" "nan.csv line 3 column 2: 'oops' is not a finite number" act --model "$model" --input "$work/nan.csv" --output "$out"
   expect_error "no rows" "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
   expect_error "unwritable output" "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"

@@ -22,14 +22,14 @@ using namespace sdnav;
 // Each block of the observation in its documented range, and now and then well outside it,
 // so the comparison also covers saturated tanh units.
 std::string random_states_csv(core::Rng& rng, int rows) {
-  std::string out = "v,theta,omega";
+  std::string out = "v,theta,omega,z";
   for (int i = 0; i < envs::kRangeFinderCount; ++i) out += ",range" + std::to_string(i);
   out += ",d_h,d_v,bearing,elevation\n";
   char number[32];
   for (int r = 0; r < rows; ++r) {
     const double spread = (r % 10 == 9) ? 20.0 : 1.0;
     for (int c = 0; c < envs::kObservationSize; ++c) {
-      const bool unit = (c == 0) || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kTarget.begin;
+      const bool unit = (c == 0) || c == 3 || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kTarget.begin;
       const double v = unit ? rng.uniform(0.0, spread) : rng.uniform(-spread, spread);
       std::snprintf(number, sizeof number, "%.9g", v);
       out += (c ? "," : "") + std::string(number);

@@ -1,6 +1,6 @@
 // sdnav act --model FILE --input states.csv --output actions.csv
 //
-// Batch inference with a model file and nothing else: one observation per CSV row (19 numbers in
+// Batch inference with a model file and nothing else: one observation per CSV row (20 numbers in
 // envs/observation.h's order), one action row out (3 numbers in [-1, 1], header
 // speed_change,heading_change,climb_rate_change). The input may start with a header line: a first
 // line whose first field is not a number is skipped. Blank lines are skipped. Any other bad row is
@@ -164,7 +164,7 @@ void add_act_command(CLI::App& app) {
   act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train");
   act->add_option("--policy", options->policy, "a non-learning controller instead of a model: straight | apf");
   act->add_option("--env", options->env, "with --policy: the world preset whose scales it assumes (ENV-I)");
-  act->add_option("--input", options->input, "CSV of states: 19 columns per row, optional header line")->required();
+  act->add_option("--input", options->input, "CSV of states: 20 columns per row, optional header line")->required();
   act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
   act->callback([options] { run_act(*options); });
 }

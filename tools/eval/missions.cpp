@@ -158,15 +158,6 @@ nlohmann::json proportion_json(const Proportion& p) {
   return {{"count", p.successes}, {"missions", p.trials}, {"rate", p.rate}, {"ci95", {p.ci.lo, p.ci.hi}}};
 }
 
-Proportion proportion_from_json(const nlohmann::json& j) {
-  Proportion p;
-  p.successes = j.at("count").get<std::int64_t>();
-  p.trials = j.at("missions").get<std::int64_t>();
-  p.rate = j.at("rate").get<double>();
-  p.ci = {j.at("ci95").at(0).get<double>(), j.at("ci95").at(1).get<double>()};
-  return p;
-}
-
 // JSON has no NaN: a missing value is null.
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 

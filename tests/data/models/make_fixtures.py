@@ -61,13 +61,13 @@ def mlp_block(rng, name, sizes):
 
 def tiny_actor():
     """An SDDPG-NAV actor with small hidden layers and the metadata of docs/model-format.md."""
-    network = {"kind": "sddpg_actor", "inputs": [["obs", 19]], "output": "global", "blocks": [
-        {"name": "sub_obstacle", "inputs": [{"from": "obs", "begin": 3, "end": 15}], "sizes": [12, 8, 4, 3],
+    network = {"kind": "sddpg_actor", "inputs": [["obs", 20]], "output": "global", "blocks": [
+        {"name": "sub_obstacle", "inputs": [{"from": "obs", "begin": 4, "end": 16}], "sizes": [12, 8, 4, 3],
          "hidden_activation": "relu", "output_activation": "tanh"},
-        {"name": "sub_target", "inputs": [{"from": "obs", "begin": 15, "end": 19}], "sizes": [4, 8, 4, 3],
+        {"name": "sub_target", "inputs": [{"from": "obs", "begin": 16, "end": 20}], "sizes": [4, 8, 4, 3],
          "hidden_activation": "relu", "output_activation": "tanh"},
         {"name": "global", "inputs": [{"from": "sub_obstacle"}, {"from": "sub_target"}, {"from": "obs"}],
-         "sizes": [25, 8, 8, 3], "hidden_activation": "relu", "output_activation": "tanh"}]}
+         "sizes": [26, 8, 8, 3], "hidden_activation": "relu", "output_activation": "tanh"}]}
     rng = random.Random(4)
     tensors = []
     for block in network["blocks"]:
@@ -75,7 +75,7 @@ def tiny_actor():
     metadata = {
         "format": "sdnav-model", "format_version": "1",
         "network": json.dumps(network, separators=(",", ":")),
-        "observation_layout": json.dumps({"internal": [0, 3], "ranges": [3, 15], "target": [15, 19]}),
+        "observation_layout": json.dumps({"internal": [0, 4], "ranges": [4, 16], "target": [16, 20]}),
         "action_scale": json.dumps({"speed_change": 2.0, "heading_change": 0.785398, "climb_rate_change": 1.0}),
         "env": json.dumps({"note": "fixture, not a trained model"}),
         "algorithm": "none (random init)", "seed": "4", "episodes": "0",
@@ -87,7 +87,7 @@ def tiny_actor():
 def tiny_model(kind, checksum):
     """A 2-unit MLP actor or critic: small seeds let the fuzzer reach the model checks quickly;
     without a checksum, mutated weights get past the container too."""
-    inputs = [["obs", 19]] if kind == "mlp_actor" else [["obs", 19], ["action", 3]]
+    inputs = [["obs", 20]] if kind == "mlp_actor" else [["obs", 20], ["action", 3]]
     refs = [{"from": name} for name, _ in inputs]
     width = sum(w for _, w in inputs)
     out, act = (3, "tanh") if kind == "mlp_actor" else (1, "identity")
@@ -97,7 +97,7 @@ def tiny_model(kind, checksum):
     tensors = mlp_block(random.Random(5), "net", [width, 2, out])
     metadata = {"format": "sdnav-model", "format_version": "1",
                 "network": json.dumps(network, separators=(",", ":")),
-                "observation_layout": '{"internal":[0,3],"ranges":[3,15],"target":[15,19]}',
+                "observation_layout": '{"internal":[0,4],"ranges":[4,16],"target":[16,20]}',
                 "action_scale": "{}", "env": "{}", "algorithm": "none", "seed": "5", "episodes": "0",
                 "source_revision": "fixture"}
     return container(tensors, metadata, checksum=checksum)

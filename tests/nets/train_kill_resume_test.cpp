@@ -1,0 +1,163 @@
+// `sdnav train` killed with SIGKILL at arbitrary moments and restarted with --resume ends with the
+// episodes.csv of a run that never stopped (wall_seconds aside), and the resumed progress line goes
+// on from the checkpoint: its episode count, and mean100 / success100 over rows of earlier processes.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "core/safetensors.h"
+#include "nets/run_config.h"
+#include "nets/trainer.h"
+
+namespace sdnav::nets {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kEpisodes = 24;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("sdnav_kill_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write_config(const fs::path& dir) {
+  RunConfig c = RunConfig::defaults("sddpg");
+  c.env.max_steps = 60;
+  c.agent.sddpg_actor.global_hidden = {16, 16};
+  c.agent.critic_hidden = {16, 16};
+  c.agent.batch_size = 16;
+  c.agent.learning_starts = 16;
+  c.train.episodes = kEpisodes;
+  c.train.seed = 11;
+  c.train.checkpoint_every = 3;
+  const fs::path path = dir / "config.json";
+  std::ofstream(path) << c.to_json().dump(2);
+  return path;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
+std::string without_wall_seconds(const fs::path& csv) {
+  std::string out;
+  for (const std::string& line : lines(read(csv))) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+int complete_rows(const fs::path& csv) {
+  const std::string text = read(csv);
+  int newlines = 0;
+  for (char ch : text) newlines += ch == '\n';
+  return newlines - 1;  // the header
+}
+
+pid_t start_train(const fs::path& config, const fs::path& out, bool resume, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    ::dup2(fd, STDERR_FILENO);
+    ::dup2(fd, STDOUT_FILENO);
+    const char* args[] = {SDNAV_BINARY, "train",   "--algo",     "sddpg",
+                          "--config",   config.c_str(), "--out", out.c_str(),
+                          resume ? "--resume" : nullptr, nullptr};
+    ::execv(SDNAV_BINARY, const_cast<char* const*>(args));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+// Kills the process once episodes.csv holds `rows` complete rows, or returns false if it ended first.
+bool kill_after_rows(pid_t pid, const fs::path& csv, int rows) {
+  while (true) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
+    if (fs::exists(csv) && complete_rows(csv) >= rows) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+// The progress line after the last '\r' of the log: "episode N/T  return ... mean100 M  success100 S% ...".
+std::string last_progress_line(const std::string& log) {
+  const size_t at = log.rfind("\repisode ");
+  return at == std::string::npos ? "" : log.substr(at + 1, log.find('\n', at) - at - 1);
+}
+
+std::string expected_progress_prefix(const fs::path& csv) {
+  std::vector<std::string> rows = lines(read(csv));
+  rows.erase(rows.begin());
+  const size_t from = rows.size() > 100 ? rows.size() - 100 : 0;
+  double mean = 0, success = 0;
+  for (size_t i = from; i < rows.size(); ++i) {
+    const EpisodeRecord r = EpisodeRecord::from_csv_row(rows[i]);
+    mean += r.episode_return / static_cast<double>(rows.size() - from);
+    success += (r.outcome == envs::Outcome::success) / static_cast<double>(rows.size() - from);
+  }
+  const EpisodeRecord last = EpisodeRecord::from_csv_row(rows.back());
+  char text[160];
+  std::snprintf(text, sizeof text, "episode %d/%d  return %9.1f  mean100 %9.1f  success100 %5.1f%%", kEpisodes,
+                kEpisodes, last.episode_return, mean, 100.0 * success);
+  return text;
+}
+
+TEST(TrainKillResume, KilledRunsResumeToTheUninterruptedCurve) {
+  const fs::path dir = scratch("curve");
+  const fs::path config = write_config(dir);
+  ASSERT_EQ(wait_exit(start_train(config, dir / "whole", false, dir / "whole.log")), 0) << read(dir / "whole.log");
+
+  // Kill points: before the first checkpoint, just after one, and mid-run; each restart resumes.
+  const fs::path cut = dir / "cut", log = dir / "cut.log", csv = cut / "episodes.csv";
+  bool resume = false;
+  int kills = 0;
+  for (int rows : {1, 4, 10, 17}) {
+    if (kill_after_rows(start_train(config, cut, resume, log), csv, rows)) ++kills;
+    resume = true;
+  }
+  std::ofstream(log, std::ios::trunc).close();  // keep only the last process's lines
+  ASSERT_EQ(wait_exit(start_train(config, cut, true, log)), 0) << read(log);
+  EXPECT_GE(kills, 3) << "the runs ended before they could be killed";
+
+  EXPECT_EQ(without_wall_seconds(csv), without_wall_seconds(dir / "whole" / "episodes.csv"));
+  const std::string out = read(log);
+  EXPECT_NE(out.find("resuming " + cut.string() + " after episode "), std::string::npos) << out;
+  EXPECT_EQ(last_progress_line(out).rfind(expected_progress_prefix(csv), 0), 0u)
+      << last_progress_line(out) << "\nexpected to start with\n" << expected_progress_prefix(csv);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sdnav::nets
