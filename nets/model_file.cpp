@@ -163,6 +163,20 @@ nlohmann::json observation_layout_json() {
 
 std::string source_revision() { return SDNAV_GIT_REVISION; }
 
+std::string observation_scale_mismatch(const ModelInfo& info, const envs::EnvConfig& world) {
+  // The settings that give an observation or an action its meaning in metres and radians.
+  static const char* const kScaleKeys[] = {"max_speed",         "max_climb_rate",        "ceiling",
+                                           "range_finder_max_range", "range_finder_angles", "target_distance_scale",
+                                           "max_speed_change",  "max_heading_change",    "max_climb_rate_change"};
+  const nlohmann::json here = world.to_json();
+  for (const char* key : kScaleKeys) {
+    if (!info.env.is_object() || !info.env.contains(key) || info.env.at(key) == here.at(key)) continue;
+    return std::string(key) + " was " + info.env.at(key).dump() + " in training but is " + here.at(key).dump() +
+           " in this world";
+  }
+  return "";
+}
+
 ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes) {
   ModelInfo info;
   info.action_scale = action_scale_json(env);

@@ -33,6 +33,10 @@ struct ModelInfo {
 
 // action_scale and env filled from the env config trained on.
 ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes);
+// Empty when `world` gives observations and actions the meaning they had in training; else names
+// the first differing scale (a model trained with another target_distance_scale, say, would be fed
+// numbers that mean something else). Models without env metadata are not checked.
+std::string observation_scale_mismatch(const ModelInfo& info, const envs::EnvConfig& world);
 // {"speed_change": .., "heading_change": .., "climb_rate_change": ..}: what an action of 1 means.
 nlohmann::json action_scale_json(const envs::EnvConfig& env);
 // {"internal":[0,4],"ranges":[4,16],"target":[16,20]}, from envs/observation.h.

@@ -4,8 +4,8 @@
 // The budget is 1000 episodes (about a minute on one core here, half the paper's 2000). ε's floor
 // is raised from the paper's 0.001 to 0.05 for SDDPG-NAV: with the paper's floor ε is gone after
 // 350 episodes, and the last goals it misses, those next to the boundary wall, need the
-// exploration (docs/results.md, "Learning evidence": 75-83 % with 0.001, 85-91 % with 0.05 over
-// seeds 0-3).
+// exploration (docs/results.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
+// 89 % and 91 % with 0.05).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -70,19 +70,20 @@ TEST(Learning, SddpgNavArrivesInAnEmptyWorld) {
   EXPECT_GE(after, 0.9);
 }
 
-// DDPG and TD3 with their own papers' ingredients and the same budget. Their bar is lower:
-// half the missions, five times what an untrained actor reaches at most. That is learning
-// to fly to a 10 m sphere hundreds of metres away, which neither could do by chance.
+// DDPG and TD3 with their own papers' ingredients and the same budget. Their bar is 70 %: an
+// untrained actor arrives in none (a 10 m sphere hundreds of metres away is not reached by
+// chance), and on the evaluation protocol they reached 82 % (DDPG) and 96 % (TD3) with this seed
+// (94 % and 100 % on these 50 missions); 70 leaves room for another compiler's bits.
 TEST(Learning, DdpgLearnsInAnEmptyWorld) {
   const auto [before, after] = train_and_evaluate(empty_world("ddpg", 3), "ddpg");
   EXPECT_LE(before, 0.1);
-  EXPECT_GE(after, 0.5);
+  EXPECT_GE(after, 0.7);
 }
 
 TEST(Learning, Td3LearnsInAnEmptyWorld) {
   const auto [before, after] = train_and_evaluate(empty_world("td3", 3), "td3");
   EXPECT_LE(before, 0.1);
-  EXPECT_GE(after, 0.5);
+  EXPECT_GE(after, 0.7);
 }
 
 }  // namespace

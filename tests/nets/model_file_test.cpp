@@ -224,3 +224,20 @@ TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
 
 }  // namespace
 }  // namespace sdnav::nets
+
+namespace sdnav::nets {
+namespace {
+
+TEST(ModelFileScales, AWorldWithOtherObservationScalesIsNamed) {
+  const envs::EnvConfig trained = envs::EnvConfig::preset("ENV-I");
+  const ModelInfo info = model_info_for(trained, "sddpg", 0, 1);
+  EXPECT_EQ(observation_scale_mismatch(info, trained), "");
+  EXPECT_EQ(observation_scale_mismatch(info, envs::EnvConfig::preset("ENV-III")), "");  // area is not a scale
+  envs::EnvConfig other = trained;
+  other.target_distance_scale = 300;
+  EXPECT_EQ(observation_scale_mismatch(info, other), "target_distance_scale was 1800.0 in training but is 300.0 in this world");
+  EXPECT_EQ(observation_scale_mismatch(ModelInfo{}, other), "");  // no env metadata: nothing to check
+}
+
+}  // namespace
+}  // namespace sdnav::nets
