@@ -45,6 +45,8 @@ class Agent {
   double epsilon() const { return epsilon_; }
   int64_t update_count() const { return updates_; }
   const Network& actor() const { return *actor_; }
+  // The Polyak average of the actor (τ per update): the frozen policy that flies better.
+  const Network& actor_target() const { return *actor_target_; }
   // Every parameter tensor of every network, named "<net>.<param>", for the divergence check.
   std::vector<std::pair<std::string, const core::Matrix*>> all_parameters() const;
 

@@ -25,7 +25,7 @@ inline constexpr int kModelFormatVersion = 1;
 struct ModelInfo {
   nlohmann::json action_scale = nlohmann::json::object();  // per-step maxima of the env's actions
   nlohmann::json env = nlohmann::json::object();           // the EnvConfig trained on
-  std::string algorithm;                                   // e.g. "sddpg_nav", "ddpg", "td3"
+  std::string algorithm;                                   // agent.algorithm: "sddpg", "ddpg", "td3"
   uint64_t seed = 0;
   int64_t episodes = 0;                                    // episodes trained
   std::string source_revision;  // empty: save_model writes this build's git revision

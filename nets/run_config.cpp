@@ -21,7 +21,8 @@ nlohmann::json RunConfig::to_json() const {
            {{"episodes", train.episodes},
             {"seed", train.seed},
             {"checkpoint_every", train.checkpoint_every},
-            {"keep_checkpoints", train.keep_checkpoints}}}};
+            {"keep_checkpoints", train.keep_checkpoints},
+            {"saved_actor", train.saved_actor}}}};
 }
 
 RunConfig RunConfig::from_json(const nlohmann::json& j) {
@@ -39,6 +40,7 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   t.read("seed", c.train.seed);
   t.read("checkpoint_every", c.train.checkpoint_every);
   t.read("keep_checkpoints", c.train.keep_checkpoints);
+  t.read("saved_actor", c.train.saved_actor);
   t.finish();
   r.finish();
   c.validate();
@@ -64,6 +66,8 @@ void RunConfig::validate() const {
   agent.validate();
   require_setting(train.episodes > 0, "train.episodes", "> 0", std::to_string(train.episodes));
   require_setting(train.checkpoint_every >= 0, "train.checkpoint_every", ">= 0", std::to_string(train.checkpoint_every));
+  require_setting(train.saved_actor == "target" || train.saved_actor == "online", "train.saved_actor",
+                  "target or online", train.saved_actor);
   require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));
 }
 

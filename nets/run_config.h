@@ -21,6 +21,9 @@ struct TrainSettings {
   uint64_t seed = 0;
   int checkpoint_every = 100;  // episodes; 0 = only the final checkpoint
   int keep_checkpoints = 2;    // older checkpoints are deleted (each holds the replay buffer)
+  // Which actor model.safetensors holds: "target" (the Polyak-averaged one) or "online". The paper
+  // does not say; frozen, the target actor flew better (docs/paper-notes.md, "Saved actor").
+  std::string saved_actor = "target";
 };
 
 struct RunConfig {

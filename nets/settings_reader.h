@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,13 @@ class SettingsReader {
     known_.insert(key);
     auto it = object_.find(key);
     if (it == object_.end()) return;
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      // nlohmann would truncate 2.5 to 2 and wrap -1 to 2^64 - 1 without a word.
+      const bool whole = it->is_number_integer() || it->is_number_unsigned();
+      if (!whole || (std::is_unsigned_v<T> && it->is_number_integer() && it->template get<int64_t>() < 0))
+        throw std::runtime_error("config key " + section_ + "." + key + " needs a whole number" +
+                                 (std::is_unsigned_v<T> ? " >= 0" : "") + ", got " + it->dump());
+    }
     try {
       value = it->template get<T>();
     } catch (const nlohmann::json::exception&) {

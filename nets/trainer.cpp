@@ -122,7 +122,8 @@ void Trainer::run(const ProgressFn& progress) {
     if (every > 0 && episodes_done_ % every == 0 && episodes_done_ < config_.train.episodes) write_checkpoint();
     if (progress) progress(record, progress_after(record));
   }
-  save_model(out_dir_ + "/model.safetensors", agent_->actor(),
+  const Network& saved = config_.train.saved_actor == "target" ? agent_->actor_target() : agent_->actor();
+  save_model(out_dir_ + "/model.safetensors", saved,
              model_info_for(config_.env, config_.agent.algorithm, config_.train.seed, episodes_done_));
   write_checkpoint();
 }

@@ -241,3 +241,21 @@ TEST(ModelFileScales, AWorldWithOtherObservationScalesIsNamed) {
 
 }  // namespace
 }  // namespace sdnav::nets
+
+namespace sdnav::nets {
+namespace {
+
+// data/models/ ships trained actors: they must stay loadable by this build (layout, format).
+TEST(ShippedModels, LoadWithTheirMetadata) {
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/models/" + algo + "-ENV-I-seed0.safetensors";
+    const LoadedModel model = load_model(path);
+    EXPECT_EQ(model.info.algorithm, algo);
+    EXPECT_EQ(model.info.episodes, 2000);
+    EXPECT_EQ(model.network->spec().kind, std::string(algo) == "sddpg" ? "sddpg_actor" : "mlp_actor");
+    EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset("ENV-I")), "") << path;
+  }
+}
+
+}  // namespace
+}  // namespace sdnav::nets

@@ -22,7 +22,18 @@ TEST(RunConfig, ShippedConfigFilesEqualTheBuiltInDefaults) {
     const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/configs/" + algo + ".json";
     EXPECT_EQ(RunConfig::load(path).to_json(), RunConfig::defaults(algo).to_json())
         << path << " differs from the defaults: regenerate it with `sdnav config --algo " << algo << "`";
+    std::ifstream in(path);  // and it lists every key, so the file documents the whole config
+    EXPECT_EQ(nlohmann::json::parse(in), RunConfig::defaults(algo).to_json())
+        << path << " lacks a key: regenerate it with `sdnav config --algo " << algo << "`";
   }
+}
+
+TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
+  EXPECT_EQ(message_of({{"train", {{"seed", -1}}}}), "config key train.seed needs a whole number >= 0, got -1");
+  EXPECT_EQ(message_of({{"agent", {{"batch_size", 12.5}}}}), "config key agent.batch_size needs a whole number, got 12.5");
+  EXPECT_EQ(message_of({{"train", {{"saved_actor", "best"}}}}),
+            "config key train.saved_actor = best is out of range: target or online");
+  EXPECT_EQ(message_of(nlohmann::json::parse(R"({"train": {"seed": 3}, "agent": {"batch_size": 64}})")), "");
 }
 
 TEST(RunConfig, TableTwoValuesAreTheSddpgDefaults) {

@@ -71,6 +71,28 @@ TEST(Trainer, WritesTheRunDirectory) {
   EXPECT_EQ(header, EpisodeRecord::csv_header());
 }
 
+TEST(Trainer, SavesTheTargetActorUnlessToldOtherwise) {
+  for (const char* which : {"target", "online"}) {
+    RunConfig c = tiny("sddpg", 2);
+    c.train.saved_actor = which;
+    const fs::path dir = fresh_dir(std::string("saved_") + which);
+    Trainer trainer(c, dir.string(), false);
+    trainer.run();
+    const Network& expected = std::string(which) == "target" ? trainer.agent().actor_target() : trainer.agent().actor();
+    const Network& other = std::string(which) == "target" ? trainer.agent().actor() : trainer.agent().actor_target();
+    const LoadedModel model = load_model((dir / "model.safetensors").string());
+    const auto saved = model.network->named_parameters();
+    const auto want = expected.named_parameters(), differ = other.named_parameters();
+    ASSERT_EQ(saved.size(), want.size());
+    bool any_difference = false;
+    for (size_t i = 0; i < saved.size(); ++i) {
+      EXPECT_EQ(saved[i].second.value(), want[i].second.value()) << which << " " << saved[i].first;
+      any_difference |= saved[i].second.value() != differ[i].second.value();
+    }
+    EXPECT_TRUE(any_difference) << "online and target actors coincide, so the test shows nothing";
+  }
+}
+
 TEST(Trainer, SameSeedSameCurveBitForBit) {
   for (const char* algo : {"sddpg", "ddpg", "td3"}) {
     const std::string a = train(tiny(algo, 4), fresh_dir(std::string("det_a_") + algo));
