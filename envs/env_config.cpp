@@ -27,6 +27,7 @@ void visit_fields(Config& c, Visitor&& f) {
   f("height_step", c.height_step);
   f("height_levels", c.height_levels);
   f("ceiling", c.ceiling);
+  f("altitude_floor", c.altitude_floor);
   f("start_goal_altitude_min", c.start_goal_altitude_min);
   f("start_goal_altitude_max", c.start_goal_altitude_max);
   f("min_start_goal_distance", c.min_start_goal_distance);
@@ -169,6 +170,8 @@ void EnvConfig::validate() const {
   require(height_step >= 0, "height_step", "must be >= 0 m", height_step);
   require(height_levels >= 1, "height_levels", "must be >= 1", height_levels);
   require(ceiling > 0, "ceiling", "must be > 0 m", ceiling);
+  require(altitude_floor >= 0 && altitude_floor <= start_goal_altitude_min, "altitude_floor",
+          "must be in [0, start_goal_altitude_min]", altitude_floor);
   require(start_goal_altitude_min > 0, "start_goal_altitude_min", "must be above the ground (> 0 m)",
           start_goal_altitude_min);
   require(start_goal_altitude_max >= start_goal_altitude_min, "start_goal_altitude_max",

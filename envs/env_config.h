@@ -42,6 +42,8 @@ struct EnvConfig {
   double height_step = 23.0;        //    1..height_levels (gym-uav: 53..237 m, the paper's 30-240 m)
   int height_levels = 9;
   double ceiling = 150.0;           // m, highest allowed altitude (below the tallest obstacles)
+  double altitude_floor = 0.0;      // m, lowest altitude the autopilot holds, like the ceiling;
+                                    //   0 = none: the ground is a collision
   double start_goal_altitude_min = 30.0;   // m, altitude band of start and goal
   double start_goal_altitude_max = 120.0;
   double min_start_goal_distance = 200.0;  // m, horizontal

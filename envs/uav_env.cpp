@@ -119,6 +119,10 @@ StepResult UavEnv::step(const Action& action) {
     to.z = scene_.ceiling;
     uav_.climb = 0.0;
   }
+  if (config_.altitude_floor > 0 && to.z < config_.altitude_floor) {  // and the floor, when it has one
+    to.z = config_.altitude_floor;
+    uav_.climb = 0.0;
+  }
 
   const Vec3 move = to - from;
   const double length = norm(move);

@@ -132,6 +132,23 @@ TEST(UavEnv, CeilingHoldsTheAltitude) {
   EXPECT_DOUBLE_EQ(r.info.uav.climb, 0.0);
 }
 
+// With an altitude floor the same dive as in the ground test is held, not a collision.
+TEST(UavEnv, AltitudeFloorHoldsLikeTheCeiling) {
+  EnvConfig c;
+  c.altitude_floor = 10;
+  UavEnv env(c);
+  env.reset(hand_made(c, {}, {500, 500, 11}));
+  StepResult r = env.step({0, 0, -1});  // ω -2: z 11 -> 9, held at 10
+  EXPECT_EQ(r.info.outcome, Outcome::none);
+  EXPECT_DOUBLE_EQ(r.info.uav.position.z, 10.0);
+  EXPECT_DOUBLE_EQ(r.info.uav.climb, 0.0);
+  for (int i = 0; i < 5; ++i) r = env.step({0, 0, -1});
+  EXPECT_EQ(r.info.outcome, Outcome::none);
+  EXPECT_DOUBLE_EQ(r.info.uav.position.z, 10.0);
+  c.altitude_floor = c.start_goal_altitude_min + 1;  // above the lowest start: impossible
+  EXPECT_THROW(c.validate(), std::runtime_error);
+}
+
 TEST(UavEnv, ArrivalIsDetectedAlongTheMove) {
   UavEnv env(cruising(50));
   // The goal is 30 m ahead: the 50 m move passes through the 10 m sphere, entering 20 m out.
