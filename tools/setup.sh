@@ -36,6 +36,8 @@ fi
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+else
+  cmake -S "$root" -B "$build" > /dev/null  # cheap; regenerates a tree whose Makefiles were lost
 fi
 cmake --build "$build" -j "$(nproc)"
 
