@@ -26,7 +26,8 @@ class SettingsReader {
     if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
       // nlohmann would truncate 2.5 to 2 and wrap -1 to 2^64 - 1 without a word.
       const bool whole = it->is_number_integer() || it->is_number_unsigned();
-      if (!whole || (std::is_unsigned_v<T> && it->is_number_integer() && it->template get<int64_t>() < 0))
+      const bool negative = it->is_number_integer() && it->template get<int64_t>() < 0;
+      if (it->is_number() && (!whole || (std::is_unsigned_v<T> && negative)))
         throw std::runtime_error("config key " + section_ + "." + key + " needs a whole number" +
                                  (std::is_unsigned_v<T> ? " >= 0" : "") + ", got " + it->dump());
     }

@@ -31,6 +31,7 @@ TEST(RunConfig, ShippedConfigFilesEqualTheBuiltInDefaults) {
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
   EXPECT_EQ(message_of({{"train", {{"seed", -1}}}}), "config key train.seed needs a whole number >= 0, got -1");
   EXPECT_EQ(message_of({{"agent", {{"batch_size", 12.5}}}}), "config key agent.batch_size needs a whole number, got 12.5");
+  EXPECT_EQ(message_of({{"agent", {{"batch_size", "many"}}}}), "config key agent.batch_size has the wrong type: \"many\"");
   EXPECT_EQ(message_of({{"train", {{"saved_actor", "best"}}}}),
             "config key train.saved_actor = best is out of range: target or online");
   EXPECT_EQ(message_of(nlohmann::json::parse(R"({"train": {"seed": 3}, "agent": {"batch_size": 64}})")), "");
