@@ -459,6 +459,19 @@ TEST(Tables, TableThreeMarkdownLayout) {
             "|  | Path length (m) | **2387.7** | 2425.3 |\n");
 }
 
+// A path length from a single success has no interval and must not win the bold over measured ones.
+TEST(Tables, ACellWithoutItsIntervalDoesNotWinTheBold) {
+  ComparisonTable t;
+  t.algorithms = {"sddpg", "ddpg"};
+  t.blocks.push_back({"ENV-I",
+                      {{"Path length (m)", CellFormat::kPlain, Better::kLower,
+                        {{2712.0, Interval{2217.6, 3247.1}}, {246.3, std::nullopt}}}}});
+  EXPECT_EQ(markdown_metric_rows(t),
+            "| Environment | Performance | SDDPG-NAV | DDPG |\n"
+            "| --- | --- | --- | --- |\n"
+            "| ENV-I | Path length (m) | **2712.0** [2217.6, 3247.1] | 246.3 |\n");
+}
+
 TEST(Tables, CsvCarriesTheNumbersExactly) {
   const std::string csv = csv_metric_rows(table_three());
   EXPECT_EQ(csv.substr(0, csv.find('\n')),

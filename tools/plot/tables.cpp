@@ -42,15 +42,20 @@ int decimals_of(const ComparisonTable& t, CellFormat f) {
 }
 
 // Index set of the best cells of a row (ties all best); empty when the row has no preference.
+// When some cells carry an interval, a cell without one (a mean of a single mission, say) does
+// not compete: one lucky short path must not be set in bold over well-measured ones.
 std::vector<bool> best_cells(const MetricRow& row, bool enabled) {
   std::vector<bool> best(row.cells.size(), false);
   if (!enabled || row.better == Better::kNone) return best;
+  bool any_interval = false;
+  for (const auto& c : row.cells) any_interval |= c.interval.has_value();
   double target = std::numeric_limits<double>::quiet_NaN();
   for (const auto& c : row.cells) {
-    if (std::isnan(c.value)) continue;
+    if (std::isnan(c.value) || (any_interval && !c.interval)) continue;
     if (std::isnan(target) || (row.better == Better::kHigher ? c.value > target : c.value < target)) target = c.value;
   }
-  for (std::size_t i = 0; i < row.cells.size(); ++i) best[i] = !std::isnan(target) && row.cells[i].value == target;
+  for (std::size_t i = 0; i < row.cells.size(); ++i)
+    best[i] = !std::isnan(target) && row.cells[i].value == target && (!any_interval || row.cells[i].interval);
   return best;
 }
 
