@@ -39,13 +39,23 @@ class ModelPolicy : public Policy {
   LoadedModel model_;
 };
 
-}  // namespace
-
-std::unique_ptr<Policy> load_model_policy(const std::string& path) {
-  LoadedModel model = load_model(path);
+std::unique_ptr<Policy> actor_policy(const std::string& path, LoadedModel model) {
   if (model.network->spec().kind == "critic")
     throw std::runtime_error(path + ": holds a critic, not an actor; a policy needs an actor model");
   return std::make_unique<ModelPolicy>(path, std::move(model));
+}
+
+}  // namespace
+
+std::unique_ptr<Policy> load_model_policy(const std::string& path) { return actor_policy(path, load_model(path)); }
+
+std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::EnvConfig& world) {
+  LoadedModel model = load_model(path);
+  const std::string mismatch = observation_scale_mismatch(model.info, world);
+  if (!mismatch.empty())
+    throw std::runtime_error(path + ": " + mismatch +
+                             "; its inputs would mean something else here");
+  return actor_policy(path, std::move(model));
 }
 
 std::unique_ptr<Policy> make_policy(const std::string& model_path, const std::string& policy_name,

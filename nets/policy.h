@@ -29,6 +29,9 @@ class Policy {
 
 // A model file's actor (nets/model_file.h); throws core::FormatError naming what is wrong.
 std::unique_ptr<Policy> load_model_policy(const std::string& path);
+// The same, to fly in `world`: also throws when the model was trained with other observation or
+// action scales (nets::observation_scale_mismatch), since its inputs would mean something else.
+std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::EnvConfig& world);
 
 // "straight" or "apf" with their settings from data/configs/baselines.json (or built-in defaults)
 // for the world `env` (the controllers need its scales to read the normalised observation).

@@ -25,9 +25,8 @@ class SettingsReader {
     if (it == object_.end()) return;
     if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
       // nlohmann would truncate 2.5 to 2 and wrap -1 to 2^64 - 1 without a word.
-      const bool whole = it->is_number_integer() || it->is_number_unsigned();
       const bool negative = it->is_number_integer() && it->template get<int64_t>() < 0;
-      if (it->is_number() && (!whole || (std::is_unsigned_v<T> && negative)))
+      if (it->is_number_float() || (std::is_unsigned_v<T> && negative))
         throw std::runtime_error("config key " + section_ + "." + key + " needs a whole number" +
                                  (std::is_unsigned_v<T> ? " >= 0" : "") + ", got " + it->dump());
     }

@@ -12,6 +12,7 @@
 #include "core/no_grad.h"
 #include "core/rng.h"
 #include "envs/observation.h"
+#include "nets/policy.h"
 
 namespace sdnav::nets {
 namespace {
@@ -222,11 +223,6 @@ TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
   EXPECT_EQ(loaded.network->named_parameters().size(), 18u);
 }
 
-}  // namespace
-}  // namespace sdnav::nets
-
-namespace sdnav::nets {
-namespace {
 
 TEST(ModelFileScales, AWorldWithOtherObservationScalesIsNamed) {
   const envs::EnvConfig trained = envs::EnvConfig::preset("ENV-I");
@@ -239,11 +235,17 @@ TEST(ModelFileScales, AWorldWithOtherObservationScalesIsNamed) {
   EXPECT_EQ(observation_scale_mismatch(ModelInfo{}, other), "");  // no env metadata: nothing to check
 }
 
-}  // namespace
-}  // namespace sdnav::nets
 
-namespace sdnav::nets {
-namespace {
+// Loading a policy to fly in a world checks the scales on the one load.
+TEST_F(ModelFileTest, APolicyForAWorldWithOtherScalesIsRefused) {
+  envs::EnvConfig trained;
+  trained.target_distance_scale = 300;
+  save_model(path("actor.safetensors"), actor_, model_info_for(trained, "sddpg", 1, 1));
+  EXPECT_THAT([&] { load_model_policy(path("actor.safetensors"), envs::EnvConfig{}); },
+              ThrowsMessage<std::runtime_error>(::testing::HasSubstr(
+                  "target_distance_scale was 300.0 in training but is 1800.0 in this world")));
+  EXPECT_NE(load_model_policy(path("actor.safetensors"), trained), nullptr);
+}
 
 // data/models/ ships trained actors: they must stay loadable by this build (layout, format).
 TEST(ShippedModels, LoadWithTheirMetadata) {

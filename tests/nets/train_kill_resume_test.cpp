@@ -19,6 +19,7 @@
 #include "core/safetensors.h"
 #include "nets/run_config.h"
 #include "nets/trainer.h"
+#include "tests/nets/episodes_csv.h"
 
 namespace sdnav::nets {
 namespace {
@@ -60,12 +61,6 @@ std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream s(text);
   for (std::string line; std::getline(s, line);) out.push_back(line);
-  return out;
-}
-
-std::string without_wall_seconds(const fs::path& csv) {
-  std::string out;
-  for (const std::string& line : lines(read(csv))) out += line.substr(0, line.rfind(',')) + "\n";
   return out;
 }
 
@@ -151,7 +146,8 @@ TEST(TrainKillResume, KilledRunsResumeToTheUninterruptedCurve) {
   ASSERT_EQ(wait_exit(start_train(config, cut, true, log)), 0) << read(log);
   EXPECT_GE(kills, 3) << "the runs ended before they could be killed";
 
-  EXPECT_EQ(without_wall_seconds(csv), without_wall_seconds(dir / "whole" / "episodes.csv"));
+  EXPECT_EQ(testing_support::episodes_without_wall_seconds(csv),
+            testing_support::episodes_without_wall_seconds(dir / "whole" / "episodes.csv"));
   const std::string out = read(log);
   EXPECT_NE(out.find("resuming " + cut.string() + " after episode "), std::string::npos) << out;
   EXPECT_EQ(last_progress_line(out).rfind(expected_progress_prefix(csv), 0), 0u)

@@ -8,6 +8,7 @@
 
 #include "core/safetensors.h"
 #include "nets/model_file.h"
+#include "tests/nets/episodes_csv.h"
 
 namespace sdnav::nets {
 namespace {
@@ -35,12 +36,8 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-// episodes.csv without the wall_seconds column: everything that must be identical.
 std::string deterministic_columns(const fs::path& dir) {
-  std::ifstream in(dir / "episodes.csv");
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
+  return testing_support::episodes_without_wall_seconds(dir / "episodes.csv");
 }
 
 int rows(const fs::path& dir) {

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "nets/model_file.h"
 #include "nets/policy.h"
 #include "tools/cli/commands.h"
 #include "tools/eval/missions.h"
@@ -43,11 +42,7 @@ envs::EnvConfig resolve_env(const EvalArgs& a) {
 
 std::vector<std::unique_ptr<nets::Policy>> load_policies(const EvalArgs& a, const envs::EnvConfig& env) {
   std::vector<std::unique_ptr<nets::Policy>> out;
-  for (const std::string& m : a.models) {
-    const std::string mismatch = nets::observation_scale_mismatch(nets::load_model(m).info, env);
-    if (!mismatch.empty()) throw std::runtime_error(m + ": " + mismatch + "; its observations would mean something else in the preset worlds sdnav eval flies");
-    out.push_back(nets::make_policy(m, "", env));
-  }
+  for (const std::string& m : a.models) out.push_back(nets::load_model_policy(m, env));
   for (const std::string& p : a.policies) out.push_back(nets::make_policy("", p, env));
   return out;
 }
