@@ -37,6 +37,7 @@ void visit_fields(Config& c, Visitor&& f) {
   f("min_speed", c.min_speed);
   f("initial_speed", c.initial_speed);
   f("max_speed_change", c.max_speed_change);
+  f("speed_action", c.speed_action);
   f("max_heading_change", c.max_heading_change);
   f("max_climb_rate", c.max_climb_rate);
   f("max_climb_rate_change", c.max_climb_rate_change);
@@ -44,11 +45,14 @@ void visit_fields(Config& c, Visitor&& f) {
   f("range_finder_max_range", c.range_finder_max_range);
   f("range_finder_angles", c.range_finder_angles);
   f("sense_boundary", c.sense_boundary);
+  f("range_finder_beam_depth", c.range_finder_beam_depth);
   f("arrival_radius", c.arrival_radius);
   f("stray_distance", c.stray_distance);
   f("max_steps", c.max_steps);
   f("target_distance_scale", c.target_distance_scale);
   f("reward_mode", c.reward_mode);
+  f("approach_distance", c.approach_distance);
+  f("walls_in_obstacle_reward", c.walls_in_obstacle_reward);
   f("approach_exponent", c.approach_exponent);
   f("stray_penalty", c.stray_penalty);
   f("obstacle_penalty_scale", c.obstacle_penalty_scale);
@@ -78,6 +82,14 @@ void read(std::string_view key, const nlohmann::json& v, RewardMode& out) {
   if (!v.is_string()) bad_value(key, v, "\"shaped\" or \"sparse\"");
   out = reward_mode_from_string(v.get<std::string>());
 }
+void read(std::string_view key, const nlohmann::json& v, ApproachDistance& out) {
+  if (!v.is_string()) bad_value(key, v, "\"3d\" or \"horizontal\"");
+  out = approach_distance_from_string(v.get<std::string>());
+}
+void read(std::string_view key, const nlohmann::json& v, SpeedAction& out) {
+  if (!v.is_string()) bad_value(key, v, "\"change\" or \"target\"");
+  out = speed_action_from_string(v.get<std::string>());
+}
 void read(std::string_view key, const nlohmann::json& v, std::array<double, kRangeFinderCount>& out) {
   if (!v.is_array() || v.size() != out.size()) bad_value(key, v, "a list of 12 angles in radians");
   for (size_t i = 0; i < out.size(); ++i) {
@@ -90,6 +102,8 @@ nlohmann::json write(double v) { return v; }
 nlohmann::json write(int v) { return v; }
 nlohmann::json write(bool v) { return v; }
 nlohmann::json write(RewardMode v) { return std::string(to_string(v)); }
+nlohmann::json write(ApproachDistance v) { return std::string(to_string(v)); }
+nlohmann::json write(SpeedAction v) { return std::string(to_string(v)); }
 nlohmann::json write(const std::array<double, kRangeFinderCount>& v) { return nlohmann::json(v); }
 
 std::string number(double v) {
@@ -194,6 +208,8 @@ void EnvConfig::validate() const {
   require(range_finder_count == kRangeFinderCount, "range_finder_count",
           "must be 12 (fixed by the observation layout)", range_finder_count);
   require(range_finder_max_range > 0, "range_finder_max_range", "must be > 0 m", range_finder_max_range);
+  require(range_finder_beam_depth >= 0 && range_finder_beam_depth <= ceiling, "range_finder_beam_depth",
+          "must be in [0, ceiling] m", range_finder_beam_depth);
   for (double a : range_finder_angles)
     require(std::isfinite(a), "range_finder_angles", "must be finite", a);
   require(arrival_radius > 0, "arrival_radius", "must be > 0 m", arrival_radius);
@@ -214,6 +230,24 @@ RewardMode reward_mode_from_string(std::string_view text) {
   if (text == "shaped") return RewardMode::shaped;
   if (text == "sparse") return RewardMode::sparse;
   throw std::runtime_error("env config: 'reward_mode' must be \"shaped\" or \"sparse\", got \"" +
+                           std::string(text) + "\"");
+}
+
+std::string_view to_string(ApproachDistance mode) { return mode == ApproachDistance::three_d ? "3d" : "horizontal"; }
+
+ApproachDistance approach_distance_from_string(std::string_view text) {
+  if (text == "3d") return ApproachDistance::three_d;
+  if (text == "horizontal") return ApproachDistance::horizontal;
+  throw std::runtime_error("env config: 'approach_distance' must be \"3d\" or \"horizontal\", got \"" +
+                           std::string(text) + "\"");
+}
+
+std::string_view to_string(SpeedAction mode) { return mode == SpeedAction::change ? "change" : "target"; }
+
+SpeedAction speed_action_from_string(std::string_view text) {
+  if (text == "change") return SpeedAction::change;
+  if (text == "target") return SpeedAction::target;
+  throw std::runtime_error("env config: 'speed_action' must be \"change\" or \"target\", got \"" +
                            std::string(text) + "\"");
 }
 

@@ -15,6 +15,13 @@
 namespace sdnav::envs {
 
 enum class RewardMode { shaped, sparse };
+// What d_t in r_tag (eq. 11) measures: the 3-D distance to the goal (the paper's reading) or its
+// horizontal part, which does not pay for descending before the goal is near (docs/paper-notes.md).
+enum class ApproachDistance { three_d, horizontal };
+// What the speed action commands: a change of speed (eq. 1: v += a * max_speed_change) or a target
+// speed (v moves toward min_speed + (a + 1) / 2 * (max_speed - min_speed) by at most
+// max_speed_change), which keeps the action effective at a hover, where braking has no effect.
+enum class SpeedAction { change, target };
 
 // Evenly around the UAV, the first straight ahead, counter-clockwise, 30 degrees apart (radians,
 // relative to the heading).
@@ -48,12 +55,14 @@ struct EnvConfig {
   double start_goal_altitude_max = 120.0;
   double min_start_goal_distance = 200.0;  // m, horizontal
   double task_clearance = 20.0;     // m, start/goal to obstacle surfaces and to the world boundary
-  double refresh_clearance = 100.0; // m, a refreshed obstacle's surface to the UAV and to the goal
+  double refresh_clearance = 10.0;  // m, a refreshed obstacle's surface to the UAV and to the goal: the
+                                    //   paper redraws anywhere but on them (10 m = the arrival radius)
   // --- UAV kinematics, eq. (1); per-step maxima scale the actions ---
   double max_speed = 50.0;          // m/step
   double min_speed = 0.0;           // m/step (a multicopter may hover)
   double initial_speed = 0.0;       // m/step
   double max_speed_change = 5.0;    // m/step per step
+  SpeedAction speed_action = SpeedAction::change;
   double max_heading_change = 0.7853981633974483;  // rad per step (45 deg)
   double max_climb_rate = 10.0;     // m/step
   double max_climb_rate_change = 2.0;  // m/step per step
@@ -62,6 +71,10 @@ struct EnvConfig {
   double range_finder_max_range = 100.0;       // m, D_r
   std::array<double, kRangeFinderCount> range_finder_angles = default_range_finder_angles();  // rad
   bool sense_boundary = true;       // the world's boundary is a wall the range finders see
+  // m: the rays also see an obstacle whose top lies at most this far below the UAV, at the slant
+  //   distance to its top edge (a beam with a vertical spread, or a downward view: the paper's
+  //   future work). 0 = the paper's horizontal rays, blind to everything lower than the UAV.
+  double range_finder_beam_depth = 0.0;
   // --- target and termination ---
   double arrival_radius = 10.0;     // m, 3-D distance from the goal that counts as arrival
   double stray_distance = 10000.0;  // m, d_0: farther than this from the goal ends the episode (stray)
@@ -69,6 +82,8 @@ struct EnvConfig {
   double target_distance_scale = 1800.0;  // m, divides the horizontal goal distance in s_g
   // --- reward, eq. (11-13) and Table II, plus terminal terms the paper lacks ---
   RewardMode reward_mode = RewardMode::shaped;  // sparse: only the terminal terms
+  ApproachDistance approach_distance = ApproachDistance::three_d;  // d_t in r_tag
+  bool walls_in_obstacle_reward = true;  // r_obs's min_i d_i includes the boundary wall readings
   double approach_exponent = 0.05;  // r_tag = sign(Δd) exp(approach_exponent |Δd|)
   double stray_penalty = -30.0;     // r_tag when d_t > d_0
   double obstacle_penalty_scale = 50.0;  // σ in r_obs = σ (min_i d_i / D_r - 1)
@@ -92,5 +107,9 @@ struct EnvConfig {
 
 std::string_view to_string(RewardMode mode);
 RewardMode reward_mode_from_string(std::string_view text);
+std::string_view to_string(ApproachDistance mode);
+ApproachDistance approach_distance_from_string(std::string_view text);
+std::string_view to_string(SpeedAction mode);
+SpeedAction speed_action_from_string(std::string_view text);
 
 }  // namespace sdnav::envs

@@ -7,8 +7,8 @@
 
 namespace sdnav::envs {
 
-RewardTerms compute_reward(const EnvConfig& config, double previous_distance, double distance, double min_range,
-                           Outcome outcome) {
+RewardTerms compute_reward(const EnvConfig& config, double previous_approach, double approach, double distance,
+                           double min_range, Outcome outcome) {
   RewardTerms r;
   if (outcome == Outcome::success) r.terminal = config.arrival_reward;
   if (outcome == Outcome::collision) r.terminal = config.collision_reward;
@@ -17,7 +17,7 @@ RewardTerms compute_reward(const EnvConfig& config, double previous_distance, do
   if (distance > config.stray_distance) {
     r.target = config.stray_penalty;
   } else {
-    const double gain = previous_distance - distance;
+    const double gain = previous_approach - approach;
     r.target = gain == 0.0 ? 0.0 : std::copysign(std::exp(config.approach_exponent * std::abs(gain)), gain);
   }
   const double nearest = outcome == Outcome::collision ? 0.0 : std::clamp(min_range, 0.0, config.range_finder_max_range);

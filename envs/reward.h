@@ -9,12 +9,13 @@ namespace sdnav::envs {
 enum class Outcome;
 struct RewardTerms;
 
-// r_tag (eq. 11): stray_penalty when distance > d_0, else sign(Δd) exp(k |Δd|) with Δd =
-//   previous_distance - distance; Δd = 0 (the paper's 0/0) gives 0.
+// r_tag (eq. 11): stray_penalty when distance (3-D) > d_0, else sign(Δd) exp(k |Δd|) with Δd =
+//   previous_approach - approach, the change of d_t as EnvConfig::approach_distance measures it;
+//   Δd = 0 (the paper's 0/0) gives 0.
 // r_obs (eq. 12): σ (min_range / D_r - 1); min_range is taken as 0 on a collision.
 // r_step: the constant. terminal: arrival_reward on success, collision_reward on collision.
 // Sparse mode keeps only the terminal term.
-RewardTerms compute_reward(const EnvConfig& config, double previous_distance, double distance, double min_range,
-                           Outcome outcome);
+RewardTerms compute_reward(const EnvConfig& config, double previous_approach, double approach, double distance,
+                           double min_range, Outcome outcome);
 
 }  // namespace sdnav::envs

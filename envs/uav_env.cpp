@@ -87,7 +87,7 @@ ResetResult UavEnv::begin_episode() {
   update_heading_trig();
   step_ = 0;
   done_ = false;
-  previous_distance_ = norm(scene_.goal - uav_.position);
+  previous_distance_ = approach_distance();
   const auto ranges = read_ranges();
   return {observe(ranges), make_info(ranges)};
 }
@@ -107,8 +107,13 @@ void UavEnv::refresh_obstacles() {
 StepResult UavEnv::step(const Action& action) {
   if (done_) throw std::runtime_error("step called on a finished episode (call reset first)");
   // Eq. (1): the new speed, heading and climb rate are used for this step's move.
-  uav_.speed = std::clamp(uav_.speed + clamp_action(action[kSpeedChange]) * config_.max_speed_change,
-                          config_.min_speed, config_.max_speed);
+  const double speed_action = clamp_action(action[kSpeedChange]);
+  if (config_.speed_action == SpeedAction::change) {
+    uav_.speed = std::clamp(uav_.speed + speed_action * config_.max_speed_change, config_.min_speed, config_.max_speed);
+  } else {
+    const double target = config_.min_speed + 0.5 * (speed_action + 1.0) * (config_.max_speed - config_.min_speed);
+    uav_.speed += std::clamp(target - uav_.speed, -config_.max_speed_change, config_.max_speed_change);
+  }
   uav_.heading = wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
   update_heading_trig();
   uav_.climb = std::clamp(uav_.climb + clamp_action(action[kClimbRateChange]) * config_.max_climb_rate_change,
@@ -143,21 +148,22 @@ StepResult UavEnv::step(const Action& action) {
   bool refreshed = false;
   if (outcome == Outcome::none) refreshed = maybe_refresh();
 
-  const auto ranges = read_ranges();
+  double min_range = 0;
+  const auto ranges = read_ranges(&min_range);
   const double distance = norm(scene_.goal - uav_.position);
   if (outcome == Outcome::none && distance > config_.stray_distance) outcome = Outcome::stray;
   StepResult result;
   result.terminated = outcome != Outcome::none;
   result.truncated = !result.terminated && step_ >= config_.max_steps;
   if (result.truncated) outcome = Outcome::stray;
-  const double min_range = *std::min_element(ranges.begin(), ranges.end());
   result.info = make_info(ranges);
   result.info.outcome = outcome;
   result.info.refreshed = refreshed;
-  result.info.reward = compute_reward(config_, previous_distance_, distance, min_range, outcome);
+  const double approach = approach_distance();
+  result.info.reward = compute_reward(config_, previous_distance_, approach, distance, min_range, outcome);
   result.reward = result.info.reward.total();
   result.observation = observe(ranges);
-  previous_distance_ = distance;
+  previous_distance_ = approach;
   done_ = result.terminated || result.truncated;
   return result;
 }
@@ -198,24 +204,46 @@ void UavEnv::update_heading_trig() {
   heading_sin_ = std::sin(uav_.heading);
 }
 
-std::array<double, kRangeFinderCount> UavEnv::read_ranges() const {
+std::array<double, kRangeFinderCount> UavEnv::read_ranges(double* nearest_for_reward) const {
   const double range = scene_.max_range;
+  const double depth = config_.range_finder_beam_depth;
   Ranges ranges;
   ranges.fill(range);
   const RayFan fan = RayFan::rotated(angle_cos_, angle_sin_, heading_cos_, heading_sin_);
   const Vec3 p = uav_.position;
-  const bool near_wall = std::min({p.x, p.y, scene_.size_x - p.x, scene_.size_y - p.y}) < range;
-  if (config_.sense_boundary && near_wall) cast_fan_to_walls(scene_.size_x, scene_.size_y, p, fan, ranges);
   const auto& obstacles = this->obstacles();
   grid_.for_each_near(p.x, p.y, range, [&](int k) {
     const Obstacle& o = obstacles[k];
-    // Horizontal rays see only obstacles that reach the UAV's altitude, and only within range.
+    // Horizontal rays see only obstacles that reach the UAV's altitude (or, with a beam depth,
+    // come within that depth below it), and only within range.
     const double reach = range + o.footprint_radius();
     const double dx = o.x - p.x, dy = o.y - p.y;
-    if (o.height < p.z || dx * dx + dy * dy > reach * reach) return;
-    cast_fan(o, p, fan, ranges);
+    if (o.height < p.z - depth || dx * dx + dy * dy > reach * reach) return;
+    if (o.height >= p.z) {
+      cast_fan(o, p, fan, ranges);
+      return;
+    }
+    // Below the UAV: the slant distance to the top edge along each ray's bearing.
+    Ranges flat;
+    flat.fill(range);
+    cast_fan(o, {p.x, p.y, o.height}, fan, flat);
+    const double drop = p.z - o.height;
+    for (int i = 0; i < kRangeFinderCount; ++i)
+      if (flat[i] < range) ranges[i] = std::min(ranges[i], std::hypot(flat[i], drop));
   });
+  if (nearest_for_reward && !config_.walls_in_obstacle_reward)
+    *nearest_for_reward = *std::min_element(ranges.begin(), ranges.end());
+  const bool near_wall = std::min({p.x, p.y, scene_.size_x - p.x, scene_.size_y - p.y}) < range;
+  if (config_.sense_boundary && near_wall) cast_fan_to_walls(scene_.size_x, scene_.size_y, p, fan, ranges);
+  if (nearest_for_reward && config_.walls_in_obstacle_reward)
+    *nearest_for_reward = *std::min_element(ranges.begin(), ranges.end());
   return ranges;
+}
+
+double UavEnv::approach_distance() const {
+  const Vec3 d = scene_.goal - uav_.position;
+  if (config_.approach_distance == ApproachDistance::horizontal) return std::sqrt(d.x * d.x + d.y * d.y);
+  return norm(d);
 }
 
 Observation UavEnv::observe(const std::array<double, kRangeFinderCount>& ranges) const {

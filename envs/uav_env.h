@@ -98,7 +98,10 @@ class UavEnv {
   // world's boundary, or +infinity if none within `length`.
   double first_contact(Vec3 from, Vec3 dir, double length) const;
   void update_heading_trig();
-  std::array<double, kRangeFinderCount> read_ranges() const;
+  // The range finder readings; `nearest_for_reward` gets r_obs's min_i d_i (without the walls'
+  // readings when walls_in_obstacle_reward is off).
+  std::array<double, kRangeFinderCount> read_ranges(double* nearest_for_reward = nullptr) const;
+  double approach_distance() const;  // d_t of r_tag
   Observation observe(const std::array<double, kRangeFinderCount>& ranges) const;
   StepInfo make_info(const std::array<double, kRangeFinderCount>& ranges) const;
 

@@ -167,11 +167,17 @@ std::string observation_scale_mismatch(const ModelInfo& info, const envs::EnvCon
   // The settings that give an observation or an action its meaning in metres and radians.
   static const char* const kScaleKeys[] = {"max_speed",         "max_climb_rate",        "ceiling",
                                            "range_finder_max_range", "range_finder_angles", "target_distance_scale",
-                                           "max_speed_change",  "max_heading_change",    "max_climb_rate_change"};
+                                           "max_speed_change",  "max_heading_change",    "max_climb_rate_change",
+                                           // what the rays and the speed action mean (nets/recipe.h)
+                                           "range_finder_beam_depth", "speed_action", "min_speed"};
+  if (!info.env.is_object() || info.env.empty()) return "";  // a model without env metadata
   const nlohmann::json here = world.to_json();
+  // A key the model's metadata lacks was added after it was trained, with the paper's value.
+  static const nlohmann::json paper = envs::EnvConfig{}.to_json();
   for (const char* key : kScaleKeys) {
-    if (!info.env.is_object() || !info.env.contains(key) || info.env.at(key) == here.at(key)) continue;
-    return std::string(key) + " was " + info.env.at(key).dump() + " in training but is " + here.at(key).dump() +
+    const nlohmann::json& trained = info.env.contains(key) ? info.env.at(key) : paper.at(key);
+    if (trained == here.at(key)) continue;
+    return std::string(key) + " was " + trained.dump() + " in training but is " + here.at(key).dump() +
            " in this world";
   }
   return "";

@@ -7,14 +7,17 @@
 
 namespace sdnav::nets {
 
-RunConfig RunConfig::defaults(const std::string& algorithm) {
+RunConfig RunConfig::defaults(const std::string& algorithm, Recipe recipe) {
   RunConfig c;
-  c.agent = AgentConfig::defaults(algorithm);
+  c.recipe = recipe;
+  c.env = recipe_world(recipe, c.env_preset);
+  c.agent = recipe_agent(recipe, algorithm);
   return c;
 }
 
 nlohmann::json RunConfig::to_json() const {
-  return {{"env_preset", env_preset},
+  return {{"recipe", std::string(to_string(recipe))},
+          {"env_preset", env_preset},
           {"env", env.to_json()},
           {"agent", agent.to_json()},
           {"train",
@@ -22,7 +25,10 @@ nlohmann::json RunConfig::to_json() const {
             {"seed", train.seed},
             {"checkpoint_every", train.checkpoint_every},
             {"keep_checkpoints", train.keep_checkpoints},
-            {"saved_actor", train.saved_actor}}}};
+            {"saved_actor", train.saved_actor},
+            {"helper", train.helper},
+            {"helper_episodes", train.helper_episodes},
+            {"helper_share", train.helper_share}}}};
 }
 
 RunConfig RunConfig::from_json(const nlohmann::json& j) {
@@ -31,9 +37,11 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   const nlohmann::json& agent = r.child("agent");
   if (agent.is_object() && agent.contains("algorithm") && agent["algorithm"].is_string())
     algorithm = agent["algorithm"].get<std::string>();
-  RunConfig c = defaults(algorithm);
+  std::string recipe(to_string(kDefaultRecipe));
+  r.read("recipe", recipe);
+  RunConfig c = defaults(algorithm, recipe_from_string(recipe));
   r.read("env_preset", c.env_preset);
-  c.env = envs::EnvConfig::from_json(r.child("env"), envs::EnvConfig::preset(c.env_preset));
+  c.env = envs::EnvConfig::from_json(r.child("env"), recipe_world(c.recipe, c.env_preset));
   c.agent = AgentConfig::from_json(agent, c.agent);
   SettingsReader t(r.child("train"), "train");
   t.read("episodes", c.train.episodes);
@@ -41,6 +49,9 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   t.read("checkpoint_every", c.train.checkpoint_every);
   t.read("keep_checkpoints", c.train.keep_checkpoints);
   t.read("saved_actor", c.train.saved_actor);
+  t.read("helper", c.train.helper);
+  t.read("helper_episodes", c.train.helper_episodes);
+  t.read("helper_share", c.train.helper_share);
   t.finish();
   r.finish();
   c.validate();
@@ -68,6 +79,10 @@ void RunConfig::validate() const {
   require_setting(train.checkpoint_every >= 0, "train.checkpoint_every", ">= 0", std::to_string(train.checkpoint_every));
   require_setting(train.saved_actor == "target" || train.saved_actor == "online", "train.saved_actor",
                   "target or online", train.saved_actor);
+  require_setting(train.helper == "none" || train.helper == "apf", "train.helper", "none or apf", train.helper);
+  require_setting(train.helper_episodes >= 0, "train.helper_episodes", ">= 0", std::to_string(train.helper_episodes));
+  require_setting(train.helper_share >= 0 && train.helper_share <= 1, "train.helper_share", "in [0, 1]",
+                  std::to_string(train.helper_share));
   require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));
 }
 

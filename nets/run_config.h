@@ -13,6 +13,7 @@
 
 #include "envs/env_config.h"
 #include "nets/agent_config.h"
+#include "nets/recipe.h"
 
 namespace sdnav::nets {
 
@@ -24,18 +25,28 @@ struct TrainSettings {
   // Which actor model.safetensors holds: "target" (the Polyak-averaged one) or "online". The paper
   // does not say; frozen, the target actor flew better (docs/paper-notes.md, "Saved actor").
   std::string saved_actor = "target";
+  // A non-expert helper (the paper's [25] is "DRL with non-expert helpers"): in episode e the
+  // world's own controller `helper` ("none" or "apf") flies instead of the actor with probability
+  // helper_share * (1 - (e - 1) / helper_episodes), so its share decays to 0 after helper_episodes.
+  // Its transitions train the agent like any other; the saved actor always flies alone.
+  std::string helper = "none";
+  int helper_episodes = 0;
+  double helper_share = 1.0;
 };
 
 struct RunConfig {
+  Recipe recipe = kDefaultRecipe;  // whose defaults the absent keys take (nets/recipe.h)
   std::string env_preset = "ENV-I";
-  envs::EnvConfig env = envs::EnvConfig::preset("ENV-I");
-  AgentConfig agent;
+  envs::EnvConfig env = recipe_world(kDefaultRecipe, "ENV-I");
+  AgentConfig agent = recipe_agent(kDefaultRecipe, "sddpg");
   TrainSettings train;
 
-  // Built-in defaults of an algorithm (equal to data/configs/<algo>.json; a test keeps them so).
-  static RunConfig defaults(const std::string& algorithm);
+  // Built-in defaults of an algorithm under a recipe (equal to data/configs/<algo>.json for the
+  // default recipe and data/configs/paper/<algo>.json for the paper's; a test keeps them so).
+  static RunConfig defaults(const std::string& algorithm, Recipe recipe = kDefaultRecipe);
   nlohmann::json to_json() const;
-  // Sections absent from j keep the defaults of j's "agent.algorithm" (or sddpg).
+  // Sections absent from j keep the defaults of j's "recipe" and "agent.algorithm" (or the
+  // default recipe and sddpg).
   static RunConfig from_json(const nlohmann::json& j);
   static RunConfig load(const std::string& path);  // errors name the file
   void validate() const;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/rng.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
 
@@ -17,6 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr uint64_t kReplayStream = 0xd6e8feb86659fd93ULL;
+constexpr uint64_t kHelperStream = 0x9e3779b97f4a7c15ULL;
 constexpr const char* kCheckpointFormat = "sdnav-checkpoint";
 constexpr const char* kCheckpointVersion = "1";
 
@@ -94,6 +96,8 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
       replay_rng_(config_.train.seed ^ kReplayStream) {
   config_.validate();
+  if (config_.train.helper != "none" && config_.train.helper_episodes > 0)
+    helper_ = make_baseline_policy(config_.train.helper, config_.env);
   fs::create_directories(checkpoint_dir());
   const std::string config_path = out_dir_ + "/config.json";
   const std::string config_text = config_.to_json().dump(2) + "\n";
@@ -134,10 +138,12 @@ EpisodeRecord Trainer::run_episode() {
   record.epsilon = agent_->epsilon();
   envs::Observation obs = env_.reset().observation;
   agent_->begin_episode();
+  Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
+  if (helper) helper->reset();
   double critic_sum = 0, actor_sum = 0;
   int critic_n = 0, actor_n = 0;
   while (true) {
-    const envs::Action action = agent_->explore(obs);
+    const envs::Action action = helper ? helper->act(obs) : agent_->explore(obs);
     const envs::StepResult result = env_.step(action);
     replay_.push({obs.data(), action.data(), static_cast<float>(result.reward), result.observation.data(),
                   result.terminated});
@@ -170,6 +176,14 @@ EpisodeRecord Trainer::run_episode() {
   record.actor_loss = actor_n ? actor_sum / actor_n : 0.0;
   record.wall_seconds = wall_offset_ + (now_seconds() - process_start_);
   return record;
+}
+
+bool Trainer::helper_flies(int episode) const {
+  if (!helper_ || episode > config_.train.helper_episodes) return false;
+  // A draw of its own per episode (not a stream), so resuming needs no extra state.
+  core::Rng draw(config_.train.seed ^ kHelperStream ^ (static_cast<uint64_t>(episode) << 20));
+  const double share = config_.train.helper_share * (1.0 - double(episode - 1) / config_.train.helper_episodes);
+  return draw.uniform() < share;
 }
 
 void Trainer::check_finite(double critic_loss, std::optional<float> actor_loss) const {

@@ -15,6 +15,7 @@
 
 #include "envs/uav_env.h"
 #include "nets/agent.h"
+#include "nets/policy.h"
 #include "nets/replay_buffer.h"
 #include "nets/run_config.h"
 
@@ -68,6 +69,7 @@ class Trainer {
 
  private:
   EpisodeRecord run_episode();
+  bool helper_flies(int episode) const;  // train.helper: does the helper fly this episode?
   void check_finite(double critic_loss, std::optional<float> actor_loss) const;
   void check_parameters_finite() const;
   void write_checkpoint();
@@ -82,6 +84,7 @@ class Trainer {
   std::string out_dir_;
   envs::UavEnv env_;
   std::unique_ptr<Agent> agent_;
+  std::unique_ptr<Policy> helper_;  // train.helper's controller, when there is one
   ReplayBuffer replay_;
   core::Rng replay_rng_;
   Batch batch_;

@@ -94,6 +94,61 @@ TEST(UavEnv, ObstacleBelowTheFlightLevelIsNeitherSeenNorHit) {
   for (double d : r.info.ranges) EXPECT_DOUBLE_EQ(d, 100.0);
 }
 
+TEST(UavEnv, ABeamDepthSeesObstacleTopsBelowAtTheSlantDistance) {
+  // A 40 m cylinder top 10 m below the UAV, its edge 40 m ahead.
+  EnvConfig c = cruising(0);
+  const std::vector<Obstacle> low{{Shape::cylinder, 560, 500, 20, 40, 0}};
+  c.range_finder_beam_depth = 30;
+  UavEnv env(c);
+  const ResetResult r = env.reset(hand_made(c, low, {500, 500, 50}));
+  EXPECT_NEAR(r.info.ranges[0], std::hypot(40.0, 10.0), 1e-9);
+  EXPECT_DOUBLE_EQ(r.info.ranges[6], 100.0);  // behind: nothing
+  c.range_finder_beam_depth = 5;                // the top is deeper than the beam reaches
+  UavEnv shallow(c);
+  EXPECT_DOUBLE_EQ(shallow.reset(hand_made(c, low, {500, 500, 50})).info.ranges[0], 100.0);
+  // Directly above the top, every ray reads the drop to it.
+  c.range_finder_beam_depth = 30;
+  UavEnv above(c);
+  for (double d : above.reset(hand_made(c, low, {560, 500, 50})).info.ranges) EXPECT_NEAR(d, 10.0, 1e-9);
+}
+
+TEST(UavEnv, TargetSpeedActionApproachesTheCommandedSpeed) {
+  EnvConfig c;
+  c.speed_action = SpeedAction::target;
+  UavEnv env(c);
+  env.reset(hand_made(c, {}));
+  EXPECT_DOUBLE_EQ(env.step({1, 0, 0}).info.uav.speed, 5.0);      // toward 50, by at most 5
+  EXPECT_NEAR(env.step({-0.8f, 0, 0}).info.uav.speed, 5.0, 1e-6);  // target 5: stays
+  EXPECT_DOUBLE_EQ(env.step({-1, 0, 0}).info.uav.speed, 0.0);     // target 0: a hover
+  // At a hover every action above -1 moves the UAV (eq. 1's braking has no effect there).
+  EXPECT_NEAR(env.step({-0.9f, 0, 0}).info.uav.speed, 2.5, 1e-6);
+}
+
+TEST(UavEnv, WallsCanStayOutOfTheObstacleReward) {
+  EnvConfig c = cruising(0);
+  UavEnv with_walls(c);
+  with_walls.reset(hand_made(c, {}, {1770, 500, 50}));
+  const StepResult seen = with_walls.step(kHover);
+  EXPECT_DOUBLE_EQ(seen.info.reward.obstacle, 50.0 * (30.0 / 100.0 - 1.0));
+  c.walls_in_obstacle_reward = false;
+  UavEnv without(c);
+  without.reset(hand_made(c, {}, {1770, 500, 50}));
+  const StepResult r = without.step(kHover);
+  EXPECT_DOUBLE_EQ(r.info.reward.obstacle, 0.0);
+  EXPECT_NEAR(r.info.ranges[0], 30.0, 1e-9);  // the wall is still observed
+}
+
+TEST(UavEnv, HorizontalApproachDistancePaysNothingForAClimb) {
+  EnvConfig c;
+  c.approach_distance = ApproachDistance::horizontal;
+  UavEnv env(c);
+  env.reset(hand_made(c, {}, {500, 500, 50}, {1500, 500, 100}));
+  EXPECT_DOUBLE_EQ(env.step({-1, 0, 1}).info.reward.target, 0.0);  // climbing in place
+  UavEnv three_d(EnvConfig{});
+  three_d.reset(hand_made(EnvConfig{}, {}, {500, 500, 50}, {1500, 500, 100}));
+  EXPECT_GT(three_d.step({-1, 0, 1}).info.reward.target, 0.0);
+}
+
 TEST(UavEnv, DescendingOntoAnObstacleTopCollides) {
   EnvConfig c = cruising(10);
   UavEnv env(c);

@@ -18,14 +18,33 @@ std::string message_of(const nlohmann::json& j) {
 
 // data/configs/<algo>.json is what `sdnav train` uses without --config; they must not drift apart.
 TEST(RunConfig, ShippedConfigFilesEqualTheBuiltInDefaults) {
-  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
-    const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/configs/" + algo + ".json";
-    EXPECT_EQ(RunConfig::load(path).to_json(), RunConfig::defaults(algo).to_json())
-        << path << " differs from the defaults: regenerate it with `sdnav config --algo " << algo << "`";
-    std::ifstream in(path);  // and it lists every key, so the file documents the whole config
-    EXPECT_EQ(nlohmann::json::parse(in), RunConfig::defaults(algo).to_json())
-        << path << " lacks a key: regenerate it with `sdnav config --algo " << algo << "`";
+  for (const Recipe recipe : {Recipe::sdnav1, Recipe::paper}) {
+    const std::string folder = recipe == kDefaultRecipe ? "/data/configs/" : "/data/configs/paper/";
+    const std::string flag = recipe == kDefaultRecipe ? "" : " --recipe paper";
+    for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+      const std::string path = std::string(SDNAV_SOURCE_DIR) + folder + algo + ".json";
+      const nlohmann::json defaults = RunConfig::defaults(algo, recipe).to_json();
+      EXPECT_EQ(RunConfig::load(path).to_json(), defaults)
+          << path << " differs from the defaults: regenerate it with `sdnav config --algo " << algo << flag << "`";
+      std::ifstream in(path);  // and it lists every key, so the file documents the whole config
+      EXPECT_EQ(nlohmann::json::parse(in), defaults)
+          << path << " lacks a key: regenerate it with `sdnav config --algo " << algo << flag << "`";
+    }
   }
+}
+
+TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
+  const RunConfig paper = RunConfig::defaults("sddpg", Recipe::paper);
+  EXPECT_EQ(paper.env.to_json(), envs::EnvConfig::preset("ENV-I").to_json());
+  EXPECT_EQ(paper.agent.to_json(), AgentConfig::defaults("sddpg").to_json());
+  const RunConfig recipe = RunConfig::defaults("sddpg");
+  EXPECT_EQ(recipe.recipe, kDefaultRecipe);
+  EXPECT_NE(recipe.agent.to_json(), paper.agent.to_json());
+  EXPECT_EQ(recipe.agent.epsilon_min, 0.05);
+  // A file names its recipe; the absent keys take that recipe's defaults.
+  const RunConfig from_file = RunConfig::from_json({{"recipe", "paper"}, {"agent", {{"algorithm", "td3"}}}});
+  EXPECT_EQ(from_file.to_json(), RunConfig::defaults("td3", Recipe::paper).to_json());
+  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1)");
 }
 
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {

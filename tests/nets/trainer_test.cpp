@@ -90,6 +90,26 @@ TEST(Trainer, SavesTheTargetActorUnlessToldOtherwise) {
   }
 }
 
+TEST(Trainer, TheHelperFliesTheEarlyEpisodesAndItsShareDecays) {
+  // In an empty world the apf controller arrives; an untrained actor does not.
+  RunConfig c = tiny("sddpg", 6);
+  c.env.density = 0;
+  c.env.max_steps = 300;
+  c.train.helper = "apf";
+  c.train.helper_episodes = 3;  // share 1, 2/3, 1/3, then never
+  const fs::path dir = fresh_dir("helper");
+  train(c, dir);
+  std::ifstream in(dir / "episodes.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> outcomes;
+  while (std::getline(in, line)) outcomes.push_back(EpisodeRecord::from_csv_row(line).outcome == envs::Outcome::success ? "s" : "f");
+  ASSERT_EQ(outcomes.size(), 6u);
+  EXPECT_EQ(outcomes[0], "s");  // share 1: the helper always flies the first episode
+  EXPECT_EQ(outcomes[3] + outcomes[4] + outcomes[5], "fff");  // past helper_episodes the actor flies alone
+  EXPECT_EQ(train(c, fresh_dir("helper_again")), deterministic_columns(dir));
+}
+
 TEST(Trainer, SameSeedSameCurveBitForBit) {
   for (const char* algo : {"sddpg", "ddpg", "td3"}) {
     const std::string a = train(tiny(algo, 4), fresh_dir(std::string("det_a_") + algo));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "nets/policy.h"
+#include "nets/run_config.h"
 #include "tools/cli/commands.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
@@ -18,6 +19,7 @@ struct EvalArgs {
   std::vector<std::string> models;
   std::vector<std::string> policies;
   std::string env = "ENV-I";
+  std::string config;  // a run config file whose env section is the world
   int missions = 100;
   int scenes = 10;
   int64_t seed = 1000;
@@ -32,7 +34,8 @@ struct EvalArgs {
 };
 
 envs::EnvConfig resolve_env(const EvalArgs& a) {
-  envs::EnvConfig c = envs::EnvConfig::preset(a.env);
+  envs::EnvConfig c = a.config.empty() ? nets::recipe_world(nets::kDefaultRecipe, a.env)
+                                       : nets::RunConfig::load(a.config).env;
   if (a.density >= 0) c.density = a.density;
   if (a.area_factor >= 0) c.area_factor = a.area_factor;
   if (a.refresh_interval >= 0) c.refresh_interval = a.refresh_interval;
@@ -102,6 +105,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--model", a->models, "model file (repeatable with --sweep)");
   cmd->add_option("--policy", a->policies, "straight | apf (repeatable with --sweep)");
   cmd->add_option("--env", a->env, "world preset ENV-I..ENV-IV (default ENV-I; with --sweep the base world)");
+  cmd->add_option("--config", a->config, "run config file: its env section is the world (instead of --env's preset)");
   cmd->add_option("--missions", a->missions, "missions (start/goal tasks) per scene (default 100)");
   cmd->add_option("--scenes", a->scenes, "random scenes (obstacle fields) (default 10)");
   cmd->add_option("--seed", a->seed, "evaluation seed (default 1000)")->check(CLI::NonNegativeNumber);

@@ -12,6 +12,7 @@ namespace {
 struct TrainArgs {
   std::string algorithm = "sddpg";
   std::string env;
+  std::string recipe;
   std::string config_path;
   std::string out_dir;
   int64_t seed = -1;
@@ -23,12 +24,16 @@ struct TrainArgs {
 
 // The config file (or the algorithm's built-in defaults), then the command line on top.
 nets::RunConfig resolve_config(const TrainArgs& a) {
-  nets::RunConfig c = a.config_path.empty() ? nets::RunConfig::defaults(a.algorithm) : nets::RunConfig::load(a.config_path);
+  const nets::Recipe recipe = a.recipe.empty() ? nets::kDefaultRecipe : nets::recipe_from_string(a.recipe);
+  nets::RunConfig c = a.config_path.empty() ? nets::RunConfig::defaults(a.algorithm, recipe) : nets::RunConfig::load(a.config_path);
   if (!a.config_path.empty() && c.agent.algorithm != a.algorithm)
     throw std::runtime_error("--algo " + a.algorithm + " but " + a.config_path + " configures " + c.agent.algorithm);
+  if (!a.config_path.empty() && !a.recipe.empty() && c.recipe != recipe)
+    throw std::runtime_error("--recipe " + a.recipe + " but " + a.config_path + " is recipe " +
+                             std::string(nets::to_string(c.recipe)));
   if (!a.env.empty()) {
     c.env_preset = a.env;
-    c.env = envs::EnvConfig::preset(a.env);
+    c.env = nets::recipe_world(c.recipe, a.env);
   }
   if (a.seed >= 0) c.train.seed = static_cast<uint64_t>(a.seed);
   if (a.episodes >= 0) c.train.episodes = a.episodes;
@@ -58,6 +63,8 @@ void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "Train a policy (SDDPG-NAV, DDPG or TD3) into a run directory");
   cmd->add_option("--algo", args->algorithm, "sddpg | ddpg | td3")->check(CLI::IsMember({"sddpg", "ddpg", "td3"}));
+  cmd->add_option("--recipe", args->recipe, "paper | sdnav-1 (default sdnav-1): whose defaults apply (docs/configuration.md)")
+      ->check(CLI::IsMember({"paper", "sdnav-1"}));
   cmd->add_option("--env", args->env, "world preset: ENV-I | ENV-II | ENV-III | ENV-IV (default: the config's)");
   cmd->add_option("--config", args->config_path, "JSON config (default: the algorithm's built-in defaults, "
                                                   "identical to data/configs/<algo>.json)");

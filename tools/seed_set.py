@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Train one configuration on a set of seeds and evaluate every final model: the unit of evidence
+for a learning claim (docs/results.md). Re-running skips seeds already trained and evaluated.
+
+  python3 tools/seed_set.py --out runs/recipe --algo sddpg --seeds 10-14 --episodes 1000 \
+      --set env.range_finder_beam_depth=30 --set agent.epsilon_min=0.05
+
+--set takes a dotted config key and a JSON value (strings may be bare). Evaluation uses
+--eval-seed (777 by default: a tuning seed, never the protocol's 1000) unless told otherwise.
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+
+def parse_seeds(text):
+    seeds = []
+    for part in text.split(','):
+        if '-' in part:
+            lo, hi = part.split('-')
+            seeds += range(int(lo), int(hi) + 1)
+        else:
+            seeds.append(int(part))
+    return seeds
+
+
+def apply_set(config, assignment):
+    key, _, value = assignment.partition('=')
+    try:
+        parsed = json.loads(value)
+    except json.JSONDecodeError:
+        parsed = value
+    node = config
+    parts = key.split('.')
+    for p in parts[:-1]:
+        node = node.setdefault(p, {})
+    node[parts[-1]] = parsed
+
+
+def run(cmd, log):
+    with open(log, 'a') as f:
+        f.write('$ ' + ' '.join(cmd) + '\n')
+        f.flush()
+        r = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}); see {log}")
+
+
+def one_seed(a, seed, config_path):
+    d = os.path.join(a.out, f'seed-{seed}')
+    os.makedirs(d, exist_ok=True)
+    log = os.path.join(d, 'log.txt')
+    if not os.path.exists(os.path.join(d, 'model.safetensors')):
+        run([a.sdnav, 'train', '--algo', a.algo, '--config', config_path, '--seed', str(seed),
+             '--episodes', str(a.episodes), '--out', d, '--resume'], log)
+    result = os.path.join(d, f'eval-{a.eval_seed}.json')
+    if not os.path.exists(result):
+        run([a.sdnav, 'eval', '--model', os.path.join(d, 'model.safetensors'), '--config', config_path,
+             '--scenes', str(a.eval_scenes), '--missions', str(a.eval_missions), '--seed', str(a.eval_seed),
+             '--out', result, '--quiet'], log)
+    return seed, d, result
+
+
+def summarise(seed, d, result):
+    r = json.load(open(result))['summary']
+    rates = {k: r[k]['rate'] for k in ('success', 'collision', 'stray')}
+    with open(os.path.join(d, 'episodes.csv')) as f:
+        rows = list(csv.DictReader(f))
+    last = rows[-200:]
+    train_success = sum(row['outcome'] == 'success' for row in last) / max(1, len(last))
+    return {'seed': seed, **rates, 'train_success_last200': train_success,
+            'path': r.get('mean_path_length')}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument('--sdnav', default=os.environ.get('SDNAV', 'build/tools/sdnav'))
+    p.add_argument('--out', required=True)
+    p.add_argument('--algo', default='sddpg')
+    p.add_argument('--base', help='config file to start from (default: sdnav config --algo ALGO)')
+    p.add_argument('--set', action='append', default=[])
+    p.add_argument('--seeds', default='10-14')
+    p.add_argument('--episodes', type=int, default=1000)
+    p.add_argument('--jobs', type=int, default=2)
+    p.add_argument('--eval-scenes', type=int, default=4)
+    p.add_argument('--eval-missions', type=int, default=50)
+    p.add_argument('--eval-seed', type=int, default=777)
+    a = p.parse_args()
+
+    os.makedirs(a.out, exist_ok=True)
+    if a.base:
+        config = json.load(open(a.base))
+    else:
+        config = json.loads(subprocess.check_output([a.sdnav, 'config', '--algo', a.algo]))
+    for s in a.set:
+        apply_set(config, s)
+    config_path = os.path.join(a.out, 'config.json')
+    text = json.dumps(config, indent=2) + '\n'
+    if os.path.exists(config_path) and open(config_path).read() != text:
+        sys.exit(f'seed_set: {config_path} holds another configuration; use another --out')
+    with open(config_path, 'w') as f:
+        f.write(text)
+    subprocess.run([a.sdnav, 'config', '--config', config_path], check=True, stdout=subprocess.DEVNULL)
+
+    seeds = parse_seeds(a.seeds)
+    rows = []
+    with cf.ThreadPoolExecutor(a.jobs) as pool:
+        for fut in cf.as_completed([pool.submit(one_seed, a, s, config_path) for s in seeds]):
+            rows.append(summarise(*fut.result()))
+    rows.sort(key=lambda r: r['seed'])
+    with open(os.path.join(a.out, 'summary.json'), 'w') as f:
+        json.dump(rows, f, indent=1)
+    print(f"{a.out}: {a.algo}, {a.episodes} episodes, eval {a.eval_scenes}x{a.eval_missions} seed {a.eval_seed}")
+    for r in rows:
+        print(f"  seed {r['seed']:>3}: success {100*r['success']:5.1f} %  collision {100*r['collision']:5.1f} %  "
+              f"stray {100*r['stray']:5.1f} %  (training, last 200: {100*r['train_success_last200']:5.1f} %)")
+    s = [r['success'] for r in rows]
+    sd = statistics.stdev(s) if len(s) > 1 else 0.0
+    print(f"  mean success {100*statistics.mean(s):.1f} % (sd {100*sd:.1f}), min {100*min(s):.1f}, max {100*max(s):.1f}")
+
+
+if __name__ == '__main__':
+    main()
