@@ -54,6 +54,17 @@ void Module::set_requires_grad(bool on) {
   for (Tensor& p : parameters()) p.set_requires_grad(on);
 }
 
+FrozenParameters::FrozenParameters(const Module& module) {
+  for (Tensor& p : module.parameters()) {
+    previous_.emplace_back(p, p.requires_grad());
+    p.set_requires_grad(false);
+  }
+}
+
+FrozenParameters::~FrozenParameters() {
+  for (auto& [p, on] : previous_) p.set_requires_grad(on);
+}
+
 void Module::train(bool on) {
   training_ = on;
   for (auto& [_, child] : children_) child->train(on);

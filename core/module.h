@@ -42,7 +42,7 @@ class Module {
 
   void zero_grad();  // sets every allocated parameter grad to zero (keeps the storage)
   // Freezes (false) or unfreezes every parameter, recursively; see Tensor::set_requires_grad.
-  // The DDPG actor step backpropagates through a frozen critic: same result, fewer GEMMs.
+  // For a freeze that ends with a scope, use FrozenParameters.
   void set_requires_grad(bool on);
   void train(bool on = true);  // recursive
   void eval() { train(false); }
@@ -64,6 +64,22 @@ class Module {
 class UnaryModule : public Module {
  public:
   virtual Tensor forward(const Tensor& x) = 0;
+};
+
+// Freezes every parameter of a module while it lives and gives each its previous setting back on
+// destruction, also when the scope is left by an exception. The DDPG actor step backpropagates
+// through a frozen critic: the gradient reaching the actor is the same (the input gradients do not
+// read the weight gradients), and the critic's weight-gradient GEMMs, whose results the critic's
+// next zero_grad() would discard, are skipped.
+class FrozenParameters {
+ public:
+  explicit FrozenParameters(const Module& module);
+  ~FrozenParameters();
+  FrozenParameters(const FrozenParameters&) = delete;
+  FrozenParameters& operator=(const FrozenParameters&) = delete;
+
+ private:
+  std::vector<std::pair<Tensor, bool>> previous_;  // each parameter and its requires_grad before
 };
 
 // target's parameters <- source's (a hard update). The two must have the same parameter names

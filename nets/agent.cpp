@@ -145,6 +145,7 @@ float Agent::critic_step(const Batch& batch, const core::Tensor& target) {
 
 float Agent::actor_step(const Batch& batch) {
   const core::Tensor obs(batch.observation);
+  const core::FrozenParameters frozen_critic(*critics_[0]);  // only the actor learns here
   core::Tensor loss = -core::mean(critics_[0]->forward({obs, actor_->forward({obs})}));
   actor_optimizer_->zero_grad();
   loss.backward();

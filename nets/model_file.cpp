@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/isa.h"
 #include "core/rng.h"
 #include "envs/observation.h"
 
@@ -200,6 +201,7 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"seed", std::to_string(info.seed)},
       {"episodes", std::to_string(info.episodes)},
       {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
+      {"isa_level", info.isa_level.empty() ? core::isa_level() : info.isa_level},
   };
   for (const auto& [name, tensor] : network.named_parameters()) {
     const core::Matrix& value = tensor.value();
@@ -220,6 +222,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   model.info.seed = integer_entry<uint64_t>(file, "seed");
   model.info.episodes = integer_entry<int64_t>(file, "episodes");
   model.info.source_revision = file.meta("source_revision");
+  if (file.metadata.count("isa_level")) model.info.isa_level = file.meta("isa_level");
   check_tensors_match(file, spec);
   // The initial values are overwritten below; the generator only satisfies the constructor.
   core::Rng unused(0);

@@ -29,6 +29,10 @@ struct ModelInfo {
   uint64_t seed = 0;
   int64_t episodes = 0;                                    // episodes trained
   std::string source_revision;  // empty: save_model writes this build's git revision
+  // The instruction-set level of the build that trained it (core::isa_level()). Empty: save_model
+  // writes this build's; read as empty from files written before levels were recorded. A model
+  // loads and flies on any level; only bit-identical replays need the same one.
+  std::string isa_level;
 };
 
 // action_scale and env filled from the env config trained on.

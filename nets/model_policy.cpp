@@ -31,7 +31,8 @@ class ModelPolicy : public Policy {
             {"algorithm", model_.info.algorithm},
             {"seed", model_.info.seed},
             {"episodes", model_.info.episodes},
-            {"source_revision", model_.info.source_revision}};
+            {"source_revision", model_.info.source_revision},
+            {"isa_level", model_.info.isa_level.empty() ? "unknown" : model_.info.isa_level}};
   }
 
  private:

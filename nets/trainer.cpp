@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
 
@@ -42,6 +43,14 @@ std::vector<fs::path> list_checkpoints(const std::string& dir) {
   std::sort(all.begin(), all.end());
   return all;
 }
+
+// A checkpoint of another instruction-set level is intact but must not be resumed from: the rest
+// of the run would follow that level's arithmetic and differ from an uninterrupted run. Unlike a
+// damaged checkpoint it is not skipped (an older one has the same level).
+class OtherLevelCheckpoint : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 void add_tensor(core::TensorFile& file, const std::string& name, int64_t rows, int64_t cols,
                 const std::vector<float>& data) {
@@ -104,6 +113,9 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
   }
   if (!(resume && restore_newest_checkpoint())) truncate_episodes_csv(0);
   core::write_file_atomic(config_path, config_text);
+  // Which build computes this run: needed to replay it bit for bit (docs/regression.md).
+  const nlohmann::json build = {{"isa_level", core::isa_level()}, {"source_revision", source_revision()}};
+  core::write_file_atomic(out_dir_ + "/build.json", build.dump(2) + "\n");
   process_start_ = now_seconds();
   process_start_episode_ = episodes_done_;
 }
@@ -194,6 +206,7 @@ void Trainer::write_checkpoint() {
   file.metadata["format"] = kCheckpointFormat;
   file.metadata["format_version"] = kCheckpointVersion;
   file.metadata["config"] = config_.to_json().dump();
+  file.metadata["isa_level"] = core::isa_level();
   file.metadata["episodes_done"] = std::to_string(episodes_done_);
   file.metadata["total_steps"] = std::to_string(total_steps_);
   file.metadata["wall_seconds"] = exact(wall_offset_ + (now_seconds() - process_start_));
@@ -222,6 +235,8 @@ bool Trainer::restore_newest_checkpoint() {
     try {
       restore_checkpoint(path.string());
       return true;
+    } catch (const OtherLevelCheckpoint&) {
+      throw;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sdnav: skipping damaged checkpoint %s: %s\n", path.c_str(), e.what());
     }
@@ -233,6 +248,13 @@ void Trainer::restore_checkpoint(const std::string& path) {
   const core::TensorFile file = core::read_safetensors(path);
   if (file.meta("format") != kCheckpointFormat || file.meta("format_version") != kCheckpointVersion)
     throw std::runtime_error("not an sdnav checkpoint of version " + std::string(kCheckpointVersion));
+  // Checkpoints from before levels were recorded carry none and are taken as they are.
+  const auto level = file.metadata.find("isa_level");
+  if (level != file.metadata.end() && level->second != core::isa_level())
+    throw OtherLevelCheckpoint("cannot resume " + out_dir_ + ": " + fs::path(path).filename().string() +
+                               " was written at instruction-set level " + level->second +
+                               " and this build is " + core::isa_level() + ", so the rest of the run would not be bit-identical; resume "
+                               "with a build configured -DSDNAV_ISA=" + level->second);
   if (nlohmann::json::parse(file.meta("config")) != config_.to_json())
     throw std::runtime_error("checkpoint was written with a different config");
   // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.

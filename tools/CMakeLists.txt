@@ -10,3 +10,4 @@ target_link_libraries(sdnav_tools PUBLIC sdnav_nets sdnav_envs sdnav_core
 
 add_executable(sdnav cli/main.cpp)
 target_link_libraries(sdnav PRIVATE sdnav_tools)
+target_compile_definitions(sdnav PRIVATE SDNAV_VERSION="${PROJECT_VERSION}")

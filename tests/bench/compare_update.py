@@ -2,7 +2,7 @@
 """Side-by-side timing of one SDDPG-NAV update: sdnav's core/ against the PyTorch and LibTorch anchors.
 
     /usr/bin/python3 tests/bench/compare_update.py --sdnav build/tools/sdnav \
-        --libtorch /tmp/libtorch-bench/libtorch_update_bench --hidden 64 --updates 1000
+        --libtorch /tmp/libtorch-bench/libtorch_update_bench --hidden 64 --updates 1000 --agents sddpg,ddpg,td3
 
 CPU time, not wall time, because the machine may be shared: wall time grows with other people's
 load, CPU time much less. Each engine's CPU time of the timed loop alone is taken as directly as
@@ -57,8 +57,11 @@ def measure_libtorch(binary, h, b, n):
     return (cpu_long - cpu_short) / n * 1e6, last_value(out_short, "libtorch_update_us_per_update")
 
 
-def measure_sdnav(binary, h, b, n):
-    _, out = run([binary, "bench", "update", "--hidden", str(h), "--batch", str(b), "--updates", str(n)])
+def measure_sdnav(binary, h, b, n, agent=None):
+    cmd = [binary, "bench", "update", "--hidden", str(h), "--batch", str(b), "--updates", str(n)]
+    if agent:
+        cmd += ["--agent", agent]
+    _, out = run(cmd)
     return last_value(out, "cpu_us_per_update"), last_value(out, "us_per_update")
 
 
@@ -78,6 +81,8 @@ def main():
     ap.add_argument("--batch", type=int, default=128)
     ap.add_argument("--updates", type=int, default=1000)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--agents", default="",
+                    help="also time nets::Agent::update (sdnav bench update --agent X) for these, comma separated")
     args = ap.parse_args()
     h, b = args.hidden, args.batch
     script = os.path.join(args.anchors, "torch_update_bench.py")
@@ -88,12 +93,16 @@ def main():
     }
     for path in args.sdnav.split(","):
         results[path] = median_of(r, lambda path=path: measure_sdnav(path, h, b, n))
+        for agent in filter(None, args.agents.split(",")):
+            results[f"{path} --agent {agent}"] = median_of(
+                r, lambda path=path, agent=agent: measure_sdnav(path, h, b, n, agent))
     libtorch_cpu = results["libtorch"][0]
     pytorch_cpu = results["pytorch"][0]
-    print(f"hidden={h} batch={b} updates={args.updates} repeats={args.repeats} load={os.getloadavg()[0]:.1f}")
-    print(f"{'engine':<48} {'cpu_us':>10} {'wall_us':>10} {'vs libtorch':>12} {'vs pytorch':>11}")
+    print(f"hidden={h} batch={b} updates={args.updates} repeats={args.repeats} "
+          f"load={' '.join(f'{x:.1f}' for x in os.getloadavg())}")
+    print(f"{'engine':<60} {'cpu_us':>10} {'wall_us':>10} {'vs libtorch':>12} {'vs pytorch':>11} {'x libtorch speed':>17}")
     for name, (cpu, wall) in results.items():
-        print(f"{name:<48} {cpu:>10.1f} {wall:>10.1f} {cpu / libtorch_cpu:>12.3f} {cpu / pytorch_cpu:>11.3f}")
+        print(f"{name:<60} {cpu:>10.1f} {wall:>10.1f} {cpu / libtorch_cpu:>12.3f} {cpu / pytorch_cpu:>11.3f} {libtorch_cpu / cpu:>17.2f}")
     return 0
 
 

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
 
 #include "core/loss.h"
 #include "core/ops.h"
@@ -80,6 +83,52 @@ TEST(Module, ZeroGradZeroesEveryParameterGrad) {
   for (const Tensor& p : net.parameters()) ASSERT_EQ(p.grad().rows(), p.rows());
   net.zero_grad();
   for (const Tensor& p : net.parameters()) EXPECT_EQ(p.grad().cwiseAbs().maxCoeff(), 0.0f);
+}
+
+TEST(FrozenParameters, FreezesForItsScopeAndRestoresEachParameter) {
+  Rng rng(3);
+  TwoBranch net(rng);
+  std::vector<Tensor> params = net.parameters();
+  params[0].set_requires_grad(false);  // frozen before the guard: must stay frozen after it
+  {
+    const FrozenParameters frozen(net);
+    for (const Tensor& p : net.parameters()) EXPECT_FALSE(p.requires_grad());
+  }
+  EXPECT_FALSE(params[0].requires_grad());
+  for (size_t i = 1; i < params.size(); ++i) EXPECT_TRUE(params[i].requires_grad()) << i;
+  try {
+    const FrozenParameters frozen(net);
+    throw std::runtime_error("leaves the scope");
+  } catch (const std::runtime_error&) {
+  }
+  for (size_t i = 1; i < params.size(); ++i) EXPECT_TRUE(params[i].requires_grad()) << i;
+}
+
+// The actor step's claim: through a frozen critic the input gradient is the same to the bit, and
+// the frozen weights receive nothing.
+TEST(FrozenParameters, BackwardThroughAFrozenModuleGivesTheSameInputGradient) {
+  Rng rng(4);
+  Sequential critic;
+  critic.push_back(std::make_shared<Linear>(5, 64, rng));
+  critic.push_back(std::make_shared<ReLU>());
+  critic.push_back(std::make_shared<Linear>(64, 64, rng));
+  critic.push_back(std::make_shared<ReLU>());
+  critic.push_back(std::make_shared<Linear>(64, 1, rng));
+  Matrix x(128, 5);
+  for (Index i = 0; i < x.size(); ++i) x.data()[i] = static_cast<float>(rng.uniform(-2, 2));
+  auto input_grad = [&](bool freeze) {
+    critic.zero_grad();
+    Tensor in(x, true);
+    std::optional<FrozenParameters> frozen;
+    if (freeze) frozen.emplace(critic);
+    mean(critic.forward(in)).backward();
+    return in.grad();
+  };
+  const Matrix trained = input_grad(false);
+  for (const Tensor& p : critic.parameters()) ASSERT_GT(p.grad().cwiseAbs().sum(), 0.0f);
+  const Matrix frozen = input_grad(true);
+  EXPECT_EQ(frozen, trained);
+  for (const Tensor& p : critic.parameters()) EXPECT_EQ(p.grad().cwiseAbs().sum(), 0.0f);
 }
 
 TEST(Linear, InitialisesLikeTorchFromTheRng) {

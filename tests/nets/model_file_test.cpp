@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/isa.h"
 #include "core/no_grad.h"
 #include "core/rng.h"
 #include "envs/observation.h"
@@ -106,7 +107,7 @@ TEST_F(ModelFileTest, FileHoldsPyTorchShapesAndEveryDocumentedKey) {
   EXPECT_EQ(file.at("sub_obstacle.0.bias").shape, (std::vector<int64_t>{32}));
   EXPECT_EQ(file.at("global.4.weight").shape, (std::vector<int64_t>{3, 64}));
   for (const char* key : {"format", "format_version", "network", "observation_layout", "action_scale", "env",
-                          "algorithm", "seed", "episodes", "source_revision"}) {
+                          "algorithm", "seed", "episodes", "source_revision", "isa_level"}) {
     EXPECT_TRUE(file.metadata.count(key)) << key;
   }
   EXPECT_EQ(file.meta("format"), "sdnav-model");
@@ -118,6 +119,15 @@ TEST_F(ModelFileTest, EmptySourceRevisionBecomesTheBuildRevision) {
   info.source_revision.clear();
   EXPECT_EQ(model_to_tensor_file(actor_, info).meta("source_revision"), source_revision());
   EXPECT_FALSE(source_revision().empty());
+}
+
+// The level that trained a model is kept for provenance; files from before it was recorded load.
+TEST_F(ModelFileTest, RecordsTheBuildLevelAndReadsFilesWithoutOne) {
+  core::TensorFile file = model_to_tensor_file(actor_, sample_info());
+  EXPECT_EQ(file.meta("isa_level"), core::isa_level());
+  EXPECT_EQ(model_from_tensor_file(file).info.isa_level, core::isa_level());
+  file.metadata.erase("isa_level");
+  EXPECT_EQ(model_from_tensor_file(file).info.isa_level, "");
 }
 
 class ModelFileRules : public ModelFileTest {

@@ -1,11 +1,13 @@
 #include "nets/trainer.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
 #include "tests/nets/episodes_csv.h"
@@ -129,6 +131,35 @@ TEST(Trainer, ResumeRefusesADifferentConfig) {
   RunConfig other = tiny("sddpg", 2);
   other.agent.actor_lr = 1e-3;
   EXPECT_THROW(Trainer(other, dir.string(), true), std::runtime_error);
+}
+
+TEST(Trainer, RecordsTheBuildLevelInTheRunDirectoryAndCheckpoints) {
+  const fs::path dir = fresh_dir("level");
+  train(tiny("sddpg", 2), dir);
+  std::ifstream in(dir / "build.json");
+  const nlohmann::json build = nlohmann::json::parse(in);
+  EXPECT_EQ(build.at("isa_level"), core::isa_level());
+  EXPECT_EQ(build.at("source_revision"), source_revision());
+  EXPECT_EQ(core::read_safetensors((dir / "checkpoints" / "episode-0000002.ckpt").string()).meta("isa_level"),
+            core::isa_level());
+}
+
+// Another level's checkpoint is intact, so it is not skipped like a damaged one (that would start
+// afresh and cut episodes.csv): the resume stops, naming both levels, and nothing is lost.
+TEST(Trainer, ResumeRefusesACheckpointOfAnotherLevel) {
+  const fs::path dir = fresh_dir("other_level");
+  const std::string before = train(tiny("sddpg", 4), dir);
+  for (const char* name : {"episode-0000002.ckpt", "episode-0000004.ckpt"}) {
+    const std::string path = (dir / "checkpoints" / name).string();
+    core::TensorFile file = core::read_safetensors(path);
+    file.metadata["isa_level"] = "x86-64-v1-other";
+    core::write_safetensors_atomic(path, file);
+  }
+  RunConfig longer = tiny("sddpg", 4);
+  EXPECT_THAT([&] { Trainer(longer, dir.string(), true); },
+              testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  testing::HasSubstr("instruction-set level x86-64-v1-other"), testing::HasSubstr(core::isa_level()))));
+  EXPECT_EQ(deterministic_columns(dir), before);
 }
 
 TEST(Trainer, DivergenceStopsWithTheEpisodeAndKeepsTheCheckpoint) {

@@ -1,12 +1,23 @@
 // sdnav: train, evaluate and draw UAV navigation policies (see README.md).
 #include <cstdio>
 #include <exception>
+#include <string>
 
+#include "core/isa.h"
+#include "nets/model_file.h"
 #include "tools/cli/commands.h"
+
+#ifndef SDNAV_VERSION
+#define SDNAV_VERSION "unknown"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"sdnav: UAV navigation policies in 3-D cluttered worlds (SDDPG-NAV, DDPG, TD3)"};
   app.require_subcommand(1);
+  // The level decides which machines reproduce this binary's numbers bit for bit (docs/regression.md).
+  app.set_version_flag("--version", std::string("sdnav ") + SDNAV_VERSION + "\nsource revision " +
+                                        sdnav::nets::source_revision() + "\ninstruction-set level " +
+                                        sdnav::core::isa_level());
   sdnav::cli::add_bench_commands(app);
   sdnav::cli::add_act_command(app);
   sdnav::cli::add_train_command(app);
@@ -19,6 +30,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // A usage error is bad input too: one line, like every other error.

@@ -1,0 +1,45 @@
+#include "core/isa.h"
+
+#include <Eigen/Core>
+#include <unistd.h>
+
+#include <cstring>
+
+#ifndef SDNAV_ISA_LEVEL
+#error "SDNAV_ISA_LEVEL is set by the top CMakeLists.txt"
+#endif
+
+namespace sdnav::core {
+
+const char* isa_level() { return SDNAV_ISA_LEVEL; }
+
+void pin_gemm_blocking() {
+  static const bool pinned = [] {
+    Eigen::setCpuCacheSizes(kGemmCacheSizes.l1, kGemmCacheSizes.l2, kGemmCacheSizes.l3);
+    return true;
+  }();
+  (void)pinned;
+}
+
+namespace {
+
+// A binary of a wider level on an older CPU would die of SIGILL somewhere; this runs before any
+// other constructor of the program (priority 101) and is compiled for plain x86-64 itself, so
+// such a CPU gets one line instead.
+__attribute__((constructor(101), target("arch=x86-64"))) void refuse_a_cpu_below_the_build_level() {
+  const char* level = SDNAV_ISA_LEVEL;
+  __builtin_cpu_init();
+  bool runs = true;
+  if (std::strcmp(level, "x86-64-v2") == 0) runs = __builtin_cpu_supports("x86-64-v2");
+  if (std::strcmp(level, "x86-64-v3") == 0) runs = __builtin_cpu_supports("x86-64-v3");
+  if (std::strcmp(level, "x86-64-v4") == 0) runs = __builtin_cpu_supports("x86-64-v4");
+  if (runs) return;
+  static const char message[] =
+      "sdnav: error: this build is for " SDNAV_ISA_LEVEL " and this CPU lacks some of its instructions; "
+      "rebuild on this machine (cmake -DSDNAV_ISA=auto) or with -DSDNAV_ISA=portable\n";
+  (void)!write(STDERR_FILENO, message, sizeof message - 1);
+  _exit(1);
+}
+
+}  // namespace
+}  // namespace sdnav::core
