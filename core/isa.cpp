@@ -1,6 +1,5 @@
 #include "core/isa.h"
 
-#include <Eigen/Core>
 #include <unistd.h>
 
 #include <cstring>
@@ -12,14 +11,6 @@
 namespace sdnav::core {
 
 const char* isa_level() { return SDNAV_ISA_LEVEL; }
-
-void pin_gemm_blocking() {
-  static const bool pinned = [] {
-    Eigen::setCpuCacheSizes(kGemmCacheSizes.l1, kGemmCacheSizes.l2, kGemmCacheSizes.l3);
-    return true;
-  }();
-  (void)pinned;
-}
 
 namespace {
 

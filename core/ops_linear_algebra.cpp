@@ -1,10 +1,10 @@
 // matmul and linear (optionally fused with its activation). The GEMMs are written so that Eigen
 // evaluates them straight into the destination (noalias), transposes as views, never as copies.
-// Each forward pins Eigen's GEMM blocking first (core/isa.h); a backward always follows its forward.
+// Each forward calls prepare_runtime() first (core/runtime.h: pinned GEMM blocking).
 #include <stdexcept>
 
 #include "core/elementwise.h"
-#include "core/isa.h"
+#include "core/runtime.h"
 #include "core/ops.h"
 
 namespace sdnav::core {
@@ -14,7 +14,7 @@ using detail::TensorImpl;
 Tensor matmul(const Tensor& a, const Tensor& b) {
   if (a.cols() != b.rows())
     throw std::invalid_argument(detail::shapes_message("matmul", a, b, "needs a.cols == b.rows"));
-  pin_gemm_blocking();
+  prepare_runtime();
   Matrix out(a.rows(), b.cols());
   out.noalias() = a.value() * b.value();
   return detail::make_result(std::move(out), {&a, &b}, [](TensorImpl& self) {
@@ -47,7 +47,7 @@ void linear_backward(const Matrix& grad_out, TensorImpl& x, TensorImpl& weight, 
 template <class F>
 Tensor linear_activation(const char* op, const Tensor& x, const Tensor& weight, const Tensor& bias, F f) {
   check_linear_shapes(op, x, weight, bias);
-  pin_gemm_blocking();
+  prepare_runtime();
   Matrix pre(x.rows(), weight.rows());
   pre.noalias() = x.value() * weight.value().transpose();
   if (bias.defined()) pre.rowwise() += bias.value().row(0);
@@ -78,7 +78,7 @@ Tensor linear_activation(const char* op, const Tensor& x, const Tensor& weight, 
 
 Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   check_linear_shapes("linear", x, weight, bias);
-  pin_gemm_blocking();
+  prepare_runtime();
   Matrix out(x.rows(), weight.rows());
   out.noalias() = x.value() * weight.value().transpose();
   if (bias.defined()) out.rowwise() += bias.value().row(0);

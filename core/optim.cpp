@@ -76,19 +76,30 @@ void Adam::step() {
   for (size_t i = 0; i < params_.size(); ++i) {
     Tensor& p = params_[i];
     if (p.grad().size() == 0) continue;
-    auto param = p.mutable_value().array();
-    auto m = m_[i].array();
-    auto v = v_[i].array();
-    const auto& raw_grad = p.grad().array();
+    float* __restrict param = p.mutable_value().data();
+    float* __restrict m = m_[i].data();
+    float* __restrict v = v_[i].data();
+    const float* __restrict raw_grad = p.grad().data();
+    const Index n = p.mutable_value().size();
     // Element by element, each line one torch kernel: grad.add(param, alpha=wd);
     // exp_avg.mul_(b1).add_(grad, alpha=1-b1); exp_avg_sq.mul_(b2).addcmul_(grad, grad, value=1-b2);
     // denom = sqrt(exp_avg_sq) / bc2_sqrt + eps; param.addcdiv_(exp_avg, denom, value=-step_size).
-    for (Index k = 0; k < param.size(); ++k) {
-      const float g = decay != 0.0f ? raw_grad(k) + decay * param(k) : raw_grad(k);
-      m(k) = m(k) * b1 + one_minus_b1 * g;
-      v(k) = v(k) * b2 + one_minus_b2 * g * g;
-      const float denom = std::sqrt(v(k)) / bias_correction2_sqrt + eps;
-      param(k) = param(k) + -step_size * m(k) / denom;
+    // The pointers do not alias and sqrt need not set errno (core/CMakeLists.txt), so the compiler
+    // vectorises the loop; sqrt and division are correctly rounded in vector registers too, so the
+    // bits are those of the scalar loop.
+    auto update = [&](auto grad_of) {
+      for (Index k = 0; k < n; ++k) {
+        const float g = grad_of(k);
+        m[k] = m[k] * b1 + one_minus_b1 * g;
+        v[k] = v[k] * b2 + one_minus_b2 * g * g;
+        const float denom = std::sqrt(v[k]) / bias_correction2_sqrt + eps;
+        param[k] = param[k] + -step_size * m[k] / denom;
+      }
+    };
+    if (decay != 0.0f) {
+      update([&](Index k) { return raw_grad[k] + decay * param[k]; });
+    } else {
+      update([&](Index k) { return raw_grad[k]; });
     }
   }
 }

@@ -1,4 +1,4 @@
-// The build's instruction-set level and the pinned GEMM blocking (core/isa.h).
+// The build's instruction-set level (core/isa.h) and the pinned GEMM blocking (core/runtime.h).
 #include "core/isa.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/ops.h"
+#include "core/runtime.h"
 
 namespace sdnav::core {
 namespace {
