@@ -104,6 +104,10 @@ void require(bool ok, std::string_view field, std::string_view rule, double valu
                              number(value));
 }
 
+void require_in(const SettingRange& range, std::string_view field, double value) {
+  if (!range.contains(value)) throw std::runtime_error(range.violation("env config: '" + std::string(field) + "'", number(value)));
+}
+
 }  // namespace
 
 double EnvConfig::world_side() const { return area_side * std::sqrt(area_factor); }
@@ -153,9 +157,9 @@ EnvConfig EnvConfig::from_json(const nlohmann::json& j) { return from_json(j, En
 
 void EnvConfig::validate() const {
   require(area_side > 0, "area_side", "must be > 0 m", area_side);
-  require(area_factor > 0, "area_factor", "must be > 0", area_factor);
-  require(density >= 0 && density <= 1, "density", "must be in [0, 1]", density);
-  require(refresh_interval >= 0, "refresh_interval", "must be >= 0 (0 = static)", refresh_interval);
+  require_in(kAreaFactorRange, "area_factor", area_factor);
+  require_in(kDensityRange, "density", density);
+  require_in(kRefreshIntervalRange, "refresh_interval", refresh_interval);
   require(grid_period > 0 && grid_period <= world_side(), "grid_period", "must be in (0, world side]",
           grid_period);
   require(cylinder_radius > 0, "cylinder_radius", "must be > 0 m", cylinder_radius);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/observation.h"
+#include "envs/setting_range.h"
 
 namespace sdnav::envs {
 
@@ -89,6 +90,14 @@ struct EnvConfig {
   // Throws naming the field and value of an impossible setting.
   void validate() const;
 };
+
+// The ranges validate() checks these settings with; `sdnav eval` checks --density, --area-factor,
+// --refresh-interval and its sweep points with the same ones.
+inline constexpr SettingRange kDensityRange = SettingRange::closed(0, 1);
+// At most 100: the side is then 18 km (10,000 obstacle grid cells, 12.5 times ENV-III's area); the
+// scene generator's work grows with the area, and a huge factor would never finish a scene.
+inline constexpr SettingRange kAreaFactorRange = SettingRange::left_open(0, 100);
+inline constexpr SettingRange kRefreshIntervalRange = SettingRange::at_least(0).whole_numbers().noting("0 = static");
 
 std::string_view to_string(RewardMode mode);
 RewardMode reward_mode_from_string(std::string_view text);

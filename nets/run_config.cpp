@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "nets/settings_reader.h"
 
@@ -64,8 +65,9 @@ RunConfig RunConfig::load(const std::string& path) {
 void RunConfig::validate() const {
   env.validate();
   agent.validate();
-  require_setting(train.episodes > 0, "train.episodes", "> 0", std::to_string(train.episodes));
-  require_setting(train.checkpoint_every >= 0, "train.checkpoint_every", ">= 0", std::to_string(train.checkpoint_every));
+  for (auto [key, range, value] : {std::tuple{"train.episodes", kEpisodesRange, train.episodes},
+                                   {"train.checkpoint_every", kCheckpointEveryRange, train.checkpoint_every}})
+    if (!range.contains(value)) throw std::runtime_error(range.violation("config key " + std::string(key), std::to_string(value)));
   require_setting(train.saved_actor == "target" || train.saved_actor == "online", "train.saved_actor",
                   "target or online", train.saved_actor);
   require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));

@@ -16,6 +16,12 @@
 
 namespace sdnav::nets {
 
+// The ranges validate() checks the loop's numbers with; `sdnav train` and `sdnav config` check their
+// --episodes and --checkpoint-every with the same ones (and --seed with envs::kSeedRange).
+inline constexpr envs::SettingRange kEpisodesRange = envs::SettingRange::above(0).whole_numbers();
+inline constexpr envs::SettingRange kCheckpointEveryRange =
+    envs::SettingRange::at_least(0).whole_numbers().noting("0 = only the final checkpoint");
+
 struct TrainSettings {
   int episodes = 2000;        // E in Algorithm 1 (§IV-A)
   uint64_t seed = 0;

@@ -2,6 +2,8 @@
 // that nobody asked for is an error (a misspelt setting must not be silently ignored).
 #pragma once
 
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -27,8 +29,18 @@ class SettingsReader {
       // nlohmann would truncate 2.5 to 2 and wrap -1 to 2^64 - 1 without a word.
       const bool negative = it->is_number_integer() && it->template get<int64_t>() < 0;
       if (it->is_number_float() || (std::is_unsigned_v<T> && negative))
-        throw std::runtime_error("config key " + section_ + "." + key + " needs a whole number" +
+        throw std::runtime_error("config key " + section_ + "." + key + " must be a whole number" +
                                  (std::is_unsigned_v<T> ? " >= 0" : "") + ", got " + it->dump());
+      // ... and would wrap a number that does not fit T.
+      using Limits = std::numeric_limits<T>;
+      const bool fits = it->is_number_unsigned() ? it->template get<uint64_t>() <= uint64_t(Limits::max())
+                        : !it->is_number_integer() || std::is_unsigned_v<T> ||
+                              (it->template get<int64_t>() >= int64_t(Limits::lowest()) &&
+                               it->template get<int64_t>() <= int64_t(Limits::max()));
+      if (!fits)
+        throw std::runtime_error("config key " + section_ + "." + key + " must be a whole number in [" +
+                                 std::to_string(Limits::lowest()) + ", " + std::to_string(Limits::max()) + "], got " +
+                                 it->dump());
     }
     try {
       value = it->template get<T>();

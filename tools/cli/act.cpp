@@ -23,6 +23,7 @@
 #include "nets/model_file.h"
 #include "nets/policy.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/flags.h"
 
 namespace sdnav::cli {
 namespace {
@@ -140,8 +141,9 @@ core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states
 }
 
 void run_act(const ActOptions& options) {
-  if (!options.policy.empty() || options.model.empty()) {
-    // make_policy owns the rule "exactly one of --model and --policy" and throws otherwise.
+  if (options.model.empty() == options.policy.empty())
+    throw UsageError("give exactly one of --model FILE and --policy straight|apf");
+  if (!options.policy.empty()) {
     auto policy = nets::make_policy(options.model, options.policy, envs::EnvConfig::preset(options.env));
     const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
     core::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
@@ -162,8 +164,10 @@ void add_act_command(CLI::App& app) {
   auto options = std::make_shared<ActOptions>();
   CLI::App* act = app.add_subcommand("act", "Actions of a model file's actor for a CSV of observations");
   act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train");
-  act->add_option("--policy", options->policy, "a non-learning controller instead of a model: straight | apf");
-  act->add_option("--env", options->env, "with --policy: the world preset whose scales it assumes (ENV-I)");
+  act->add_option("--policy", options->policy, "a non-learning controller instead of a model: straight | apf")
+      ->check(baseline_policy_name());
+  act->add_option("--env", options->env, "with --policy: the world preset whose scales it assumes (ENV-I)")
+      ->check(env_preset_name());
   act->add_option("--input", options->input, "CSV of states: 20 columns per row, optional header line")->required();
   act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
   act->callback([options] { run_act(*options); });

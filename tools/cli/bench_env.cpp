@@ -10,6 +10,7 @@
 
 #include "envs/uav_env.h"
 #include "tools/cli/bench.h"
+#include "tools/cli/flags.h"
 
 namespace sdnav::cli {
 namespace {
@@ -28,7 +29,6 @@ struct EnvBenchOptions {
 };
 
 void run_bench_env(const EnvBenchOptions& o) {
-  if (o.steps < 1) throw std::runtime_error("bench env: --steps must be >= 1, got " + std::to_string(o.steps));
   using Clock = std::chrono::steady_clock;
   envs::UavEnv env(envs::EnvConfig::preset(o.env), o.seed);
   envs::Rng actions(o.seed ^ 0x5eedULL);
@@ -65,9 +65,12 @@ void run_bench_env(const EnvBenchOptions& o) {
 void add_bench_env(CLI::App& bench) {
   auto options = std::make_shared<EnvBenchOptions>();
   CLI::App* cmd = bench.add_subcommand("env", "Steps per second of the UAV world under random actions (resets excluded)");
-  cmd->add_option("--env", options->env, "Environment preset: ENV-I, ENV-II, ENV-III or ENV-IV")->capture_default_str();
-  cmd->add_option("--steps", options->steps, "Number of steps to time")->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the world and of the random actions")->capture_default_str();
+  cmd->add_option("--env", options->env, "Environment preset: ENV-I, ENV-II, ENV-III or ENV-IV")
+      ->capture_default_str()
+      ->check(env_preset_name());
+  add_number(*cmd, "--steps", options->steps, envs::SettingRange::at_least(1).whole_numbers(), "Number of steps to time");
+  add_number(*cmd, "--seed", options->seed, envs::kSeedRange,
+             "Seed of the world and of the random actions");
   cmd->callback([options] { run_bench_env(*options); });
 }
 

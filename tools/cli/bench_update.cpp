@@ -18,6 +18,7 @@
 #include "core/rng.h"
 #include "core/sequential.h"
 #include "tools/cli/bench.h"
+#include "tools/cli/flags.h"
 
 namespace sdnav::cli {
 
@@ -104,8 +105,6 @@ struct UpdateBenchOptions {
 };
 
 void run_update_bench(const UpdateBenchOptions& options) {
-  if (options.hidden <= 0 || options.batch <= 0 || options.updates <= 0 || options.warmup < 0)
-    throw std::invalid_argument("bench update: hidden, batch and updates must be > 0 and warmup >= 0");
   core::Rng rng(0);
   const Index h = options.hidden, b = options.batch;
   BenchActor actor(h, rng);
@@ -169,11 +168,12 @@ void run_update_bench(const UpdateBenchOptions& options) {
 void add_bench_update(CLI::App& bench) {
   auto options = std::make_shared<UpdateBenchOptions>();
   CLI::App* cmd = bench.add_subcommand("update", "Time one SDDPG-NAV training update (the anchors' networks)");
-  cmd->add_option("--hidden", options->hidden, "Hidden width H of the global actor network and the critic")
-      ->capture_default_str();
-  cmd->add_option("--batch", options->batch, "Minibatch size")->capture_default_str();
-  cmd->add_option("--updates", options->updates, "Timed updates")->capture_default_str();
-  cmd->add_option("--warmup", options->warmup, "Untimed updates before timing")->capture_default_str();
+  // Widths as the agent config allows them (agent.*_hidden: each size in 1..4096); batches as large.
+  const auto width = envs::SettingRange::closed(1, 4096).whole_numbers();
+  add_number(*cmd, "--hidden", options->hidden, width, "Hidden width H of the global actor network and the critic");
+  add_number(*cmd, "--batch", options->batch, width, "Minibatch size");
+  add_number(*cmd, "--updates", options->updates, envs::SettingRange::at_least(1).whole_numbers(), "Timed updates");
+  add_number(*cmd, "--warmup", options->warmup, envs::SettingRange::at_least(0).whole_numbers(), "Untimed updates before timing");
   cmd->callback([options] { run_update_bench(*options); });
 }
 

@@ -1,6 +1,7 @@
 // The sdnav sub-commands. Each add_* function lives in its own file in tools/cli/,
 // declares its options on the given CLI11 app and sets the callback that runs it.
-// A command reports failure by throwing; main() turns that into one line and exit 1.
+// A command reports failure by throwing; main() turns that into one line and exit status 1, or 2
+// for a usage error (tools/cli/flags.h).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,13 +1,17 @@
 // sdnav eval: the paper's evaluation protocol for one policy (result.json), or a generalisation
-// sweep for a set of policies (--sweep density|area|refresh: sweep JSON + CSV).
+// sweep for a set of policies (--sweep density|area|refresh: sweep JSON + CSV). The world is an
+// --env preset (default ENV-I) or the env section of a --config file (a run's config.json), with
+// --density / --area-factor / --refresh-interval on top.
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "nets/policy.h"
+#include "nets/run_config.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/flags.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
 
@@ -17,27 +21,41 @@ namespace {
 struct EvalArgs {
   std::vector<std::string> models;
   std::vector<std::string> policies;
-  std::string env = "ENV-I";
-  int missions = 100;
-  int scenes = 10;
-  int64_t seed = 1000;
+  std::optional<std::string> env;  // absent: ENV-I, or the --config file's world
+  std::string config_path;
+  tools::EvalProtocol protocol;  // --scenes, --missions, --seed, --trajectories, --trajectory-limit
   std::string out;
-  std::string trajectories;
-  int trajectory_limit = -1;
-  double density = -1, area_factor = -1;
-  int refresh_interval = -1;
+  std::optional<double> density, area_factor;
+  std::optional<int> refresh_interval;
   std::string sweep;
   std::vector<double> values;
   bool quiet = false;
 };
 
-envs::EnvConfig resolve_env(const EvalArgs& a) {
-  envs::EnvConfig c = envs::EnvConfig::preset(a.env);
-  if (a.density >= 0) c.density = a.density;
-  if (a.area_factor >= 0) c.area_factor = a.area_factor;
-  if (a.refresh_interval >= 0) c.refresh_interval = a.refresh_interval;
-  c.validate();
-  return c;
+struct World {
+  envs::EnvConfig config;
+  std::string name;  // the preset it starts from (result.json's env_name)
+};
+
+World resolve_world(const EvalArgs& a) {
+  World w;
+  if (!a.config_path.empty()) {
+    const nets::RunConfig run = nets::RunConfig::load(a.config_path);  // a bad file: one line naming it
+    w = {run.env, run.env_preset};
+  } else {
+    w.name = a.env.value_or("ENV-I");
+    w.config = envs::EnvConfig::preset(w.name);
+  }
+  if (!a.density && !a.area_factor && !a.refresh_interval) return w;
+  if (a.density) w.config.density = *a.density;
+  if (a.area_factor) w.config.area_factor = *a.area_factor;
+  if (a.refresh_interval) w.config.refresh_interval = *a.refresh_interval;
+  try {
+    w.config.validate();  // each flag is in range; together with the world's other settings they may not be
+  } catch (const std::exception& e) {
+    throw UsageError(std::string("--density / --area-factor / --refresh-interval make an impossible world: ") + e.what());
+  }
+  return w;
 }
 
 std::vector<std::unique_ptr<nets::Policy>> load_policies(const EvalArgs& a, const envs::EnvConfig& env) {
@@ -69,27 +87,33 @@ void print_summary(const tools::EvalSummary& s) {
 
 void run_single(const EvalArgs& a) {
   if (a.models.size() + a.policies.size() != 1)
-    throw std::runtime_error("sdnav eval needs exactly one of --model FILE and --policy straight|apf (several only with --sweep)");
-  const envs::EnvConfig env = resolve_env(a);
-  auto policies = load_policies(a, env);
-  tools::EvalProtocol protocol{a.scenes, a.missions, static_cast<uint64_t>(a.seed), a.trajectories, a.trajectory_limit};
-  tools::EvalResult r = tools::run_missions(*policies[0], env, protocol, progress_line(a.quiet));
-  r.env_name = a.env;
+    throw UsageError("sdnav eval needs exactly one of --model FILE and --policy straight|apf (several only with --sweep)");
+  const World world = resolve_world(a);
+  auto policies = load_policies(a, world.config);
+  tools::EvalResult r = tools::run_missions(*policies[0], world.config, a.protocol, progress_line(a.quiet));
+  r.env_name = world.name;
   if (!a.out.empty()) tools::write_eval_json(a.out, r);
   print_summary(r.summary);
 }
 
 void run_sweep(const EvalArgs& a) {
-  if (a.models.empty() && a.policies.empty()) throw std::runtime_error("--sweep needs at least one --model or --policy");
-  if (a.out.empty()) throw std::runtime_error("--sweep needs --out FILE.json (a CSV is written beside it)");
+  if (a.models.empty() && a.policies.empty()) throw UsageError("--sweep needs at least one --model or --policy");
+  if (a.out.empty()) throw UsageError("--sweep needs --out FILE.json (a CSV is written beside it)");
   const tools::SweepKind kind = tools::sweep_kind_from_string(a.sweep);
-  const envs::EnvConfig env = resolve_env(a);
-  auto owned = load_policies(a, env);
+  const World world = resolve_world(a);
+  const std::vector<double> values = a.values.empty() ? tools::default_sweep_values(kind) : a.values;
+  for (double x : values) {  // every point before the first evaluation
+    try {
+      tools::apply_sweep_value(world.config, kind, x);
+    } catch (const std::exception& e) {
+      throw UsageError("--values " + envs::SettingRange::number(x) + ": " + e.what());
+    }
+  }
+  auto owned = load_policies(a, world.config);
   std::vector<nets::Policy*> policies;
   for (auto& p : owned) policies.push_back(p.get());
-  const std::vector<double> values = a.values.empty() ? tools::default_sweep_values(kind) : a.values;
-  tools::EvalProtocol protocol{a.scenes, a.missions, static_cast<uint64_t>(a.seed), "", -1};
-  const tools::SweepResult s = tools::run_sweep(policies, env, a.env, kind, values, protocol, progress_line(a.quiet));
+  const tools::SweepResult s =
+      tools::run_sweep(policies, world.config, world.name, kind, values, a.protocol, progress_line(a.quiet));
   tools::write_sweep_files(a.out, s);
   std::printf("%s\n", a.out.c_str());
 }
@@ -100,19 +124,32 @@ void add_eval_command(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate policies: missions x scenes, rates with Wilson 95 % intervals, sweeps");
   cmd->add_option("--model", a->models, "model file (repeatable with --sweep)");
-  cmd->add_option("--policy", a->policies, "straight | apf (repeatable with --sweep)");
-  cmd->add_option("--env", a->env, "world preset ENV-I..ENV-IV (default ENV-I; with --sweep the base world)");
-  cmd->add_option("--missions", a->missions, "missions (start/goal tasks) per scene (default 100)");
-  cmd->add_option("--scenes", a->scenes, "random scenes (obstacle fields) (default 10)");
-  cmd->add_option("--seed", a->seed, "evaluation seed (default 1000)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--policy", a->policies, "straight | apf (repeatable with --sweep)")->check(baseline_policy_name());
+  CLI::Option* env = cmd->add_option("--env", a->env, "world preset ENV-I..ENV-IV (default ENV-I; with --sweep the base world)")
+                         ->check(env_preset_name());
+  cmd->add_option("--config", a->config_path,
+                  "a config file (e.g. a run's config.json): its env section, with its env_preset, is the world")
+      ->excludes(env);
+  add_number(*cmd, "--scenes", a->protocol.scenes, tools::kScenesRange, "random scenes (obstacle fields)");
+  add_number(*cmd, "--missions", a->protocol.missions, tools::kMissionsRange, "missions (start/goal tasks) per scene");
+  add_number(*cmd, "--seed", a->protocol.seed, envs::kSeedRange, "evaluation seed");
   cmd->add_option("--out", a->out, "result JSON (with --sweep: sweep JSON, CSV beside it)");
-  cmd->add_option("--trajectories", a->trajectories, "write scene.json + trajectory.csv per mission into DIR");
-  cmd->add_option("--trajectory-limit", a->trajectory_limit, "only the first N missions' trajectories (default all)");
-  cmd->add_option("--density", a->density, "override x_d");
-  cmd->add_option("--area-factor", a->area_factor, "override x_a");
-  cmd->add_option("--refresh-interval", a->refresh_interval, "override x_f (0: static)");
-  cmd->add_option("--sweep", a->sweep, "density | area | refresh: evaluate every policy at every --values point");
-  cmd->add_option("--values", a->values, "sweep points (default: x_d 0.2..0.8, x_a 1,2,4,6,8, x_f 10..50)")->delimiter(',');
+  CLI::Option* sweep = cmd->add_option("--sweep", a->sweep, "density | area | refresh: evaluate every policy at every --values point")
+                           ->check(checked_by([](const std::string& s) { tools::sweep_kind_from_string(s); }));
+  CLI::Option* trajectories =
+      cmd->add_option("--trajectories", a->protocol.trajectories_dir, "write scene.json + trajectory.csv per mission into DIR")
+          ->excludes(sweep);
+  add_number(*cmd, "--trajectory-limit", a->protocol.trajectory_limit, tools::kTrajectoryLimitRange,
+             "only the first N missions' trajectories", "every mission's")
+      ->needs(trajectories);
+  add_number(*cmd, "--density", a->density, envs::kDensityRange, "override x_d", "the world's density");
+  add_number(*cmd, "--area-factor", a->area_factor, envs::kAreaFactorRange, "override x_a", "the world's area_factor");
+  add_number(*cmd, "--refresh-interval", a->refresh_interval, envs::kRefreshIntervalRange, "override x_f (0: static)",
+             "the world's refresh_interval");
+  cmd->add_option("--values", a->values, "sweep points (default: x_d 0.2..0.8, x_a 1,2,4,6,8, x_f 10..50), each in the range "
+                                         "of the swept flag (refresh: >= 1)")
+      ->delimiter(',')
+      ->needs(sweep);
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->callback([a] { a->sweep.empty() ? run_single(*a) : run_sweep(*a); });
 }

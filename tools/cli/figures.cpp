@@ -3,10 +3,15 @@
 #include <string>
 
 #include "tools/cli/commands.h"
+#include "tools/cli/flags.h"
 #include "tools/eval/paper_outputs.h"
 
 namespace sdnav::cli {
 namespace {
+
+// Sizes for print go up to 4x; below 0.5 the text is unreadable.
+constexpr envs::SettingRange kScaleRange = envs::SettingRange::closed(0.5, 4);
+constexpr envs::SettingRange kSmoothingRange = envs::SettingRange::at_least(1).whole_numbers();
 
 struct FiguresArgs {
   std::string runs;
@@ -33,8 +38,8 @@ void add_figures_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("figures", "Draw the paper's figures (PNG) and tables (Markdown, CSV) from a reproduce folder");
   cmd->add_option("--runs", a->runs, "folder with runs/, eval/, trajectories/, sweeps/ (as sdnav reproduce writes)")->required();
   cmd->add_option("--out", a->out, "output folder (figures/, tables/, README.md)")->required();
-  cmd->add_option("--scale", a->scale, "multiplies every size (2 or 3 for print; default 1)")->check(CLI::Range(0.5, 4.0));
-  cmd->add_option("--smoothing", a->smoothing, "Fig. 5 moving-average window in episodes (default 20)")->check(CLI::PositiveNumber);
+  add_number(*cmd, "--scale", a->scale, kScaleRange, "multiplies every size (2 or 3 for print)");
+  add_number(*cmd, "--smoothing", a->smoothing, kSmoothingRange, "Fig. 5 moving-average window in episodes");
   cmd->callback([a] { run(*a); });
 }
 

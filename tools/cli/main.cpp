@@ -1,12 +1,31 @@
 // sdnav: train, evaluate and draw UAV navigation policies (see README.md).
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "tools/cli/commands.h"
+#include "tools/cli/flags.h"
+
+namespace {
+
+// "sdnav train --help": the help of the deepest sub-command the command line reached.
+std::string help_hint(const CLI::App& app) {
+  std::string command = "sdnav";
+  for (const CLI::App* level = &app; level;) {
+    const auto chosen = level->get_subcommands();
+    level = chosen.empty() ? nullptr : chosen.front();
+    if (level) command += " " + level->get_name();
+  }
+  return command + " --help";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sdnav: UAV navigation policies in 3-D cluttered worlds (SDDPG-NAV, DDPG, TD3)"};
   app.require_subcommand(1);
+  app.footer("Exit status: 0 done, 1 runtime error (a bad file, a failed job), 2 usage error (a bad flag value,\n"
+             "conflicting flags, an unknown option), 128+N killed by signal N. Errors are one line on stderr.");
   sdnav::cli::add_bench_commands(app);
   sdnav::cli::add_act_command(app);
   sdnav::cli::add_train_command(app);
@@ -21,13 +40,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // A usage error is bad input too: one line, like every other error.
-    std::fprintf(stderr, "sdnav: error: %s (see --help)\n", e.what());
-    return e.get_exit_code();
+    // CLI11's own refusals (unknown option, missing value, a flag's range) are usage errors too.
+    std::fprintf(stderr, "sdnav: error: %s (see %s)\n", e.what(), help_hint(app).c_str());
+    return sdnav::cli::kExitUsage;
+  } catch (const sdnav::cli::UsageError& e) {
+    std::fprintf(stderr, "sdnav: error: %s (see %s)\n", e.what(), help_hint(app).c_str());
+    return sdnav::cli::kExitUsage;
   } catch (const std::exception& e) {
     // The one-line contract for bad input: name the problem, exit non-zero.
     std::fprintf(stderr, "sdnav: error: %s\n", e.what());
-    return 1;
+    return sdnav::cli::kExitRuntimeError;
   }
   return 0;
 }

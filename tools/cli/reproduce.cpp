@@ -5,11 +5,13 @@
 // (`sdnav train --resume`). Result files are written atomically, so one that exists is complete.
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "tools/cli/commands.h"
+#include "tools/cli/flags.h"
 #include "tools/eval/job_pool.h"
 #include "tools/eval/paper_outputs.h"
 #include "tools/eval/run_layout.h"
@@ -40,7 +42,7 @@ Budget budget_named(const std::string& name) {
 struct ReproduceArgs {
   std::string budget = "quick";
   std::string out;
-  int jobs = 0;
+  std::optional<int> jobs;  // absent: the number of cores
   bool quiet = false;
 };
 
@@ -179,7 +181,7 @@ void run(const ReproduceArgs& a) {
   const Budget b = budget_named(a.budget);
   const fs::path root = a.out;
   fs::create_directories(root / "logs");
-  const int parallel = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const int parallel = a.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::string self = tools::self_executable();
   run_phase(training_jobs(self, root, b), parallel, "train", a.quiet, training_work(root, b));
   run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);
@@ -196,7 +198,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (~10 min on 2 cores) | paper (2000 episodes x 10 seeds)")
       ->check(CLI::IsMember({"tiny", "quick", "paper"}));
   cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
-  cmd->add_option("--jobs", a->jobs, "parallel processes (default: the number of cores)");
+  add_number(*cmd, "--jobs", a->jobs, tools::kParallelJobsRange, "parallel processes", "the number of cores");
   cmd->add_flag("--quiet", a->quiet, "no progress display");
   cmd->callback([a] { run(*a); });
 }

@@ -62,7 +62,8 @@ std::string self_executable() {
 
 PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress,
                     const WorkDone& work_done) {
-  if (parallel < 1) throw std::runtime_error("parallel jobs must be >= 1, got " + std::to_string(parallel));
+  if (!kParallelJobsRange.contains(parallel))
+    throw std::runtime_error(kParallelJobsRange.violation("parallel jobs", std::to_string(parallel)));
   PoolReport report;
   std::map<pid_t, size_t> running;
   size_t next = 0;

@@ -76,8 +76,12 @@ envs::Outcome required_outcome(const std::string& text) {
 }  // namespace
 
 void EvalProtocol::validate() const {
-  if (scenes < 1) throw std::runtime_error("eval scenes must be >= 1, got " + std::to_string(scenes));
-  if (missions < 1) throw std::runtime_error("eval missions per scene must be >= 1, got " + std::to_string(missions));
+  const auto require = [](const envs::SettingRange& range, const char* name, int value) {
+    if (!range.contains(value)) throw std::runtime_error(range.violation(name, std::to_string(value)));
+  };
+  require(kScenesRange, "eval scenes", scenes);
+  require(kMissionsRange, "eval missions per scene", missions);
+  if (trajectory_limit) require(kTrajectoryLimitRange, "eval trajectory limit", *trajectory_limit);
 }
 
 EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const EvalProtocol& protocol,
@@ -104,7 +108,7 @@ EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const 
       MissionRow row = fly(policy, world, task, recorder);
       row.scene = s;
       row.mission = m;
-      const bool keep = protocol.trajectory_limit < 0 || static_cast<int>(result.rows.size()) < protocol.trajectory_limit;
+      const bool keep = !protocol.trajectory_limit || static_cast<int>(result.rows.size()) < *protocol.trajectory_limit;
       if (!protocol.trajectories_dir.empty() && keep) {
         const std::string dir = mission_dir(protocol.trajectories_dir, s, m);
         std::filesystem::create_directories(dir);

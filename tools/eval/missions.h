@@ -18,19 +18,26 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/env_config.h"
+#include "envs/setting_range.h"
 #include "envs/uav_env.h"
 #include "nets/policy.h"
 #include "tools/eval/stats.h"
 
 namespace sdnav::tools {
 
+// The ranges validate() checks the protocol's counts with (and `sdnav eval` its flags). The caps keep
+// the mission ids scene * 1000003 + mission distinct and the total count within an int.
+inline constexpr envs::SettingRange kScenesRange = envs::SettingRange::closed(1, 10000).whole_numbers();
+inline constexpr envs::SettingRange kMissionsRange = envs::SettingRange::closed(1, 100000).whole_numbers();
+inline constexpr envs::SettingRange kTrajectoryLimitRange = envs::SettingRange::at_least(1).whole_numbers();
+
 struct EvalProtocol {
   int scenes = 10;             // random obstacle fields
   int missions = 100;          // start/goal tasks per scene
   std::uint64_t seed = 1000;   // evaluation seed (keep it apart from training seeds)
   std::string trajectories_dir;  // non-empty: DIR/scene_SS/mission_MMM/{scene.json,trajectory.csv}
-  int trajectory_limit = -1;     // write files for the first N missions only (-1: every mission)
-  void validate() const;       // throws naming a non-positive count
+  std::optional<int> trajectory_limit;  // write files for the first N missions only (absent: every mission)
+  void validate() const;       // throws naming a count out of its range
 };
 
 struct MissionRow {

@@ -1,0 +1,78 @@
+// The allowed values of one numeric setting, stated once. A config's validate() checks a value
+// with it, and the command line checks the flag that overrides the setting with the same range,
+// refuses a bad value with the same words and lists the range in `sdnav <command> --help`.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace sdnav::envs {
+
+struct SettingRange {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false, max_open = false;  // open: the bound itself is not allowed
+  bool whole = false;                       // whole numbers only
+  std::string_view note;                    // what a special value means, e.g. "0 = static"
+
+  static constexpr SettingRange at_least(double lo) { return bounded(lo, false, kNone, false); }
+  static constexpr SettingRange above(double lo) { return bounded(lo, true, kNone, false); }
+  static constexpr SettingRange closed(double lo, double hi) { return bounded(lo, false, hi, false); }
+  static constexpr SettingRange left_open(double lo, double hi) { return bounded(lo, true, hi, false); }  // (lo, hi]
+  constexpr SettingRange whole_numbers() const {
+    SettingRange r = *this;
+    r.whole = true;
+    return r;
+  }
+  constexpr SettingRange noting(std::string_view what) const {
+    SettingRange r = *this;
+    r.note = what;
+    return r;
+  }
+
+  bool contains(double v) const {
+    if (!std::isfinite(v) || (whole && v != std::floor(v))) return false;
+    return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
+  }
+
+  // "in [0, 1]", "> 0", "a whole number >= 0 (0 = static)".
+  std::string text() const {
+    std::string s = whole ? "a whole number " : "";
+    if (std::isfinite(max))
+      s += "in " + std::string(min_open ? "(" : "[") + number(min) + ", " + number(max) + (max_open ? ")" : "]");
+    else
+      s += (min_open ? "> " : ">= ") + number(min);
+    if (!note.empty()) s += " (" + std::string(note) + ")";
+    return s;
+  }
+
+  // One wording for a config key and for the flag that overrides it:
+  // "<name> must be <text()>, got <value>".
+  std::string violation(std::string_view name, std::string_view value) const {
+    return std::string(name) + " must be " + text() + ", got " + std::string(value);
+  }
+
+  static constexpr double kNone = std::numeric_limits<double>::infinity();
+  static constexpr SettingRange bounded(double lo, bool lo_open, double hi, bool hi_open) {
+    SettingRange r;
+    r.min = lo;
+    r.min_open = lo_open;
+    r.max = hi;
+    r.max_open = hi_open;
+    return r;
+  }
+
+  static std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+  }
+};
+
+// Every seed (of a training run, an evaluation, a world) is an unsigned 64-bit number.
+inline constexpr SettingRange kSeedRange = SettingRange::at_least(0).whole_numbers();
+
+}  // namespace sdnav::envs

@@ -1,0 +1,35 @@
+#include "tools/cli/run_config_flags.h"
+
+#include "tools/cli/flags.h"
+
+namespace sdnav::cli {
+
+void RunConfigFlags::add_to(CLI::App& cmd) {
+  cmd.add_option("--algo", algorithm, "sddpg | ddpg | td3 (default: the config's, or sddpg)")->check(CLI::IsMember({"sddpg", "ddpg", "td3"}));
+  cmd.add_option("--env", env, "world preset replacing the config's world: ENV-I | ENV-II | ENV-III | ENV-IV")
+      ->check(env_preset_name());
+  cmd.add_option("--config", config_path, "JSON config (default: the algorithm's built-in defaults, "
+                                          "identical to data/configs/<algo>.json)");
+  add_number(cmd, "--seed", seed, envs::kSeedRange, "run seed", "the config's train.seed");
+  add_number(cmd, "--episodes", episodes, nets::kEpisodesRange, "episodes to train", "the config's train.episodes");
+  add_number(cmd, "--checkpoint-every", checkpoint_every, nets::kCheckpointEveryRange,
+             "episodes between checkpoints (0: only at the end)", "the config's train.checkpoint_every");
+}
+
+nets::RunConfig RunConfigFlags::resolve() const {
+  nets::RunConfig c =
+      config_path.empty() ? nets::RunConfig::defaults(algorithm.value_or("sddpg")) : nets::RunConfig::load(config_path);
+  if (algorithm && c.agent.algorithm != *algorithm)
+    throw UsageError("--algo " + *algorithm + " but " + config_path + " configures " + c.agent.algorithm);
+  if (env) {
+    c.env_preset = *env;
+    c.env = envs::EnvConfig::preset(*env);
+  }
+  if (seed) c.train.seed = *seed;
+  if (episodes) c.train.episodes = *episodes;
+  if (checkpoint_every) c.train.checkpoint_every = *checkpoint_every;
+  c.validate();
+  return c;
+}
+
+}  // namespace sdnav::cli
