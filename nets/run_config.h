@@ -20,7 +20,7 @@ namespace sdnav::nets {
 // --episodes and --checkpoint-every with the same ones (and --seed with envs::kSeedRange).
 inline constexpr envs::SettingRange kEpisodesRange = envs::SettingRange::above(0).whole_numbers();
 inline constexpr envs::SettingRange kCheckpointEveryRange =
-    envs::SettingRange::at_least(0).whole_numbers().noting("0 = only the final checkpoint");
+    envs::SettingRange::at_least(0).whole_numbers().noting("0 = only at the end");
 
 struct TrainSettings {
   int episodes = 2000;        // E in Algorithm 1 (§IV-A)

@@ -1,5 +1,5 @@
 // `sdnav bench env`: the contract of its output (last line `steps_per_second <float>`) and of its
-// errors (one line naming the bad value, exit 1). Speed itself is measured, not tested.
+// errors (one line naming the bad value, exit status 2: a usage error). Speed itself is measured, not tested.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -46,7 +46,7 @@ TEST(BenchEnvCli, LastLineIsStepsPerSecond) {
 
 TEST(BenchEnvCli, UnknownEnvironmentIsOneLineError) {
   const CliRun r = run("bench env --env ENV-IX --steps 10");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("ENV-IX"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << r.out;
 }

@@ -215,7 +215,7 @@ TEST_F(CliFlags, ParseErrorsAndConflictingFlagsAreUsageErrorsToo) {
   const std::string actions = (scratch() / "actions.csv").string();
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{}, "A subcommand is required"},
-      {{"frobnicate"}, "frobnicate"},
+      {{"frobnicate"}, "subcommand"},  // CLI11 reads an unknown word as a missing sub-command
       {{"train", "--algo", "sddpg"}, "--out is required"},
       {{"train", "--episodes"}, "--episodes"},
       {{"train", "--algo", "ppo", "--out", states}, "ppo"},

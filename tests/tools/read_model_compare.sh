@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CTest driver for `sdnav act` (tests/tools/read_model_compare.cmake registers both modes).
 #   read_model_compare.sh errors  SDNAV FIXTURE WORK
-#       bad inputs: exit 1 and exactly one stderr line naming the problem.
+#       bad inputs: exit 1 (a bad file) or 2 (a bad command line) and exactly one stderr line naming
+#       the problem.
 #   read_model_compare.sh compare SDNAV FIXTURE WORK PYTHON READ_MODEL_PY
 #       tools/read_model.py's actions equal sdnav act's to 1e-5 on random models and states;
 #       exits 77 (CTest SKIP_RETURN_CODE) when PYTHON is empty or has no numpy.
@@ -11,12 +12,12 @@ mkdir -p "$work"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# expect_error DESCRIPTION MESSAGE_PART sdnav-args...
+# expect_error DESCRIPTION EXIT_STATUS MESSAGE_PART sdnav-args...
 expect_error() {
-  local what=$1 part=$2; shift 2
+  local what=$1 status=$2 part=$3; shift 3
   local rc=0
   "$sdnav" "$@" 2>"$work/stderr" >/dev/null || rc=$?
-  [ "$rc" -eq 1 ] || fail "$what: exit code $rc, expected 1"
+  [ "$rc" -eq "$status" ] || fail "$what: exit code $rc, expected $status"
   [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "$what: stderr is not one line: $(cat "$work/stderr")"
   grep -qF -- "$part" "$work/stderr" || fail "$what: stderr lacks '$part': $(cat "$work/stderr")"
   echo "ok: $what -> $(cat "$work/stderr")"
@@ -29,14 +30,14 @@ if [ "$mode" = errors ]; then
   { head -n 2 "$good"; tail -n 1 "$good" | sed 's/^[^,]*,[^,]*,/0,oops,/'; } >"$work/nan.csv"
   printf 'v\n' >"$work/empty.csv"
   head -c 100 "$model" >"$work/truncated.safetensors"
-  expect_error "missing model" "cannot open" act --model "$work/absent" --input "$good" --output "$out"
-  expect_error "truncated model" "runs past the end of the file" act --model "$work/truncated.safetensors" --input "$good" --output "$out"
-  expect_error "wrong column count" "short.csv line 1: 2 columns, expected 20" act --model "$model" --input "$work/short.csv" --output "$out"
-  expect_error "bad number" "nan.csv line 3 column 2: 'oops' is not a finite number" act --model "$model" --input "$work/nan.csv" --output "$out"
-  expect_error "no rows" "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
-  expect_error "unwritable output" "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
-  expect_error "neither model nor policy" "exactly one of --model" act --input "$good" --output "$out"
-  expect_error "unknown policy" "zigzag" act --policy zigzag --input "$good" --output "$out"
+  expect_error "missing model" 1 "cannot open" act --model "$work/absent" --input "$good" --output "$out"
+  expect_error "truncated model" 1 "runs past the end of the file" act --model "$work/truncated.safetensors" --input "$good" --output "$out"
+  expect_error "wrong column count" 1 "short.csv line 1: 2 columns, expected 20" act --model "$model" --input "$work/short.csv" --output "$out"
+  expect_error "bad number" 1 "nan.csv line 3 column 2: 'oops' is not a finite number" act --model "$model" --input "$work/nan.csv" --output "$out"
+  expect_error "no rows" 1 "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
+  expect_error "unwritable output" 1 "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
+  expect_error "neither model nor policy" 2 "exactly one of --model" act --input "$good" --output "$out"
+  expect_error "unknown policy" 2 "zigzag" act --policy zigzag --input "$good" --output "$out"
   [ ! -e "$out" ] || fail "an output file was written despite the errors"
   # A controller stands where a model does: one action row per state, every value in [-1, 1].
   for policy in straight apf; do

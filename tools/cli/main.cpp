@@ -24,8 +24,6 @@ std::string help_hint(const CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"sdnav: UAV navigation policies in 3-D cluttered worlds (SDDPG-NAV, DDPG, TD3)"};
   app.require_subcommand(1);
-  app.footer("Exit status: 0 done, 1 runtime error (a bad file, a failed job), 2 usage error (a bad flag value,\n"
-             "conflicting flags, an unknown option), 128+N killed by signal N. Errors are one line on stderr.");
   sdnav::cli::add_bench_commands(app);
   sdnav::cli::add_act_command(app);
   sdnav::cli::add_train_command(app);
@@ -33,6 +31,9 @@ int main(int argc, char** argv) {
   sdnav::cli::add_eval_command(app);
   sdnav::cli::add_figures_command(app);
   sdnav::cli::add_reproduce_command(app);
+  // After the sub-commands, which would inherit it.
+  app.footer("Exit status: 0 done, 1 runtime error (a bad file, a failed job), 2 usage error (a bad flag value,\n"
+             "conflicting flags, an unknown option), 128+N killed by signal N. Errors are one line on stderr.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
