@@ -29,6 +29,7 @@
 #include "nets/replay_buffer.h"
 #include "nets/run_config.h"
 #include "tools/cli/bench.h"
+#include "tools/cli/flags.h"
 
 namespace sdnav::cli {
 
@@ -265,17 +266,17 @@ void add_bench_update(CLI::App& bench) {
       "update", "Time one training update: the anchors' networks, or nets::Agent::update with --agent");
   cmd->add_option("--agent", options->agent, "sddpg | ddpg | td3: time nets::Agent::update with that default config")
       ->check(CLI::IsMember({"sddpg", "ddpg", "td3"}));
-  CLI::Option* hidden = cmd->add_option("--hidden", options->hidden,
-                                        "Hidden width H of the global actor network and the critic (with --agent: "
-                                        "replaces the config's hidden sizes by H, H)")
-                            ->capture_default_str();
+  // Widths as the agent config allows them (agent.*_hidden: each size in 1..4096); batches as large.
+  const auto width = envs::SettingRange::closed(1, 4096).whole_numbers();
+  CLI::Option* hidden = add_number(*cmd, "--hidden", options->hidden, width,
+                                   "Hidden width H of the global actor network and the critic (with --agent: "
+                                   "replaces the config's hidden sizes by H, H)");
   CLI::Option* batch =
-      cmd->add_option("--batch", options->batch, "Minibatch size (with --agent: default the config's batch_size)")
-          ->capture_default_str();
-  cmd->add_option("--updates", options->updates, "Timed updates")->capture_default_str();
-  cmd->add_option("--warmup", options->warmup, "Untimed updates before timing")->capture_default_str();
-  cmd->add_option("--fill", options->fill, "With --agent: transitions put in the replay buffer first")
-      ->capture_default_str();
+      add_number(*cmd, "--batch", options->batch, width, "Minibatch size (with --agent: default the config's batch_size)");
+  add_number(*cmd, "--updates", options->updates, envs::SettingRange::at_least(1).whole_numbers(), "Timed updates");
+  add_number(*cmd, "--warmup", options->warmup, envs::SettingRange::at_least(0).whole_numbers(), "Untimed updates before timing");
+  add_number(*cmd, "--fill", options->fill, envs::SettingRange::at_least(1).whole_numbers(),
+             "With --agent: transitions put in the replay buffer first");
   cmd->callback([options, hidden, batch] {
     options->hidden_given = hidden->count() > 0;
     options->batch_given = batch->count() > 0;
