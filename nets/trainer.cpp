@@ -112,20 +112,26 @@ Trainer::~Trainer() = default;
 
 std::string Trainer::checkpoint_dir() const { return out_dir_ + "/checkpoints"; }
 
-void Trainer::run(const ProgressFn& progress) {
+bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
   while (episodes_done_ < config_.train.episodes) {
     const EpisodeRecord record = run_episode();
     check_parameters_finite();
     ++episodes_done_;
     append_episode_row(record);
     const int every = config_.train.checkpoint_every;
-    if (every > 0 && episodes_done_ % every == 0 && episodes_done_ < config_.train.episodes) write_checkpoint();
+    const bool periodic = every > 0 && episodes_done_ % every == 0 && episodes_done_ < config_.train.episodes;
+    if (periodic) write_checkpoint();
     if (progress) progress(record, progress_after(record));
+    if (stop && episodes_done_ < config_.train.episodes && stop()) {
+      if (!periodic) write_checkpoint();
+      return false;
+    }
   }
   const Network& saved = config_.train.saved_actor == "target" ? agent_->actor_target() : agent_->actor();
   save_model(out_dir_ + "/model.safetensors", saved,
              model_info_for(config_.env, config_.agent.algorithm, config_.train.seed, episodes_done_));
   write_checkpoint();
+  return true;
 }
 
 EpisodeRecord Trainer::run_episode() {

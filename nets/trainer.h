@@ -54,14 +54,18 @@ class TrainingDiverged : public std::runtime_error {
 class Trainer {
  public:
   using ProgressFn = std::function<void(const EpisodeRecord&, const TrainProgress&)>;
+  // Asked after every episode; true stops the run early (a signal arrived: preemption, Ctrl-C).
+  using StopFn = std::function<bool()>;
 
   // With resume, continues from the newest valid checkpoint in out_dir (or starts afresh when
   // there is none); the config must then equal the one the run was started with.
   Trainer(RunConfig config, std::string out_dir, bool resume);
   ~Trainer();
 
-  // Runs the remaining episodes, then writes model.safetensors and a final checkpoint.
-  void run(const ProgressFn& progress = {});
+  // Runs the remaining episodes, then writes model.safetensors and a final checkpoint; returns true.
+  // When `stop` says so after an episode, writes a checkpoint of that episode boundary instead and
+  // returns false: a --resume run then goes on exactly as if there had been no stop.
+  bool run(const ProgressFn& progress = {}, const StopFn& stop = {});
 
   int episodes_done() const { return episodes_done_; }
   const Agent& agent() const { return *agent_; }

@@ -1,6 +1,8 @@
 // `sdnav train` killed with SIGKILL at arbitrary moments and restarted with --resume ends with the
 // episodes.csv of a run that never stopped (wall_seconds aside), and the resumed progress line goes
 // on from the checkpoint: its episode count, and mean100 / success100 over rows of earlier processes.
+// SIGTERM and SIGINT (preemption, Ctrl-C) stop it cleanly instead: a checkpoint of the episode just
+// finished, exit 143 / 130 with one line, and the resumed run again ends with the same episodes.csv.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -106,6 +108,20 @@ bool kill_after_rows(pid_t pid, const fs::path& csv, int rows) {
   }
 }
 
+// Sends `signal` once episodes.csv holds `rows` complete rows; returns the exit status (or -1 if the
+// run ended before it could be signalled).
+int signal_after_rows(pid_t pid, const fs::path& csv, int rows, int signal) {
+  while (true) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;
+    if (fs::exists(csv) && complete_rows(csv) >= rows) {
+      ::kill(pid, signal);
+      return wait_exit(pid);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
 // The progress line after the last '\r' of the log: "episode N/T  return ... mean100 M  success100 S% ...".
 std::string last_progress_line(const std::string& log) {
   const size_t at = log.rfind("\repisode ");
@@ -152,6 +168,34 @@ TEST(TrainKillResume, KilledRunsResumeToTheUninterruptedCurve) {
   EXPECT_NE(out.find("resuming " + cut.string() + " after episode "), std::string::npos) << out;
   EXPECT_EQ(last_progress_line(out).rfind(expected_progress_prefix(csv), 0), 0u)
       << last_progress_line(out) << "\nexpected to start with\n" << expected_progress_prefix(csv);
+  fs::remove_all(dir);
+}
+
+TEST(TrainKillResume, SignalledRunsCheckpointExitConventionallyAndResumeExactly) {
+  const fs::path dir = scratch("signal");
+  const fs::path config = write_config(dir);
+  ASSERT_EQ(wait_exit(start_train(config, dir / "whole", false, dir / "whole.log")), 0) << read(dir / "whole.log");
+
+  const fs::path cut = dir / "cut", csv = cut / "episodes.csv";
+  // Off the checkpoint_every (3) grid, so the stop writes a checkpoint of its own.
+  ASSERT_EQ(signal_after_rows(start_train(config, cut, false, dir / "term.log"), csv, 5, SIGTERM), 143)
+      << read(dir / "term.log");
+  const std::string term = read(dir / "term.log");
+  const size_t at = term.find("sdnav: stopped by SIGTERM after episode ");
+  ASSERT_NE(at, std::string::npos) << term;
+  const int stopped_after = std::stoi(term.substr(at + std::string("sdnav: stopped by SIGTERM after episode ").size()));
+  EXPECT_EQ(complete_rows(csv), stopped_after);  // the episode under way was finished, not cut
+  char name[64];
+  std::snprintf(name, sizeof name, "episode-%07d.ckpt", stopped_after);
+  EXPECT_TRUE(fs::exists(cut / "checkpoints" / name)) << name;
+  EXPECT_FALSE(fs::exists(cut / "model.safetensors"));
+
+  ASSERT_EQ(signal_after_rows(start_train(config, cut, true, dir / "int.log"), csv, stopped_after + 4, SIGINT), 130)
+      << read(dir / "int.log");
+  EXPECT_NE(read(dir / "int.log").find("sdnav: stopped by SIGINT after episode "), std::string::npos) << read(dir / "int.log");
+  ASSERT_EQ(wait_exit(start_train(config, cut, true, dir / "last.log")), 0) << read(dir / "last.log");
+  EXPECT_EQ(testing_support::episodes_without_wall_seconds(csv),
+            testing_support::episodes_without_wall_seconds(dir / "whole" / "episodes.csv"));
   fs::remove_all(dir);
 }
 

@@ -23,7 +23,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // A usage error is bad input too: one line, like every other error.
     std::fprintf(stderr, "sdnav: error: %s (see --help)\n", e.what());
-    return e.get_exit_code();
+    return 2;  // the shell's convention for a usage error
+  } catch (const sdnav::cli::Interrupted& e) {
+    std::fprintf(stderr, "sdnav: %s\n", e.what());
+    return e.exit_status();
   } catch (const std::exception& e) {
     // The one-line contract for bad input: name the problem, exit non-zero.
     std::fprintf(stderr, "sdnav: error: %s\n", e.what());

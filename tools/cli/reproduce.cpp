@@ -3,6 +3,8 @@
 // write DIR/README.md. Re-running skips finished work: a finished training run (all its episodes
 // in episodes.csv and a model file) and an existing result file; an interrupted run resumes
 // (`sdnav train --resume`). Result files are written atomically, so one that exists is complete.
+// --scheduler slurm submits the same jobs as dependent Slurm job arrays instead (tools/eval/slurm.h,
+// docs/cluster.md); the figures and the index are then drawn by a last job.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -13,6 +15,7 @@
 #include "tools/eval/job_pool.h"
 #include "tools/eval/paper_outputs.h"
 #include "tools/eval/run_layout.h"
+#include "tools/eval/slurm.h"
 
 namespace sdnav::cli {
 namespace {
@@ -42,6 +45,9 @@ struct ReproduceArgs {
   std::string out;
   int jobs = 0;
   bool quiet = false;
+  std::string scheduler = "local";
+  tools::SlurmOptions slurm;
+  bool no_wait = false;
 };
 
 int csv_rows(const fs::path& csv) {
@@ -154,7 +160,10 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
   for (const auto& j : jobs)
     for (size_t i = 0; i + 1 < j.argv.size(); ++i)
       if (j.argv[i] == "--out" && j.argv[0].size()) fs::create_directories(fs::path(j.argv[i + 1]).parent_path());
-  const tools::PoolReport r = tools::run_jobs(jobs, parallel, phase, !quiet, work_done);
+  const tools::PoolReport r = tools::run_jobs(jobs, parallel, phase, !quiet, work_done, stop_signal);
+  if (r.stopped_by)
+    throw Interrupted(r.stopped_by, std::string("stopped by ") + signal_name(r.stopped_by) + " during " + phase +
+                                        "; re-run the same command to continue (training resumes from its checkpoints)");
   if (!r.failed.empty()) {
     std::string what = phase + ": " + std::to_string(r.failed.size()) + " job(s) failed:";
     for (const auto& f : r.failed) what += " " + f + ";";
@@ -162,7 +171,7 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
   }
 }
 
-std::string preamble(const Budget& b, const fs::path& root) {
+std::string preamble(const Budget& b, const std::string& out) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "# Reproduction (budget: %s)\n\n"
@@ -170,22 +179,82 @@ std::string preamble(const Budget& b, const fs::path& root) {
                 "each model and the straight/apf baselines evaluated with %d scenes x %d missions (seed 1000); "
                 "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I. Learned algorithms pool the missions of their seeds; "
                 "intervals are Wilson 95 %% (rates) and bootstrap 95 %% (path length, IQM). See docs/evaluation.md.\n\n",
-                b.name.c_str(), b.name.c_str(), root.string().c_str(), b.seeds, b.episodes, b.scenes, b.missions,
+                b.name.c_str(), b.name.c_str(), out.c_str(), b.seeds, b.episodes, b.scenes, b.missions,
                 joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str());
   return buf;
 }
 
+// `out` as the user gave it, for the index's command line.
+void draw(const Budget& b, const fs::path& root, const std::string& out) {
+  const auto entries = tools::write_paper_outputs(root, root);
+  tools::write_index(root, entries, preamble(b, out));
+  std::printf("%s\n", (root / "README.md").string().c_str());
+}
+
+// The output folder exists and takes files (on a cluster it must also be shared with the nodes:
+// a task that cannot write it fails with that message, see tools/eval/slurm.cpp).
+void require_writable(const fs::path& root) {
+  std::error_code ec;
+  fs::create_directories(root / "logs", ec);
+  const fs::path probe = root / "logs" / ".writable";
+  if (!ec) std::ofstream(probe) << "ok\n";
+  if (ec || !fs::exists(probe))
+    throw std::runtime_error("cannot write the output folder " + root.string() + (ec ? ": " + ec.message() : ""));
+  fs::remove(probe);
+}
+
+// Training, then evaluation and sweeps, then the figures as Slurm job arrays, each depending on
+// the ones before; the figures job is this command with the local scheduler, which finds nothing
+// left to do but the drawing.
+void run_slurm(const ReproduceArgs& a, const Budget& b, const fs::path& root, const std::string& self) {
+  tools::require_slurm_commands();
+  std::vector<tools::Job> evals = eval_jobs(self, root, b);
+  for (const auto& j : evals)  // sweep and trajectory folders: the tasks write into them
+    for (size_t i = 0; i + 1 < j.argv.size(); ++i)
+      if (j.argv[i] == "--out") fs::create_directories(fs::path(j.argv[i + 1]).parent_path());
+  const tools::Job figures{"figures",
+                           {self, "reproduce", "--budget", b.name, "--out", root.string(), "--scheduler", "local",
+                            "--jobs", "1", "--quiet"},
+                           root / "logs" / "figures.log"};
+  const std::vector<tools::SlurmPhase> phases = {
+      {"train", training_jobs(self, root, b), training_work(root, b)},
+      {"evaluate", evals, {}},
+      {"figures", {figures}, {}, true}};
+  const tools::SlurmReport r = tools::run_on_slurm(root, phases, a.slurm, a.no_wait, !a.quiet, stop_signal);
+  for (const auto& s : r.submitted) std::printf("submitted %s\n", s.c_str());
+  if (!r.anything_to_do) return draw(b, root, a.out);  // everything is there: only the drawing, here
+  if (a.no_wait) {
+    std::printf("not waiting; the same command without --no-wait waits for these jobs and finishes\n");
+    return;
+  }
+  if (r.stopped_by)
+    throw Interrupted(r.stopped_by, std::string("stopped waiting (") + signal_name(r.stopped_by) +
+                                        "); the jobs stay queued: re-run the same command to wait for them");
+  if (!r.failed.empty()) {
+    std::string what = std::to_string(r.failed.size()) + " Slurm task(s) failed: " + r.failed.front();
+    if (r.failed.size() > 1) what += " (and " + std::to_string(r.failed.size() - 1) + " more, in the logs)";
+    if (r.not_run > 0) what += "; " + std::to_string(r.not_run) + " dependent task(s) did not run";
+    throw std::runtime_error(what + "; re-run to submit only what is missing");
+  }
+  if (r.not_run > 0)
+    throw std::runtime_error(std::to_string(r.not_run) + " Slurm task(s) were cancelled before they started; "
+                             "re-run to submit only what is missing");
+  std::printf("%s\n", (root / "README.md").string().c_str());
+}
+
 void run(const ReproduceArgs& a) {
+  if (a.scheduler != "slurm" && (!a.slurm.partition.empty() || !a.slurm.time.empty() || !a.slurm.account.empty() || a.no_wait))
+    throw CLI::ValidationError("--partition, --time, --account and --no-wait", "only go with --scheduler slurm");
   const Budget b = budget_named(a.budget);
-  const fs::path root = a.out;
-  fs::create_directories(root / "logs");
-  const int parallel = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const fs::path root = fs::absolute(a.out).lexically_normal();  // tasks may start in another folder
+  require_writable(root);
+  catch_stop_signals();
   const std::string self = tools::self_executable();
+  if (a.scheduler == "slurm") return run_slurm(a, b, root, self);
+  const int parallel = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   run_phase(training_jobs(self, root, b), parallel, "train", a.quiet, training_work(root, b));
   run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);
-  const auto entries = tools::write_paper_outputs(root, root);
-  tools::write_index(root, entries, preamble(b, root));
-  std::printf("%s\n", (root / "README.md").string().c_str());
+  draw(b, root, a.out);
 }
 
 }  // namespace
@@ -198,6 +267,12 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
   cmd->add_option("--jobs", a->jobs, "parallel processes (default: the number of cores)");
   cmd->add_flag("--quiet", a->quiet, "no progress display");
+  cmd->add_option("--scheduler", a->scheduler, "local (processes on this machine, default) | slurm (job arrays, docs/cluster.md)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  cmd->add_option("--partition", a->slurm.partition, "slurm: partition for every job (default: the cluster's)");
+  cmd->add_option("--time", a->slurm.time, "slurm: time limit per task, as sbatch --time takes it (e.g. 2:00:00)");
+  cmd->add_option("--account", a->slurm.account, "slurm: account to charge");
+  cmd->add_flag("--no-wait", a->no_wait, "slurm: submit, print the job ids and return; a later run waits and finishes");
   cmd->callback([a] { run(*a); });
 }
 

@@ -45,10 +45,20 @@ void print_progress(const nets::EpisodeRecord& r, const nets::TrainProgress& p) 
 }
 
 void run(const TrainArgs& args) {
+  catch_stop_signals();  // before the first episode: a signal during start-up also stops cleanly
   nets::Trainer trainer(resolve_config(args), args.out_dir, args.resume);
   if (args.resume && trainer.episodes_done() > 0)
     std::fprintf(stderr, "resuming %s after episode %d\n", args.out_dir.c_str(), trainer.episodes_done());
-  trainer.run(args.quiet ? nets::Trainer::ProgressFn{} : print_progress);
+  // The episode under way when a signal arrives is finished (a fraction of a second to a few
+  // seconds), so the checkpoint sits on an episode boundary and the resumed curve is exact.
+  const bool finished = trainer.run(args.quiet ? nets::Trainer::ProgressFn{} : print_progress,
+                                    [] { return stop_signal() != 0; });
+  if (!finished) {
+    if (!args.quiet) std::fprintf(stderr, "\n");
+    throw Interrupted(stop_signal(), std::string("stopped by ") + signal_name(stop_signal()) + " after episode " +
+                                         std::to_string(trainer.episodes_done()) + "; checkpoint in " + args.out_dir +
+                                         "/checkpoints, continue with --resume");
+  }
   std::printf("%s/model.safetensors\n", args.out_dir.c_str());
 }
 

@@ -2,6 +2,7 @@
 #include "tools/eval/job_pool.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,6 +36,8 @@ pid_t spawn(const Job& job) {
   return pid;
 }
 
+}  // namespace
+
 void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
                     double fraction) {
   std::string eta = "?";
@@ -51,8 +54,6 @@ void print_progress(const std::string& phase, int done, int running, int left, d
   std::fflush(stderr);
 }
 
-}  // namespace
-
 std::string self_executable() {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -61,7 +62,7 @@ std::string self_executable() {
 }
 
 PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress,
-                    const WorkDone& work_done) {
+                    const WorkDone& work_done, const StopSignal& stop) {
   if (parallel < 1) throw std::runtime_error("parallel jobs must be >= 1, got " + std::to_string(parallel));
   PoolReport report;
   std::map<pid_t, size_t> running;
@@ -72,6 +73,10 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
   const double initial = work_done ? std::min(work_done(), 0.999) : 0.0;
   const auto fraction = [&] { return work_done ? (work_done() - initial) / (1.0 - initial) : -1.0; };
   while (next < jobs.size() || !running.empty()) {
+    if (stop && !report.stopped_by && (report.stopped_by = stop())) {
+      next = jobs.size();  // start nothing more
+      for (const auto& [pid, index] : running) ::kill(pid, report.stopped_by);
+    }
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       running[spawn(jobs[next])] = next;
       ++next;
@@ -97,7 +102,9 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  if (show_progress) {
+  if (show_progress && report.stopped_by) {
+    std::fprintf(stderr, "\n");
+  } else if (show_progress) {
     print_progress(phase, static_cast<int>(jobs.size()), 0, 0, std::chrono::duration<double>(Clock::now() - start).count(),
                    parallel, 1.0);
     std::fprintf(stderr, "\n");

@@ -1,0 +1,372 @@
+// sbatch / squeue / sacct driven from C++: task files, submission, waiting, failure reports.
+#include "tools/eval/slurm.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "core/safetensors.h"  // write_file_atomic
+
+namespace sdnav::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Seconds of warning before a task's time limit (sbatch --signal): a training run finishes its
+// episode and writes its checkpoint well within it, and Slurm delivers the signal up to a minute late.
+constexpr int kWarningSeconds = 180;
+
+// The task script. Line SLURM_ARRAY_TASK_ID+1 of the task file $1 is `'label' 'log' program args...`;
+// the program's output is appended to its log, its exit status written to $2/ARRAY_TASK.exit.
+// USR1 arrives ahead of the time limit: the task is asked to stop (a training run checkpoints) and
+// requeued, and resumes. TERM (scancel, preemption) is passed on the same way, without a requeue.
+constexpr const char* kTaskScript = R"(#!/bin/bash
+# Written by `sdnav reproduce --scheduler slurm` (docs/cluster.md): runs one task of a job array.
+set -u
+id=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}
+line=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$1") && [ -n "$line" ] || { echo "sdnav task $id: no line in $1" >&2; exit 1; }
+eval "set -- $line"
+label=$1 log=$2
+shift 2
+if ! { mkdir -p "$(dirname "$log")" && rm -f "$2/$id.exit" && echo "$SLURM_JOB_ID" > "$2/$id.started"; } 2>/dev/null; then
+  echo "sdnav task $id: cannot write $2 on $(hostname): the output folder must be on a filesystem every node can write" >&2
+  exit 1
+fi
+status_dir=$2
+echo "== $label: job $id ($SLURM_JOB_ID) on $(hostname), $(date -u +%FT%TZ)" >> "$log"
+requeue=0
+trap 'requeue=1; kill -TERM "$child" 2>/dev/null' USR1
+trap 'kill -TERM "$child" 2>/dev/null' TERM INT
+"$@" >> "$log" 2>&1 &
+child=$!
+while kill -0 "$child" 2>/dev/null; do wait "$child"; done  # a trapped signal ends `wait` early
+wait "$child"
+status=$?
+if [ "$requeue" = 1 ] && [ "$status" -ne 0 ]; then
+  echo "== $label: stopped ahead of the time limit, requeued" >> "$log"
+  scontrol requeue "$id" && exit "$status"
+fi
+echo "$status" > "$status_dir/$id.exit"
+exit "$status"
+)";
+
+struct CommandResult {
+  int status = 0;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs a program found on PATH and collects its output.
+CommandResult run_command(const std::vector<std::string>& argv) {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed running " + argv[0]);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed running " + argv[0]);
+  if (pid == 0) {
+    ::dup2(pipe_fds[1], STDOUT_FILENO);
+    ::dup2(pipe_fds[1], STDERR_FILENO);
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  ::close(pipe_fds[1]);
+  CommandResult r;
+  char buf[4096];
+  while (true) {
+    const ssize_t n = ::read(pipe_fds[0], buf, sizeof buf);
+    if (n > 0) r.output.append(buf, static_cast<size_t>(n));
+    if (n == 0 || (n < 0 && errno != EINTR)) break;
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+// A command's output as one line (sbatch's messages passed through verbatim, line breaks aside).
+std::string one_line(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  for (size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
+  return text;
+}
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The words of a line written by shell_quote (only single-quoted words and their '\'' escapes).
+std::vector<std::string> shell_words(const std::string& line) {
+  std::vector<std::string> words;
+  std::string word;
+  bool quoted = false, in_word = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '\'') quoted = false;
+      else word += c;
+    } else if (c == '\'') {
+      quoted = in_word = true;
+    } else if (c == '\\' && i + 1 < line.size()) {
+      word += line[++i];
+    } else if (c == ' ') {
+      if (in_word) words.push_back(word);
+      word.clear();
+      in_word = false;
+    }
+  }
+  if (in_word) words.push_back(word);
+  return words;
+}
+
+struct Task {
+  std::string phase, label;
+  fs::path log;
+  std::string array_id;
+  int index = 0;
+  std::string id() const { return array_id + "_" + std::to_string(index); }
+};
+
+// Every task of every array submitted into this folder, from submitted.tsv and the task files.
+std::vector<Task> submitted_tasks(const fs::path& state) {
+  std::vector<Task> tasks;
+  std::ifstream in(state / "submitted.tsv");
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream fields(line);
+    std::string phase, array_id, task_file;
+    if (!std::getline(fields, phase, '\t') || !std::getline(fields, array_id, '\t') || !std::getline(fields, task_file))
+      continue;
+    std::ifstream file(state / task_file);
+    int index = 0;
+    for (std::string task; std::getline(file, task); ++index) {
+      const std::vector<std::string> words = shell_words(task);
+      if (words.size() >= 2) tasks.push_back({phase, words[0], words[1], array_id, index});
+    }
+  }
+  return tasks;
+}
+
+// "ARRAY_TASK" -> state (PENDING, RUNNING, ...) of this user's queued and running array tasks.
+std::map<std::string, std::string> queued_tasks() {
+  const CommandResult r = run_command({"squeue", "--me", "--array", "--noheader", "--format=%F_%K %T"});
+  if (r.status != 0) throw std::runtime_error("squeue failed: " + one_line(r.output));
+  std::map<std::string, std::string> out;
+  std::stringstream lines(r.output);
+  for (std::string id, state; lines >> id >> state;) out[id] = state;
+  return out;
+}
+
+std::string read_word(const fs::path& p) {
+  std::ifstream in(p);
+  std::string w;
+  in >> w;
+  return w;
+}
+
+// "STATE (exit X:Y)" from sacct: the accounting database where there is one, else the
+// job-completion log (`sacct --completion`, which knows jobs by their own id, not the array's).
+std::string sacct_state(const Task& t, const fs::path& status_dir) {
+  const auto parse = [](const std::string& output, const std::string& id) -> std::string {
+    std::stringstream lines(output);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind(id + "|", 0) != 0) continue;
+      const size_t bar = line.find('|', id.size() + 1);
+      if (bar == std::string::npos) continue;
+      return line.substr(id.size() + 1, bar - id.size() - 1) + " (exit " + line.substr(bar + 1) + ")";
+    }
+    return "";
+  };
+  const std::string format = "--format=JobID,State,ExitCode";
+  std::string s = parse(run_command({"sacct", "--noheader", "--parsable2", "-X", format, "--jobs", t.id()}).output, t.id());
+  const std::string raw = read_word(status_dir / (t.id() + ".started"));
+  if (s.empty() && !raw.empty())
+    s = parse(run_command({"sacct", "--completion", "--noheader", "--parsable2", format, "--jobs", raw}).output, raw);
+  return s.empty() ? "ended" : s;
+}
+
+std::string submit(const fs::path& root, const std::string& phase, const std::vector<Job>& jobs,
+                   const std::vector<std::string>& after, const SlurmOptions& o) {
+  const fs::path state = root / "slurm";
+  char stamp[64];
+  std::snprintf(stamp, sizeof stamp, "%s-%ld-%d.tasks", phase.c_str(), static_cast<long>(std::time(nullptr)),
+                static_cast<int>(::getpid()));
+  std::string lines;
+  for (const Job& j : jobs) {
+    std::string line = shell_quote(j.label) + " " + shell_quote(j.log.string());
+    for (const auto& a : j.argv) line += " " + shell_quote(a);
+    lines += line + "\n";
+  }
+  core::write_file_atomic((state / stamp).string(), lines);
+  std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=sdnav-" + phase,
+                                   "--array=0-" + std::to_string(jobs.size() - 1),
+                                   "--output=" + (root / "logs" / "slurm" / ("sdnav-" + phase + "_%A_%a.out")).string(),
+                                   "--open-mode=append", "--requeue", "--signal=B:USR1@" + std::to_string(kWarningSeconds),
+                                   "--kill-on-invalid-dep=yes", "--cpus-per-task=1", "--chdir=" + root.string()};
+  if (!after.empty()) {
+    std::string dep = "--dependency=afterok";
+    for (const auto& id : after) dep += ":" + id;
+    argv.push_back(dep);
+  }
+  if (!o.partition.empty()) argv.push_back("--partition=" + o.partition);
+  if (!o.time.empty()) argv.push_back("--time=" + o.time);
+  if (!o.account.empty()) argv.push_back("--account=" + o.account);
+  for (const std::string& a : {(state / "task.sh").string(), (state / stamp).string(), (state / "tasks").string()})
+    argv.push_back(a);
+  const CommandResult r = run_command(argv);
+  std::string id = r.output.substr(0, r.output.find_first_of(";\n"));
+  if (r.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+    throw std::runtime_error(one_line(r.output.empty() ? "sbatch exited with " + std::to_string(r.status) : r.output));
+  std::ofstream(state / "submitted.tsv", std::ios::app) << phase << '\t' << id << '\t' << stamp << '\n';
+  return id;
+}
+
+}  // namespace
+
+void require_slurm_commands() {
+  for (const char* program : {"sbatch", "squeue", "sacct", "scontrol"})
+    if (!on_path(program))
+      throw std::runtime_error(std::string("--scheduler slurm needs the Slurm client commands, but ") + program +
+                               " is not on PATH");
+}
+
+SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& phases, const SlurmOptions& options,
+                         bool no_wait, bool show_progress, const StopSignal& stop) {
+  require_slurm_commands();
+  const fs::path state = root / "slurm", status_dir = state / "tasks";
+  fs::create_directories(status_dir);
+  fs::create_directories(root / "logs" / "slurm");
+  core::write_file_atomic((state / "task.sh").string(), kTaskScript);
+  fs::permissions(state / "task.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add);
+
+  // Tasks of earlier submissions still queued or running are waited for, not submitted again.
+  const std::map<std::string, std::string> queued = queued_tasks();
+  std::vector<Task> tracked;
+  for (const Task& t : submitted_tasks(state))
+    if (queued.count(t.id())) tracked.push_back(t);
+
+  SlurmReport report;
+  std::vector<std::string> earlier;  // array ids the next phase depends on
+  bool new_work = false;
+  for (const SlurmPhase& phase : phases) {
+    std::set<std::string> in_flight;
+    std::set<std::string> in_flight_arrays;
+    for (const Task& t : tracked)
+      if (t.phase == phase.name) in_flight.insert(t.label), in_flight_arrays.insert(t.array_id);
+    std::vector<Job> todo;
+    if (phase.after_new_work) {
+      if (new_work || (!earlier.empty() && in_flight.empty())) todo = phase.jobs;
+      if (!todo.empty() && !in_flight.empty()) {  // an older figures job would draw before the new work is in
+        std::vector<std::string> cancel = {"scancel"};
+        cancel.insert(cancel.end(), in_flight_arrays.begin(), in_flight_arrays.end());
+        run_command(cancel);
+        std::erase_if(tracked, [&](const Task& t) { return t.phase == phase.name; });
+        in_flight_arrays.clear();
+      }
+    } else {
+      for (const Job& j : phase.jobs)
+        if (!in_flight.count(j.label)) todo.push_back(j);
+    }
+    std::vector<std::string> arrays(in_flight_arrays.begin(), in_flight_arrays.end());
+    if (!todo.empty()) {
+      const std::string id = submit(root, phase.name, todo, earlier, options);
+      for (size_t i = 0; i < todo.size(); ++i)
+        tracked.push_back({phase.name, todo[i].label, todo[i].log, id, static_cast<int>(i)});
+      report.submitted.push_back(phase.name + " " + id + " (" + std::to_string(todo.size()) + " task" +
+                                 (todo.size() == 1 ? ")" : "s)"));
+      arrays.push_back(id);
+      new_work = true;
+    }
+    earlier.insert(earlier.end(), arrays.begin(), arrays.end());
+  }
+  report.anything_to_do = !tracked.empty();
+  if (no_wait || tracked.empty()) return report;
+
+  // Wait, with the progress line of the first phase that still has tasks queued or running.
+  const auto start = Clock::now();
+  std::map<std::string, double> initial;  // work done before this wait, per phase
+  for (const SlurmPhase& p : phases) initial[p.name] = p.work_done ? std::min(p.work_done(), 0.999) : 0.0;
+  std::string shown;
+  while (true) {
+    if (stop && (report.stopped_by = stop())) break;
+    const std::map<std::string, std::string> now = queued_tasks();
+    std::string current;
+    int done = 0, running = 0, left = 0;
+    for (const SlurmPhase& p : phases) {
+      int d = 0, r = 0, l = 0;
+      for (const Task& t : tracked) {
+        if (t.phase != p.name) continue;
+        const auto q = now.find(t.id());
+        if (q == now.end()) ++d;
+        else if (q->second == "RUNNING") ++r;
+        else ++l;
+      }
+      if (r + l > 0) {
+        current = p.name, done = d, running = r, left = l;
+        if (show_progress) {
+          if (!shown.empty() && shown != current) std::fprintf(stderr, "\n");
+          const double fraction = p.work_done ? (p.work_done() - initial[p.name]) / (1.0 - initial[p.name]) : -1.0;
+          print_progress(p.name, done, running, left, std::chrono::duration<double>(Clock::now() - start).count(),
+                         std::max(1, running), fraction);
+          shown = current;
+        }
+        break;
+      }
+    }
+    if (current.empty()) break;
+    for (int i = 0; i < 20 && !(stop && stop()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (show_progress && !shown.empty()) std::fprintf(stderr, "\n");
+  if (report.stopped_by) return report;
+
+  // Outcomes: a task succeeded when its script recorded exit 0. One that never started, after a
+  // failure in an earlier phase, was cancelled for its dependency and is only counted.
+  bool earlier_failed = false;
+  for (const SlurmPhase& p : phases) {
+    bool failed_here = false;
+    for (const Task& t : tracked) {
+      if (t.phase != p.name || read_word(status_dir / (t.id() + ".exit")) == "0") continue;
+      const bool started = fs::exists(status_dir / (t.id() + ".started"));
+      if (!started && earlier_failed) {
+        ++report.not_run;
+        continue;
+      }
+      failed_here = true;
+      std::string what = t.phase + " " + t.label + ": job " + t.id() + " " + sacct_state(t, status_dir);
+      what += started ? ", log " + t.log.string()
+                      : " before its task started (is " + root.string() + " on a filesystem every node can write?), "
+                        "log " + (root / "logs" / "slurm" / ("sdnav-" + t.phase + "_" + t.array_id + "_" +
+                                                             std::to_string(t.index) + ".out")).string();
+      report.failed.push_back(what);
+    }
+    earlier_failed = earlier_failed || failed_here;
+  }
+  return report;
+}
+
+}  // namespace sdnav::tools
