@@ -22,6 +22,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy
   clang libclang-rt-14-dev
+  slurm-wlm munge  # tools/slurm/local_cluster.sh: the one-node cluster of the `slurm` test
 )
 
 missing=()

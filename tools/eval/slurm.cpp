@@ -27,23 +27,23 @@ using Clock = std::chrono::steady_clock;
 // episode and writes its checkpoint well within it, and Slurm delivers the signal up to a minute late.
 constexpr int kWarningSeconds = 180;
 
-// The task script. Line SLURM_ARRAY_TASK_ID+1 of the task file $1 is `'label' 'log' program args...`;
-// the program's output is appended to its log, its exit status written to $2/ARRAY_TASK.exit.
+// The task script (task file, status folder). Line SLURM_ARRAY_TASK_ID+1 of the task file is `'label' 'log' program args...`;
+// the program's output is appended to its log, its exit status written to STATUS/ARRAY_TASK.exit.
 // USR1 arrives ahead of the time limit: the task is asked to stop (a training run checkpoints) and
 // requeued, and resumes. TERM (scancel, preemption) is passed on the same way, without a requeue.
-constexpr const char* kTaskScript = R"(#!/bin/bash
+constexpr const char* kTaskScript = R"SH(#!/bin/bash
 # Written by `sdnav reproduce --scheduler slurm` (docs/cluster.md): runs one task of a job array.
 set -u
+task_file=$1 status_dir=$2
 id=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}
-line=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$1") && [ -n "$line" ] || { echo "sdnav task $id: no line in $1" >&2; exit 1; }
+line=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$task_file") && [ -n "$line" ] || { echo "sdnav task $id: no line in $task_file" >&2; exit 1; }
 eval "set -- $line"
 label=$1 log=$2
 shift 2
-if ! { mkdir -p "$(dirname "$log")" && rm -f "$2/$id.exit" && echo "$SLURM_JOB_ID" > "$2/$id.started"; } 2>/dev/null; then
-  echo "sdnav task $id: cannot write $2 on $(hostname): the output folder must be on a filesystem every node can write" >&2
+if ! { mkdir -p "$(dirname "$log")" && rm -f "$status_dir/$id.exit" && echo "$SLURM_JOB_ID" > "$status_dir/$id.started"; } 2>/dev/null; then
+  echo "sdnav task $id: cannot write $status_dir on $(hostname): the output folder must be on a filesystem every node can write" >&2
   exit 1
 fi
-status_dir=$2
 echo "== $label: job $id ($SLURM_JOB_ID) on $(hostname), $(date -u +%FT%TZ)" >> "$log"
 requeue=0
 trap 'requeue=1; kill -TERM "$child" 2>/dev/null' USR1
@@ -59,7 +59,7 @@ if [ "$requeue" = 1 ] && [ "$status" -ne 0 ]; then
 fi
 echo "$status" > "$status_dir/$id.exit"
 exit "$status"
-)";
+)SH";
 
 struct CommandResult {
   int status = 0;
@@ -218,7 +218,7 @@ std::string submit(const fs::path& root, const std::string& phase, const std::ve
   std::string lines;
   for (const Job& j : jobs) {
     std::string line = shell_quote(j.label) + " " + shell_quote(j.log.string());
-    for (const auto& a : j.argv) line += " " + shell_quote(a);
+    for (const auto& a : j.argv) line.append(" ").append(shell_quote(a));
     lines += line + "\n";
   }
   core::write_file_atomic((state / stamp).string(), lines);
@@ -357,7 +357,7 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
         continue;
       }
       failed_here = true;
-      std::string what = t.phase + " " + t.label + ": job " + t.id() + " " + sacct_state(t, status_dir);
+      std::string what = t.label + ": job " + t.id() + " " + sacct_state(t, status_dir);
       what += started ? ", log " + t.log.string()
                       : " before its task started (is " + root.string() + " on a filesystem every node can write?), "
                         "log " + (root / "logs" / "slurm" / ("sdnav-" + t.phase + "_" + t.array_id + "_" +
