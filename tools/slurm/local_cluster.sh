@@ -68,7 +68,8 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
-SchedulerParameters=kill_invalid_depend
+# Start the next array task as soon as one ends (the defaults wait seconds, long beside a tiny task).
+SchedulerParameters=kill_invalid_depend,batch_sched_delay=0,sched_min_interval=0,default_queue_depth=1000
 AccountingStorageType=accounting_storage/none
 JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/filetxt
