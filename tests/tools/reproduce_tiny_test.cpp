@@ -1,6 +1,15 @@
 // sdnav reproduce --budget tiny: every file of the index exists, and a re-run skips finished work.
+// Ctrl-C (SIGINT to reproduce alone) stops its training children cleanly: each writes a checkpoint,
+// reproduce exits 130.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <filesystem>
@@ -51,6 +60,49 @@ TEST(ReproduceTiny, WritesEveryIndexedFileAndSkipsFinishedWorkOnRerun) {
   EXPECT_TRUE(fs::exists(dir / "eval/ENV-II/straight.json"));
   fs::remove_all(dir);
   fs::remove(dir.string() + ".stdout");
+}
+
+int csv_rows(const fs::path& csv) {
+  const std::string text = read(csv);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;  // the header
+}
+
+TEST(ReproduceInterrupt, SigintStopsTrainingChildrenWithCheckpointsAndExits130) {
+  const fs::path dir = fs::temp_directory_path() / ("sdnav_reproduce_int_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string out = (dir / "out").string(), log = (dir / "stderr").string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, STDERR_FILENO);
+    ::dup2(fd, STDOUT_FILENO);
+    // quick: training takes minutes, so the signal surely lands mid-run
+    ::execl(SDNAV_BINARY, SDNAV_BINARY, "reproduce", "--budget", "quick", "--jobs", "2", "--out", out.c_str(), nullptr);
+    ::_exit(127);
+  }
+  const fs::path first = dir / "out/runs/sddpg/seed_0/episodes.csv";
+  for (int i = 0; i < 6000 && !(fs::exists(first) && csv_rows(first) >= 2); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_GE(csv_rows(first), 2) << read(log);
+  ::kill(pid, SIGINT);  // reproduce only, not its process group: it must pass the signal on
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << read(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read(log);
+  EXPECT_NE(read(log).find("sdnav: stopped by SIGINT during train"), std::string::npos) << read(log);
+  int stopped = 0;
+  for (const std::string algo : {"sddpg", "ddpg"}) {  // the two jobs running with --jobs 2
+    const fs::path run_dir = dir / "out/runs" / algo / "seed_0";
+    const std::string child_log = read(dir / "out/logs" / ("train_" + algo + "_seed0.log"));
+    if (child_log.find("stopped by SIGINT after episode") == std::string::npos) continue;
+    ++stopped;
+    char name[64];
+    std::snprintf(name, sizeof name, "episode-%07d.ckpt", csv_rows(run_dir / "episodes.csv"));
+    EXPECT_TRUE(fs::exists(run_dir / "checkpoints" / name)) << algo << ": " << name;
+  }
+  EXPECT_EQ(stopped, 2) << "both running training children stop with a checkpoint";
+  fs::remove_all(dir);
 }
 
 }  // namespace
