@@ -172,8 +172,14 @@ std::vector<Task> submitted_tasks(const fs::path& state) {
 }
 
 // "ARRAY_TASK" -> state (PENDING, RUNNING, ...) of this user's queued and running array tasks.
+// A controller that is briefly unreachable (a restart, a busy moment) gets a few more tries.
 std::map<std::string, std::string> queued_tasks() {
-  const CommandResult r = run_command({"squeue", "--me", "--array", "--noheader", "--format=%F_%K %T"});
+  CommandResult r;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    r = run_command({"squeue", "--me", "--array", "--noheader", "--format=%F_%K %T"});
+    if (r.status == 0) break;
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+  }
   if (r.status != 0) throw std::runtime_error("squeue failed: " + one_line(r.output));
   std::map<std::string, std::string> out;
   std::stringstream lines(r.output);
@@ -238,8 +244,13 @@ std::string submit(const fs::path& root, const std::string& phase, const std::ve
   for (const std::string& a : {(state / "task.sh").string(), (state / stamp).string(), (state / "tasks").string()})
     argv.push_back(a);
   const CommandResult r = run_command(argv);
-  std::string id = r.output.substr(0, r.output.find_first_of(";\n"));
-  if (r.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+  std::string id;  // --parsable prints "ID" or "ID;CLUSTER", possibly after warnings
+  std::stringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) {
+    const std::string first = line.substr(0, line.find(';'));
+    if (!first.empty() && first.find_first_not_of("0123456789") == std::string::npos) id = first;
+  }
+  if (r.status != 0 || id.empty())
     throw std::runtime_error(one_line(r.output.empty() ? "sbatch exited with " + std::to_string(r.status) : r.output));
   std::ofstream(state / "submitted.tsv", std::ios::app) << phase << '\t' << id << '\t' << stamp << '\n';
   return id;
@@ -344,20 +355,23 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
   if (show_progress && !shown.empty()) std::fprintf(stderr, "\n");
   if (report.stopped_by) return report;
 
-  // Outcomes: a task succeeded when its script recorded exit 0. One that never started, after a
-  // failure in an earlier phase, was cancelled for its dependency and is only counted.
+  // Outcomes: a task succeeded when its script recorded exit 0, or when sacct says COMPLETED (a
+  // network filesystem may show the node's new file late). One that never started, after a failure
+  // in an earlier phase, was cancelled for its dependency and is only counted.
   bool earlier_failed = false;
   for (const SlurmPhase& p : phases) {
     bool failed_here = false;
     for (const Task& t : tracked) {
       if (t.phase != p.name || read_word(status_dir / (t.id() + ".exit")) == "0") continue;
+      const std::string state = sacct_state(t, status_dir);
+      if (state.rfind("COMPLETED", 0) == 0) continue;
       const bool started = fs::exists(status_dir / (t.id() + ".started"));
       if (!started && earlier_failed) {
         ++report.not_run;
         continue;
       }
       failed_here = true;
-      std::string what = t.label + ": job " + t.id() + " " + sacct_state(t, status_dir);
+      std::string what = t.label + ": job " + t.id() + " " + state;
       what += started ? ", log " + t.log.string()
                       : " before its task started (is " + root.string() + " on a filesystem every node can write?), "
                         "log " + (root / "logs" / "slurm" / ("sdnav-" + t.phase + "_" + t.array_id + "_" +
