@@ -245,8 +245,8 @@ std::string submit(const fs::path& root, const std::string& phase, const std::ve
     argv.push_back(a);
   const CommandResult r = run_command(argv);
   std::string id;  // --parsable prints "ID" or "ID;CLUSTER", possibly after warnings
-  std::stringstream lines(r.output);
-  for (std::string line; std::getline(lines, line);) {
+  std::stringstream printed(r.output);
+  for (std::string line; std::getline(printed, line);) {
     const std::string first = line.substr(0, line.find(';'));
     if (!first.empty() && first.find_first_not_of("0123456789") == std::string::npos) id = first;
   }
