@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   } catch (const sdnav::cli::UsageError& e) {
     std::fprintf(stderr, "sdnav: error: %s (see %s)\n", e.what(), help_hint(app).c_str());
     return sdnav::cli::kExitUsage;
+  } catch (const sdnav::cli::Interrupted& e) {
+    std::fprintf(stderr, "sdnav: %s\n", e.what());
+    return e.exit_status();
   } catch (const std::exception& e) {
     // The one-line contract for bad input: name the problem, exit non-zero.
     std::fprintf(stderr, "sdnav: error: %s\n", e.what());
