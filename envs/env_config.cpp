@@ -121,8 +121,9 @@ EnvConfig EnvConfig::preset(std::string_view name) {
     c.density = 0.4;
     c.refresh_interval = 45;
   } else {
-    throw std::runtime_error("unknown environment preset '" + std::string(name) +
-                             "' (known: ENV-I, ENV-II, ENV-III, ENV-IV)");
+    std::string known;
+    for (std::string_view p : kEnvPresets) known += (known.empty() ? "" : ", ") + std::string(p);
+    throw std::runtime_error("unknown environment preset '" + std::string(name) + "' (known: " + known + ")");
   }
   return c;
 }

@@ -24,6 +24,9 @@ constexpr std::array<double, kRangeFinderCount> default_range_finder_angles() {
   return angles;
 }
 
+// The worlds of §IV-D that EnvConfig::preset knows, in the paper's order.
+inline constexpr std::array<std::string_view, 4> kEnvPresets{"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
+
 struct EnvConfig {
   // --- world (§IV-A) ---
   double area_side = 1800.0;        // m, side of the square training area (x_a = 1)

@@ -1,6 +1,7 @@
-// The Policy of a trained actor loaded from a model file.
+// The Policy of a trained actor loaded from a model file, and the batched form of the same actor.
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "core/no_grad.h"
 #include "nets/model_file.h"
@@ -14,12 +15,8 @@ class ModelPolicy : public Policy {
   ModelPolicy(std::string path, LoadedModel model) : path_(std::move(path)), model_(std::move(model)) {}
 
   envs::Action act(const envs::Observation& observation) override {
-    core::NoGradGuard no_grad;
-    core::Matrix row(1, envs::kObservationSize);
-    std::copy(observation.begin(), observation.end(), row.data());
-    const core::Matrix a = model_.network->forward({core::Tensor(std::move(row))}).value();
     envs::Action action;
-    for (int i = 0; i < envs::kActionSize; ++i) action[i] = std::clamp(a(0, i), -1.0f, 1.0f);
+    act_rows(*model_.network, observation.data(), 1, action.data());
     return action;
   }
 
@@ -39,23 +36,44 @@ class ModelPolicy : public Policy {
   LoadedModel model_;
 };
 
-std::unique_ptr<Policy> actor_policy(const std::string& path, LoadedModel model) {
-  if (model.network->spec().kind == "critic")
-    throw std::runtime_error(path + ": holds a critic, not an actor; a policy needs an actor model");
-  return std::make_unique<ModelPolicy>(path, std::move(model));
-}
-
 }  // namespace
 
-std::unique_ptr<Policy> load_model_policy(const std::string& path) { return actor_policy(path, load_model(path)); }
+LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* world) {
+  LoadedModel model = load_model(path);
+  if (world) {
+    const std::string mismatch = observation_scale_mismatch(model.info, *world);
+    if (!mismatch.empty())
+      throw std::runtime_error(path + ": " + mismatch + "; its inputs would mean something else here");
+  }
+  if (model.network->spec().kind == "critic")
+    throw std::runtime_error(path + ": holds a critic, not an actor; a policy needs an actor model");
+  const NetworkSpec& spec = model.network->spec();
+  if (spec.inputs.size() != 1 || spec.inputs[0].second != envs::kObservationSize ||
+      spec.output_size() != envs::kActionSize)
+    throw std::runtime_error(path + ": the actor must map one input of " + std::to_string(envs::kObservationSize) +
+                             " observation columns to " + std::to_string(envs::kActionSize) + " actions");
+  return model;
+}
+
+void act_rows(Network& actor, const float* observations, int rows, float* actions) {
+  core::NoGradGuard no_grad;
+  core::Matrix batch(rows, envs::kObservationSize);
+  std::copy(observations, observations + rows * envs::kObservationSize, batch.data());
+  const core::Matrix a = actor.forward({core::Tensor(std::move(batch))}).value();
+  for (int r = 0; r < rows; ++r)
+    for (int i = 0; i < envs::kActionSize; ++i) actions[r * envs::kActionSize + i] = std::clamp(a(r, i), -1.0f, 1.0f);
+}
+
+std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor) {
+  return std::make_unique<ModelPolicy>(path, std::move(actor));
+}
+
+std::unique_ptr<Policy> load_model_policy(const std::string& path) {
+  return make_model_policy(path, load_actor_model(path, nullptr));
+}
 
 std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::EnvConfig& world) {
-  LoadedModel model = load_model(path);
-  const std::string mismatch = observation_scale_mismatch(model.info, world);
-  if (!mismatch.empty())
-    throw std::runtime_error(path + ": " + mismatch +
-                             "; its inputs would mean something else here");
-  return actor_policy(path, std::move(model));
+  return make_model_policy(path, load_actor_model(path, &world));
 }
 
 std::unique_ptr<Policy> make_policy(const std::string& model_path, const std::string& policy_name,

@@ -10,6 +10,7 @@
 
 #include "envs/env_config.h"
 #include "envs/observation.h"
+#include "nets/model_file.h"
 
 namespace sdnav::nets {
 
@@ -32,6 +33,17 @@ std::unique_ptr<Policy> load_model_policy(const std::string& path);
 // The same, to fly in `world`: also throws when the model was trained with other observation or
 // action scales (nets::observation_scale_mismatch), since its inputs would mean something else.
 std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::EnvConfig& world);
+
+// What both load_model_policy overloads build on, for callers that act on many observations at once
+// (the Python module's batched policies): the model file's actor, refused with a message naming
+// the path when it is a critic, has another input or output width, or (when `world` is given)
+// was trained with other observation or action scales.
+LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* world);
+// The Policy of an actor load_actor_model returned (it shares the network).
+std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor);
+// The actor's actions for `rows` observations (row-major rows x kObservationSize) into `actions`
+// (rows x kActionSize), clamped to [-1, 1]; one row is exactly what a model Policy's act() returns.
+void act_rows(Network& actor, const float* observations, int rows, float* actions);
 
 // "straight" or "apf" with their settings from data/configs/baselines.json (or built-in defaults)
 // for the world `env` (the controllers need its scales to read the normalised observation).

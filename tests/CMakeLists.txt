@@ -18,7 +18,7 @@ function(sdnav_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(layer core envs nets tools regression learning)
+foreach(layer core envs nets tools regression learning python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -3,19 +3,8 @@
 add_executable(read_model_fixture ${CMAKE_CURRENT_LIST_DIR}/read_model_fixture.cpp)
 target_link_libraries(read_model_fixture PRIVATE sdnav_nets)
 
-# The comparison needs an interpreter with numpy. The first python3 on PATH may lack it (pyenv,
-# virtualenvs), so try it, then the system one; -DSDNAV_NUMPY_PYTHON=... overrides.
-if(NOT SDNAV_NUMPY_PYTHON)
-  find_program(SDNAV_PYTHON3_ON_PATH NAMES python3)
-  foreach(candidate ${SDNAV_PYTHON3_ON_PATH} /usr/bin/python3)
-    if(NOT SDNAV_NUMPY_PYTHON AND EXISTS "${candidate}")
-      execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE numpy_missing OUTPUT_QUIET ERROR_QUIET)
-      if(numpy_missing EQUAL 0)
-        set(SDNAV_NUMPY_PYTHON ${candidate} CACHE FILEPATH "python3 with numpy, for tools/read_model.py's test")
-      endif()
-    endif()
-  endforeach()
-endif()
+# The comparison needs an interpreter with numpy (SDNAV_NUMPY_PYTHON).
+include(${PROJECT_SOURCE_DIR}/tools/python/numpy_python.cmake)
 
 set(driver ${CMAKE_CURRENT_LIST_DIR}/read_model_compare.sh)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/read_model_compare)

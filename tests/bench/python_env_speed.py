@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Steps per second of the sdnav Python module: sdnav.UavEnv stepped in a Python loop against
+sdnav.VectorEnv(64) (one call steps 64 worlds in C++), with random actions and autoreset, and
+optionally with a policy in the loop. A benchmark, not a test: docs/python.md quotes its output.
+
+    PYTHONPATH=build/tools/python /usr/bin/python3 tests/bench/python_env_speed.py --steps 64000
+
+Rates count world steps (a VectorEnv(64) call is 64). CPU rates use this process's CPU time, which
+on a shared machine shows what the wall clock loses to other work; with threads > 1 the CPU time
+adds up over the threads, so compare wall rates there. Median of --repeats runs.
+"""
+import argparse
+import statistics
+import time
+
+import numpy as np
+
+import sdnav
+
+
+def timed(run):
+    wall, cpu = time.perf_counter(), time.process_time()
+    steps = run()
+    return steps / (time.perf_counter() - wall), steps / (time.process_time() - cpu)
+
+
+def single_env_loop(preset, steps, policy_name=None):
+    env = sdnav.UavEnv(preset)
+    actions = np.random.default_rng(0).uniform(-1, 1, (steps, sdnav.ACTION_SIZE)).astype(np.float32)
+    policy = make_policy(policy_name, env)
+
+    def run():
+        obs, _ = env.reset(seed=0)
+        for t in range(steps):
+            action = actions[t] if policy is None else policy(obs)
+            obs, _, terminated, truncated, _ = env.step(action)
+            if terminated or truncated:
+                obs, _ = env.reset()
+                if policy is not None:
+                    policy.reset()
+        return steps
+    return run
+
+
+def vector_env_loop(preset, n, threads, steps, policy_name=None):
+    vec = sdnav.VectorEnv(n, preset, threads=threads)
+    calls = max(1, steps // n)
+    actions = np.random.default_rng(0).uniform(-1, 1, (calls, n, sdnav.ACTION_SIZE)).astype(np.float32)
+    policy = make_policy(policy_name, vec)
+
+    def run():
+        obs, _ = vec.reset(seed=0)
+        for t in range(calls):
+            obs, _, terminated, truncated, _ = vec.step(actions[t] if policy is None else policy(obs))
+            if policy is not None:
+                policy.reset(terminated | truncated)
+        return calls * n
+    return run
+
+
+def make_policy(name, env):
+    if name is None:
+        return None
+    if name.endswith(".safetensors"):
+        return sdnav.load_policy(name, env)
+    return sdnav.baseline_policy(name, env)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--preset", default="ENV-I")
+    parser.add_argument("--steps", type=int, default=64000, help="world steps per measurement")
+    parser.add_argument("--n", type=int, default=64, help="worlds of the VectorEnv")
+    parser.add_argument("--threads", default="1,2", help="VectorEnv thread counts to measure")
+    parser.add_argument("--policy", action="append", default=[],
+                        help="also measure with this policy acting (apf, straight or a model file); repeatable")
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+
+    cases = [("UavEnv, Python loop", None, single_env_loop(args.preset, args.steps))]
+    for threads in (int(t) for t in args.threads.split(",")):
+        cases.append((f"VectorEnv({args.n}), threads={threads}", None,
+                      vector_env_loop(args.preset, args.n, threads, args.steps)))
+    for name in args.policy:
+        cases.append(("UavEnv, Python loop", name, single_env_loop(args.preset, args.steps, name)))
+        cases.append((f"VectorEnv({args.n}), threads=1", name, vector_env_loop(args.preset, args.n, 1, args.steps, name)))
+
+    print(f"| {args.preset}, {args.steps} world steps | actions | steps/s (wall) | steps/s (CPU) |")
+    print("|---|---|---:|---:|")
+    for label, policy, run in cases:
+        rates = [timed(run) for _ in range(args.repeats)]
+        wall = statistics.median(r[0] for r in rates)
+        cpu = statistics.median(r[1] for r in rates)
+        print(f"| {label} | {policy or 'random'} | {wall:,.0f} | {cpu:,.0f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

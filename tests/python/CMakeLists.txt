@@ -1,0 +1,24 @@
+# The sdnav Python module's tests: unittest files run through the numpy python3 by CTest (numpy
+# only; Gymnasium is not a Debian package, so test_env_contract.py checks the contract itself).
+if(NOT TARGET sdnav_python)
+  message(STATUS "tests/python: skipped (the Python module is not built)")
+  return()
+endif()
+
+add_executable(episode_fixture episode_fixture.cpp)
+target_link_libraries(episode_fixture PRIVATE sdnav_envs)
+
+set(python_env
+    "PYTHONPATH=$<TARGET_FILE_DIR:sdnav_python>/.."
+    "SDNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "SDNAV_BINARY=$<TARGET_FILE:sdnav>"
+    "SDNAV_EPISODE_FIXTURE=$<TARGET_FILE:episode_fixture>"
+    "SDNAV_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    "SDNAV_CMAKE=${CMAKE_COMMAND}"
+    "SDNAV_PYTHON_INSTALL_DIR=${SDNAV_PYTHON_INSTALL_DIR}")
+file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(test_file ${python_tests})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME python_${name} COMMAND ${SDNAV_NUMPY_PYTHON} ${test_file})
+  set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_env}" LABELS python)
+endforeach()

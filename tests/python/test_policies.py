@@ -1,0 +1,125 @@
+"""sdnav.load_policy and sdnav.baseline_policy: the C++ loader's actions and checks on batches."""
+import csv
+import glob
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import support
+import sdnav
+
+MODELS = sorted(glob.glob(os.path.join(support.MODELS_DIR, "*.safetensors")))
+CORPUS = os.path.join(support.SOURCE_DIR, "tests", "data", "models", "fuzz_corpus")
+
+
+def flown_observations(count, seed=8):
+    """Observations the world really produces (a mix of episodes' states)."""
+    vec = sdnav.VectorEnv(8, "ENV-I")
+    obs, _ = vec.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    rows = [obs]
+    while sum(len(r) for r in rows) < count:
+        obs = vec.step(rng.uniform(-1, 1, (8, sdnav.ACTION_SIZE)).astype(np.float32))[0]
+        rows.append(obs)
+    return np.concatenate(rows)[:count]
+
+
+class ModelFiles(unittest.TestCase):
+    def test_models_act_like_sdnav_act(self):
+        self.assertTrue(MODELS, "no data/models/*.safetensors")
+        observations = flown_observations(50)
+        with tempfile.TemporaryDirectory() as tmp:
+            states = os.path.join(tmp, "states.csv")
+            np.savetxt(states, observations, fmt="%.9g", delimiter=",")
+            for model in MODELS:
+                with self.subTest(model=os.path.basename(model)):
+                    actions_csv = os.path.join(tmp, "actions.csv")
+                    subprocess.run([support.SDNAV_BINARY, "act", "--model", model, "--input", states,
+                                    "--output", actions_csv], check=True, capture_output=True)
+                    with open(actions_csv) as f:
+                        expected = np.array([[np.float32(v) for v in row.values()] for row in csv.DictReader(f)])
+                    policy = sdnav.load_policy(model, sdnav.UavEnv("ENV-I"))
+                    self.assertFalse(policy.stateful)
+                    actions = policy(observations)
+                    self.assertEqual((actions.shape, actions.dtype),
+                                     ((len(observations), sdnav.ACTION_SIZE), np.float32))
+                    np.testing.assert_array_equal(actions, expected)  # the same batched forward pass
+                    # One observation gives one action, what `sdnav eval` computes for it.
+                    np.testing.assert_allclose(policy(observations[3]), expected[3], atol=1e-6)
+                    self.assertEqual(policy.description["kind"], "model")
+                    self.assertEqual(policy.series, policy.description["algorithm"])
+
+    def test_loader_checks_arrive_with_the_cpp_message(self):
+        model = MODELS[0]
+        with self.assertRaisesRegex(RuntimeError, "target_distance_scale.*would mean something else here"):
+            sdnav.load_policy(model, sdnav.UavEnv("ENV-I", target_distance_scale=900.0))
+        sdnav.load_policy(model, sdnav.UavEnv("ENV-II"))  # density is not a scale of the observation
+        cases = [
+            (os.path.join(CORPUS, "valid_model_critic_tiny"), "holds a critic, not an actor"),
+            (os.path.join(CORPUS, "bad_checksum"), "checksum mismatch"),
+            (os.path.join(CORPUS, "bad_not_json"), "bad_not_json"),
+            ("/nonexistent/model.safetensors", "/nonexistent/model.safetensors"),
+        ]
+        for path, message in cases:
+            with self.subTest(path=os.path.basename(path)), self.assertRaisesRegex(RuntimeError, message):
+                sdnav.load_policy(path)
+
+    def test_bad_observations(self):
+        policy = sdnav.load_policy(MODELS[0])
+        with self.assertRaisesRegex(ValueError, r"observations must have shape \(2, 20\), got \(2, 19\)"
+                                    .replace("20", str(sdnav.OBSERVATION_SIZE))
+                                    .replace("19", str(sdnav.OBSERVATION_SIZE - 1))):
+            policy(np.zeros((2, sdnav.OBSERVATION_SIZE - 1), np.float32))
+        bad = np.zeros((2, sdnav.OBSERVATION_SIZE), np.float32)
+        bad[1, 4] = np.inf
+        with self.assertRaisesRegex(ValueError, r"observations\[1, 4\] is inf"):
+            policy(bad)
+        with self.assertRaisesRegex(ValueError, "at least one row"):
+            policy(np.zeros((0, sdnav.OBSERVATION_SIZE), np.float32))
+
+
+class Baselines(unittest.TestCase):
+    def test_rows_are_independent_controllers(self):
+        """apf on a batch of n rows flies like n single-row apf policies, one per world."""
+        n, steps = 4, 150
+        vec = sdnav.VectorEnv(n, "ENV-I")
+        batch = sdnav.baseline_policy("apf", vec)
+        self.assertTrue(batch.stateful)
+        envs = [sdnav.UavEnv("ENV-I") for _ in range(n)]
+        singles = [sdnav.baseline_policy("apf", env) for env in envs]
+        obs, _ = vec.reset(seed=60)
+        single_obs = [env.reset(seed=60 + i)[0] for i, env in enumerate(envs)]
+        ended = 0
+        for _ in range(steps):
+            actions = batch(obs)
+            single_actions = [p(o) for p, o in zip(singles, single_obs)]
+            np.testing.assert_array_equal(actions, np.stack(single_actions))
+            obs, _, terminated, truncated, _ = vec.step(actions)
+            done = terminated | truncated
+            batch.reset(done)  # the rows whose episodes ended start over
+            for i, env in enumerate(envs):
+                single_obs[i], _, term, trunc, _ = env.step(single_actions[i])
+                if term or trunc:
+                    single_obs[i] = env.reset()[0]
+                    singles[i].reset()
+            ended += int(done.sum())
+        self.assertGreater(ended, 0)
+
+    def test_names_and_errors(self):
+        env = sdnav.UavEnv()
+        self.assertEqual(sdnav.baseline_policy("straight", env).series, "straight")
+        with self.assertRaisesRegex(RuntimeError, r"unknown policy 'pid' \(known: straight, apf\)"):
+            sdnav.baseline_policy("pid", env)
+        with self.assertRaisesRegex(ValueError, "needs the env"):
+            sdnav.baseline_policy("apf", None)
+        policy = sdnav.baseline_policy("apf", env)
+        policy(np.zeros((3, sdnav.OBSERVATION_SIZE), np.float32))
+        with self.assertRaisesRegex(IndexError, "row 3 is not one of the 3 rows"):
+            policy.reset([3])
+
+
+if __name__ == "__main__":
+    unittest.main()

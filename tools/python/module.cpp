@@ -1,0 +1,128 @@
+// sdnav._sdnav: the extension's entry point. The constants the Python package builds its spaces
+// from come from envs/observation.h and envs/env_config.h, so Python never repeats a size.
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "envs/uav_env.h"
+#include "nets/run_config.h"
+#include "tools/python/bindings.h"
+
+namespace sdnav::python {
+
+envs::EnvConfig config_from_json_text(const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw py::value_error(std::string("world settings are not valid JSON: ") + e.what());
+  }
+  return envs::EnvConfig::from_json(j);
+}
+
+envs::EnvConfig resolve_world(const std::string& preset, const std::string& config_path,
+                              const std::string& overrides_json) {
+  const envs::EnvConfig base =
+      config_path.empty() ? envs::EnvConfig::preset(preset) : nets::RunConfig::load(config_path).env;
+  nlohmann::json overrides;
+  try {
+    overrides = nlohmann::json::parse(overrides_json);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw py::value_error(std::string("world overrides are not valid JSON: ") + e.what());
+  }
+  return envs::EnvConfig::from_json(overrides, base);
+}
+
+void check_rows(const FloatArray& array, py::ssize_t rows, py::ssize_t columns, const char* what) {
+  const bool one_row = rows < 0;
+  const bool shape_ok = one_row ? array.ndim() == 1 && array.shape(0) == columns
+                                : array.ndim() == 2 && array.shape(0) == rows && array.shape(1) == columns;
+  if (!shape_ok) {
+    std::string got = "(";
+    for (py::ssize_t d = 0; d < array.ndim(); ++d) got += (d ? ", " : "") + std::to_string(array.shape(d));
+    got += array.ndim() == 1 ? ",)" : ")";
+    const std::string expected = one_row ? "(" + std::to_string(columns) + ",)"
+                                         : "(" + std::to_string(rows) + ", " + std::to_string(columns) + ")";
+    throw py::value_error(std::string(what) + " must have shape " + expected + ", got " + got);
+  }
+  const float* data = array.data();
+  for (py::ssize_t i = 0; i < array.size(); ++i) {
+    if (!std::isfinite(data[i])) {
+      const std::string where = one_row ? "[" + std::to_string(i) + "]"
+                                        : "[" + std::to_string(i / columns) + ", " + std::to_string(i % columns) + "]";
+      throw py::value_error(std::string(what) + where + " is " + std::to_string(data[i]) +
+                            "; every value must be a finite number");
+    }
+  }
+}
+
+py::array_t<float> new_float_array(std::initializer_list<py::ssize_t> shape) {
+  return py::array_t<float>(std::vector<py::ssize_t>(shape));
+}
+
+namespace {
+
+// Box bounds of each observation component, as envs/observation.h documents them.
+py::tuple observation_bounds() {
+  static_assert(envs::kInternal.size() == 4, "update the bounds of s_u to envs/observation.h's layout");
+  static_assert(envs::kTarget.size() == 4, "update the bounds of s_g to envs/observation.h's layout");
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  py::array_t<float> low = new_float_array({envs::kObservationSize});
+  py::array_t<float> high = new_float_array({envs::kObservationSize});
+  float* lo = low.mutable_data();
+  float* hi = high.mutable_data();
+  const float internal_low[] = {0, -1, -1, 0}, internal_high[] = {1, 1, 1, 1};  // v, θ, ω, z
+  const float target_low[] = {0, -1, -1, -1}, target_high[] = {inf, 1, 1, 1};   // d_h (not clipped), dz, bearing, elevation
+  for (int i = 0; i < envs::kInternal.size(); ++i) {
+    lo[envs::kInternal.begin + i] = internal_low[i];
+    hi[envs::kInternal.begin + i] = internal_high[i];
+  }
+  for (int i = envs::kRanges.begin; i < envs::kRanges.end; ++i) {
+    lo[i] = 0;
+    hi[i] = 1;
+  }
+  for (int i = 0; i < envs::kTarget.size(); ++i) {
+    lo[envs::kTarget.begin + i] = target_low[i];
+    hi[envs::kTarget.begin + i] = target_high[i];
+  }
+  return py::make_tuple(low, high);
+}
+
+}  // namespace
+}  // namespace sdnav::python
+
+PYBIND11_MODULE(_sdnav, m) {
+  using namespace sdnav;
+  using namespace sdnav::python;
+  m.doc() = "The sdnav UAV world, policies and model files (C++); use the `sdnav` package around it.";
+  m.attr("OBSERVATION_SIZE") = envs::kObservationSize;
+  m.attr("ACTION_SIZE") = envs::kActionSize;
+  m.attr("RANGE_FINDER_COUNT") = envs::kRangeFinderCount;
+  py::dict blocks;
+  blocks["internal"] = py::make_tuple(envs::kInternal.begin, envs::kInternal.end);
+  blocks["ranges"] = py::make_tuple(envs::kRanges.begin, envs::kRanges.end);
+  blocks["target"] = py::make_tuple(envs::kTarget.begin, envs::kTarget.end);
+  m.attr("OBSERVATION_BLOCKS") = blocks;
+  py::list presets;
+  for (std::string_view p : envs::kEnvPresets) presets.append(std::string(p));
+  m.attr("PRESETS") = py::tuple(presets);
+  py::list outcomes;
+  for (envs::Outcome o : {envs::Outcome::none, envs::Outcome::success, envs::Outcome::collision, envs::Outcome::stray})
+    outcomes.append(std::string(envs::to_string(o)));
+  m.attr("OUTCOMES") = py::tuple(outcomes);  // VectorEnv's outcome codes index this tuple
+
+  m.def("observation_bounds", &observation_bounds, "(low, high) float32 arrays of the observation's Box");
+  m.def(
+      "resolve_world",
+      [](const std::string& preset, const std::string& config_path, const std::string& overrides_json) {
+        return resolve_world(preset, config_path, overrides_json).to_json().dump();
+      },
+      py::arg("preset"), py::arg("config_path"), py::arg("overrides_json"),
+      "The EnvConfig JSON of a preset or run config file with overrides applied; errors name the key");
+
+  bind_world(m);
+  bind_vector_world(m);
+  bind_policies(m);
+}
