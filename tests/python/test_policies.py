@@ -47,8 +47,9 @@ class ModelFiles(unittest.TestCase):
                     self.assertEqual((actions.shape, actions.dtype),
                                      ((len(observations), sdnav.ACTION_SIZE), np.float32))
                     np.testing.assert_array_equal(actions, expected)  # the same batched forward pass
-                    # One observation gives one action, what `sdnav eval` computes for it.
-                    np.testing.assert_allclose(policy(observations[3]), expected[3], atol=1e-6)
+                    # One observation is a one-row pass, bit for bit what `sdnav eval` computes
+                    # (test_world_matches_cpp); a batch sums in another order: the last bits differ.
+                    np.testing.assert_allclose(policy(observations[3]), expected[3], atol=1e-5)
                     self.assertEqual(policy.description["kind"], "model")
                     self.assertEqual(policy.series, policy.description["algorithm"])
 
