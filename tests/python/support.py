@@ -1,7 +1,6 @@
 """What the Python tests share: where CTest says the build's pieces are, and the action schedule
 of episode_fixture.cpp."""
 import os
-import sys
 
 import numpy as np
 
@@ -9,7 +8,6 @@ SOURCE_DIR = os.environ.get("SDNAV_SOURCE_DIR", os.path.join(os.path.dirname(__f
 SDNAV_BINARY = os.environ.get("SDNAV_BINARY", "")
 EPISODE_FIXTURE = os.environ.get("SDNAV_EPISODE_FIXTURE", "")
 MODELS_DIR = os.path.join(SOURCE_DIR, "data", "models")
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
 def scheduled_action(step):

@@ -1,6 +1,5 @@
 """docs/python.md's example runs as printed and reports both policies."""
 import os
-import re
 import subprocess
 import sys
 import unittest

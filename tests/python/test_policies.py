@@ -70,10 +70,9 @@ class ModelFiles(unittest.TestCase):
 
     def test_bad_observations(self):
         policy = sdnav.load_policy(MODELS[0])
-        with self.assertRaisesRegex(ValueError, r"observations must have shape \(2, 20\), got \(2, 19\)"
-                                    .replace("20", str(sdnav.OBSERVATION_SIZE))
-                                    .replace("19", str(sdnav.OBSERVATION_SIZE - 1))):
-            policy(np.zeros((2, sdnav.OBSERVATION_SIZE - 1), np.float32))
+        size = sdnav.OBSERVATION_SIZE
+        with self.assertRaisesRegex(ValueError, rf"observations must have shape \(2, {size}\), got \(2, {size - 1}\)"):
+            policy(np.zeros((2, size - 1), np.float32))
         bad = np.zeros((2, sdnav.OBSERVATION_SIZE), np.float32)
         bad[1, 4] = np.inf
         with self.assertRaisesRegex(ValueError, r"observations\[1, 4\] is inf"):
