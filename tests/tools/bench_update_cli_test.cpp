@@ -12,12 +12,12 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
   int status;
   std::string output;
 };
 
-Run run(const std::string& args) {
+CliRun run(const std::string& args) {
   const std::string cmd = std::string(SDNAV_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
@@ -33,7 +33,7 @@ std::string line_starting(const std::string& text, const std::string& key) {
 }
 
 TEST(VersionFlag, NamesTheInstructionSetLevel) {
-  const Run r = run("--version");
+  const CliRun r = run("--version");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(line_starting(r.output, "instruction-set level"), sdnav::core::isa_level()) << r.output;
 }
@@ -41,7 +41,7 @@ TEST(VersionFlag, NamesTheInstructionSetLevel) {
 TEST(BenchUpdateAgent, IsDeterministicAndEndsWithTheMeasurement) {
   for (const char* agent : {"sddpg", "td3"}) {
     const std::string args = std::string("bench update --agent ") + agent + " --updates 4 --warmup 2 --fill 300";
-    const Run first = run(args), second = run(args);
+    const CliRun first = run(args), second = run(args);
     ASSERT_EQ(first.status, 0) << first.output;
     EXPECT_TRUE(std::regex_search(first.output, std::regex("\nus_per_update [0-9.]+\n$"))) << first.output;
     EXPECT_NE(line_starting(first.output, "config").find(std::string("agent=") + agent), std::string::npos);
@@ -50,7 +50,7 @@ TEST(BenchUpdateAgent, IsDeterministicAndEndsWithTheMeasurement) {
 }
 
 TEST(BenchUpdateAgent, AnUnknownAgentIsOneLineAndNonZero) {
-  const Run r = run("bench update --agent ppo");
+  const CliRun r = run("bench update --agent ppo");
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
