@@ -21,9 +21,11 @@ __attribute__((constructor(101), target("arch=x86-64"))) void refuse_a_cpu_below
   const char* level = SDNAV_ISA_LEVEL;
   __builtin_cpu_init();
   bool runs = true;
+#if !defined(__clang__)  // clang 14 knows no level names; what it builds here (the fuzzers) is portable
   if (std::strcmp(level, "x86-64-v2") == 0) runs = __builtin_cpu_supports("x86-64-v2");
   if (std::strcmp(level, "x86-64-v3") == 0) runs = __builtin_cpu_supports("x86-64-v3");
   if (std::strcmp(level, "x86-64-v4") == 0) runs = __builtin_cpu_supports("x86-64-v4");
+#endif
   if (runs) return;
   static const char message[] =
       "sdnav: error: this build is for " SDNAV_ISA_LEVEL " and this CPU lacks some of its instructions; "

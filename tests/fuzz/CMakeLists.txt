@@ -68,6 +68,7 @@ file(GLOB model_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.h ${PROJE
 add_custom_command(
   OUTPUT ${model_fuzzer}
   COMMAND ${SDNAV_CLANGXX} -std=c++20 -g -O1 -fno-omit-frame-pointer -DEIGEN_DONT_PARALLELIZE
+          "-DSDNAV_ISA_LEVEL=\"portable\""  # built without -march: core/isa.cpp
           -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
           ${model_include_flags} ${model_sources} -o ${model_fuzzer}
   DEPENDS ${model_sources} ${model_headers}
