@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace sdnav::envs {
 namespace {
@@ -229,31 +230,35 @@ void EnvConfig::validate() const {
     require(std::isfinite(v), name, "must be finite", v);
 }
 
-std::string_view to_string(RewardMode mode) { return mode == RewardMode::shaped ? "shaped" : "sparse"; }
+namespace {
 
+// The settings that pick one of two words: one parser, one message shape.
+template <class Mode>
+Mode one_of_two(std::string_view key, std::string_view text, std::pair<const char*, Mode> first,
+                std::pair<const char*, Mode> second) {
+  if (text == first.first) return first.second;
+  if (text == second.first) return second.second;
+  throw std::runtime_error("env config: '" + std::string(key) + "' must be \"" + first.first + "\" or \"" +
+                           second.first + "\", got \"" + std::string(text) + "\"");
+}
+
+}  // namespace
+
+std::string_view to_string(RewardMode mode) { return mode == RewardMode::shaped ? "shaped" : "sparse"; }
 RewardMode reward_mode_from_string(std::string_view text) {
-  if (text == "shaped") return RewardMode::shaped;
-  if (text == "sparse") return RewardMode::sparse;
-  throw std::runtime_error("env config: 'reward_mode' must be \"shaped\" or \"sparse\", got \"" +
-                           std::string(text) + "\"");
+  return one_of_two("reward_mode", text, std::pair{"shaped", RewardMode::shaped}, std::pair{"sparse", RewardMode::sparse});
 }
 
 std::string_view to_string(ApproachDistance mode) { return mode == ApproachDistance::three_d ? "3d" : "horizontal"; }
-
 ApproachDistance approach_distance_from_string(std::string_view text) {
-  if (text == "3d") return ApproachDistance::three_d;
-  if (text == "horizontal") return ApproachDistance::horizontal;
-  throw std::runtime_error("env config: 'approach_distance' must be \"3d\" or \"horizontal\", got \"" +
-                           std::string(text) + "\"");
+  return one_of_two("approach_distance", text, std::pair{"3d", ApproachDistance::three_d},
+                    std::pair{"horizontal", ApproachDistance::horizontal});
 }
 
 std::string_view to_string(SpeedAction mode) { return mode == SpeedAction::change ? "change" : "target"; }
-
 SpeedAction speed_action_from_string(std::string_view text) {
-  if (text == "change") return SpeedAction::change;
-  if (text == "target") return SpeedAction::target;
-  throw std::runtime_error("env config: 'speed_action' must be \"change\" or \"target\", got \"" +
-                           std::string(text) + "\"");
+  return one_of_two("speed_action", text, std::pair{"change", SpeedAction::change},
+                    std::pair{"target", SpeedAction::target});
 }
 
 }  // namespace sdnav::envs
