@@ -81,10 +81,16 @@ TEST(ReproduceInterrupt, SigintStopsTrainingChildrenWithCheckpointsAndExits130) 
     ::execl(SDNAV_BINARY, SDNAV_BINARY, "reproduce", "--budget", "quick", "--jobs", "2", "--out", out.c_str(), nullptr);
     ::_exit(127);
   }
+  // Wait until both children have finished an episode: before that a child may still be loading
+  // (exec to its signal handler), and a signal then ends it with nothing to checkpoint. Under a
+  // loaded CI machine the second child can lag the first by more than a second.
   const fs::path first = dir / "out/runs/sddpg/seed_0/episodes.csv";
-  for (int i = 0; i < 6000 && !(fs::exists(first) && csv_rows(first) >= 2); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_GE(csv_rows(first), 2) << read(log);
+  const fs::path second = dir / "out/runs/ddpg/seed_0/episodes.csv";
+  const auto both_running = [&] {
+    return fs::exists(first) && csv_rows(first) >= 2 && fs::exists(second) && csv_rows(second) >= 1;
+  };
+  for (int i = 0; i < 12000 && !both_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(both_running()) << read(log);
   ::kill(pid, SIGINT);  // reproduce only, not its process group: it must pass the signal on
   int status = 0;
   ::waitpid(pid, &status, 0);
