@@ -62,6 +62,28 @@ TEST(ReproduceTiny, WritesEveryIndexedFileAndSkipsFinishedWorkOnRerun) {
   fs::remove(dir.string() + ".stdout");
 }
 
+TEST(ReproduceRecipe, TrainsUnderTheNamedRecipeAndRefusesToMixRecipesInOneFolder) {
+  const fs::path dir = fs::temp_directory_path() / ("sdnav_reproduce_recipe_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string log = dir.string() + ".stdout";
+  const std::string paper = std::string(SDNAV_BINARY) + " reproduce --budget tiny --recipe paper --quiet --jobs 1 --out " +
+                            dir.string() + " > " + log + " 2>&1";
+  ASSERT_EQ(std::system(paper.c_str()), 0) << read(log);
+  for (const char* algo : {"sddpg", "ddpg", "td3"})
+    EXPECT_NE(read(dir / "runs" / algo / "seed_1/config.json").find("\"recipe\": \"paper\""), std::string::npos) << algo;
+  EXPECT_NE(read(dir / "README.md").find("recipe: paper"), std::string::npos);
+  const auto trained = fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv");
+  const std::string other = std::string(SDNAV_BINARY) + " reproduce --budget tiny --recipe sdnav-1 --quiet --out " +
+                            dir.string() + " > " + log + " 2>&1";
+  const int status = std::system(other.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << read(log);
+  EXPECT_NE(read(log).find("holds recipe paper's runs"), std::string::npos) << read(log);
+  EXPECT_EQ(fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv"), trained);  // nothing was touched
+  fs::remove_all(dir);
+  fs::remove(log);
+}
+
 int csv_rows(const fs::path& csv) {
   const std::string text = read(csv);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;  // the header

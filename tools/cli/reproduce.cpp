@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "nets/recipe.h"
+#include "nets/run_config.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 #include "tools/eval/job_pool.h"
@@ -44,6 +46,7 @@ Budget budget_named(const std::string& name) {
 
 struct ReproduceArgs {
   std::string budget = "quick";
+  std::string recipe{nets::to_string(nets::kDefaultRecipe)};
   std::string out;
   std::optional<int> jobs;  // absent: the number of cores
   bool quiet = false;
@@ -64,14 +67,15 @@ bool training_finished(const fs::path& dir, int episodes) {
   return fs::exists(dir / "model.safetensors") && csv_rows(dir / "episodes.csv") >= episodes;
 }
 
-std::vector<tools::Job> training_jobs(const std::string& self, const fs::path& root, const Budget& b) {
+std::vector<tools::Job> training_jobs(const std::string& self, const fs::path& root, const Budget& b,
+                                      const std::string& recipe) {
   std::vector<tools::Job> jobs;
   for (int seed = 0; seed < b.seeds; ++seed)
     for (const auto& algo : tools::kLearnedAlgorithms) {
       const fs::path dir = tools::run_dir(root, algo, seed);
       if (training_finished(dir, b.episodes)) continue;
       jobs.push_back({"train " + tools::run_name(algo, seed),
-                      {self, "train", "--algo", algo, "--env", "ENV-I", "--seed", std::to_string(seed), "--episodes",
+                      {self, "train", "--algo", algo, "--recipe", recipe, "--env", "ENV-I", "--seed", std::to_string(seed), "--episodes",
                        std::to_string(b.episodes), "--checkpoint-every", std::to_string(b.checkpoint_every), "--out",
                        dir.string(), "--resume", "--quiet"},
                       root / "logs" / ("train_" + tools::run_name(algo, seed) + ".log")});
@@ -173,23 +177,25 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
   }
 }
 
-std::string preamble(const Budget& b, const std::string& out) {
-  char buf[512];
+std::string preamble(const Budget& b, const std::string& recipe, const std::string& out) {
+  char buf[640];
   std::snprintf(buf, sizeof buf,
-                "# Reproduction (budget: %s)\n\n"
-                "`sdnav reproduce --budget %s --out %s`: SDDPG-NAV, DDPG and TD3 trained in ENV-I, %d seeds x %d episodes; "
+                "# Reproduction (budget: %s, recipe: %s)\n\n"
+                "`sdnav reproduce --budget %s --recipe %s --out %s`: SDDPG-NAV, DDPG and TD3 trained in ENV-I under recipe %s "
+                "(docs/paper-notes.md, \"Learning recipe\"), %d seeds x %d episodes; "
                 "each model and the straight/apf baselines evaluated with %d scenes x %d missions (seed 1000); "
                 "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I. Learned algorithms pool the missions of their seeds; "
                 "intervals are Wilson 95 %% (rates) and bootstrap 95 %% (path length, IQM). See docs/evaluation.md.\n\n",
-                b.name.c_str(), b.name.c_str(), out.c_str(), b.seeds, b.episodes, b.scenes, b.missions,
+                b.name.c_str(), recipe.c_str(), b.name.c_str(), recipe.c_str(), out.c_str(), recipe.c_str(), b.seeds,
+                b.episodes, b.scenes, b.missions,
                 joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str());
   return buf;
 }
 
 // `out` as the user gave it, for the index's command line.
-void draw(const Budget& b, const fs::path& root, const std::string& out) {
+void draw(const Budget& b, const std::string& recipe, const fs::path& root, const std::string& out) {
   const auto entries = tools::write_paper_outputs(root, root);
-  tools::write_index(root, entries, preamble(b, out));
+  tools::write_index(root, entries, preamble(b, recipe, out));
   std::printf("%s\n", (root / "README.md").string().c_str());
 }
 
@@ -205,6 +211,34 @@ void require_writable(const fs::path& root) {
   fs::remove(probe);
 }
 
+// A folder holds one recipe's runs: a re-run under another recipe would skip the finished runs of
+// the first and index a mixture. The first run records its recipe in recipe.txt.
+void require_same_recipe(const fs::path& root, const std::string& recipe) {
+  nets::recipe_from_string(recipe);  // an unknown name fails here, before anything is written
+  const fs::path marker = root / "recipe.txt";
+  if (fs::exists(marker)) {
+    std::ifstream in(marker);
+    std::string recorded;
+    std::getline(in, recorded);
+    if (recorded != recipe)
+      throw UsageError(root.string() + " holds recipe " + recorded + "'s runs; use another --out for recipe " + recipe);
+    return;
+  }
+  if (!fs::exists(root / "runs")) {
+    std::ofstream(marker) << recipe << "\n";
+    return;
+  }
+  // runs/ from before the marker existed: each run's config.json names its recipe
+  for (const auto& algo : tools::kLearnedAlgorithms) {
+    const fs::path config = tools::run_dir(root, algo, 0) / "config.json";
+    if (!fs::exists(config)) continue;
+    const std::string recorded{nets::to_string(nets::RunConfig::load(config.string()).recipe)};
+    if (recorded != recipe)
+      throw UsageError(root.string() + " holds recipe " + recorded + "'s runs; use another --out for recipe " + recipe);
+  }
+  std::ofstream(marker) << recipe << "\n";
+}
+
 // Training, then evaluation and sweeps, then the figures as Slurm job arrays, each depending on
 // the ones before; the figures job is this command with the local scheduler, which finds nothing
 // left to do but the drawing.
@@ -215,16 +249,16 @@ void run_slurm(const ReproduceArgs& a, const Budget& b, const fs::path& root, co
     for (size_t i = 0; i + 1 < j.argv.size(); ++i)
       if (j.argv[i] == "--out") fs::create_directories(fs::path(j.argv[i + 1]).parent_path());
   const tools::Job figures{"figures",
-                           {self, "reproduce", "--budget", b.name, "--out", root.string(), "--scheduler", "local",
+                           {self, "reproduce", "--budget", b.name, "--recipe", a.recipe, "--out", root.string(), "--scheduler", "local",
                             "--jobs", "1", "--quiet"},
                            root / "logs" / "figures.log"};
   const std::vector<tools::SlurmPhase> phases = {
-      {"train", training_jobs(self, root, b), training_work(root, b)},
+      {"train", training_jobs(self, root, b, a.recipe), training_work(root, b)},
       {"evaluate", evals, {}},
       {"figures", {figures}, {}, true}};
   const tools::SlurmReport r = tools::run_on_slurm(root, phases, a.slurm, a.no_wait, !a.quiet, stop_signal);
   for (const auto& s : r.submitted) std::printf("submitted %s\n", s.c_str());
-  if (!r.anything_to_do) return draw(b, root, a.out);  // everything is there: only the drawing, here
+  if (!r.anything_to_do) return draw(b, a.recipe, root, a.out);  // everything is there: only the drawing, here
   if (a.no_wait) {
     std::printf("not waiting; the same command without --no-wait waits for these jobs and finishes\n");
     return;
@@ -250,13 +284,14 @@ void run(const ReproduceArgs& a) {
   const Budget b = budget_named(a.budget);
   const fs::path root = fs::absolute(a.out).lexically_normal();  // tasks may start in another folder
   require_writable(root);
+  require_same_recipe(root, a.recipe);
   catch_stop_signals();
   const std::string self = tools::self_executable();
   if (a.scheduler == "slurm") return run_slurm(a, b, root, self);
   const int parallel = a.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  run_phase(training_jobs(self, root, b), parallel, "train", a.quiet, training_work(root, b));
+  run_phase(training_jobs(self, root, b, a.recipe), parallel, "train", a.quiet, training_work(root, b));
   run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);
-  draw(b, root, a.out);
+  draw(b, a.recipe, root, a.out);
 }
 
 }  // namespace
@@ -267,6 +302,8 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (~10 min on 2 cores) | paper (2000 episodes x 10 seeds)")
       ->check(CLI::IsMember({"tiny", "quick", "paper"}));
   cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
+  cmd->add_option("--recipe", a->recipe, "paper | sdnav-1: the defaults every training run starts from (default sdnav-1)")
+      ->check(CLI::IsMember({"paper", "sdnav-1"}));
   add_number(*cmd, "--jobs", a->jobs, tools::kParallelJobsRange, "parallel processes", "the number of cores");
   cmd->add_flag("--quiet", a->quiet, "no progress display");
   cmd->add_option("--scheduler", a->scheduler, "local (processes on this machine, default) | slurm (job arrays, docs/cluster.md)")
