@@ -146,7 +146,9 @@ float Agent::critic_step(const Batch& batch, const core::Tensor& target) {
 float Agent::actor_step(const Batch& batch) {
   const core::Tensor obs(batch.observation);
   const core::FrozenParameters frozen_critic(*critics_[0]);  // only the actor learns here
-  core::Tensor loss = -core::mean(critics_[0]->forward({obs, actor_->forward({obs})}));
+  const core::Tensor action = actor_->forward({obs});
+  core::Tensor loss = -core::mean(critics_[0]->forward({obs, action}));
+  if (config_.action_l2 > 0) loss = loss + core::mean(action * action) * static_cast<float>(config_.action_l2);
   actor_optimizer_->zero_grad();
   loss.backward();
   actor_optimizer_->step();

@@ -50,6 +50,7 @@ nlohmann::json AgentConfig::to_json() const {
       {"critic_loss", critic_loss},
       {"smooth_l1_beta", smooth_l1_beta},
       {"reward_scale", reward_scale},
+      {"action_l2", action_l2},
       {"learning_starts", learning_starts},
       {"updates_per_step", updates_per_step},
       {"noise", noise},
@@ -89,6 +90,7 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& b
   r.read("critic_loss", c.critic_loss);
   r.read("smooth_l1_beta", c.smooth_l1_beta);
   r.read("reward_scale", c.reward_scale);
+  r.read("action_l2", c.action_l2);
   r.read("learning_starts", c.learning_starts);
   r.read("updates_per_step", c.updates_per_step);
   r.read("noise", c.noise);
@@ -144,6 +146,7 @@ void AgentConfig::validate() const {
                   critic_loss);
   require_setting(positive_finite(smooth_l1_beta), "agent.smooth_l1_beta", "> 0", str(smooth_l1_beta));
   require_setting(positive_finite(reward_scale), "agent.reward_scale", "> 0", str(reward_scale));
+  require_setting(std::isfinite(action_l2) && action_l2 >= 0, "agent.action_l2", ">= 0", str(action_l2));
   require_setting(learning_starts >= batch_size, "agent.learning_starts", ">= batch_size",
                   std::to_string(learning_starts));
   require_setting(updates_per_step >= 0, "agent.updates_per_step", ">= 0", std::to_string(updates_per_step));

@@ -38,6 +38,10 @@ struct AgentConfig {
   // Multiplies every reward before it enters the critic's target, so Q is learnt in units the
   // network and smooth L1 suit; the policy it ranks is unchanged (docs/paper-notes.md). 1 = paper.
   double reward_scale = 1.0;
+  // Adds action_l2 * mean(a²) to the actor's loss (a = the tanh output; in the critic's reward units,
+  // after reward_scale), as HER's DDPG does: it keeps the actor out of tanh saturation, where
+  // ∂Q/∂a reaches it through a vanishing tanh'. 0 = paper.
+  double action_l2 = 0.0;
   int64_t learning_starts = 128;  // transitions stored before the first update
   int updates_per_step = 1;       // Algorithm 1: one minibatch per environment step
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace sdnav::nets {
 namespace {
 
@@ -70,6 +72,24 @@ TEST(Agent, CriticLearnsAFixedBatch) {
   float last = first;
   for (int i = 0; i < 300; ++i) last = agent.update(batch).critic_loss;
   EXPECT_LT(last, 0.2f * first);
+}
+
+// The actor's action penalty keeps its outputs off the box's edges, where tanh saturates: the
+// same agent and batches, with and without it.
+TEST(Agent, ActionPenaltyKeepsTheActorOffTheEdges) {
+  auto mean_abs_action = [](double action_l2) {
+    AgentConfig c = small("ddpg");
+    c.action_l2 = action_l2;
+    Agent agent(c, 4);
+    for (int i = 0; i < 400; ++i) agent.update(random_batch(100 + i % 4));
+    double sum = 0;
+    for (int i = 0; i < 40; ++i)
+      for (float a : agent.act(observation(500 + i))) sum += std::abs(a);
+    return sum / (40 * envs::kActionSize);
+  };
+  const double plain = mean_abs_action(0), penalised = mean_abs_action(50);
+  EXPECT_GT(plain, 0.5) << "without the penalty the critic drives the actor towards the edges";
+  EXPECT_LT(penalised, 0.5 * plain);
 }
 
 TEST(Agent, Td3UpdatesTheActorEverySecondStep) {
