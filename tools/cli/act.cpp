@@ -2,10 +2,12 @@
 //
 // Batch inference with a model file and nothing else: one observation per CSV row (20 numbers in
 // envs/observation.h's order), one action row out (3 numbers in [-1, 1], header
-// speed_change,heading_change,climb_rate_change). The input may start with a header line: a first
-// line whose first field is not a number is skipped. Blank lines are skipped. Any other bad row is
-// an error naming the file, line and column. See docs/model-format.md.
+// speed_change,heading_change,climb_rate_change). The input may start with a header line of 20
+// column names (each a word, none a number or nan/inf); it is skipped. Blank lines are skipped.
+// Any other bad row, a first row of data with a bad value included, is an error naming the file,
+// line and column. See docs/model-format.md.
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -62,6 +64,23 @@ bool parse_number(const std::string& field, float& value) {
   return std::isfinite(value);
 }
 
+// A column name: a letter or '_' first, then letters, digits and _ . [ ] -; never a number's
+// spelling (nan, inf, infinity in any case), so a data row with a bad first value is not taken
+// for a header and dropped.
+bool is_column_name(const std::string& field) {
+  if (field.empty() || !(std::isalpha(static_cast<unsigned char>(field[0])) || field[0] == '_')) return false;
+  std::string lower;
+  for (char ch : field) {
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && std::string("_.[]-").find(ch) == std::string::npos) return false;
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  }
+  return lower != "nan" && lower != "inf" && lower != "infinity";
+}
+
+bool is_header(const std::vector<std::string>& fields) {
+  return std::all_of(fields.begin(), fields.end(), is_column_name);
+}
+
 core::Matrix read_states_csv(const std::string& path, int width) {
   const std::string text = core::read_file_bytes(path);
   std::vector<float> values;
@@ -73,7 +92,12 @@ core::Matrix read_states_csv(const std::string& path, int width) {
     if (trim(line).empty()) continue;
     const std::vector<std::string> fields = split_fields(line);
     float v = 0.0f;
-    if (values.empty() && line_number == 1 && !parse_number(fields.front(), v)) continue;  // header
+    if (values.empty() && line_number == 1 && is_header(fields)) {
+      if (static_cast<int>(fields.size()) != width)
+        throw std::runtime_error(path + " line 1: a header of " + std::to_string(fields.size()) + " column names, expected " +
+                                 std::to_string(width));
+      continue;
+    }
     if (static_cast<int>(fields.size()) != width) {
       throw std::runtime_error(path + " line " + std::to_string(line_number) + ": " +
                                std::to_string(fields.size()) + " columns, expected " + std::to_string(width));
