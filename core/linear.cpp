@@ -10,7 +10,7 @@ namespace sdnav::core {
 
 namespace {
 
-Matrix uniform_matrix(Index rows, Index cols, double bound, Rng& rng) {
+Matrix uniform_matrix(Index rows, Index cols, double bound, base::Rng& rng) {
   Matrix m(rows, cols);
   for (Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-bound, bound));
   return m;
@@ -24,7 +24,7 @@ void check_features(Index in, Index out) {
 
 }  // namespace
 
-Linear::Linear(Index in, Index out, Rng& rng) {
+Linear::Linear(Index in, Index out, base::Rng& rng) {
   check_features(in, out);
   const double bound = 1.0 / std::sqrt(static_cast<double>(in));
   weight_ = register_parameter("weight", uniform_matrix(out, in, bound, rng));

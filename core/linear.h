@@ -3,8 +3,8 @@
 
 #include <memory>
 
+#include "core/base/rng.h"
 #include "core/module.h"
-#include "core/rng.h"
 
 namespace sdnav::core {
 
@@ -13,7 +13,7 @@ class Linear : public UnaryModule {
   // weight (out x in, "weight") and bias (1 x out, "bias") drawn like torch.nn.Linear:
   // kaiming_uniform(a = sqrt 5) = U(-1/sqrt(in), 1/sqrt(in)) for the weight, then the bias from the
   // same interval; weight row-major first, then bias, as floats from rng.uniform(lo, hi).
-  Linear(Index in, Index out, Rng& rng);
+  Linear(Index in, Index out, base::Rng& rng);
 
   Tensor forward(const Tensor& x) override;
   std::shared_ptr<Module> clone() const override;

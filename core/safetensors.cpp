@@ -1,11 +1,6 @@
 #include "core/safetensors.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <cerrno>
 #include <cmath>
@@ -17,6 +12,8 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "core/base/files.h"
 
 namespace sdnav::core {
 
@@ -402,75 +399,12 @@ TensorFile parse_safetensors(std::string_view bytes, const SafetensorsOptions& o
   return file;
 }
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const auto system_error = [](const std::string& what) { return std::runtime_error(what + ": " + std::strerror(errno)); };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw system_error("cannot create temporary file '" + tmp + "'");
-  size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const auto error = system_error("cannot write '" + tmp + "'");
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw error;
-    }
-    written += static_cast<size_t>(n);
-  }
-  // fsync before rename: otherwise a power cut may leave the new name pointing at empty blocks.
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const auto error = system_error("cannot flush '" + tmp + "'");
-    ::unlink(tmp.c_str());
-    throw error;
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const auto error = system_error("cannot rename '" + tmp + "' to '" + path + "'");
-    ::unlink(tmp.c_str());
-    throw error;
-  }
-  // Make the rename itself durable; best effort, as some file systems refuse fsync on folders.
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
-  if (const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-}
-
-std::string read_file_bytes(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error("cannot open '" + path + "': " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw std::runtime_error("cannot read '" + path + "': not a regular file");
-  }
-  std::string bytes;
-  char chunk[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string error = std::strerror(errno);
-      ::close(fd);
-      throw std::runtime_error("cannot read '" + path + "': " + error);
-    }
-    if (n == 0) break;
-    bytes.append(chunk, static_cast<size_t>(n));
-  }
-  ::close(fd);
-  return bytes;
-}
-
 void write_safetensors_atomic(const std::string& path, const TensorFile& file, const SafetensorsOptions& options) {
-  write_file_atomic(path, serialize_safetensors(file, options));
+  base::write_file_atomic(path, serialize_safetensors(file, options));
 }
 
 TensorFile read_safetensors(const std::string& path, const SafetensorsOptions& options) {
-  const std::string bytes = read_file_bytes(path);
+  const std::string bytes = base::read_file_bytes(path);
   try {
     return parse_safetensors(bytes, options);
   } catch (const FormatError& e) {

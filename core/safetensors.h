@@ -65,12 +65,7 @@ std::string serialize_safetensors(const TensorFile& file, const SafetensorsOptio
 // Never reads outside `bytes`, whatever they hold.
 TensorFile parse_safetensors(std::string_view bytes, const SafetensorsOptions& options = {});
 
-// Temporary file in the same folder, written, flushed, fsync'ed, then renamed over `path`: a crash
-// leaves either the old file or the new one, never half of one. Throws std::runtime_error naming
-// the path and the system error.
-void write_file_atomic(const std::string& path, std::string_view bytes);
-std::string read_file_bytes(const std::string& path);
-
+// Written with base::write_file_atomic (core/base/files.h): a crash leaves the old file or the new one.
 void write_safetensors_atomic(const std::string& path, const TensorFile& file,
                               const SafetensorsOptions& options = {});
 // Errors are prefixed with the path.

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
+#include <type_traits>
 #include <stdexcept>
 #include <utility>
+
+#include "core/base/number_text.h"
+#include "core/base/settings_reader.h"
 
 namespace sdnav::envs {
 namespace {
@@ -62,65 +65,40 @@ void visit_fields(Config& c, Visitor&& f) {
   f("collision_reward", c.collision_reward);
 }
 
-[[noreturn]] void bad_value(std::string_view key, const nlohmann::json& value, std::string_view expected) {
-  throw std::runtime_error("env config: '" + std::string(key) + "' must be " + std::string(expected) +
-                           ", got " + value.dump());
+// The words of the settings that are one of a few, read and written only here.
+constexpr std::array<std::pair<std::string_view, RewardMode>, 2> kRewardModeNames{
+    {{"shaped", RewardMode::shaped}, {"sparse", RewardMode::sparse}}};
+constexpr std::array<std::pair<std::string_view, ApproachDistance>, 2> kApproachDistanceNames{
+    {{"3d", ApproachDistance::three_d}, {"horizontal", ApproachDistance::horizontal}}};
+constexpr std::array<std::pair<std::string_view, SpeedAction>, 2> kSpeedActionNames{
+    {{"change", SpeedAction::change}, {"target", SpeedAction::target}}};
+
+constexpr const auto& names_of(RewardMode) { return kRewardModeNames; }
+constexpr const auto& names_of(ApproachDistance) { return kApproachDistanceNames; }
+constexpr const auto& names_of(SpeedAction) { return kSpeedActionNames; }
+
+template <class T>
+constexpr bool is_mode = std::is_enum_v<T>;
+
+template <class T>
+void read_field(base::SettingsReader& r, const char* key, T& field) {
+  if constexpr (is_mode<T>) r.read_choice(key, field, names_of(field));
+  else r.read(key, field);
 }
 
-void read(std::string_view key, const nlohmann::json& v, double& out) {
-  if (!v.is_number()) bad_value(key, v, "a number");
-  out = v.get<double>();
-}
-void read(std::string_view key, const nlohmann::json& v, int& out) {
-  if (!v.is_number_integer()) bad_value(key, v, "an integer");
-  out = v.get<int>();
-}
-void read(std::string_view key, const nlohmann::json& v, bool& out) {
-  if (!v.is_boolean()) bad_value(key, v, "true or false");
-  out = v.get<bool>();
-}
-void read(std::string_view key, const nlohmann::json& v, RewardMode& out) {
-  if (!v.is_string()) bad_value(key, v, "\"shaped\" or \"sparse\"");
-  out = reward_mode_from_string(v.get<std::string>());
-}
-void read(std::string_view key, const nlohmann::json& v, ApproachDistance& out) {
-  if (!v.is_string()) bad_value(key, v, "\"3d\" or \"horizontal\"");
-  out = approach_distance_from_string(v.get<std::string>());
-}
-void read(std::string_view key, const nlohmann::json& v, SpeedAction& out) {
-  if (!v.is_string()) bad_value(key, v, "\"change\" or \"target\"");
-  out = speed_action_from_string(v.get<std::string>());
-}
-void read(std::string_view key, const nlohmann::json& v, std::array<double, kRangeFinderCount>& out) {
-  if (!v.is_array() || v.size() != out.size()) bad_value(key, v, "a list of 12 angles in radians");
-  for (size_t i = 0; i < out.size(); ++i) {
-    if (!v[i].is_number()) bad_value(key, v, "a list of 12 angles in radians");
-    out[i] = v[i].get<double>();
-  }
+template <class T>
+nlohmann::json write_field(const T& field) {
+  if constexpr (is_mode<T>) return std::string(base::choice_name(names_of(field), field));
+  else return field;
 }
 
-nlohmann::json write(double v) { return v; }
-nlohmann::json write(int v) { return v; }
-nlohmann::json write(bool v) { return v; }
-nlohmann::json write(RewardMode v) { return std::string(to_string(v)); }
-nlohmann::json write(ApproachDistance v) { return std::string(to_string(v)); }
-nlohmann::json write(SpeedAction v) { return std::string(to_string(v)); }
-nlohmann::json write(const std::array<double, kRangeFinderCount>& v) { return nlohmann::json(v); }
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
+// `rule` as in base::require_setting: "> 0 m", "in [0, 1]".
 void require(bool ok, std::string_view field, std::string_view rule, double value) {
-  if (!ok)
-    throw std::runtime_error("env config: '" + std::string(field) + "' " + std::string(rule) + ", got " +
-                             number(value));
+  base::require_setting(ok, "env." + std::string(field), rule, base::short_text(value));
 }
 
 void require_in(const SettingRange& range, std::string_view field, double value) {
-  if (!range.contains(value)) throw std::runtime_error(range.violation("env config: '" + std::string(field) + "'", number(value)));
+  if (!range.contains(value)) throw std::runtime_error(range.violation("config key env." + std::string(field), base::short_text(value)));
 }
 
 }  // namespace
@@ -149,116 +127,77 @@ EnvConfig EnvConfig::preset(std::string_view name) {
 
 nlohmann::json EnvConfig::to_json() const {
   nlohmann::json j = nlohmann::json::object();
-  visit_fields(*this, [&](const char* key, const auto& field) { j[key] = write(field); });
+  visit_fields(*this, [&](const char* key, const auto& field) { j[key] = write_field(field); });
   return j;
 }
 
-EnvConfig EnvConfig::from_json(const nlohmann::json& j, EnvConfig base) {
-  if (!j.is_object()) throw std::runtime_error("env config must be a JSON object, got " + j.dump());
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    visit_fields(base, [&](const char* name, auto& field) {
-      if (key == name) {
-        read(key, value, field);
-        known = true;
-      }
-    });
-    if (!known) throw std::runtime_error("env config: unknown key '" + key + "'");
-  }
-  base.validate();
-  return base;
+EnvConfig EnvConfig::from_json(const nlohmann::json& j, EnvConfig defaults) {
+  base::SettingsReader r(j, "env");
+  visit_fields(defaults, [&](const char* key, auto& field) { read_field(r, key, field); });
+  r.finish();
+  defaults.validate();
+  return defaults;
 }
 
 EnvConfig EnvConfig::from_json(const nlohmann::json& j) { return from_json(j, EnvConfig{}); }
 
 void EnvConfig::validate() const {
-  require(area_side > 0, "area_side", "must be > 0 m", area_side);
+  require(area_side > 0, "area_side", "> 0 m", area_side);
   require_in(kAreaFactorRange, "area_factor", area_factor);
   require_in(kDensityRange, "density", density);
   require_in(kRefreshIntervalRange, "refresh_interval", refresh_interval);
-  require(grid_period > 0 && grid_period <= world_side(), "grid_period", "must be in (0, world side]",
+  require(grid_period > 0 && grid_period <= world_side(), "grid_period", "in (0, world side]",
           grid_period);
-  require(cylinder_radius > 0, "cylinder_radius", "must be > 0 m", cylinder_radius);
-  require(box_half_size > 0, "box_half_size", "must be > 0 m", box_half_size);
+  require(cylinder_radius > 0, "cylinder_radius", "> 0 m", cylinder_radius);
+  require(box_half_size > 0, "box_half_size", "> 0 m", box_half_size);
   const double footprint = std::max(cylinder_radius, box_half_size * (box_random_yaw ? std::sqrt(2.0) : 1.0));
-  require(min_spacing <= grid_period, "min_spacing", "must be <= grid_period", min_spacing);
-  require(2 * footprint < min_spacing, "min_spacing", "must exceed two obstacle footprint radii", min_spacing);
+  require(min_spacing <= grid_period, "min_spacing", "<= grid_period", min_spacing);
+  require(2 * footprint < min_spacing, "min_spacing", "> two obstacle footprint radii", min_spacing);
   require(position_jitter >= 0 && position_jitter <= (grid_period - min_spacing) / 2 + 1e-9, "position_jitter",
-          "must be in [0, (grid_period - min_spacing) / 2]", position_jitter);
-  require(box_fraction >= 0 && box_fraction <= 1, "box_fraction", "must be in [0, 1]", box_fraction);
-  require(height_base + height_step > 0, "height_step", "must give obstacles a positive height", height_step);
-  require(height_step >= 0, "height_step", "must be >= 0 m", height_step);
-  require(height_levels >= 1, "height_levels", "must be >= 1", height_levels);
-  require(ceiling > 0, "ceiling", "must be > 0 m", ceiling);
+          "in [0, (grid_period - min_spacing) / 2]", position_jitter);
+  require(box_fraction >= 0 && box_fraction <= 1, "box_fraction", "in [0, 1]", box_fraction);
+  require(height_base + height_step > 0, "height_step", "> -height_base (obstacles need a positive height)", height_step);
+  require(height_step >= 0, "height_step", ">= 0 m", height_step);
+  require(height_levels >= 1, "height_levels", ">= 1", height_levels);
+  require(ceiling > 0, "ceiling", "> 0 m", ceiling);
   require(altitude_floor >= 0 && altitude_floor <= start_goal_altitude_min, "altitude_floor",
-          "must be in [0, start_goal_altitude_min]", altitude_floor);
-  require(start_goal_altitude_min > 0, "start_goal_altitude_min", "must be above the ground (> 0 m)",
+          "in [0, start_goal_altitude_min]", altitude_floor);
+  require(start_goal_altitude_min > 0, "start_goal_altitude_min", "above the ground (> 0 m)",
           start_goal_altitude_min);
   require(start_goal_altitude_max >= start_goal_altitude_min, "start_goal_altitude_max",
-          "must be >= start_goal_altitude_min", start_goal_altitude_max);
-  require(start_goal_altitude_max <= ceiling, "start_goal_altitude_max", "must be <= ceiling",
+          ">= start_goal_altitude_min", start_goal_altitude_max);
+  require(start_goal_altitude_max <= ceiling, "start_goal_altitude_max", "<= ceiling",
           start_goal_altitude_max);
   require(min_start_goal_distance >= 0 && min_start_goal_distance < world_side() * 0.9,
-          "min_start_goal_distance", "must be in [0, 0.9 * world side)", min_start_goal_distance);
-  require(task_clearance >= 0, "task_clearance", "must be >= 0 m", task_clearance);
-  require(refresh_clearance >= 0, "refresh_clearance", "must be >= 0 m", refresh_clearance);
-  require(max_speed > 0, "max_speed", "must be > 0 m/step", max_speed);
-  require(min_speed >= 0 && min_speed <= max_speed, "min_speed", "must be in [0, max_speed]", min_speed);
+          "min_start_goal_distance", "in [0, 0.9 * world side)", min_start_goal_distance);
+  require(task_clearance >= 0, "task_clearance", ">= 0 m", task_clearance);
+  require(refresh_clearance >= 0, "refresh_clearance", ">= 0 m", refresh_clearance);
+  require(max_speed > 0, "max_speed", "> 0 m/step", max_speed);
+  require(min_speed >= 0 && min_speed <= max_speed, "min_speed", "in [0, max_speed]", min_speed);
   require(initial_speed >= min_speed && initial_speed <= max_speed, "initial_speed",
-          "must be in [min_speed, max_speed]", initial_speed);
-  require(max_speed_change >= 0, "max_speed_change", "must be >= 0", max_speed_change);
+          "in [min_speed, max_speed]", initial_speed);
+  require(max_speed_change >= 0, "max_speed_change", ">= 0", max_speed_change);
   require(max_heading_change >= 0 && max_heading_change <= std::numbers::pi, "max_heading_change",
-          "must be in [0, pi] rad", max_heading_change);
-  require(max_climb_rate > 0, "max_climb_rate", "must be > 0 m/step", max_climb_rate);
-  require(max_climb_rate_change >= 0, "max_climb_rate_change", "must be >= 0", max_climb_rate_change);
+          "in [0, pi] rad", max_heading_change);
+  require(max_climb_rate > 0, "max_climb_rate", "> 0 m/step", max_climb_rate);
+  require(max_climb_rate_change >= 0, "max_climb_rate_change", ">= 0", max_climb_rate_change);
   require(range_finder_count == kRangeFinderCount, "range_finder_count",
-          "must be 12 (fixed by the observation layout)", range_finder_count);
-  require(range_finder_max_range > 0, "range_finder_max_range", "must be > 0 m", range_finder_max_range);
+          "12 (fixed by the observation layout)", range_finder_count);
+  require(range_finder_max_range > 0, "range_finder_max_range", "> 0 m", range_finder_max_range);
   require(range_finder_beam_depth >= 0 && range_finder_beam_depth <= ceiling, "range_finder_beam_depth",
-          "must be in [0, ceiling] m", range_finder_beam_depth);
+          "in [0, ceiling] m", range_finder_beam_depth);
   for (double a : range_finder_angles)
-    require(std::isfinite(a), "range_finder_angles", "must be finite", a);
-  require(arrival_radius > 0, "arrival_radius", "must be > 0 m", arrival_radius);
-  require(stray_distance > arrival_radius, "stray_distance", "must exceed arrival_radius", stray_distance);
-  require(max_steps >= 1, "max_steps", "must be >= 1", max_steps);
-  require(target_distance_scale > 0, "target_distance_scale", "must be > 0 m", target_distance_scale);
+    require(std::isfinite(a), "range_finder_angles", "finite", a);
+  require(arrival_radius > 0, "arrival_radius", "> 0 m", arrival_radius);
+  require(stray_distance > arrival_radius, "stray_distance", "> arrival_radius", stray_distance);
+  require(max_steps >= 1, "max_steps", ">= 1", max_steps);
+  require(target_distance_scale > 0, "target_distance_scale", "> 0 m", target_distance_scale);
   require(approach_exponent >= 0 && approach_exponent * max_speed * 2 < 700, "approach_exponent",
-          "must be >= 0 and keep exp(approach_exponent * 2 max_speed) finite", approach_exponent);
-  require(obstacle_penalty_scale >= 0, "obstacle_penalty_scale", "must be >= 0", obstacle_penalty_scale);
+          ">= 0 and keep exp(approach_exponent * 2 max_speed) finite", approach_exponent);
+  require(obstacle_penalty_scale >= 0, "obstacle_penalty_scale", ">= 0", obstacle_penalty_scale);
   for (auto [name, v] : {std::pair{"stray_penalty", stray_penalty}, {"step_reward", step_reward},
                          {"arrival_reward", arrival_reward}, {"collision_reward", collision_reward}})
-    require(std::isfinite(v), name, "must be finite", v);
-}
-
-namespace {
-
-// The settings that pick one of two words: one parser, one message shape.
-template <class Mode>
-Mode one_of_two(std::string_view key, std::string_view text, std::pair<const char*, Mode> first,
-                std::pair<const char*, Mode> second) {
-  if (text == first.first) return first.second;
-  if (text == second.first) return second.second;
-  throw std::runtime_error("env config: '" + std::string(key) + "' must be \"" + first.first + "\" or \"" +
-                           second.first + "\", got \"" + std::string(text) + "\"");
-}
-
-}  // namespace
-
-std::string_view to_string(RewardMode mode) { return mode == RewardMode::shaped ? "shaped" : "sparse"; }
-RewardMode reward_mode_from_string(std::string_view text) {
-  return one_of_two("reward_mode", text, std::pair{"shaped", RewardMode::shaped}, std::pair{"sparse", RewardMode::sparse});
-}
-
-std::string_view to_string(ApproachDistance mode) { return mode == ApproachDistance::three_d ? "3d" : "horizontal"; }
-ApproachDistance approach_distance_from_string(std::string_view text) {
-  return one_of_two("approach_distance", text, std::pair{"3d", ApproachDistance::three_d},
-                    std::pair{"horizontal", ApproachDistance::horizontal});
-}
-
-std::string_view to_string(SpeedAction mode) { return mode == SpeedAction::change ? "change" : "target"; }
-SpeedAction speed_action_from_string(std::string_view text) {
-  return one_of_two("speed_action", text, std::pair{"change", SpeedAction::change},
-                    std::pair{"target", SpeedAction::target});
+    require(std::isfinite(v), name, "finite", v);
 }
 
 }  // namespace sdnav::envs

@@ -100,10 +100,10 @@ struct EnvConfig {
   // "ENV-I".."ENV-IV" (§IV-D); an unknown name throws naming it and the known ones.
   static EnvConfig preset(std::string_view name);
   nlohmann::json to_json() const;
-  // Fields of j override base; an unknown key or a value of the wrong type throws naming it.
+  // Fields of j override `defaults`; an unknown key or a value of the wrong type throws naming it.
   // The result is validated.
   // (Two overloads rather than a default argument `base = {}`, which GCC 12 rejects inside the class.)
-  static EnvConfig from_json(const nlohmann::json& j, EnvConfig base);
+  static EnvConfig from_json(const nlohmann::json& j, EnvConfig defaults);
   static EnvConfig from_json(const nlohmann::json& j);
   // Throws naming the field and value of an impossible setting.
   void validate() const;
@@ -116,12 +116,5 @@ inline constexpr SettingRange kDensityRange = SettingRange::closed(0, 1);
 // scene generator's work grows with the area, and a huge factor would never finish a scene.
 inline constexpr SettingRange kAreaFactorRange = SettingRange::left_open(0, 100);
 inline constexpr SettingRange kRefreshIntervalRange = SettingRange::at_least(0).whole_numbers().noting("0 = static");
-
-std::string_view to_string(RewardMode mode);
-RewardMode reward_mode_from_string(std::string_view text);
-std::string_view to_string(ApproachDistance mode);
-ApproachDistance approach_distance_from_string(std::string_view text);
-std::string_view to_string(SpeedAction mode);
-SpeedAction speed_action_from_string(std::string_view text);
 
 }  // namespace sdnav::envs

@@ -10,12 +10,12 @@
 namespace sdnav::envs {
 namespace {
 
-Obstacle draw_obstacle_shape(const EnvConfig& config, Rng& rng) {
+Obstacle draw_obstacle_shape(const EnvConfig& config, base::Rng& rng) {
   Obstacle o;
   const bool box = rng.uniform() < config.box_fraction;
   o.shape = box ? Shape::box : Shape::cylinder;
   o.size = box ? config.box_half_size : config.cylinder_radius;
-  o.height = config.height_base + config.height_step * static_cast<double>(1 + rng.below(config.height_levels));
+  o.height = config.height_base + config.height_step * static_cast<double>(1 + rng.uniform_int(config.height_levels));
   o.yaw = box && config.box_random_yaw ? rng.uniform(0.0, std::numbers::pi / 2) : 0.0;
   return o;
 }
@@ -28,7 +28,7 @@ bool respects_keep_outs(const Obstacle& o, const std::vector<KeepOut>& keep_outs
 
 // Cell centre plus a jitter of at most (grid_period - min_spacing) / 2 per axis: centres in
 // neighbouring cells then differ by at least min_spacing along some axis, so no rejection is needed.
-void place_in_cell(const EnvConfig& config, const ObstacleGrid& g, int cx, int cy, Rng& rng, Obstacle& o) {
+void place_in_cell(const EnvConfig& config, const ObstacleGrid& g, int cx, int cy, base::Rng& rng, Obstacle& o) {
   o.x = (cx + 0.5) * g.cell_x;
   o.y = (cy + 0.5) * g.cell_y;
   if (config.position_jitter == 0.0) return;
@@ -41,7 +41,7 @@ bool valid_point(const EnvConfig& config, const std::vector<Obstacle>& obstacles
   return nearest_clearance(obstacles, grid, x, y, config.task_clearance) >= config.task_clearance;
 }
 
-Vec3 draw_point(const EnvConfig& config, double side, Rng& rng) {
+Vec3 draw_point(const EnvConfig& config, double side, base::Rng& rng) {
   const double m = config.task_clearance;
   const double x = rng.uniform(m, side - m), y = rng.uniform(m, side - m);
   return {x, y, rng.uniform(config.start_goal_altitude_min, config.start_goal_altitude_max)};
@@ -58,7 +58,7 @@ ObstacleGrid obstacle_grid(const EnvConfig& config) {
   return g;
 }
 
-std::vector<Obstacle> generate_obstacles(const EnvConfig& config, Rng& rng, const std::vector<KeepOut>& keep_outs) {
+std::vector<Obstacle> generate_obstacles(const EnvConfig& config, base::Rng& rng, const std::vector<KeepOut>& keep_outs) {
   const ObstacleGrid g = obstacle_grid(config);
   const int cells = g.cell_count();
   const int wanted = static_cast<int>(std::lround(config.density * cells));
@@ -68,7 +68,7 @@ std::vector<Obstacle> generate_obstacles(const EnvConfig& config, Rng& rng, cons
   placed.reserve(wanted);
   // A partial Fisher-Yates shuffle: the next cell is drawn uniformly from those not yet drawn.
   for (int i = 0; i < cells && static_cast<int>(placed.size()) < wanted; ++i) {
-    const int j = i + static_cast<int>(rng.below(cells - i));
+    const int j = i + static_cast<int>(rng.uniform_int(cells - i));
     std::swap(order[i], order[j]);
     const int cell = order[i];
     Obstacle o = draw_obstacle_shape(config, rng);
@@ -88,7 +88,7 @@ double nearest_clearance(const std::vector<Obstacle>& obstacles, const SpatialGr
   return best;
 }
 
-Task sample_task(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, Rng& rng) {
+Task sample_task(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, base::Rng& rng) {
   const double side = config.world_side();
   constexpr int kMaxDraws = 100000;
   Task task;
@@ -121,7 +121,7 @@ Scene empty_scene(const EnvConfig& config) {
   return s;
 }
 
-Scene generate_scene(const EnvConfig& config, Rng& rng) {
+Scene generate_scene(const EnvConfig& config, base::Rng& rng) {
   Scene s = empty_scene(config);
   s.obstacle_sets.push_back({0, generate_obstacles(config, rng)});
   SpatialGrid grid;

@@ -11,9 +11,9 @@
 
 #include <vector>
 
+#include "core/base/rng.h"
 #include "envs/env_config.h"
 #include "envs/geometry.h"
-#include "envs/rng.h"
 #include "envs/scene.h"
 #include "envs/spatial_grid.h"
 
@@ -32,21 +32,21 @@ struct KeepOut {
 };
 
 // round(density * cells) obstacles, fewer only when keep-outs rule cells out.
-std::vector<Obstacle> generate_obstacles(const EnvConfig& config, Rng& rng, const std::vector<KeepOut>& keep_outs = {});
+std::vector<Obstacle> generate_obstacles(const EnvConfig& config, base::Rng& rng, const std::vector<KeepOut>& keep_outs = {});
 
 struct Task {
   Vec3 start, goal;
   double start_heading = 0;
 };
 // Throws when no valid start/goal is found in 100,000 draws (an impossibly dense setting).
-Task sample_task(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, Rng& rng);
+Task sample_task(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, base::Rng& rng);
 
 // Smallest horizontal clearance from (x, y) to any obstacle's footprint (+infinity if none near).
 double nearest_clearance(const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, double x, double y,
                          double search_radius);
 
 // A whole static scene: obstacles, then the task (the order of draws the env uses).
-Scene generate_scene(const EnvConfig& config, Rng& rng);
+Scene generate_scene(const EnvConfig& config, base::Rng& rng);
 // The world part of a scene (size, ceiling, range finders) from the config.
 Scene empty_scene(const EnvConfig& config);
 

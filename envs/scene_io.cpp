@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "envs/atomic_file.h"
+#include "core/base/files.h"
 
 namespace sdnav::envs {
 namespace {
@@ -126,13 +126,13 @@ Scene scene_from_json(const json& j) {
 }
 
 void write_scene_json(const std::string& path, const Scene& scene) {
-  write_file_atomically(path, scene_to_json(scene).dump(1) + "\n");
+  base::write_file_atomic(path, scene_to_json(scene).dump(1) + "\n");
 }
 
 Scene read_scene_json(const std::string& path) {
   json j;
   try {
-    j = json::parse(read_text_file(path));
+    j = json::parse(base::read_file_bytes(path));
   } catch (const json::parse_error& e) {
     throw std::runtime_error("scene.json '" + path + "' is not valid JSON: " + e.what());
   }

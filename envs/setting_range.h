@@ -4,10 +4,11 @@
 #pragma once
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <string_view>
+
+#include "core/base/number_text.h"
 
 namespace sdnav::envs {
 
@@ -42,9 +43,9 @@ struct SettingRange {
   std::string text() const {
     std::string s = whole ? "a whole number " : "";
     if (std::isfinite(max))
-      s += "in " + std::string(min_open ? "(" : "[") + number(min) + ", " + number(max) + (max_open ? ")" : "]");
+      s += "in " + std::string(min_open ? "(" : "[") + base::short_text(min) + ", " + base::short_text(max) + (max_open ? ")" : "]");
     else
-      s += (min_open ? "> " : ">= ") + number(min);
+      s += (min_open ? "> " : ">= ") + base::short_text(min);
     if (!note.empty()) s += " (" + std::string(note) + ")";
     return s;
   }
@@ -63,12 +64,6 @@ struct SettingRange {
     r.max = hi;
     r.max_open = hi_open;
     return r;
-  }
-
-  static std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
   }
 };
 

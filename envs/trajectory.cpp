@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "envs/atomic_file.h"
+#include "core/base/files.h"
 
 namespace sdnav::envs {
 namespace {
@@ -67,11 +67,11 @@ std::string trajectory_to_csv(const std::vector<TrajectoryRow>& rows) {
 }
 
 void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryRow>& rows) {
-  write_file_atomically(path, trajectory_to_csv(rows));
+  base::write_file_atomic(path, trajectory_to_csv(rows));
 }
 
 std::vector<TrajectoryRow> read_trajectory_csv(const std::string& path) {
-  std::istringstream in(read_text_file(path));
+  std::istringstream in(base::read_file_bytes(path));
   std::string line;
   if (!std::getline(in, line) || line + "\n" != trajectory_csv_header())
     throw std::runtime_error("trajectory.csv '" + path + "': header must be " + trajectory_csv_header());

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/base/angles.h"
 #include "envs/range_finder.h"
 #include "envs/reward.h"
 #include "envs/scene_generator.h"
@@ -14,13 +15,6 @@ namespace sdnav::envs {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-double wrap_angle(double a) {
-  if (std::abs(a) > 3.0 * kPi) a = std::remainder(a, 2.0 * kPi);  // rare: only far-off inputs
-  while (a > kPi) a -= 2.0 * kPi;
-  while (a <= -kPi) a += 2.0 * kPi;
-  return a;
-}
 
 float clamp_action(float a) { return std::isnan(a) ? 0.0f : std::clamp(a, -1.0f, 1.0f); }
 
@@ -50,7 +44,7 @@ UavEnv::UavEnv(EnvConfig config, uint64_t seed) : base_config_(std::move(config)
 }
 
 ResetResult UavEnv::reset(uint64_t seed) {
-  rng_.seed_with(seed);
+  rng_ = base::Rng(seed);
   return reset();
 }
 
@@ -79,7 +73,7 @@ ResetResult UavEnv::reset(const Scene& scene) {
 
 ResetResult UavEnv::begin_episode() {
   activate_set(0);
-  uav_ = UavState{scene_.start, wrap_angle(scene_.start_heading), config_.initial_speed, 0.0};
+  uav_ = UavState{scene_.start, base::wrap_angle(scene_.start_heading), config_.initial_speed, 0.0};
   for (int i = 0; i < kRangeFinderCount; ++i) {
     angle_cos_[i] = std::cos(scene_.angles_rad[i]);
     angle_sin_[i] = std::sin(scene_.angles_rad[i]);
@@ -114,7 +108,7 @@ StepResult UavEnv::step(const Action& action) {
     const double target = config_.min_speed + 0.5 * (speed_action + 1.0) * (config_.max_speed - config_.min_speed);
     uav_.speed += std::clamp(target - uav_.speed, -config_.max_speed_change, config_.max_speed_change);
   }
-  uav_.heading = wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
+  uav_.heading = base::wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
   update_heading_trig();
   uav_.climb = std::clamp(uav_.climb + clamp_action(action[kClimbRateChange]) * config_.max_climb_rate_change,
                           -config_.max_climb_rate, config_.max_climb_rate);
@@ -256,7 +250,7 @@ Observation UavEnv::observe(const std::array<double, kRangeFinderCount>& ranges)
     obs[kRanges.begin + i] = static_cast<float>(ranges[i] / scene_.max_range);
   const Vec3 d = scene_.goal - uav_.position;
   const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
-  const double bearing = horizontal > 0 ? wrap_angle(std::atan2(d.y, d.x) - uav_.heading) : 0.0;
+  const double bearing = horizontal > 0 ? base::wrap_angle(std::atan2(d.y, d.x) - uav_.heading) : 0.0;
   obs[kTarget.begin + 0] = static_cast<float>(horizontal / config_.target_distance_scale);
   obs[kTarget.begin + 1] = static_cast<float>(std::clamp(d.z / scene_.ceiling, -1.0, 1.0));
   obs[kTarget.begin + 2] = static_cast<float>(bearing / kPi);

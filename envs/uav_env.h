@@ -14,9 +14,9 @@
 #include <string_view>
 #include <vector>
 
+#include "core/base/rng.h"
 #include "envs/env_config.h"
 #include "envs/observation.h"
-#include "envs/rng.h"
 #include "envs/scene.h"
 #include "envs/spatial_grid.h"
 
@@ -107,7 +107,7 @@ class UavEnv {
 
   EnvConfig base_config_;  // as constructed
   EnvConfig config_;       // in force: base_config_ with a replayed scene's world settings
-  Rng rng_;
+  base::Rng rng_;
   Scene scene_;
   SpatialGrid grid_;
   size_t active_set_ = 0;

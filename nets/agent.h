@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/rng.h"
 #include "core/optim.h"
-#include "core/rng.h"
 #include "core/safetensors.h"
 #include "envs/observation.h"
 #include "nets/agent_config.h"
@@ -61,7 +61,7 @@ class Agent {
   void soft_update_targets();
 
   AgentConfig config_;
-  core::Rng init_rng_, explore_rng_, smoothing_rng_;
+  base::Rng init_rng_, explore_rng_, smoothing_rng_;
   std::shared_ptr<Network> actor_, actor_target_;
   std::vector<std::shared_ptr<Network>> critics_, critic_targets_;  // one, or two for TD3
   std::unique_ptr<core::Adam> actor_optimizer_;

@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "nets/settings_reader.h"
+#include "core/base/number_text.h"
+#include "core/base/settings_reader.h"
 
 namespace sdnav::nets {
 
@@ -66,12 +67,12 @@ nlohmann::json AgentConfig::to_json() const {
   };
 }
 
-AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& base) {
-  AgentConfig c = base;
-  SettingsReader r(j, "agent");
+AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& defaults) {
+  AgentConfig c = defaults;
+  base::SettingsReader r(j, "agent");
   r.read("algorithm", c.algorithm);
   r.read("decomposed_actor", c.decomposed_actor);
-  SettingsReader sub(r.child("sddpg_actor"), "agent.sddpg_actor");
+  base::SettingsReader sub(r.child("sddpg_actor"), "agent.sddpg_actor");
   sub.read("obstacle_hidden", c.sddpg_actor.obstacle_hidden);
   sub.read("target_hidden", c.sddpg_actor.target_hidden);
   sub.read("branch_output", c.sddpg_actor.branch_output);
@@ -92,7 +93,7 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& b
   r.read("learning_starts", c.learning_starts);
   r.read("updates_per_step", c.updates_per_step);
   r.read("noise", c.noise);
-  SettingsReader ou(r.child("ou"), "agent.ou");
+  base::SettingsReader ou(r.child("ou"), "agent.ou");
   ou.read("theta", c.ou.theta);
   ou.read("sigma", c.ou.sigma);
   ou.read("mu", c.ou.mu);
@@ -113,54 +114,52 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& b
 
 namespace {
 
-std::string str(double v) { return nlohmann::json(v).dump(); }
-
 void require_sizes(const std::vector<int>& sizes, const std::string& key) {
-  require_setting(!sizes.empty(), "agent." + key, "at least one hidden layer", "[]");
-  for (int s : sizes) require_setting(s > 0 && s <= 4096, "agent." + key, "each size in 1..4096", std::to_string(s));
+  base::require_setting(!sizes.empty(), "agent." + key, "a list of one or more layer sizes", "[]");
+  for (int s : sizes) base::require_setting(s > 0 && s <= 4096, "agent." + key, "layer sizes in 1..4096", std::to_string(s));
 }
 
 }  // namespace
 
 void AgentConfig::validate() const {
-  require_setting(algorithm == "sddpg" || algorithm == "ddpg" || algorithm == "td3", "agent.algorithm",
+  base::require_setting(algorithm == "sddpg" || algorithm == "ddpg" || algorithm == "td3", "agent.algorithm",
                   "sddpg, ddpg or td3", algorithm);
   require_sizes(sddpg_actor.obstacle_hidden, "sddpg_actor.obstacle_hidden");
   require_sizes(sddpg_actor.target_hidden, "sddpg_actor.target_hidden");
   require_sizes(sddpg_actor.global_hidden, "sddpg_actor.global_hidden");
-  require_setting(sddpg_actor.branch_output > 0, "agent.sddpg_actor.branch_output", "> 0",
+  base::require_setting(sddpg_actor.branch_output > 0, "agent.sddpg_actor.branch_output", "> 0",
                   std::to_string(sddpg_actor.branch_output));
   require_sizes(actor_hidden, "actor_hidden");
   require_sizes(critic_hidden, "critic_hidden");
   auto positive_finite = [](double v) { return std::isfinite(v) && v > 0; };
-  require_setting(positive_finite(actor_lr), "agent.actor_lr", "> 0", str(actor_lr));
-  require_setting(positive_finite(critic_lr), "agent.critic_lr", "> 0", str(critic_lr));
-  require_setting(gamma >= 0 && gamma <= 1, "agent.gamma", "in [0, 1]", str(gamma));
-  require_setting(batch_size > 0, "agent.batch_size", "> 0", std::to_string(batch_size));
-  require_setting(replay_capacity >= batch_size, "agent.replay_capacity", ">= batch_size",
+  base::require_setting(positive_finite(actor_lr), "agent.actor_lr", "> 0", base::json_text(actor_lr));
+  base::require_setting(positive_finite(critic_lr), "agent.critic_lr", "> 0", base::json_text(critic_lr));
+  base::require_setting(gamma >= 0 && gamma <= 1, "agent.gamma", "in [0, 1]", base::json_text(gamma));
+  base::require_setting(batch_size > 0, "agent.batch_size", "> 0", std::to_string(batch_size));
+  base::require_setting(replay_capacity >= batch_size, "agent.replay_capacity", ">= batch_size",
                   std::to_string(replay_capacity));
-  require_setting(tau > 0 && tau <= 1, "agent.tau", "in (0, 1]", str(tau));
-  require_setting(critic_loss == "smooth_l1" || critic_loss == "mse", "agent.critic_loss", "smooth_l1 or mse",
+  base::require_setting(tau > 0 && tau <= 1, "agent.tau", "in (0, 1]", base::json_text(tau));
+  base::require_setting(critic_loss == "smooth_l1" || critic_loss == "mse", "agent.critic_loss", "smooth_l1 or mse",
                   critic_loss);
-  require_setting(positive_finite(smooth_l1_beta), "agent.smooth_l1_beta", "> 0", str(smooth_l1_beta));
-  require_setting(positive_finite(reward_scale), "agent.reward_scale", "> 0", str(reward_scale));
-  require_setting(learning_starts >= batch_size, "agent.learning_starts", ">= batch_size",
+  base::require_setting(positive_finite(smooth_l1_beta), "agent.smooth_l1_beta", "> 0", base::json_text(smooth_l1_beta));
+  base::require_setting(positive_finite(reward_scale), "agent.reward_scale", "> 0", base::json_text(reward_scale));
+  base::require_setting(learning_starts >= batch_size, "agent.learning_starts", ">= batch_size",
                   std::to_string(learning_starts));
-  require_setting(updates_per_step >= 0, "agent.updates_per_step", ">= 0", std::to_string(updates_per_step));
-  require_setting(noise == "ou" || noise == "gaussian", "agent.noise", "ou or gaussian", noise);
-  require_setting(ou.theta >= 0 && ou.theta <= 1, "agent.ou.theta", "in [0, 1]", str(ou.theta));
-  require_setting(ou.sigma >= 0 && std::isfinite(ou.sigma), "agent.ou.sigma", ">= 0", str(ou.sigma));
-  require_setting(std::isfinite(ou.mu), "agent.ou.mu", "finite", str(ou.mu));
-  require_setting(gaussian_sigma >= 0 && std::isfinite(gaussian_sigma), "agent.gaussian_sigma", ">= 0",
-                  str(gaussian_sigma));
-  require_setting(epsilon_start >= 0 && epsilon_start <= 10, "agent.epsilon_start", "in [0, 10]", str(epsilon_start));
-  require_setting(epsilon_decay >= 0 && epsilon_decay <= 1, "agent.epsilon_decay", "in [0, 1]", str(epsilon_decay));
-  require_setting(epsilon_min >= 0 && epsilon_min <= epsilon_start, "agent.epsilon_min", "in [0, epsilon_start]",
-                  str(epsilon_min));
-  require_setting(policy_delay >= 1, "agent.policy_delay", ">= 1", std::to_string(policy_delay));
-  require_setting(target_noise >= 0 && std::isfinite(target_noise), "agent.target_noise", ">= 0", str(target_noise));
-  require_setting(target_noise_clip >= 0 && std::isfinite(target_noise_clip), "agent.target_noise_clip", ">= 0",
-                  str(target_noise_clip));
+  base::require_setting(updates_per_step >= 0, "agent.updates_per_step", ">= 0", std::to_string(updates_per_step));
+  base::require_setting(noise == "ou" || noise == "gaussian", "agent.noise", "ou or gaussian", noise);
+  base::require_setting(ou.theta >= 0 && ou.theta <= 1, "agent.ou.theta", "in [0, 1]", base::json_text(ou.theta));
+  base::require_setting(ou.sigma >= 0 && std::isfinite(ou.sigma), "agent.ou.sigma", ">= 0", base::json_text(ou.sigma));
+  base::require_setting(std::isfinite(ou.mu), "agent.ou.mu", "finite", base::json_text(ou.mu));
+  base::require_setting(gaussian_sigma >= 0 && std::isfinite(gaussian_sigma), "agent.gaussian_sigma", ">= 0",
+                  base::json_text(gaussian_sigma));
+  base::require_setting(epsilon_start >= 0 && epsilon_start <= 10, "agent.epsilon_start", "in [0, 10]", base::json_text(epsilon_start));
+  base::require_setting(epsilon_decay >= 0 && epsilon_decay <= 1, "agent.epsilon_decay", "in [0, 1]", base::json_text(epsilon_decay));
+  base::require_setting(epsilon_min >= 0 && epsilon_min <= epsilon_start, "agent.epsilon_min", "in [0, epsilon_start]",
+                  base::json_text(epsilon_min));
+  base::require_setting(policy_delay >= 1, "agent.policy_delay", ">= 1", std::to_string(policy_delay));
+  base::require_setting(target_noise >= 0 && std::isfinite(target_noise), "agent.target_noise", ">= 0", base::json_text(target_noise));
+  base::require_setting(target_noise_clip >= 0 && std::isfinite(target_noise_clip), "agent.target_noise_clip", ">= 0",
+                  base::json_text(target_noise_clip));
 }
 
 }  // namespace sdnav::nets

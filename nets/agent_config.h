@@ -60,7 +60,7 @@ struct AgentConfig {
   static AgentConfig defaults(const std::string& algorithm);
   nlohmann::json to_json() const;
   // Keys absent from `j` keep `base`'s value; an unknown key or a bad value throws naming it.
-  static AgentConfig from_json(const nlohmann::json& j, const AgentConfig& base);
+  static AgentConfig from_json(const nlohmann::json& j, const AgentConfig& defaults);
   void validate() const;
 };
 

@@ -8,27 +8,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "nets/settings_reader.h"
+#include "core/base/angles.h"
+#include "core/base/number_text.h"
+#include "core/base/settings_reader.h"
 
 namespace sdnav::nets {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegree = kPi / 180.0;
-
-double wrap_angle(double a) {
-  if (!std::isfinite(a)) return 0.0;  // a non-finite input must not loop forever
-  if (std::abs(a) > 3 * kPi) a = std::remainder(a, 2 * kPi);
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
-  return a;
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // ---- settings ---------------------------------------------------------------------------------
 
@@ -61,31 +49,31 @@ void visit_apf(Apf& s, F&& f) {
 
 void validate_flight(const FlightSettings& s, const std::string& section) {
   auto key = [&](const char* name) { return section + "." + name; };
-  require_setting(s.cruise_below_ceiling >= 0, key("cruise_below_ceiling"), ">= 0 m", number(s.cruise_below_ceiling));
-  require_setting(s.climb_speed >= 0, key("climb_speed"), ">= 0 m/step", number(s.climb_speed));
-  require_setting(s.cruise_speed > 0, key("cruise_speed"), "> 0 m/step", number(s.cruise_speed));
-  require_setting(s.turn_angle_deg > 0 && s.turn_angle_deg <= 180, key("turn_angle_deg"), "in (0, 180]",
-                  number(s.turn_angle_deg));
-  require_setting(s.turn_speed >= 0, key("turn_speed"), ">= 0 m/step", number(s.turn_speed));
-  require_setting(s.braking_margin > 0 && s.braking_margin <= 1, key("braking_margin"), "in (0, 1]",
-                  number(s.braking_margin));
-  require_setting(s.descent_radius > 0, key("descent_radius"), "> 0 m", number(s.descent_radius));
-  require_setting(s.vertical_braking_margin > 0 && s.vertical_braking_margin <= 1, key("vertical_braking_margin"),
-                  "in (0, 1]", number(s.vertical_braking_margin));
+  base::require_setting(s.cruise_below_ceiling >= 0, key("cruise_below_ceiling"), ">= 0 m", base::short_text(s.cruise_below_ceiling));
+  base::require_setting(s.climb_speed >= 0, key("climb_speed"), ">= 0 m/step", base::short_text(s.climb_speed));
+  base::require_setting(s.cruise_speed > 0, key("cruise_speed"), "> 0 m/step", base::short_text(s.cruise_speed));
+  base::require_setting(s.turn_angle_deg > 0 && s.turn_angle_deg <= 180, key("turn_angle_deg"), "in (0, 180]",
+                  base::short_text(s.turn_angle_deg));
+  base::require_setting(s.turn_speed >= 0, key("turn_speed"), ">= 0 m/step", base::short_text(s.turn_speed));
+  base::require_setting(s.braking_margin > 0 && s.braking_margin <= 1, key("braking_margin"), "in (0, 1]",
+                  base::short_text(s.braking_margin));
+  base::require_setting(s.descent_radius > 0, key("descent_radius"), "> 0 m", base::short_text(s.descent_radius));
+  base::require_setting(s.vertical_braking_margin > 0 && s.vertical_braking_margin <= 1, key("vertical_braking_margin"),
+                  "in (0, 1]", base::short_text(s.vertical_braking_margin));
 }
 
 void validate_apf(const ApfSettings& s) {
   validate_flight(s, "apf");
-  require_setting(s.attraction_gain > 0, "apf.attraction_gain", "> 0", number(s.attraction_gain));
-  require_setting(s.influence_distance > 0, "apf.influence_distance", "> 0 m", number(s.influence_distance));
-  require_setting(s.repulsion_gain >= 0, "apf.repulsion_gain", ">= 0", number(s.repulsion_gain));
-  require_setting(s.tangential_gain >= 0, "apf.tangential_gain", ">= 0", number(s.tangential_gain));
-  require_setting(s.release_steps >= 1, "apf.release_steps", ">= 1", number(s.release_steps));
-  require_setting(s.goal_relief_distance > 0, "apf.goal_relief_distance", "> 0 m", number(s.goal_relief_distance));
-  require_setting(s.stop_distance >= 0, "apf.stop_distance", ">= 0 m", number(s.stop_distance));
-  require_setting(s.slow_distance > s.stop_distance, "apf.slow_distance", "> apf.stop_distance",
-                  number(s.slow_distance));
-  require_setting(s.min_speed >= 0, "apf.min_speed", ">= 0 m/step", number(s.min_speed));
+  base::require_setting(s.attraction_gain > 0, "apf.attraction_gain", "> 0", base::short_text(s.attraction_gain));
+  base::require_setting(s.influence_distance > 0, "apf.influence_distance", "> 0 m", base::short_text(s.influence_distance));
+  base::require_setting(s.repulsion_gain >= 0, "apf.repulsion_gain", ">= 0", base::short_text(s.repulsion_gain));
+  base::require_setting(s.tangential_gain >= 0, "apf.tangential_gain", ">= 0", base::short_text(s.tangential_gain));
+  base::require_setting(s.release_steps >= 1, "apf.release_steps", ">= 1", base::short_text(s.release_steps));
+  base::require_setting(s.goal_relief_distance > 0, "apf.goal_relief_distance", "> 0 m", base::short_text(s.goal_relief_distance));
+  base::require_setting(s.stop_distance >= 0, "apf.stop_distance", ">= 0 m", base::short_text(s.stop_distance));
+  base::require_setting(s.slow_distance > s.stop_distance, "apf.slow_distance", "> apf.stop_distance",
+                  base::short_text(s.slow_distance));
+  base::require_setting(s.min_speed >= 0, "apf.min_speed", ">= 0 m/step", base::short_text(s.min_speed));
 }
 
 // ---- shared flight logic ------------------------------------------------------------------------
@@ -189,7 +177,7 @@ class Flight {
   envs::Action to_action(const Command& c, const Perception& p) {
     envs::Action a;
     a[envs::kSpeedChange] = to_unit(c.speed - p.speed, env_.max_speed_change);
-    a[envs::kHeadingChange] = to_unit(wrap_angle(c.heading_change), env_.max_heading_change);
+    a[envs::kHeadingChange] = to_unit(base::wrap_angle(c.heading_change), env_.max_heading_change);
     a[envs::kClimbRateChange] = to_unit(c.climb - p.climb, env_.max_climb_rate_change);
     expected_climb_ = std::clamp(p.climb + a[envs::kClimbRateChange] * env_.max_climb_rate_change,
                                  -env_.max_climb_rate, env_.max_climb_rate);
@@ -305,7 +293,7 @@ class ApfPolicy : public Policy {
   double speed_cap(const Perception& p, double direction) const {
     double clearance = env_.range_finder_max_range;
     for (int i = 0; i < envs::kRangeFinderCount; ++i)
-      if (std::abs(wrap_angle(env_.range_finder_angles[i] - direction)) <= 45.0 * kDegree + 1e-9)
+      if (std::abs(base::wrap_angle(env_.range_finder_angles[i] - direction)) <= 45.0 * kDegree + 1e-9)
         clearance = std::min(clearance, p.ranges[i]);
     const double free = std::clamp((clearance - s_.stop_distance) / (s_.slow_distance - s_.stop_distance), 0.0, 1.0);
     return s_.min_speed + free * (std::max(s_.cruise_speed, s_.min_speed) - s_.min_speed);
@@ -331,11 +319,11 @@ nlohmann::json BaselineSettings::to_json() const {
 
 BaselineSettings BaselineSettings::from_json(const nlohmann::json& j) {
   BaselineSettings s;
-  SettingsReader top(j, "baselines");
-  SettingsReader straight(top.child("straight"), "straight");
+  base::SettingsReader top(j, "baselines");
+  base::SettingsReader straight(top.child("straight"), "straight");
   visit_flight(s.straight, [&](const char* key, auto& v) { straight.read(key, v); });
   straight.finish();
-  SettingsReader apf(top.child("apf"), "apf");
+  base::SettingsReader apf(top.child("apf"), "apf");
   visit_apf(s.apf, [&](const char* key, auto& v) { apf.read(key, v); });
   apf.finish();
   top.finish();

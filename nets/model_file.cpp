@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/rng.h"
 #include "core/isa.h"
-#include "core/rng.h"
 #include "envs/observation.h"
 
 #ifndef SDNAV_GIT_REVISION
@@ -231,7 +231,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   if (file.metadata.count("isa_level")) model.info.isa_level = file.meta("isa_level");
   check_tensors_match(file, spec);
   // The initial values are overwritten below; the generator only satisfies the constructor.
-  core::Rng unused(0);
+  base::Rng unused(0);
   try {
     model.network = std::make_shared<Network>(std::move(spec), unused);
   } catch (const std::invalid_argument& e) {  // e.g. a block name the module tree cannot hold

@@ -27,7 +27,7 @@ std::shared_ptr<core::UnaryModule> make_activation(const std::string& name) {
 }
 
 // Linear, activation, Linear, activation, ... so parameter indices match nn.Sequential's.
-std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, core::Rng& rng) {
+std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng& rng) {
   auto seq = std::make_shared<core::Sequential>();
   const size_t layers = block.sizes.size() - 1;
   for (size_t i = 0; i < layers; ++i) {
@@ -155,7 +155,7 @@ int NetworkSpec::output_size() const {
   return 0;
 }
 
-Network::Network(NetworkSpec spec, core::Rng& rng) : Network(std::move(spec), Uninitialised{}) {
+Network::Network(NetworkSpec spec, base::Rng& rng) : Network(std::move(spec), Uninitialised{}) {
   for (const BlockSpec& block : spec_.blocks) blocks_.push_back(register_module(block.name, make_mlp(block, rng)));
 }
 

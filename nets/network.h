@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/rng.h"
 #include "core/module.h"
-#include "core/rng.h"
 #include "core/sequential.h"
 #include "core/tensor.h"
 
@@ -53,7 +53,7 @@ struct NetworkSpec {
 // activations interleaved: "<block>.0.weight", "<block>.0.bias", "<block>.2.weight", ...
 class Network : public core::Module {
  public:
-  Network(NetworkSpec spec, core::Rng& rng);
+  Network(NetworkSpec spec, base::Rng& rng);
 
   // One tensor per spec input, in spec order, each batch x width.
   core::Tensor forward(const std::vector<core::Tensor>& inputs);

@@ -9,7 +9,7 @@ OuNoise::OuNoise(int size, OuNoiseOptions options) : options_(options), x_(size,
 
 void OuNoise::reset() { x_.assign(x_.size(), options_.mu); }
 
-const std::vector<double>& OuNoise::sample(core::Rng& rng) {
+const std::vector<double>& OuNoise::sample(base::Rng& rng) {
   for (double& x : x_) x += options_.theta * (options_.mu - x) + options_.sigma * rng.normal();
   return x_;
 }
@@ -21,7 +21,7 @@ void OuNoise::set_value(std::vector<double> x) {
   x_ = std::move(x);
 }
 
-std::vector<double> gaussian_noise(int size, double sigma, core::Rng& rng) {
+std::vector<double> gaussian_noise(int size, double sigma, base::Rng& rng) {
   std::vector<double> n(size);
   for (double& v : n) v = sigma * rng.normal();
   return n;

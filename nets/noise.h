@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "core/rng.h"
+#include "core/base/rng.h"
 
 namespace sdnav::nets {
 
@@ -22,7 +22,7 @@ class OuNoise {
   OuNoise(int size, OuNoiseOptions options);
   void reset();  // back to mu: a new episode's process (Algorithm 1, line 8)
   // x <- x + theta (mu - x) + sigma * N(0, 1), per component; returns x.
-  const std::vector<double>& sample(core::Rng& rng);
+  const std::vector<double>& sample(base::Rng& rng);
   const std::vector<double>& value() const { return x_; }
   void set_value(std::vector<double> x);  // checkpoint restore
 
@@ -32,6 +32,6 @@ class OuNoise {
 };
 
 // Independent N(0, sigma^2) per component (Fujimoto et al. 2018).
-std::vector<double> gaussian_noise(int size, double sigma, core::Rng& rng);
+std::vector<double> gaussian_noise(int size, double sigma, base::Rng& rng);
 
 }  // namespace sdnav::nets

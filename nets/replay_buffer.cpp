@@ -33,7 +33,7 @@ void ReplayBuffer::push(const Transition& t) {
   size_ = std::min(size_ + 1, capacity_);
 }
 
-void ReplayBuffer::sample(int batch_size, core::Rng& rng, Batch& batch) const {
+void ReplayBuffer::sample(int batch_size, base::Rng& rng, Batch& batch) const {
   if (size_ == 0) throw std::logic_error("cannot sample from an empty replay buffer");
   batch.observation.resize(batch_size, obs_size_);
   batch.next_observation.resize(batch_size, obs_size_);

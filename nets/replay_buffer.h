@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/rng.h"
+#include "core/base/rng.h"
 #include "core/tensor.h"
 
 namespace sdnav::nets {
@@ -31,7 +31,7 @@ class ReplayBuffer {
 
   void push(const Transition& t);
   // Uniform with replacement, indices drawn from `rng`; fills `batch` (resized on first use).
-  void sample(int batch_size, core::Rng& rng, Batch& batch) const;
+  void sample(int batch_size, base::Rng& rng, Batch& batch) const;
 
   int64_t size() const { return size_; }
   int64_t capacity() const { return capacity_; }

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "nets/settings_reader.h"
+#include "core/base/settings_reader.h"
 
 namespace sdnav::nets {
 
@@ -33,7 +33,7 @@ nlohmann::json RunConfig::to_json() const {
 }
 
 RunConfig RunConfig::from_json(const nlohmann::json& j) {
-  SettingsReader r(j, "config");
+  base::SettingsReader r(j, "config");
   std::string algorithm = "sddpg";
   const nlohmann::json& agent = r.child("agent");
   if (agent.is_object() && agent.contains("algorithm") && agent["algorithm"].is_string())
@@ -44,7 +44,7 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   r.read("env_preset", c.env_preset);
   c.env = envs::EnvConfig::from_json(r.child("env"), recipe_world(c.recipe, c.env_preset));
   c.agent = AgentConfig::from_json(agent, c.agent);
-  SettingsReader t(r.child("train"), "train");
+  base::SettingsReader t(r.child("train"), "train");
   t.read("episodes", c.train.episodes);
   t.read("seed", c.train.seed);
   t.read("checkpoint_every", c.train.checkpoint_every);
@@ -79,13 +79,13 @@ void RunConfig::validate() const {
   for (auto [key, range, value] : {std::tuple{"train.episodes", kEpisodesRange, train.episodes},
                                    {"train.checkpoint_every", kCheckpointEveryRange, train.checkpoint_every}})
     if (!range.contains(value)) throw std::runtime_error(range.violation("config key " + std::string(key), std::to_string(value)));
-  require_setting(train.saved_actor == "target" || train.saved_actor == "online", "train.saved_actor",
+  base::require_setting(train.saved_actor == "target" || train.saved_actor == "online", "train.saved_actor",
                   "target or online", train.saved_actor);
-  require_setting(train.helper == "none" || train.helper == "apf", "train.helper", "none or apf", train.helper);
-  require_setting(train.helper_episodes >= 0, "train.helper_episodes", ">= 0", std::to_string(train.helper_episodes));
-  require_setting(train.helper_share >= 0 && train.helper_share <= 1, "train.helper_share", "in [0, 1]",
+  base::require_setting(train.helper == "none" || train.helper == "apf", "train.helper", "none or apf", train.helper);
+  base::require_setting(train.helper_episodes >= 0, "train.helper_episodes", ">= 0", std::to_string(train.helper_episodes));
+  base::require_setting(train.helper_share >= 0 && train.helper_share <= 1, "train.helper_share", "in [0, 1]",
                   std::to_string(train.helper_share));
-  require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));
+  base::require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));
 }
 
 }  // namespace sdnav::nets

@@ -8,8 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/files.h"
+#include "core/base/number_text.h"
+#include "core/base/rng.h"
 #include "core/isa.h"
-#include "core/rng.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
 
@@ -27,9 +29,6 @@ double now_seconds() {
   using clock = std::chrono::steady_clock;
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
-
-// Shortest text that reads back to the same double: episodes.csv is compared bit for bit.
-std::string exact(double v) { return nlohmann::json(v).dump(); }
 
 std::string checkpoint_name(int episode) {
   char name[64];
@@ -69,8 +68,8 @@ std::string EpisodeRecord::csv_row() const {
   std::ostringstream row;
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.3f", wall_seconds);
-  row << episode << ',' << exact(episode_return) << ',' << steps << ',' << envs::to_string(outcome) << ','
-      << exact(final_distance) << ',' << exact(epsilon) << ',' << exact(critic_loss) << ',' << exact(actor_loss)
+  row << episode << ',' << base::json_text(episode_return) << ',' << steps << ',' << envs::to_string(outcome) << ','
+      << base::json_text(final_distance) << ',' << base::json_text(epsilon) << ',' << base::json_text(critic_loss) << ',' << base::json_text(actor_loss)
       << ',' << wall;
   return row.str();
 }
@@ -116,10 +115,10 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       throw std::runtime_error("cannot resume " + out_dir_ + ": its config.json differs from this run's settings");
   }
   if (!(resume && restore_newest_checkpoint())) truncate_episodes_csv(0);
-  core::write_file_atomic(config_path, config_text);
+  base::write_file_atomic(config_path, config_text);
   // Which build computes this run: needed to replay it bit for bit (docs/regression.md).
   const nlohmann::json build = {{"isa_level", core::isa_level()}, {"source_revision", source_revision()}};
-  core::write_file_atomic(out_dir_ + "/build.json", build.dump(2) + "\n");
+  base::write_file_atomic(out_dir_ + "/build.json", build.dump(2) + "\n");
   process_start_ = now_seconds();
   process_start_episode_ = episodes_done_;
 }
@@ -199,7 +198,7 @@ EpisodeRecord Trainer::run_episode() {
 bool Trainer::helper_flies(int episode) const {
   if (!helper_ || episode > config_.train.helper_episodes) return false;
   // A draw of its own per episode (not a stream), so resuming needs no extra state.
-  core::Rng draw(config_.train.seed ^ kHelperStream ^ (static_cast<uint64_t>(episode) << 20));
+  base::Rng draw(config_.train.seed ^ kHelperStream ^ (static_cast<uint64_t>(episode) << 20));
   const double share = config_.train.helper_share * (1.0 - double(episode - 1) / config_.train.helper_episodes);
   return draw.uniform() < share;
 }
@@ -208,10 +207,10 @@ void Trainer::check_finite(double critic_loss, std::optional<float> actor_loss) 
   const int episode = episodes_done_ + 1;
   if (!std::isfinite(critic_loss))
     throw TrainingDiverged("training diverged in episode " + std::to_string(episode) + ": critic loss is " +
-                           exact(critic_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
+                           base::json_text(critic_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
   if (actor_loss && !std::isfinite(*actor_loss))
     throw TrainingDiverged("training diverged in episode " + std::to_string(episode) + ": actor loss is " +
-                           exact(*actor_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
+                           base::json_text(*actor_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
 }
 
 void Trainer::check_parameters_finite() const {
@@ -229,7 +228,7 @@ void Trainer::write_checkpoint() {
   file.metadata["isa_level"] = core::isa_level();
   file.metadata["episodes_done"] = std::to_string(episodes_done_);
   file.metadata["total_steps"] = std::to_string(total_steps_);
-  file.metadata["wall_seconds"] = exact(wall_offset_ + (now_seconds() - process_start_));
+  file.metadata["wall_seconds"] = base::json_text(wall_offset_ + (now_seconds() - process_start_));
   file.metadata["env_rng"] = env_.rng_state();
   file.metadata["replay_rng"] = replay_rng_.state();
   agent_->save_state(file, "agent.");
@@ -324,7 +323,7 @@ void Trainer::truncate_episodes_csv(int rows) {
     kept += line + "\n";
     if (rows - i <= 100) recent_.push_back(EpisodeRecord::from_csv_row(line));
   }
-  core::write_file_atomic(path, kept);
+  base::write_file_atomic(path, kept);
 }
 
 TrainProgress Trainer::progress_after(const EpisodeRecord& record) {

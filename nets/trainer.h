@@ -90,7 +90,7 @@ class Trainer {
   std::unique_ptr<Agent> agent_;
   std::unique_ptr<Policy> helper_;  // train.helper's controller, when there is one
   ReplayBuffer replay_;
-  core::Rng replay_rng_;
+  base::Rng replay_rng_;
   Batch batch_;
   int episodes_done_ = 0;
   int64_t total_steps_ = 0;

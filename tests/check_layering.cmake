@@ -1,15 +1,32 @@
-# Fails when a layer includes a header from a layer it must not know:
-# core -> nothing; envs -> nothing; nets -> core, envs; tools -> anything.
-set(forbidden_core "envs/|nets/|tools/")
-set(forbidden_envs "core/|nets/|tools/")
-set(forbidden_nets "tools/")
+# Fails when a layer includes a header from a layer it must not know (docs/architecture.md):
+#   core/base/  -> nothing of the project, and no Eigen or Ceres: the floor everything stands on
+#   core/       -> core/ (the engine and its base)
+#   envs/       -> envs/ and core/base/ only: never the autodiff engine, and no Eigen or Ceres
+#   nets/       -> core/, envs/
+#   tools/      -> anything
+set(allowed_base "core/base/")
+set(allowed_core "core/")
+set(allowed_envs "envs/|core/base/")
+set(allowed_nets "nets/|core/|envs/")
+set(no_engine_libraries "^#include <(Eigen|unsupported/Eigen|ceres)")
 set(violations "")
-foreach(layer core envs nets)
-  file(GLOB_RECURSE files ${ROOT}/${layer}/*.h ${ROOT}/${layer}/*.cpp)
+foreach(layer base core envs nets)
+  if(layer STREQUAL "base")
+    file(GLOB_RECURSE files ${ROOT}/core/base/*.h ${ROOT}/core/base/*.cpp)
+  else()
+    file(GLOB_RECURSE files ${ROOT}/${layer}/*.h ${ROOT}/${layer}/*.cpp)
+  endif()
+  if(layer STREQUAL "core")
+    list(FILTER files EXCLUDE REGEX "^${ROOT}/core/base/")
+  endif()
   foreach(f ${files})
-    file(STRINGS ${f} lines REGEX "^#include \"(${forbidden_${layer}})")
+    file(STRINGS ${f} lines REGEX "^#include [\"<]")
     foreach(line ${lines})
-      list(APPEND violations "${f}: ${line}")
+      if(line MATCHES "^#include \"" AND NOT line MATCHES "^#include \"(${allowed_${layer}})")
+        list(APPEND violations "${f}: ${line}")
+      elseif(layer MATCHES "^(base|envs)$" AND line MATCHES "${no_engine_libraries}")
+        list(APPEND violations "${f}: ${line} (the ${layer} layer uses no engine library)")
+      endif()
     endforeach()
   endforeach()
 endforeach()

@@ -11,13 +11,13 @@
 #include <functional>
 #include <vector>
 
+#include "core/base/rng.h"
 #include "core/no_grad.h"
 #include "core/ops.h"
-#include "core/rng.h"
 
 namespace sdnav::core::testing {
 
-inline Matrix random_matrix(Index rows, Index cols, Rng& rng, double lo = -1.0, double hi = 1.0) {
+inline Matrix random_matrix(Index rows, Index cols, base::Rng& rng, double lo = -1.0, double hi = 1.0) {
   Matrix m(rows, cols);
   for (Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(lo, hi));
   return m;
@@ -34,7 +34,7 @@ inline double weighted_sum(const Matrix& out, const Matrix& weights) {
 // Checks d(sum(op(inputs) .* W))/d(input) for every input; inputs are requires-grad leaves.
 inline void expect_gradients_match(const OpUnderTest& op, std::vector<Matrix> values, double step = 1e-2,
                                    double tolerance = 2e-3) {
-  Rng rng(99);
+  base::Rng rng(99);
   std::vector<Tensor> inputs;
   for (auto& v : values) inputs.emplace_back(v, true);
   Tensor out = op(inputs);

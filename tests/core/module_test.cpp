@@ -18,7 +18,7 @@ namespace {
 // The anchors' sub-network shape with a nested module, to exercise dotted names.
 class TwoBranch : public Module {
  public:
-  explicit TwoBranch(Rng& rng) {
+  explicit TwoBranch(base::Rng& rng) {
     scale_ = register_parameter("scale", Matrix::Ones(1, 3));
     branch_ = register_module("sub_obstacle", std::make_shared<Sequential>());
     branch_->push_back(std::make_shared<Linear>(4, 5, rng));
@@ -27,7 +27,7 @@ class TwoBranch : public Module {
   }
   Tensor forward(const Tensor& x) { return branch_->forward(x) * scale_; }
   std::shared_ptr<Module> clone() const override {
-    Rng unused(0);
+    base::Rng unused(0);
     auto copy = std::make_shared<TwoBranch>(unused);
     copy_parameters(*this, *copy);
     return copy;
@@ -39,7 +39,7 @@ class TwoBranch : public Module {
 };
 
 TEST(Module, NamedParametersAreDottedInTorchOrder) {
-  Rng rng(1);
+  base::Rng rng(1);
   TwoBranch net(rng);
   std::vector<std::string> names;
   for (const auto& [name, tensor] : net.named_parameters()) {
@@ -56,7 +56,7 @@ TEST(Module, NamedParametersAreDottedInTorchOrder) {
 }
 
 TEST(Module, RejectsBadAndDuplicateNames) {
-  Rng rng(1);
+  base::Rng rng(1);
   Sequential seq;
   EXPECT_THROW(seq.register_parameter("", Matrix::Ones(1, 1)), std::invalid_argument);
   EXPECT_THROW(seq.register_parameter("a.b", Matrix::Ones(1, 1)), std::invalid_argument);
@@ -66,7 +66,7 @@ TEST(Module, RejectsBadAndDuplicateNames) {
 }
 
 TEST(Module, TrainEvalIsRecursive) {
-  Rng rng(1);
+  base::Rng rng(1);
   TwoBranch net(rng);
   EXPECT_TRUE(net.is_training());
   net.eval();
@@ -77,7 +77,7 @@ TEST(Module, TrainEvalIsRecursive) {
 }
 
 TEST(Module, ZeroGradZeroesEveryParameterGrad) {
-  Rng rng(1);
+  base::Rng rng(1);
   TwoBranch net(rng);
   sum(net.forward(Tensor(Matrix::Ones(2, 4)))).backward();
   for (const Tensor& p : net.parameters()) ASSERT_EQ(p.grad().rows(), p.rows());
@@ -86,7 +86,7 @@ TEST(Module, ZeroGradZeroesEveryParameterGrad) {
 }
 
 TEST(FrozenParameters, FreezesForItsScopeAndRestoresEachParameter) {
-  Rng rng(3);
+  base::Rng rng(3);
   TwoBranch net(rng);
   std::vector<Tensor> params = net.parameters();
   params[0].set_requires_grad(false);  // frozen before the guard: must stay frozen after it
@@ -107,7 +107,7 @@ TEST(FrozenParameters, FreezesForItsScopeAndRestoresEachParameter) {
 // The actor step's claim: through a frozen critic the input gradient is the same to the bit, and
 // the frozen weights receive nothing.
 TEST(FrozenParameters, BackwardThroughAFrozenModuleGivesTheSameInputGradient) {
-  Rng rng(4);
+  base::Rng rng(4);
   Sequential critic;
   critic.push_back(std::make_shared<Linear>(5, 64, rng));
   critic.push_back(std::make_shared<ReLU>());
@@ -132,7 +132,7 @@ TEST(FrozenParameters, BackwardThroughAFrozenModuleGivesTheSameInputGradient) {
 }
 
 TEST(Linear, InitialisesLikeTorchFromTheRng) {
-  Rng rng(3), replay(3);
+  base::Rng rng(3), replay(3);
   const Index in = 16, out = 4;
   Linear layer(in, out, rng);
   const double bound = 1.0 / std::sqrt(16.0);
@@ -145,7 +145,7 @@ TEST(Linear, InitialisesLikeTorchFromTheRng) {
 }
 
 TEST(Linear, ForwardIsXTimesWeightTransposedPlusBias) {
-  Rng rng(4);
+  base::Rng rng(4);
   Linear layer(3, 2, rng);
   Matrix x(2, 3);
   x << 1, 2, 3, -1, 0, 0.5f;
@@ -154,7 +154,7 @@ TEST(Linear, ForwardIsXTimesWeightTransposedPlusBias) {
 }
 
 TEST(Sequential, FusedForwardEqualsLayerByLayer) {
-  Rng rng(5);
+  base::Rng rng(5);
   Sequential seq;
   auto l0 = std::make_shared<Linear>(3, 6, rng);
   auto l1 = std::make_shared<Linear>(6, 2, rng);
@@ -162,7 +162,7 @@ TEST(Sequential, FusedForwardEqualsLayerByLayer) {
   seq.push_back(std::make_shared<ReLU>());
   seq.push_back(l1);
   seq.push_back(std::make_shared<Tanh>());
-  Rng data(6);
+  base::Rng data(6);
   Matrix x(4, 3);
   for (Index i = 0; i < x.size(); ++i) x.data()[i] = static_cast<float>(data.uniform(-2, 2));
   const Tensor input(x);
@@ -171,7 +171,7 @@ TEST(Sequential, FusedForwardEqualsLayerByLayer) {
 }
 
 TEST(Clone, IsADeepIndependentCopy) {
-  Rng rng(7);
+  base::Rng rng(7);
   TwoBranch net(rng);
   auto copy = std::static_pointer_cast<TwoBranch>(net.clone());
   const Tensor x(Matrix::Constant(2, 4, 0.3f));
@@ -190,7 +190,7 @@ TEST(Clone, IsADeepIndependentCopy) {
 }
 
 TEST(TargetUpdates, SoftUpdateIsPolyakAverage) {
-  Rng rng(8);
+  base::Rng rng(8);
   TwoBranch source(rng), target(rng);
   const auto src = source.parameters(), dst = target.parameters();
   std::vector<Matrix> before;
@@ -206,7 +206,7 @@ TEST(TargetUpdates, SoftUpdateIsPolyakAverage) {
 }
 
 TEST(TargetUpdates, CopyParametersChecksArchitecture) {
-  Rng rng(9);
+  base::Rng rng(9);
   TwoBranch a(rng), b(rng);
   copy_parameters(a, b);
   EXPECT_EQ(a.parameters()[3].value(), b.parameters()[3].value());

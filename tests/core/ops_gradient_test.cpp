@@ -15,7 +15,7 @@ using testing::random_matrix;
 using Inputs = std::vector<Tensor>;
 
 // Values away from the kinks of relu/abs/clamp/min/max so that central differences are valid.
-Matrix away_from_zero(Index rows, Index cols, Rng& rng) {
+Matrix away_from_zero(Index rows, Index cols, base::Rng& rng) {
   Matrix m = random_matrix(rows, cols, rng, 0.2, 1.0);
   for (Index i = 0; i < m.size(); i += 2) m.data()[i] = -m.data()[i];
   return m;
@@ -29,7 +29,7 @@ Tensor doubled_with_wrong_backward(const Tensor& x) {
 }
 
 void check_wrong_backward() {
-  Rng rng(0);
+  base::Rng rng(0);
   expect_gradients_match([](const Inputs& in) { return doubled_with_wrong_backward(in[0]); },
                          {random_matrix(1, 1, rng)});  // one element: exactly one reported failure
 }
@@ -37,13 +37,13 @@ void check_wrong_backward() {
 TEST(GradCheck, CatchesAWrongBackward) { EXPECT_NONFATAL_FAILURE(check_wrong_backward(), "input 0"); }
 
 TEST(OpGradients, Matmul) {
-  Rng rng(1);
+  base::Rng rng(1);
   expect_gradients_match([](const Inputs& in) { return matmul(in[0], in[1]); },
                          {random_matrix(3, 4, rng), random_matrix(4, 2, rng)});
 }
 
 TEST(OpGradients, LinearWithAndWithoutBias) {
-  Rng rng(2);
+  base::Rng rng(2);
   expect_gradients_match([](const Inputs& in) { return linear(in[0], in[1], in[2]); },
                          {random_matrix(5, 3, rng), random_matrix(4, 3, rng), random_matrix(1, 4, rng)});
   expect_gradients_match([](const Inputs& in) { return linear(in[0], in[1], Tensor()); },
@@ -51,7 +51,7 @@ TEST(OpGradients, LinearWithAndWithoutBias) {
 }
 
 TEST(OpGradients, FusedLinearActivations) {
-  Rng rng(3);
+  base::Rng rng(3);
   // Pre-activations well away from relu's kink: a large bias shifted sign by column.
   Matrix bias(1, 4);
   bias << 2.0f, -2.0f, 1.5f, -1.5f;
@@ -62,7 +62,7 @@ TEST(OpGradients, FusedLinearActivations) {
 }
 
 TEST(OpGradients, FusedLinearEqualsUnfused) {
-  Rng rng(4);
+  base::Rng rng(4);
   Tensor x(random_matrix(6, 3, rng)), w(random_matrix(5, 3, rng)), b(random_matrix(1, 5, rng));
   EXPECT_EQ(linear_relu(x, w, b).value(), relu(linear(x, w, b)).value());
   EXPECT_EQ(linear_tanh(x, w, b).value(), tanh(linear(x, w, b)).value());
@@ -76,7 +76,7 @@ class BinaryBroadcast : public ::testing::TestWithParam<BroadcastCase> {};
 
 TEST_P(BinaryBroadcast, ArithmeticAndMinMax) {
   const BroadcastCase c = GetParam();
-  Rng rng(5);
+  base::Rng rng(5);
   const Matrix a = away_from_zero(c.a_rows, c.a_cols, rng);
   Matrix b = away_from_zero(c.b_rows, c.b_cols, rng);
   b.array() += 0.05f;  // no ties between a and b for min/max
@@ -106,7 +106,7 @@ TEST(OpGradients, BroadcastShapesAreThoseOfTorch) {
 }
 
 TEST(OpGradients, ScalarOps) {
-  Rng rng(6);
+  base::Rng rng(6);
   const Matrix x = random_matrix(2, 3, rng);
   expect_gradients_match([](const Inputs& in) { return -in[0]; }, {x});
   expect_gradients_match([](const Inputs& in) { return in[0] + 1.5f; }, {x});
@@ -127,7 +127,7 @@ TEST(OpGradients, ScalarOpValues) {
 }
 
 TEST(OpGradients, Activations) {
-  Rng rng(7);
+  base::Rng rng(7);
   const Matrix x = away_from_zero(3, 4, rng);
   expect_gradients_match([](const Inputs& in) { return relu(in[0]); }, {x}, 1e-3);
   expect_gradients_match([](const Inputs& in) { return tanh(in[0]); }, {x});
@@ -165,7 +165,7 @@ TEST(OpGradients, MinMaxTiesSplitTheGradient) {
 }
 
 TEST(OpGradients, ConcatAndSlice) {
-  Rng rng(8);
+  base::Rng rng(8);
   expect_gradients_match([](const Inputs& in) { return concat({in[0], in[1], in[2]}); },
                          {random_matrix(3, 2, rng), random_matrix(3, 1, rng), random_matrix(3, 4, rng)});
   expect_gradients_match([](const Inputs& in) { return slice_cols(in[0], 1, 4); }, {random_matrix(3, 5, rng)});
@@ -174,7 +174,7 @@ TEST(OpGradients, ConcatAndSlice) {
 }
 
 TEST(OpGradients, Reductions) {
-  Rng rng(9);
+  base::Rng rng(9);
   const Matrix x = random_matrix(3, 4, rng);
   expect_gradients_match([](const Inputs& in) { return sum(in[0]); }, {x});
   expect_gradients_match([](const Inputs& in) { return mean(in[0]); }, {x});
@@ -188,7 +188,7 @@ TEST(OpGradients, Reductions) {
 }
 
 TEST(OpGradients, Losses) {
-  Rng rng(10);
+  base::Rng rng(10);
   const Matrix prediction = random_matrix(6, 1, rng, -3.0, 3.0);
   const Matrix target = random_matrix(6, 1, rng, -3.0, 3.0);
   expect_gradients_match([](const Inputs& in) { return mse_loss(in[0], in[1]); }, {prediction, target});

@@ -12,7 +12,7 @@ namespace sdnav::core {
 namespace {
 
 std::shared_ptr<Sequential> small_net(uint64_t seed) {
-  Rng rng(seed);
+  base::Rng rng(seed);
   auto net = std::make_shared<Sequential>();
   net->push_back(std::make_shared<Linear>(3, 5, rng));
   net->push_back(std::make_shared<Tanh>());

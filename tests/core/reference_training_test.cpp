@@ -29,7 +29,7 @@ nlohmann::json load_reference() {
 
 // The script's network: 3 -> 8 (relu) -> 8 (tanh) -> 2, parameters overwritten from the file.
 std::shared_ptr<Sequential> build_network(const nlohmann::json& params) {
-  Rng rng(0);
+  base::Rng rng(0);
   auto net = std::make_shared<Sequential>();
   net->push_back(std::make_shared<Linear>(3, 8, rng));
   net->push_back(std::make_shared<ReLU>());

@@ -1,6 +1,8 @@
 // The safetensors container: bit-exact round trips, and one hand-made bad file per reader rule.
 #include "core/safetensors.h"
 
+#include "core/base/files.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -317,12 +319,12 @@ TEST_F(SafetensorsFiles, ErrorsNameThePath) {
   EXPECT_THAT([&] { read_safetensors(missing); },
               ThrowsMessage<std::runtime_error>(HasSubstr("cannot open '" + missing + "'")));
   const std::string broken = (dir_ / "broken.safetensors").string();
-  write_file_atomic(broken, "1234");
+  base::write_file_atomic(broken, "1234");
   EXPECT_THAT([&] { read_safetensors(broken); },
               ThrowsMessage<FormatError>(HasSubstr(broken + ": file shorter than 8 bytes")));
   EXPECT_THAT([&] { read_safetensors(dir_.string()); },
               ThrowsMessage<std::runtime_error>(HasSubstr("not a regular file")));
-  EXPECT_THAT([&] { write_file_atomic((dir_ / "no" / "such" / "dir").string(), "x"); },
+  EXPECT_THAT([&] { base::write_file_atomic((dir_ / "no" / "such" / "dir").string(), "x"); },
               ThrowsMessage<std::runtime_error>(HasSubstr("cannot create temporary file")));
 }
 

@@ -79,6 +79,25 @@ TEST(EnvConfig, UnknownKeysAndBadValuesNameThemselves) {
   EXPECT_NE(e.find("range_finder_angles"), std::string::npos) << e;
 }
 
+// The world's settings are read by the one strict reader (core/base/settings_reader.h) and say so
+// in its words, as the agent's and the run's do.
+TEST(EnvConfig, ReadingIsStrictWithTheSettingsReadersMessages) {
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"densty", 0.3}}); }), "unknown config key env.densty");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"density", true}}); }), "config key env.density must be a number, got true");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"max_steps", 2.5}}); }), "config key env.max_steps must be a whole number, got 2.5");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"max_steps", 1e12}}); }), "config key env.max_steps must be a whole number, got 1000000000000.0");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"max_steps", 5000000000}}); }),
+            "config key env.max_steps must be a whole number in [-2147483648, 2147483647], got 5000000000");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"sense_boundary", 1}}); }), "config key env.sense_boundary must be true or false, got 1");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"reward_mode", "dense"}}); }),
+            "config key env.reward_mode must be \"shaped\" or \"sparse\", got \"dense\"");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"range_finder_angles", std::vector<double>(13, 0.0)}}); }),
+            "config key env.range_finder_angles must be a list of 12 numbers, got [0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0]");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"density", 1.5}}); }), "config key env.density must be in [0, 1], got 1.5");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json({{"ceiling", -3.0}}); }), "config key env.ceiling must be > 0 m, got -3");
+  EXPECT_EQ(error_of([] { EnvConfig::from_json(nlohmann::json::array()); }), "config key env must be a JSON object, got []");
+}
+
 TEST(EnvConfig, ImpossibleSettingsNameTheField) {
   const std::pair<const char*, nlohmann::json> cases[] = {
       {"density", 1.5},          {"ceiling", -3.0},          {"start_goal_altitude_max", 500.0},

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "envs/rng.h"
+#include "core/base/rng.h"
 
 namespace sdnav::envs {
 namespace {
@@ -25,7 +25,7 @@ std::array<double, kRangeFinderCount> even_angles(std::array<double, kRangeFinde
 TEST(RangeFinder, FanAgreesWithRayHitOnRandomObstacles) {
   std::array<double, kRangeFinderCount> c{}, s{};
   const auto angles = even_angles(c, s);
-  Rng rng(31);
+  base::Rng rng(31);
   int hits = 0;
   for (int n = 0; n < 20000; ++n) {
     const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
@@ -51,7 +51,7 @@ TEST(RangeFinder, FanAgreesWithRayHitOnRandomObstacles) {
 TEST(RangeFinder, WallsAgreeWithRectangleExit) {
   std::array<double, kRangeFinderCount> c{}, s{};
   const auto angles = even_angles(c, s);
-  Rng rng(5);
+  base::Rng rng(5);
   for (int n = 0; n < 5000; ++n) {
     const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
     const RayFan fan = RayFan::rotated(c, s, std::cos(heading), std::sin(heading));

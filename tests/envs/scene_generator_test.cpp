@@ -54,7 +54,7 @@ TEST(SceneGenerator, TenThousandScenesKeepEveryConstraint) {
   jittered.box_random_yaw = true;
   const Case cases[] = {{EnvConfig::preset("ENV-I"), 6000}, {EnvConfig::preset("ENV-II"), 2500},
                         {jittered, 1400}, {EnvConfig::preset("ENV-III"), 100}};
-  Rng rng(2024);
+  base::Rng rng(2024);
   int total = 0;
   for (const Case& k : cases) {
     const int cells = obstacle_grid(k.config).cell_count();
@@ -86,13 +86,13 @@ TEST(SceneGenerator, GridMatchesTheDensityDefinition) {
   const ObstacleGrid three = obstacle_grid(env3);
   EXPECT_EQ(three.cells_x, 28);  // floor(5091.2 / 180)
   EXPECT_GE(three.cell_x, 180.0);
-  Rng rng(1);
+  base::Rng rng(1);
   EXPECT_EQ(generate_obstacles(env3, rng).size(), size_t(std::lround(0.6 * 28 * 28)));
 }
 
 TEST(SceneGenerator, KeepOutsAreRespected) {
   const EnvConfig c = EnvConfig::preset("ENV-II");
-  Rng rng(7);
+  base::Rng rng(7);
   for (int n = 0; n < 500; ++n) {
     const KeepOut a{rng.uniform(0, 1800), rng.uniform(0, 1800), 100}, b{rng.uniform(0, 1800), rng.uniform(0, 1800), 100};
     for (const Obstacle& o : generate_obstacles(c, rng, {a, b})) {
@@ -105,7 +105,7 @@ TEST(SceneGenerator, KeepOutsAreRespected) {
 TEST(SceneGenerator, ZeroDensityIsEmptyAndFullDensityFillsEveryCell) {
   EnvConfig c;
   c.density = 0;
-  Rng rng(3);
+  base::Rng rng(3);
   EXPECT_TRUE(generate_obstacles(c, rng).empty());
   c.density = 1;
   EXPECT_EQ(generate_obstacles(c, rng).size(), 100u);
@@ -115,7 +115,7 @@ TEST(SceneGenerator, ImpossibleTaskThrowsNamingTheSetting) {
   EnvConfig c;
   c.density = 1.0;
   c.task_clearance = 70.0;  // in a full grid no point is farther than 90 sqrt2 - 60 = 67 m from every obstacle
-  Rng rng(3);
+  base::Rng rng(3);
   try {
     generate_scene(c, rng);
     FAIL() << "expected a throw";

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "envs/atomic_file.h"
+#include "core/base/files.h"
 #include "envs/trajectory.h"
 
 namespace sdnav::envs {
@@ -31,7 +31,7 @@ struct Flight {
 template <class ResetFn>
 Flight fly(UavEnv& env, ResetFn reset_fn, uint64_t action_seed) {
   Flight f;
-  Rng actions(action_seed);
+  base::Rng actions(action_seed);
   const ResetResult start = reset_fn();
   f.recorder.start(start);
   f.observations.push_back(start.observation);
@@ -137,7 +137,7 @@ TEST(SceneFile, MalformedScenesNameTheProblem) {
   j["obstacle_sets"][0]["from_step"] = 3;
   EXPECT_NE(error_of(j).find("from_step"), std::string::npos);
   const fs::path bad = temp_dir() / "bad.json";
-  write_file_atomically(bad.string(), "{not json");
+  base::write_file_atomic(bad.string(), "{not json");
   EXPECT_THROW(read_scene_json(bad.string()), std::runtime_error);
   EXPECT_THROW(read_scene_json((temp_dir() / "missing.json").string()), std::runtime_error);
 }
@@ -175,7 +175,7 @@ TEST(TrajectoryFile, RowsFollowTheEpisodeAndRoundTrip) {
 
 TEST(TrajectoryFile, MalformedRowNamesItsLine) {
   const fs::path path = temp_dir() / "broken.csv";
-  write_file_atomically(path.string(), trajectory_csv_header() + "0,1,2\n");
+  base::write_file_atomic(path.string(), trajectory_csv_header() + "0,1,2\n");
   try {
     read_trajectory_csv(path.string());
     FAIL();

@@ -6,13 +6,13 @@
 
 #include <algorithm>
 
-#include "envs/rng.h"
+#include "core/base/rng.h"
 
 namespace sdnav::envs {
 namespace {
 
 TEST(SpatialGrid, QueryFindsEveryObstacleWithinReachOfBruteForce) {
-  Rng rng(17);
+  base::Rng rng(17);
   for (double side : {1800.0, 5091.0}) {
     std::vector<Obstacle> obstacles;
     for (int i = 0; i < 400; ++i)

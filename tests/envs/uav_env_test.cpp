@@ -299,7 +299,7 @@ TEST(UavEnv, TargetObservationIsNormalisedAsDocumented) {
 // Random flights: every observation component stays in its documented range.
 TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
   UavEnv env(EnvConfig::preset("ENV-II"), 5);
-  Rng actions(9);
+  base::Rng actions(9);
   for (int episode = 0; episode < 200; ++episode) {
     StepResult r;
     r.observation = env.reset().observation;
@@ -328,7 +328,7 @@ TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
 
 std::vector<Observation> fly(UavEnv& env, uint64_t seed, int episodes) {
   std::vector<Observation> seen;
-  Rng actions(seed + 100);
+  base::Rng actions(seed + 100);
   seen.push_back(env.reset(seed).observation);
   for (int e = 0; e < episodes; ++e) {
     if (e > 0) seen.push_back(env.reset().observation);

@@ -1,6 +1,6 @@
 # libFuzzer target over core::parse_safetensors. libFuzzer needs clang; the main build may use
-# any compiler, so the fuzzer is a separate small clang compile of core/safetensors.cpp (it has
-# no dependency but nlohmann-json). Skipped, with a message, when clang++ is not installed.
+# any compiler, so the fuzzer is a separate small clang compile of core/safetensors.cpp and
+# core/base/ (no dependency but nlohmann-json). Skipped, with a message, when clang++ is not installed.
 option(SDNAV_BUILD_FUZZERS "Build the libFuzzer targets and their CTest entries (needs clang)" ON)
 if(NOT SDNAV_BUILD_FUZZERS)
   return()
@@ -19,14 +19,16 @@ foreach(dir ${json_includes})
   endif()
 endforeach()
 
+file(GLOB base_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/base/*.cpp)
+file(GLOB base_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/base/*.h)
 set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_safetensors)
-set(sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_safetensors.cpp ${PROJECT_SOURCE_DIR}/core/safetensors.cpp)
+set(sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_safetensors.cpp ${PROJECT_SOURCE_DIR}/core/safetensors.cpp ${base_sources})
 add_custom_command(
   OUTPUT ${fuzzer}
   COMMAND ${SDNAV_CLANGXX} -std=c++20 -g -O1 -fno-omit-frame-pointer
           -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
           ${include_flags} ${sources} -o ${fuzzer}
-  DEPENDS ${sources} ${PROJECT_SOURCE_DIR}/core/safetensors.h
+  DEPENDS ${sources} ${PROJECT_SOURCE_DIR}/core/safetensors.h ${base_headers}
   COMMENT "Building libFuzzer target fuzz_safetensors with ${SDNAV_CLANGXX}"
   VERBATIM)
 add_custom_target(fuzz_safetensors ALL DEPENDS ${fuzzer})
@@ -53,7 +55,7 @@ set_tests_properties(fuzz_safetensors PROPERTIES TIMEOUT 300)
 # link shim in fuzz_model_file.cpp).
 file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 set(model_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_model_file)
-set(model_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model_file.cpp ${core_sources}
+set(model_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model_file.cpp ${core_sources} ${base_sources}
                   ${PROJECT_SOURCE_DIR}/nets/network.cpp ${PROJECT_SOURCE_DIR}/nets/model_file.cpp)
 get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(ceres_includes Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
@@ -63,7 +65,7 @@ foreach(dir ${eigen_includes} ${ceres_includes})
     list(APPEND model_include_flags -I${dir})
   endif()
 endforeach()
-file(GLOB model_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.h ${PROJECT_SOURCE_DIR}/nets/network.h
+file(GLOB model_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.h ${base_headers} ${PROJECT_SOURCE_DIR}/nets/network.h
      ${PROJECT_SOURCE_DIR}/nets/model_file.h ${PROJECT_SOURCE_DIR}/envs/*.h)
 add_custom_command(
   OUTPUT ${model_fuzzer}

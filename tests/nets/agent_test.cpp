@@ -16,14 +16,14 @@ AgentConfig small(const std::string& algorithm) {
 }
 
 envs::Observation observation(uint64_t seed) {
-  core::Rng rng(seed);
+  base::Rng rng(seed);
   envs::Observation o;
   for (float& v : o) v = static_cast<float>(rng.uniform(-1, 1));
   return o;
 }
 
 Batch random_batch(uint64_t seed, int rows = 8) {
-  core::Rng rng(seed);
+  base::Rng rng(seed);
   Batch b;
   auto fill = [&](core::Matrix& m, int cols, double lo, double hi) {
     m.resize(rows, cols);

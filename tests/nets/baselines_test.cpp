@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "envs/rng.h"
+#include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/uav_env.h"
 
@@ -50,7 +50,7 @@ envs::Scene blocked_line(const envs::EnvConfig& c, envs::Shape shape) {
 
 TEST(Baselines, ActionsStayInTheUnitCubeForRandomObservations) {
   const envs::EnvConfig c;
-  envs::Rng rng(7);
+  base::Rng rng(7);
   for (const char* name : {"straight", "apf"}) {
     auto policy = make_baseline_policy(name, c);
     for (int episode = 0; episode < 20; ++episode) {
@@ -60,7 +60,7 @@ TEST(Baselines, ActionsStayInTheUnitCubeForRandomObservations) {
         // Beyond the documented ranges too, and now and then a non-finite value.
         for (float& v : o) v = static_cast<float>(rng.uniform(-1.5, 1.5));
         o[envs::kTarget.begin] = static_cast<float>(rng.uniform(0.0, 3.0));
-        if (rng.below(50) == 0) o[rng.below(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
+        if (rng.uniform_int(50) == 0) o[rng.uniform_int(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
         for (float a : policy->act(o)) {
           EXPECT_GE(a, -1.0f) << name;
           EXPECT_LE(a, 1.0f) << name;

@@ -9,9 +9,10 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/base/files.h"
+#include "core/base/rng.h"
 #include "core/isa.h"
 #include "core/no_grad.h"
-#include "core/rng.h"
 #include "envs/observation.h"
 #include "nets/policy.h"
 
@@ -21,13 +22,13 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-core::Matrix random_batch(core::Rng& rng, int rows, int cols) {
+core::Matrix random_batch(base::Rng& rng, int rows, int cols) {
   core::Matrix m(rows, cols);
   for (int i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
   return m;
 }
 
-core::Matrix run(Network& net, core::Rng& rng) {
+core::Matrix run(Network& net, base::Rng& rng) {
   core::NoGradGuard no_grad;
   std::vector<core::Tensor> inputs;
   for (const auto& [name, width] : net.spec().inputs) inputs.emplace_back(random_batch(rng, 5, width));
@@ -67,7 +68,7 @@ class ModelFileTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  core::Rng rng_{7};
+  base::Rng rng_{7};
   Network actor_{sddpg_actor_spec(SddpgActorSizes{}), rng_};
   std::filesystem::path dir_;
 };
@@ -77,7 +78,7 @@ TEST_F(ModelFileTest, SaveLoadRebuildsTheSameNetworkFromTheFileAlone) {
   const LoadedModel loaded = load_model(path("actor.safetensors"));
   EXPECT_EQ(loaded.network->spec().to_json(), actor_.spec().to_json());
   expect_same_parameters(actor_, *loaded.network);
-  core::Rng a(3), b(3);
+  base::Rng a(3), b(3);
   const core::Matrix expected = run(actor_, a);
   const core::Matrix actual = run(*loaded.network, b);
   EXPECT_EQ(std::memcmp(expected.data(), actual.data(), expected.size() * sizeof(float)), 0);
@@ -213,9 +214,9 @@ TEST_F(ModelFileRules, ObservationLayoutFromAnotherBuild) {
 TEST_F(ModelFileTest, LoadErrorsNameTheFile) {
   const std::string file = path("actor.safetensors");
   save_model(file, actor_, sample_info());
-  std::string bytes = core::read_file_bytes(file);
+  std::string bytes = base::read_file_bytes(file);
   bytes[bytes.size() - 1] ^= 0x40;
-  core::write_file_atomic(file, bytes);
+  base::write_file_atomic(file, bytes);
   EXPECT_THAT([&] { load_model(file); }, ThrowsMessage<core::FormatError>(HasSubstr(file + ": checksum mismatch")));
   core::TensorFile no_network = model_to_tensor_file(actor_, sample_info());
   no_network.metadata.erase("network");

@@ -10,14 +10,14 @@ namespace sdnav::nets {
 namespace {
 
 core::Tensor random_batch(int rows, int cols, uint64_t seed) {
-  core::Rng rng(seed);
+  base::Rng rng(seed);
   core::Matrix m(rows, cols);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1, 1));
   return core::Tensor(m);
 }
 
 TEST(Network, SddpgActorHasThePapersBlocksAndPyTorchNames) {
-  core::Rng rng(0);
+  base::Rng rng(0);
   Network actor(sddpg_actor_spec({}), rng);
   std::vector<std::string> names;
   for (const auto& [name, t] : actor.named_parameters()) names.push_back(name + ":" + t.shape_string());
@@ -33,7 +33,7 @@ TEST(Network, SddpgActorHasThePapersBlocksAndPyTorchNames) {
 
 // The decomposed forward pass equals the same computation written out by hand from the blocks.
 TEST(Network, SddpgForwardIsTheCompositionOfItsBlocks) {
-  core::Rng rng(1);
+  base::Rng rng(1);
   Network actor(sddpg_actor_spec({}), rng);
   core::NoGradGuard no_grad;
   const core::Tensor s = random_batch(5, envs::kObservationSize, 2);
@@ -62,13 +62,13 @@ TEST(Network, TargetBranchCanSeeTheInternalState) {
   sizes.target_branch_sees_internal = true;
   const NetworkSpec spec = sddpg_actor_spec(sizes);
   EXPECT_EQ(spec.blocks[1].sizes.front(), envs::kTarget.size() + envs::kInternal.size());
-  core::Rng rng(3);
+  base::Rng rng(3);
   Network actor(spec, rng);
   EXPECT_EQ(actor.forward({random_batch(2, envs::kObservationSize, 4)}).cols(), envs::kActionSize);
 }
 
 TEST(Network, CriticReadsStateAndAction) {
-  core::Rng rng(5);
+  base::Rng rng(5);
   Network critic(critic_spec({64, 64}), rng);
   const core::Tensor q = critic.forward({random_batch(7, envs::kObservationSize, 6), random_batch(7, 3, 7)});
   EXPECT_EQ(q.rows(), 7);
@@ -98,7 +98,7 @@ TEST(Network, SpecSurvivesJsonAndRejectsBrokenOnes) {
 }
 
 TEST(Network, CloneIsDeepAndEqual) {
-  core::Rng rng(8);
+  base::Rng rng(8);
   Network actor(mlp_actor_spec({16, 16}), rng);
   auto copy = std::static_pointer_cast<Network>(actor.clone());
   core::NoGradGuard no_grad;

@@ -22,7 +22,7 @@ void push_index(ReplayBuffer& b, int i, bool terminated = false) {
 TEST(ReplayBuffer, SampledRowsAreWholeStoredTransitions) {
   ReplayBuffer b(100, 2, 1);
   for (int i = 0; i < 50; ++i) push_index(b, i, i % 7 == 0);
-  core::Rng rng(1);
+  base::Rng rng(1);
   Batch batch;
   b.sample(64, rng, batch);
   ASSERT_EQ(batch.observation.rows(), 64);
@@ -41,7 +41,7 @@ TEST(ReplayBuffer, OverwritesOldestWhenFull) {
   for (int i = 0; i < 25; ++i) push_index(b, i);
   EXPECT_EQ(b.size(), 10);
   EXPECT_EQ(b.cursor(), 5);
-  core::Rng rng(2);
+  base::Rng rng(2);
   Batch batch;
   std::set<int> seen;
   for (int k = 0; k < 20; ++k) {
@@ -54,7 +54,7 @@ TEST(ReplayBuffer, OverwritesOldestWhenFull) {
 TEST(ReplayBuffer, SamplingIsUniform) {
   ReplayBuffer b(4, 2, 1);
   for (int i = 0; i < 4; ++i) push_index(b, i);
-  core::Rng rng(3);
+  base::Rng rng(3);
   Batch batch;
   std::vector<int> counts(4, 0);
   for (int k = 0; k < 1000; ++k) {
@@ -71,7 +71,7 @@ TEST(ReplayBuffer, RestoredBufferSamplesIdentically) {
   b.restore(a.contents());
   EXPECT_EQ(b.size(), a.size());
   EXPECT_EQ(b.cursor(), a.cursor());
-  core::Rng ra(9), rb(9);
+  base::Rng ra(9), rb(9);
   Batch x, y;
   a.sample(16, ra, x);
   b.sample(16, rb, y);
@@ -95,7 +95,7 @@ TEST(ReplayBuffer, RestoreRefusesContentsOfAnotherShape) {
 
 TEST(ReplayBuffer, EmptyBufferCannotBeSampled) {
   ReplayBuffer b(8, 2, 1);
-  core::Rng rng(0);
+  base::Rng rng(0);
   Batch batch;
   EXPECT_THROW(b.sample(1, rng, batch), std::logic_error);
   EXPECT_THROW(ReplayBuffer(0, 2, 1), std::invalid_argument);

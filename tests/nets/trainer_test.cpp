@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/files.h"
 #include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
@@ -139,9 +140,9 @@ TEST(Trainer, ADamagedCheckpointIsSkippedForAnOlderOne) {
   const fs::path dir = fresh_dir("damaged");
   train(tiny("sddpg", 4), dir);
   const fs::path newest = dir / "checkpoints" / "episode-0000004.ckpt";
-  std::string bytes = core::read_file_bytes(newest.string());
+  std::string bytes = base::read_file_bytes(newest.string());
   bytes[bytes.size() / 2] ^= 0x5a;
-  core::write_file_atomic(newest.string(), bytes);
+  base::write_file_atomic(newest.string(), bytes);
   EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
 }
 

@@ -124,7 +124,7 @@ class ArraysAndErrors(unittest.TestCase):
             sdnav.VectorEnv(2, threads=0)
         with self.assertRaisesRegex(ValueError, "one seed per world"):
             vec.reset(seed=[1, 2])
-        with self.assertRaisesRegex(RuntimeError, "env config: unknown key 'speed'"):
+        with self.assertRaisesRegex(RuntimeError, "unknown config key env.speed"):
             sdnav.VectorEnv(2, speed=3)
         with self.assertRaisesRegex(RuntimeError, "call reset first"):
             sdnav.VectorEnv(2).step(np.zeros((2, sdnav.ACTION_SIZE), np.float32))

@@ -147,7 +147,7 @@ TEST_F(CliFlags, AFlagIsRefusedInTheWordsOfTheConfigKeyItOverrides) {
       << r.err << " vs " << episodes;
 
   const std::string density = config_message({{"env", {{"density", -0.1}}}});
-  const std::string rule = density.substr(density.find("must be"));  // env config: 'density' must be ...
+  const std::string rule = density.substr(density.find("must be"));  // config key env.density must be ...
   const CliRun e = run_sdnav({"eval", "--policy", "apf", "--density", "-0.1"});
   EXPECT_NE(e.err.find("--density: " + rule), std::string::npos) << e.err << " vs " << density;
 }

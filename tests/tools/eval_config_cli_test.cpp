@@ -84,8 +84,8 @@ TEST_F(EvalConfigCli, ABadFileIsOneLineAndExitOneBeforeAnyWork) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {(dir_ / "absent.json").string(), "cannot read config file"},
       {write("broken.json", "{\"env\": "), "is not valid JSON"},
-      {write("range.json", R"({"env": {"density": 7}})"), "'density' must be in [0, 1], got 7"},
-      {write("typo.json", R"({"env": {"densty": 0.3}})"), "unknown key 'densty'"},
+      {write("range.json", R"({"env": {"density": 7}})"), "config key env.density must be in [0, 1], got 7"},
+      {write("typo.json", R"({"env": {"densty": 0.3}})"), "unknown config key env.densty"},
   };
   for (const auto& [file, part] : cases) {
     const CliRun r = run_sdnav({"eval", "--policy", "straight", "--quiet", "--config", file, "--out", out,

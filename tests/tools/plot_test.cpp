@@ -499,19 +499,6 @@ TEST(Tables, TableFourLayoutHasOneRowPerBlock) {
   EXPECT_THROW(markdown_metric_columns(t), std::runtime_error);
 }
 
-TEST(Tables, TextIsWrittenAtomically) {
-  const fs::path dir = fs::temp_directory_path() / ("sdnav_table_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  write_text_atomically(dir / "table3.md", "old");
-  write_text_atomically(dir / "table3.md", markdown_metric_rows(table_three()));
-  std::ifstream in(dir / "table3.md");
-  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(back, markdown_metric_rows(table_three()));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  EXPECT_THROW(write_text_atomically(dir / "no" / "t.md", "x"), std::runtime_error);
-  fs::remove_all(dir);
-}
-
 TEST(Tables, RejectsARowWithTheWrongCellCount) {
   ComparisonTable t = table_three();
   t.blocks[0].metrics[0].cells.pop_back();

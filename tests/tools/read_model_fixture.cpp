@@ -8,7 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/rng.h"
+#include "core/base/files.h"
+#include "core/base/rng.h"
 #include "core/safetensors.h"
 #include "envs/env_config.h"
 #include "envs/observation.h"
@@ -21,7 +22,7 @@ using namespace sdnav;
 
 // Each block of the observation in its documented range, and now and then well outside it,
 // so the comparison also covers saturated tanh units.
-std::string random_states_csv(core::Rng& rng, int rows) {
+std::string random_states_csv(base::Rng& rng, int rows) {
   std::string out = "v,theta,omega,z";
   for (int i = 0; i < envs::kRangeFinderCount; ++i) out += ",range" + std::to_string(i);
   out += ",d_h,d_v,bearing,elevation\n";
@@ -50,12 +51,12 @@ int main(int argc, char** argv) {
   try {
     const std::string kind = argv[1];
     if (kind != "mlp_actor" && kind != "sddpg_actor") throw std::runtime_error("unknown kind '" + kind + "'");
-    core::Rng rng(std::strtoull(argv[5], nullptr, 10));
+    base::Rng rng(std::strtoull(argv[5], nullptr, 10));
     const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
                                                        : nets::sddpg_actor_spec(nets::SddpgActorSizes{});
     nets::Network network(spec, rng);
     nets::save_model(argv[2], network, nets::model_info_for(envs::EnvConfig{}, "none (random init)", 0, 0));
-    core::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
+    base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
     return 1;

@@ -101,21 +101,6 @@ TEST(Quantile, MatchesNumpyLinear) {
   EXPECT_THROW(quantile(xs, 1.5), std::runtime_error);
 }
 
-TEST(SplitMix64, ReferenceSequence) {
-  // First outputs for seed 1234567 from Vigna's reference splitmix64.c.
-  SplitMix64 rng(1234567);
-  EXPECT_EQ(rng.next(), 6457827717110365317ull);
-  EXPECT_EQ(rng.next(), 3203168211198807973ull);
-  EXPECT_EQ(rng.next(), 9817491932198370423ull);
-}
-
-TEST(SplitMix64, BelowIsRoughlyUniform) {
-  SplitMix64 rng(7);
-  int counts[3] = {0, 0, 0};
-  for (int i = 0; i < 30000; ++i) ++counts[rng.below(3)];
-  for (int c : counts) EXPECT_NEAR(c, 10000, 400);
-}
-
 TEST(Bootstrap, ConstantSampleHasAPointInterval) {
   const std::vector<double> xs(7, 0.25);
   const Interval ci =

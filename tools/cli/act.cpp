@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/files.h"
 #include "core/no_grad.h"
 #include "core/safetensors.h"
 #include "core/tensor.h"
@@ -63,7 +64,7 @@ bool parse_number(const std::string& field, float& value) {
 }
 
 core::Matrix read_states_csv(const std::string& path, int width) {
-  const std::string text = core::read_file_bytes(path);
+  const std::string text = base::read_file_bytes(path);
   std::vector<float> values;
   std::stringstream lines(text);
   std::string line;
@@ -146,7 +147,7 @@ void run_act(const ActOptions& options) {
   if (!options.policy.empty()) {
     auto policy = nets::make_policy(options.model, options.policy, envs::EnvConfig::preset(options.env));
     const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
-    core::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
+    base::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
     return;
   }
   const nets::LoadedModel model = nets::load_model(options.model);
@@ -155,7 +156,7 @@ void run_act(const ActOptions& options) {
   core::NoGradGuard no_grad;
   model.network->eval();
   const core::Matrix actions = model.network->forward({core::Tensor(states)}).value();
-  core::write_file_atomic(options.output, actions_csv(actions));
+  base::write_file_atomic(options.output, actions_csv(actions));
 }
 
 }  // namespace

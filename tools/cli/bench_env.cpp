@@ -31,7 +31,7 @@ struct EnvBenchOptions {
 void run_bench_env(const EnvBenchOptions& o) {
   using Clock = std::chrono::steady_clock;
   envs::UavEnv env(envs::EnvConfig::preset(o.env), o.seed);
-  envs::Rng actions(o.seed ^ 0x5eedULL);
+  base::Rng actions(o.seed ^ 0x5eedULL);
   double reset_seconds = 0, checksum = 0;
   long episodes = 0;
   auto timed_reset = [&] {

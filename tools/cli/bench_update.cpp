@@ -16,13 +16,13 @@
 #include <string>
 
 #include "core/activation.h"
+#include "core/base/rng.h"
 #include "core/isa.h"
 #include "core/linear.h"
 #include "core/loss.h"
 #include "core/no_grad.h"
 #include "core/ops.h"
 #include "core/optim.h"
-#include "core/rng.h"
 #include "core/sequential.h"
 #include "envs/uav_env.h"
 #include "nets/agent.h"
@@ -40,7 +40,7 @@ using core::Matrix;
 using core::Tensor;
 
 // Linear layers with ReLU between them and an optional tanh at the end (the anchors' mlp()).
-std::shared_ptr<core::Sequential> mlp(const std::vector<Index>& sizes, bool tanh_out, core::Rng& rng) {
+std::shared_ptr<core::Sequential> mlp(const std::vector<Index>& sizes, bool tanh_out, base::Rng& rng) {
   auto net = std::make_shared<core::Sequential>();
   for (size_t i = 0; i + 1 < sizes.size(); ++i) {
     net->push_back(std::make_shared<core::Linear>(sizes[i], sizes[i + 1], rng));
@@ -53,7 +53,7 @@ std::shared_ptr<core::Sequential> mlp(const std::vector<Index>& sizes, bool tanh
 // State 19 = internal 3 + ranges 12 + target 4; action 3.
 class BenchActor : public core::Module {
  public:
-  BenchActor(Index hidden, core::Rng& rng)
+  BenchActor(Index hidden, base::Rng& rng)
       : hidden_(hidden),
         sub_obstacle_(register_module("sub_obstacle", mlp({12, 32, 16, 3}, true, rng))),
         sub_target_(register_module("sub_target", mlp({4, 32, 16, 3}, true, rng))),
@@ -66,7 +66,7 @@ class BenchActor : public core::Module {
   }
 
   std::shared_ptr<core::Module> clone() const override {
-    core::Rng unused(0);
+    base::Rng unused(0);
     auto copy = std::make_shared<BenchActor>(hidden_, unused);
     core::copy_parameters(*this, *copy);
     return copy;
@@ -79,12 +79,12 @@ class BenchActor : public core::Module {
 
 class BenchCritic : public core::Module {
  public:
-  BenchCritic(Index hidden, core::Rng& rng) : hidden_(hidden), q_(register_module("q", mlp({22, hidden, hidden, 1}, false, rng))) {}
+  BenchCritic(Index hidden, base::Rng& rng) : hidden_(hidden), q_(register_module("q", mlp({22, hidden, hidden, 1}, false, rng))) {}
 
   Tensor forward(const Tensor& s, const Tensor& a) { return q_->forward(core::concat({s, a})); }
 
   std::shared_ptr<core::Module> clone() const override {
-    core::Rng unused(0);
+    base::Rng unused(0);
     auto copy = std::make_shared<BenchCritic>(hidden_, unused);
     core::copy_parameters(*this, *copy);
     return copy;
@@ -95,7 +95,7 @@ class BenchCritic : public core::Module {
   std::shared_ptr<core::Sequential> q_;
 };
 
-Matrix random_normal(Index rows, Index cols, core::Rng& rng) {
+Matrix random_normal(Index rows, Index cols, base::Rng& rng) {
   Matrix m(rows, cols);
   for (Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.normal());
   return m;
@@ -133,7 +133,7 @@ void print_results(double checksum, const std::string& config, double cpu_us, do
 }
 
 void run_anchor_update_bench(const UpdateBenchOptions& options) {
-  core::Rng rng(0);
+  base::Rng rng(0);
   const Index h = options.hidden, b = options.batch;
   BenchActor actor(h, rng);
   BenchCritic critic(h, rng);
@@ -209,7 +209,7 @@ nets::RunConfig agent_bench_config(const UpdateBenchOptions& options) {
 void run_agent_update_bench(const UpdateBenchOptions& options) {
   const nets::RunConfig config = agent_bench_config(options);
   envs::UavEnv env(config.env, 1);
-  core::Rng action_rng(2), replay_rng(3);
+  base::Rng action_rng(2), replay_rng(3);
   nets::ReplayBuffer replay(std::max(config.agent.replay_capacity, options.fill), envs::kObservationSize,
                             envs::kActionSize);
   envs::Observation obs = env.reset().observation;

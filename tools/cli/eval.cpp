@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/number_text.h"
 #include "nets/policy.h"
 #include "nets/run_config.h"
 #include "tools/cli/commands.h"
@@ -106,7 +107,7 @@ void run_sweep(const EvalArgs& a) {
     try {
       tools::apply_sweep_value(world.config, kind, x);
     } catch (const std::exception& e) {
-      throw UsageError("--values " + envs::SettingRange::number(x) + ": " + e.what());
+      throw UsageError("--values " + base::short_text(x) + ": " + e.what());
     }
   }
   auto owned = load_policies(a, world.config);

@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/base/number_text.h"
 #include "envs/setting_range.h"
 
 namespace sdnav::cli {
@@ -70,7 +71,7 @@ template <class T>
 CLI::Option* add_number(CLI::App& cmd, const std::string& flag, T& value, const envs::SettingRange& range,
                         const std::string& description) {
   if (range.whole != std::is_integral_v<T>) throw std::logic_error(flag + ": the range and the type disagree on whole numbers");
-  add_range_row(cmd, flag, range, "default " + (range.whole ? std::to_string(value) : envs::SettingRange::number(value)));
+  add_range_row(cmd, flag, range, "default " + (range.whole ? std::to_string(value) : base::short_text(value)));
   return cmd.add_option(flag, value, description)
       ->check(CLI::Validator([range](std::string& text) { return number_problem<T>(text, range); }, ""));
 }

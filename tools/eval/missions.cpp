@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "envs/atomic_file.h"
-#include "envs/rng.h"
+#include "core/base/files.h"
+#include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/scene_io.h"
 #include "envs/spatial_grid.h"
@@ -18,7 +18,7 @@ namespace {
 
 // Seeds derived by hashing (seed, stream, index): independent streams for scenes and missions.
 std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  SplitMix64 mix(seed ^ (stream * 0x9E3779B97F4A7C15ULL) ^ (index * 0xBF58476D1CE4E5B9ULL));
+  base::SplitMix64 mix(seed ^ (stream * 0x9E3779B97F4A7C15ULL) ^ (index * 0xBF58476D1CE4E5B9ULL));
   mix.next();
   return mix.next();
 }
@@ -32,7 +32,7 @@ std::string mission_dir(const std::string& root, int scene, int mission) {
 }
 
 // A new start and goal in the obstacle field of `field` (a static scene: one obstacle set).
-envs::Scene with_new_task(const envs::Scene& field, const envs::EnvConfig& env, envs::Rng& rng) {
+envs::Scene with_new_task(const envs::Scene& field, const envs::EnvConfig& env, base::Rng& rng) {
   envs::Scene s = field;
   envs::SpatialGrid grid;
   const auto& obstacles = s.obstacle_sets.at(0).obstacles;
@@ -97,14 +97,14 @@ EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const 
   envs::EpisodeRecorder recorder;
   const int total = protocol.scenes * protocol.missions;
   for (int s = 0; s < protocol.scenes; ++s) {
-    envs::Rng scene_rng(derive_seed(protocol.seed, kSceneStream, s));
+    base::Rng scene_rng(derive_seed(protocol.seed, kSceneStream, s));
     const envs::Scene field = envs::generate_scene(env, scene_rng);
     for (int m = 0; m < protocol.missions; ++m) {
       const std::uint64_t id = static_cast<std::uint64_t>(s) * 1000003ULL + m;
-      envs::Rng task_rng(derive_seed(protocol.seed, kTaskStream, id));
+      base::Rng task_rng(derive_seed(protocol.seed, kTaskStream, id));
       const envs::Scene task = with_new_task(field, env, task_rng);
       // A dynamic scene's refreshes come from the env's RNG: seed it per mission too.
-      world.set_rng_state(envs::Rng(derive_seed(protocol.seed, kRefreshStream, id)).state());
+      world.set_rng_state(base::Rng(derive_seed(protocol.seed, kRefreshStream, id)).state());
       MissionRow row = fly(policy, world, task, recorder);
       row.scene = s;
       row.mission = m;
@@ -237,12 +237,12 @@ EvalResult eval_result_from_json(const nlohmann::json& j) {
 }
 
 void write_eval_json(const std::string& path, const EvalResult& result) {
-  envs::write_file_atomically(path, to_json(result).dump(1) + "\n");
+  base::write_file_atomic(path, to_json(result).dump(1) + "\n");
 }
 
 EvalResult read_eval_json(const std::string& path) {
   try {
-    return eval_result_from_json(nlohmann::json::parse(envs::read_text_file(path)));
+    return eval_result_from_json(nlohmann::json::parse(base::read_file_bytes(path)));
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

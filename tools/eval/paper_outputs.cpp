@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/base/files.h"
+#include "core/base/number_text.h"
 #include "envs/scene_io.h"
 #include "tools/eval/run_layout.h"
 #include "tools/plot/palette.h"
@@ -183,8 +185,8 @@ IndexEntry fig7(const fs::path& root, const fs::path& out, const OutputOptions& 
 }
 
 void write_table(const fs::path& out, const std::string& stem, const std::string& md, const std::string& csv) {
-  plot::write_text_atomically(out / ("tables/" + stem + ".md"), md);
-  plot::write_text_atomically(out / ("tables/" + stem + ".csv"), csv);
+  base::write_file_atomic((out / ("tables/" + stem + ".md")).string(), md);
+  base::write_file_atomic((out / ("tables/" + stem + ".csv")).string(), csv);
 }
 
 std::vector<IndexEntry> table3(const fs::path& root, const fs::path& out) {
@@ -199,12 +201,6 @@ std::vector<IndexEntry> table3(const fs::path& root, const fs::path& out) {
   const plot::ComparisonTable t = plot::metric_table("Environment", labels, metrics_over(blocks));
   write_table(out, "table3", plot::markdown_metric_rows(t), plot::csv_metric_rows(t));
   return {{caption + " (Markdown)", "tables/table3.md", ""}, {caption + " (CSV)", "tables/table3.csv", ""}};
-}
-
-std::string number_label(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
 }
 
 // The blocks of a sweep, one per x value, series present at every x.
@@ -242,7 +238,7 @@ std::vector<IndexEntry> table4(const fs::path& root, const fs::path& out) {
   const auto blocks = sweep_blocks(root, SweepKind::refresh, xs);
   if (blocks.empty()) return {skipped(caption, "no sweeps/refresh/*.json")};
   std::vector<std::string> labels;
-  for (double x : xs) labels.push_back(number_label(x));
+  for (double x : xs) labels.push_back(base::short_text(x));
   const plot::ComparisonTable t = plot::metric_table("Refresh interval", labels, metrics_over(blocks));
   write_table(out, "table4", plot::markdown_metric_columns(t), plot::csv_metric_columns(t));
   return {{caption + " (Markdown)", "tables/table4.md", ""}, {caption + " (CSV)", "tables/table4.csv", ""}};
@@ -288,7 +284,7 @@ std::vector<IndexEntry> write_paper_outputs(const fs::path& root, const fs::path
   e.push_back(fig11(root, out, o));
   for (auto& t : table3(root, out)) e.push_back(t);
   for (auto& t : table4(root, out)) e.push_back(t);
-  plot::write_text_atomically(out / "tables/seeds.md", seed_table_markdown(root));
+  base::write_file_atomic((out / "tables/seeds.md").string(), seed_table_markdown(root));
   e.push_back({"Success rate across training seeds (mean +/- std, IQM with bootstrap 95 % CI)", "tables/seeds.md", ""});
   return e;
 }
@@ -304,7 +300,7 @@ void write_index(const fs::path& out, const std::vector<IndexEntry>& entries, co
       md += "- [" + e.caption + "](" + e.file + ")" + (e.note.empty() ? "" : ": " + e.note) + "\n\n";
     }
   }
-  plot::write_text_atomically(out / "README.md", md);
+  base::write_file_atomic((out / "README.md").string(), md);
 }
 
 }  // namespace sdnav::tools

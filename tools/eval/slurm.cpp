@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/safetensors.h"  // write_file_atomic
+#include "core/base/files.h"
 
 namespace sdnav::tools {
 namespace {
@@ -227,7 +227,7 @@ std::string submit(const fs::path& root, const std::string& phase, const std::ve
     for (const auto& a : j.argv) line.append(" ").append(shell_quote(a));
     lines += line + "\n";
   }
-  core::write_file_atomic((state / stamp).string(), lines);
+  base::write_file_atomic((state / stamp).string(), lines);
   std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=sdnav-" + phase,
                                    "--array=0-" + std::to_string(jobs.size() - 1),
                                    "--output=" + (root / "logs" / "slurm" / ("sdnav-" + phase + "_%A_%a.out")).string(),
@@ -271,7 +271,7 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
   const fs::path state = root / "slurm", status_dir = state / "tasks";
   fs::create_directories(status_dir);
   fs::create_directories(root / "logs" / "slurm");
-  core::write_file_atomic((state / "task.sh").string(), kTaskScript);
+  base::write_file_atomic((state / "task.sh").string(), kTaskScript);
   fs::permissions(state / "task.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/base/rng.h"
+
 namespace sdnav::tools {
 namespace {
 
@@ -113,23 +115,6 @@ double quantile(std::span<const double> xs, double q) {
   return quantile_of_sorted(sorted_copy(xs), q);
 }
 
-std::uint64_t SplitMix64::next() {
-  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t SplitMix64::below(std::uint64_t n) {
-  if (n == 0) throw std::runtime_error("SplitMix64::below: n must be positive, got 0");
-  // Reject the incomplete top block so every residue is equally likely.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
-  std::uint64_t draw = next();
-  while (draw >= limit) draw = next();
-  return draw % n;
-}
-
 Interval bootstrap_interval(std::span<const double> xs, const Statistic& statistic,
                             const BootstrapOptions& options) {
   require_nonempty_finite(xs, "bootstrap_interval");
@@ -141,12 +126,12 @@ Interval bootstrap_interval(std::span<const double> xs, const Statistic& statist
     throw std::runtime_error("bootstrap_interval: confidence must be in (0, 1), got " +
                              std::to_string(options.confidence));
   }
-  SplitMix64 rng(options.seed);
+  base::SplitMix64 rng(options.seed);
   std::vector<double> resample(xs.size());
   std::vector<double> stats;
   stats.reserve(static_cast<std::size_t>(options.resamples));
   for (int r = 0; r < options.resamples; ++r) {
-    for (double& value : resample) value = xs[rng.below(xs.size())];
+    for (double& value : resample) value = xs[rng.uniform_int(xs.size())];
     stats.push_back(statistic(resample));
   }
   std::sort(stats.begin(), stats.end());

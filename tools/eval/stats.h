@@ -5,9 +5,9 @@
 // bootstrap interval, following Agarwal et al. 2021, "Deep RL at the Edge of the Statistical
 // Precipice", so a claim "A beats B" carries its uncertainty.
 //
-// Every random draw comes from the seeded generator below, which turns raw 64-bit draws into
-// indices with integer arithmetic only (never std::*_distribution), so a bootstrap interval is the
-// same on every standard library.
+// Every random draw comes from base::SplitMix64 (core/base/rng.h), which turns raw 64-bit draws
+// into indices with integer arithmetic only (never std::*_distribution), so a bootstrap interval is
+// the same on every standard library.
 #pragma once
 
 #include <cstdint>
@@ -61,18 +61,6 @@ double interquartile_mean(std::span<const double> xs, IqmMethod method = IqmMeth
 // Quantile of a sample by linear interpolation between order statistics (numpy's default
 // "linear" method, Hyndman & Fan type 7). q in [0, 1]; the sample need not be sorted.
 double quantile(std::span<const double> xs, double q);
-
-// A small portable generator (SplitMix64, Steele et al. 2014): the same sequence everywhere.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  // Uniform integer in [0, n), unbiased (rejection of the short top range). n > 0.
-  std::uint64_t below(std::uint64_t n);
-
- private:
-  std::uint64_t state_;
-};
 
 struct BootstrapOptions {
   int resamples = 2000;      // number of bootstrap resamples

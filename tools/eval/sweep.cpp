@@ -6,7 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "envs/atomic_file.h"
+#include "core/base/files.h"
+#include "core/base/number_text.h"
 
 namespace sdnav::tools {
 
@@ -104,16 +105,8 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
 
 namespace {
 
-std::string number(double x) {
-  if (!std::isfinite(x)) return "";
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
-}
-
 void proportion_cells(std::ostringstream& s, const Proportion& p) {
-  s << ',' << number(p.rate) << ',' << number(p.ci.lo) << ',' << number(p.ci.hi);
+  s << ',' << base::digits17_text(p.rate) << ',' << base::digits17_text(p.ci.lo) << ',' << base::digits17_text(p.ci.hi);
 }
 
 }  // namespace
@@ -125,24 +118,24 @@ std::string sweep_csv(const SweepResult& sweep) {
   for (const SweepEntry& e : sweep.entries) {
     const EvalSummary& m = e.result.summary;
     s << e.result.series << ',' << e.result.policy.value("path", e.result.policy.value("name", e.result.series)) << ','
-      << number(e.x) << ',' << m.missions;
+      << base::digits17_text(e.x) << ',' << m.missions;
     proportion_cells(s, m.success);
     proportion_cells(s, m.collision);
     proportion_cells(s, m.stray);
-    s << ',' << number(m.mean_path_length) << ',' << (m.path_length_ci ? number(m.path_length_ci->lo) : "") << ','
-      << (m.path_length_ci ? number(m.path_length_ci->hi) : "") << ',' << number(m.mean_straight_distance) << '\n';
+    s << ',' << base::digits17_text(m.mean_path_length) << ',' << (m.path_length_ci ? base::digits17_text(m.path_length_ci->lo) : "") << ','
+      << (m.path_length_ci ? base::digits17_text(m.path_length_ci->hi) : "") << ',' << base::digits17_text(m.mean_straight_distance) << '\n';
   }
   return s.str();
 }
 
 void write_sweep_files(const std::string& json_path, const SweepResult& sweep) {
-  envs::write_file_atomically(json_path, to_json(sweep).dump(1) + "\n");
-  envs::write_file_atomically(std::filesystem::path(json_path).replace_extension(".csv").string(), sweep_csv(sweep));
+  base::write_file_atomic(json_path, to_json(sweep).dump(1) + "\n");
+  base::write_file_atomic(std::filesystem::path(json_path).replace_extension(".csv").string(), sweep_csv(sweep));
 }
 
 SweepResult read_sweep_json(const std::string& path) {
   try {
-    return sweep_from_json(nlohmann::json::parse(envs::read_text_file(path)));
+    return sweep_from_json(nlohmann::json::parse(base::read_file_bytes(path)));
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
-#include "tools/plot/atomic_write.h"
+#include "core/base/files.h"
 #include "tools/plot/legend.h"
 #include "tools/plot/palette.h"
 #include "tools/plot/scene_marks.h"
@@ -133,7 +133,7 @@ void write_png(const cv::Mat& image, const std::filesystem::path& path) {
   if (image.empty() || !cv::imencode(".png", image, bytes, params)) {
     throw std::runtime_error("write_png: cannot encode the image for " + path.string());
   }
-  write_file_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  base::write_file_atomic(path.string(), {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 void save_png(const Panel& panel, const std::filesystem::path& path, const RenderOptions& o) {

@@ -1,11 +1,10 @@
 #include "tools/plot/tables.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "tools/plot/atomic_write.h"
+#include "core/base/number_text.h"
 #include "tools/plot/palette.h"
 
 namespace sdnav::tools::plot {
@@ -15,14 +14,6 @@ std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
-}
-
-// Shortest text that reads back as the same double; empty for NaN (a missing value).
-std::string exact(double v) {
-  if (std::isnan(v)) return "";
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
 }
 
 std::string csv_field(const std::string& s) {
@@ -89,9 +80,9 @@ std::string csv_row(const std::vector<std::string>& fields) {
 }
 
 void append_csv_cell(std::vector<std::string>& fields, const TableCell& c) {
-  fields.push_back(exact(c.value));
-  fields.push_back(c.interval ? exact(c.interval->lo) : "");
-  fields.push_back(c.interval ? exact(c.interval->hi) : "");
+  fields.push_back(base::shortest_text(c.value));
+  fields.push_back(c.interval ? base::shortest_text(c.interval->lo) : "");
+  fields.push_back(c.interval ? base::shortest_text(c.interval->hi) : "");
 }
 
 void append_csv_headers(std::vector<std::string>& fields, const std::string& prefix) {
@@ -204,10 +195,6 @@ std::string csv_metric_columns(const ComparisonTable& t) {
     out += csv_row(fields);
   }
   return out;
-}
-
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  write_file_atomically(path, text);
 }
 
 }  // namespace sdnav::tools::plot

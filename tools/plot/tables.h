@@ -60,7 +60,4 @@ std::string markdown_metric_columns(const ComparisonTable& table);  // Table IV 
 std::string csv_metric_rows(const ComparisonTable& table);
 std::string csv_metric_columns(const ComparisonTable& table);
 
-// Writes text to a temporary file in the same folder, flushes, renames it over `path`.
-void write_text_atomically(const std::filesystem::path& path, const std::string& text);
-
 }  // namespace sdnav::tools::plot

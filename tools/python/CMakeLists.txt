@@ -16,7 +16,7 @@ endif()
 message(STATUS "sdnav Python module: for ${Python_EXECUTABLE} (Python ${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
 # A shared module links the static layers, which must therefore be position-independent code.
-set_target_properties(sdnav_core sdnav_envs sdnav_nets PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/sdnav)
 file(GLOB SDNAV_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "envs/rng.h"
+#include "core/base/rng.h"
 #include "envs/scene_io.h"
 #include "envs/uav_env.h"
 #include "tools/python/bindings.h"
@@ -57,7 +57,7 @@ class World {
       r = seed ? env_.reset(*seed) : env_.reset();
     } else {
       const envs::Scene scene = envs::read_scene_json(scene_path);
-      if (seed) env_.set_rng_state(envs::Rng(*seed).state());
+      if (seed) env_.set_rng_state(base::Rng(*seed).state());
       py::gil_scoped_release release;
       r = env_.reset(scene);
     }

@@ -1,12 +1,12 @@
 // Rng: the published xoshiro256** / splitmix64 streams, ranges, and exact state round trips.
-#include "core/rng.h"
+#include "core/base/rng.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-namespace sdnav::core {
+namespace sdnav::base {
 namespace {
 
 TEST(Rng, SeedingIsSplitmix64) {
@@ -87,6 +87,26 @@ TEST(Rng, StateRoundTripContinuesTheExactStreamIncludingTheSpareNormal) {
   EXPECT_EQ(restored.uniform(), expected[5]);
 }
 
+TEST(Rng, SetStateReadsTheWorldsFormerFourWordForm) {
+  // What envs::Rng wrote into checkpoints ("env_rng") before the two generators became one.
+  Rng rng(12);
+  Rng legacy(999);
+  legacy.set_state("xoshiro256ss 0000000000000001 0000000000000002 0000000000000003 0000000000000004");
+  rng.set_state("xoshiro256ss 1 2 3 4 0 0");
+  EXPECT_EQ(legacy.state(), rng.state());
+  EXPECT_EQ(legacy.next_u64(), 11520u);
+}
+
+TEST(Rng, UniformIntMatchesTheWorldsFormerRuleAwayFromTheRejectedBands) {
+  // The world's generator rejected the top (2^64 - 1) mod n + 1 raw draws, this one rejects the
+  // lowest 2^64 mod n: for the n the project draws with, neither band is ever hit, and every
+  // other draw maps to the same index r % n. So the world's scenes are the same draws as before.
+  Rng a(13), raw(13);
+  for (uint64_t n : {2ull, 3ull, 7ull, 100ull, 1000003ull}) {
+    for (int i = 0; i < 1000; ++i) EXPECT_EQ(a.uniform_int(n), raw.next_u64() % n);
+  }
+}
+
 TEST(Rng, SetStateRejectsMalformedText) {
   Rng rng(11);
   const std::string good = rng.state();
@@ -98,5 +118,21 @@ TEST(Rng, SetStateRejectsMalformedText) {
   }
 }
 
+TEST(SplitMix64, ReferenceSequence) {
+  // First outputs for seed 1234567 from Vigna's reference splitmix64.c.
+  SplitMix64 rng(1234567);
+  EXPECT_EQ(rng.next(), 6457827717110365317ull);
+  EXPECT_EQ(rng.next(), 3203168211198807973ull);
+  EXPECT_EQ(rng.next(), 9817491932198370423ull);
+}
+
+TEST(SplitMix64, UniformIntIsRoughlyUniform) {
+  SplitMix64 rng(7);
+  int counts[3] = {0, 0, 0};
+  for (int i = 0; i < 30000; ++i) ++counts[rng.uniform_int(3)];
+  for (int c : counts) EXPECT_NEAR(c, 10000, 400);
+  EXPECT_THROW(rng.uniform_int(0), std::invalid_argument);
+}
+
 }  // namespace
-}  // namespace sdnav::core
+}  // namespace sdnav::base

@@ -1,4 +1,4 @@
-#include "core/rng.h"
+#include "core/base/rng.h"
 
 #include <bit>
 #include <cmath>
@@ -6,26 +6,38 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace sdnav::core {
+namespace sdnav::base {
 
 namespace {
-
-uint64_t splitmix64(uint64_t& x) {
-  uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
 constexpr const char* kStateTag = "xoshiro256ss";
 
+// [0, n) from raw 64-bit draws without modulo bias: the lowest (2^64 mod n) values are rejected,
+// so that every residue is equally likely. A rejection happens with probability < n / 2^64.
+template <class Draw>
+uint64_t unbiased_below(uint64_t n, Draw&& draw, const char* who) {
+  if (n == 0) throw std::invalid_argument(std::string(who) + ": n must be > 0, got 0");
+  const uint64_t threshold = (0 - n) % n;
+  for (;;) {
+    const uint64_t r = draw();
+    if (r >= threshold) return r % n;
+  }
+}
+
 }  // namespace
+
+uint64_t splitmix64_next(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
 
 Rng::Rng(uint64_t seed) {
   uint64_t x = seed;
-  for (auto& word : s_) word = splitmix64(x);
+  for (auto& word : s_) word = splitmix64_next(x);
 }
 
 uint64_t Rng::next_u64() {
@@ -40,6 +52,7 @@ uint64_t Rng::next_u64() {
   return result;
 }
 
+// The top 53 bits scaled by 2^-53: exact in a double, identical on every platform.
 double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
@@ -59,13 +72,11 @@ double Rng::normal() {
 }
 
 uint64_t Rng::uniform_int(uint64_t n) {
-  if (n == 0) throw std::invalid_argument("Rng::uniform_int: n must be > 0, got 0");
-  // Reject the lowest (2^64 mod n) values so that every residue is equally likely.
-  const uint64_t threshold = (0 - n) % n;
-  for (;;) {
-    const uint64_t r = next_u64();
-    if (r >= threshold) return r % n;
-  }
+  return unbiased_below(n, [this] { return next_u64(); }, "Rng::uniform_int");
+}
+
+uint64_t SplitMix64::uniform_int(uint64_t n) {
+  return unbiased_below(n, [this] { return next(); }, "SplitMix64::uniform_int");
 }
 
 std::string Rng::state() const {
@@ -80,12 +91,18 @@ void Rng::set_state(const std::string& text) {
   std::istringstream in(text);
   std::string tag;
   std::array<uint64_t, 4> words{};
-  int has_spare = -1;
+  int has_spare = 0;
   uint64_t spare_bits = 0;
   in >> tag >> std::hex;
   for (auto& word : words) in >> word;
-  in >> has_spare >> spare_bits;
-  const bool parsed = !in.fail();
+  bool parsed = !in.fail();
+  // The world's former form ends after the four words.
+  const bool legacy = parsed && (in >> std::ws).eof();
+  if (!legacy) {
+    has_spare = -1;
+    in >> has_spare >> spare_bits;
+    parsed = parsed && !in.fail();
+  }
   std::string rest;
   const bool trailing = static_cast<bool>(in >> rest);
   if (!parsed || tag != kStateTag || trailing || (has_spare != 0 && has_spare != 1) ||
@@ -97,4 +114,4 @@ void Rng::set_state(const std::string& text) {
   spare_normal_ = std::bit_cast<double>(spare_bits);
 }
 
-}  // namespace sdnav::core
+}  // namespace sdnav::base

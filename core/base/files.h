@@ -1,0 +1,19 @@
+// Whole files in and out. Everything the project writes (models, checkpoints, CSV, JSON, PNG)
+// goes through write_file_atomic, so a crash never leaves half a file under the final name.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace sdnav::base {
+
+// A temporary file in the same folder (created with O_EXCL under a name unique to this process
+// and call, so concurrent writers of one path never share it), written, fsync'ed, renamed over
+// `path`, then the folder fsync'ed so that the rename itself survives a power cut. A crash leaves
+// either the old file or the new one. Throws std::runtime_error naming the path and the system error.
+void write_file_atomic(const std::string& path, std::string_view bytes);
+
+// The whole content of a regular file; throws std::runtime_error naming the path otherwise.
+std::string read_file_bytes(const std::string& path);
+
+}  // namespace sdnav::base
