@@ -212,31 +212,16 @@ void require_writable(const fs::path& root) {
 }
 
 // A folder holds one recipe's runs: a re-run under another recipe would skip the finished runs of
-// the first and index a mixture. The first run records its recipe in recipe.txt.
-void require_same_recipe(const fs::path& root, const std::string& recipe) {
-  nets::recipe_from_string(recipe);  // an unknown name fails here, before anything is written
-  const fs::path marker = root / "recipe.txt";
-  if (fs::exists(marker)) {
-    std::ifstream in(marker);
-    std::string recorded;
-    std::getline(in, recorded);
-    if (recorded != recipe)
-      throw UsageError(root.string() + " holds recipe " + recorded + "'s runs; use another --out for recipe " + recipe);
-    return;
-  }
-  if (!fs::exists(root / "runs")) {
-    std::ofstream(marker) << recipe << "\n";
-    return;
-  }
-  // runs/ from before the marker existed: each run's config.json names its recipe
-  for (const auto& algo : tools::kLearnedAlgorithms) {
-    const fs::path config = tools::run_dir(root, algo, 0) / "config.json";
-    if (!fs::exists(config)) continue;
-    const std::string recorded{nets::to_string(nets::RunConfig::load(config.string()).recipe)};
-    if (recorded != recipe)
-      throw UsageError(root.string() + " holds recipe " + recorded + "'s runs; use another --out for recipe " + recipe);
-  }
-  std::ofstream(marker) << recipe << "\n";
+// the first and index a mixture. Each run's config.json names the recipe it was trained under.
+void require_same_recipe(const fs::path& root, const Budget& b, const std::string& recipe) {
+  for (int seed = 0; seed < b.seeds; ++seed)
+    for (const auto& algo : tools::kLearnedAlgorithms) {
+      const fs::path config = tools::run_dir(root, algo, seed) / "config.json";
+      if (!fs::exists(config)) continue;
+      const std::string recorded{nets::to_string(nets::RunConfig::load(config.string()).recipe)};
+      if (recorded != recipe)
+        throw UsageError(root.string() + " holds recipe " + recorded + "'s runs; use another --out for recipe " + recipe);
+    }
 }
 
 // Training, then evaluation and sweeps, then the figures as Slurm job arrays, each depending on
@@ -284,7 +269,7 @@ void run(const ReproduceArgs& a) {
   const Budget b = budget_named(a.budget);
   const fs::path root = fs::absolute(a.out).lexically_normal();  // tasks may start in another folder
   require_writable(root);
-  require_same_recipe(root, a.recipe);
+  require_same_recipe(root, b, a.recipe);
   catch_stop_signals();
   const std::string self = tools::self_executable();
   if (a.scheduler == "slurm") return run_slurm(a, b, root, self);
