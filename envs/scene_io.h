@@ -8,6 +8,8 @@
 //                       "radius" | "half_size", "height", "yaw"?}]}, ...]}
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,8 +18,19 @@
 
 namespace sdnav::envs {
 
+// What a scene file may ask for. Generous beside any world the presets' generator makes (the
+// largest, x_a = 100 at density 1, is 18 km wide with 10,000 obstacles per set), but small enough
+// that a hand-edited or damaged file cannot make the reader or the world's grids allocate gigabytes.
+inline constexpr double kSceneSideLimit = 100e3;         // m, world size_x / size_y and range finders
+inline constexpr double kSceneHeightLimit = 10e3;        // m, ceiling
+inline constexpr double kSceneCoordinateLimit = 1e6;     // m, any other coordinate or size
+inline constexpr std::size_t kSceneObstacleLimit = 500000;  // over all obstacle sets
+inline constexpr std::int64_t kSceneStepLimit = 100000000;  // a set's from_step
+
 nlohmann::json scene_to_json(const Scene& scene);
-// Throws naming the offending key and value (missing keys, wrong types, a box with "radius", ...).
+// Throws naming the offending key and value (missing keys, wrong types, a box with "radius", a number
+// beyond the limits above, a start or goal outside the world or inside an obstacle, from_steps that
+// do not start at 0 and increase, ...).
 Scene scene_from_json(const nlohmann::json& j);
 
 void write_scene_json(const std::string& path, const Scene& scene);  // atomic

@@ -1,9 +1,9 @@
 #include "nets/run_config.h"
 
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 #include <tuple>
 
+#include "core/base/json_file.h"
 #include "core/base/settings_reader.h"
 
 namespace sdnav::nets {
@@ -60,12 +60,13 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
 }
 
 RunConfig RunConfig::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read config file " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) throw std::runtime_error("config file " + path + " is not valid JSON");
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("cannot read config file " + path);
+  nlohmann::json j;
+  try {
+    j = base::read_json_file(path);  // strict: no key twice, no 100 MB of whitespace
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("config file ") + e.what());
+  }
   try {
     return from_json(j);
   } catch (const std::exception& e) {

@@ -2,6 +2,8 @@
 // goes through write_file_atomic, so a crash never leaves half a file under the final name.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -13,7 +15,9 @@ namespace sdnav::base {
 // either the old file or the new one. Throws std::runtime_error naming the path and the system error.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
-// The whole content of a regular file; throws std::runtime_error naming the path otherwise.
-std::string read_file_bytes(const std::string& path);
+// The whole content of a regular file; throws std::runtime_error naming the path otherwise, and
+// before reading anything when the file is larger than `max_bytes` (a damaged or hostile input
+// must not make the reader allocate gigabytes).
+std::string read_file_bytes(const std::string& path, std::size_t max_bytes = SIZE_MAX);
 
 }  // namespace sdnav::base

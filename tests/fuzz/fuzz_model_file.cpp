@@ -10,12 +10,6 @@
 #include "envs/env_config.h"
 #include "nets/model_file.h"
 
-// Link shim: nets/model_file.cpp's model_info_for() calls EnvConfig::to_json, which the loader
-// never reaches. envs/env_config.cpp uses C++20 lambda captures of structured bindings that
-// clang 14 (Debian 12) cannot compile, so the fuzz build leaves it out and aborts here if the
-// loader ever starts to need it.
-nlohmann::json sdnav::envs::EnvConfig::to_json() const { __builtin_trap(); }
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sdnav;
   try {

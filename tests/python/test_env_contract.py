@@ -81,7 +81,7 @@ class Scenes(unittest.TestCase):
             path = os.path.join(tmp, "scene.json")
             with open(path, "w") as f:
                 json.dump({"world": {"size_x": 100}}, f)
-            with self.assertRaisesRegex(RuntimeError, r'scene.json: world lacks "size_y"'):
+            with self.assertRaisesRegex(RuntimeError, r"scene.json '.*scene.json': world lacks \"size_y\""):
                 sdnav.UavEnv().reset(options={"scene": path})
             with self.assertRaisesRegex(RuntimeError, "missing.json"):
                 sdnav.UavEnv().reset(options={"scene": os.path.join(tmp, "missing.json")})

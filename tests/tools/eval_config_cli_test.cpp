@@ -80,12 +80,31 @@ TEST_F(EvalConfigCli, WorldFlagsOverrideTheConfig) {
 }
 
 TEST_F(EvalConfigCli, ABadFileIsOneLineAndExitOneBeforeAnyWork) {
-  const std::string out = (dir_ / "never.json").string();
+  const std::string out = (dir_ / "earlier.json").string();
+  std::ofstream(out) << "an earlier result\n";
+  const std::string deep = R"({"env": )" + std::string(1000, '[') + std::string(1000, ']') + "}";
+  const std::string spaces = (dir_ / "spaces.json").string();
+  {
+    std::ofstream f(spaces);
+    const std::string block(1 << 20, ' ');
+    for (int i = 0; i < 100; ++i) f << block;  // 100 MB of whitespace around an empty object
+    f << "{}";
+  }
   const std::vector<std::pair<std::string, std::string>> cases = {
       {(dir_ / "absent.json").string(), "cannot read config file"},
       {write("broken.json", "{\"env\": "), "is not valid JSON"},
       {write("range.json", R"({"env": {"density": 7}})"), "config key env.density must be in [0, 1], got 7"},
       {write("typo.json", R"({"env": {"densty": 0.3}})"), "unknown config key env.densty"},
+      {write("section.json", R"({"world": {}})"), "unknown config key config.world"},
+      {write("type.json", R"({"agent": {"batch_size": "64"}})"), "config key agent.batch_size must be"},
+      {write("bool.json", R"({"env": {"box_random_yaw": 1}})"), "config key env.box_random_yaw must be true or false"},
+      {write("fraction.json", R"({"agent": {"batch_size": 2.5}})"), "config key agent.batch_size must be a whole number"},
+      {write("negative.json", R"({"train": {"seed": -1}})"), "config key train.seed must be a whole number >= 0"},
+      {write("episodes.json", R"({"train": {"episodes": 0}})"), "config key train.episodes must be"},
+      {write("list.json", R"({"env": {"range_finder_angles": [0, 1]}})"), "config key env.range_finder_angles must be a list of 12"},
+      {write("duplicate.json", R"({"env": {"density": 0.3, "density": 0.9}})"), "key \"env.density\" appears twice"},
+      {write("deep.json", deep), "nests deeper than 16 levels"},
+      {spaces, "bytes, more than the"},
   };
   for (const auto& [file, part] : cases) {
     const CliRun r = run_sdnav({"eval", "--policy", "straight", "--quiet", "--config", file, "--out", out,
@@ -93,9 +112,16 @@ TEST_F(EvalConfigCli, ABadFileIsOneLineAndExitOneBeforeAnyWork) {
     EXPECT_EQ(r.status, 1) << file << ": " << r.err;
     EXPECT_EQ(r.err_lines(), 1) << r.err;
     EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << "the line names the file: " << r.err;
     EXPECT_EQ(r.out, "");
-    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(testing_cli::slurp(out), "an earlier result\n");
     EXPECT_FALSE(fs::exists(dir_ / "never"));
+    // The same file given to training: refused before a run folder is made.
+    const CliRun t = run_sdnav({"train", "--config", file, "--out", (dir_ / "run").string()});
+    EXPECT_EQ(t.status, 1) << file << ": " << t.err;
+    EXPECT_EQ(t.err_lines(), 1) << t.err;
+    EXPECT_NE(t.err.find(part), std::string::npos) << t.err;
+    EXPECT_FALSE(fs::exists(dir_ / "run"));
   }
 }
 

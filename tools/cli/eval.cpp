@@ -1,7 +1,7 @@
 // sdnav eval: the paper's evaluation protocol for one policy (result.json), or a generalisation
 // sweep for a set of policies (--sweep density|area|refresh: sweep JSON + CSV). The world is an
 // --env preset (default ENV-I) or the env section of a --config file (a run's config.json), with
-// --density / --area-factor / --refresh-interval on top.
+// --density / --area-factor / --refresh-interval on top. --scene FILE flies one saved task instead.
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -24,6 +24,7 @@ struct EvalArgs {
   std::vector<std::string> policies;
   std::optional<std::string> env;  // absent: ENV-I, or the --config file's world
   std::string config_path;
+  std::string scene;  // one saved task instead of the protocol's random ones
   tools::EvalProtocol protocol;  // --scenes, --missions, --seed, --trajectories, --trajectory-limit
   std::string out;
   std::optional<double> density, area_factor;
@@ -91,7 +92,9 @@ void run_single(const EvalArgs& a) {
     throw UsageError("sdnav eval needs exactly one of --model FILE and --policy straight|apf (several only with --sweep)");
   const World world = resolve_world(a);
   auto policies = load_policies(a, world.config);
-  tools::EvalResult r = tools::run_missions(*policies[0], world.config, a.protocol, progress_line(a.quiet));
+  tools::EvalResult r = a.scene.empty()
+                            ? tools::run_missions(*policies[0], world.config, a.protocol, progress_line(a.quiet))
+                            : tools::run_scene(*policies[0], world.config, a.scene, a.protocol);
   r.env_name = world.name;
   if (!a.out.empty()) tools::write_eval_json(a.out, r);
   print_summary(r.summary);
@@ -131,8 +134,15 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--config", a->config_path,
                   "a config file (e.g. a run's config.json): its env section, with its env_preset, is the world")
       ->excludes(env);
-  add_number(*cmd, "--scenes", a->protocol.scenes, tools::kScenesRange, "random scenes (obstacle fields)");
-  add_number(*cmd, "--missions", a->protocol.missions, tools::kMissionsRange, "missions (start/goal tasks) per scene");
+  CLI::Option* scenes =
+      add_number(*cmd, "--scenes", a->protocol.scenes, tools::kScenesRange, "random scenes (obstacle fields)");
+  CLI::Option* missions =
+      add_number(*cmd, "--missions", a->protocol.missions, tools::kMissionsRange, "missions (start/goal tasks) per scene");
+  CLI::Option* scene = cmd->add_option("--scene", a->scene,
+                                       "fly this one saved task (a scene.json, e.g. from --trajectories) instead of "
+                                       "random ones; --trajectories DIR then writes DIR/scene.json + trajectory.csv")
+                           ->excludes(scenes)
+                           ->excludes(missions);
   add_number(*cmd, "--seed", a->protocol.seed, envs::kSeedRange, "evaluation seed");
   cmd->add_option("--out", a->out, "result JSON (with --sweep: sweep JSON, CSV beside it)");
   CLI::Option* sweep = cmd->add_option("--sweep", a->sweep, "density | area | refresh: evaluate every policy at every --values point")
@@ -142,7 +152,9 @@ void add_eval_command(CLI::App& app) {
           ->excludes(sweep);
   add_number(*cmd, "--trajectory-limit", a->protocol.trajectory_limit, tools::kTrajectoryLimitRange,
              "only the first N missions' trajectories", "every mission's")
-      ->needs(trajectories);
+      ->needs(trajectories)
+      ->excludes(scene);
+  scene->excludes(sweep);
   add_number(*cmd, "--density", a->density, envs::kDensityRange, "override x_d", "the world's density");
   add_number(*cmd, "--area-factor", a->area_factor, envs::kAreaFactorRange, "override x_a", "the world's area_factor");
   add_number(*cmd, "--refresh-interval", a->refresh_interval, envs::kRefreshIntervalRange, "override x_f (0: static)",

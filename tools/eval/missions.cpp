@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/base/files.h"
+#include "core/base/json_file.h"
 #include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/scene_io.h"
@@ -123,6 +124,31 @@ EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const 
   return result;
 }
 
+EvalResult run_scene(nets::Policy& policy, const envs::EnvConfig& env, const std::string& scene_path,
+                     const EvalProtocol& protocol) {
+  env.validate();
+  const envs::Scene task = envs::read_scene_json(scene_path);  // refused, naming the field, before any flight
+  EvalResult result;
+  result.series = policy.series();
+  result.policy = policy.describe();
+  result.protocol = protocol;
+  result.protocol.scenes = result.protocol.missions = 1;
+  result.protocol.scene_file = scene_path;
+  // Refreshes beyond the file's saved sets (a dynamic world flown longer than when it was saved)
+  // are drawn from the evaluation seed.
+  envs::UavEnv world(env, protocol.seed);
+  envs::EpisodeRecorder recorder;
+  result.rows.push_back(fly(policy, world, task, recorder));
+  result.env = world.config();  // the scene's world size, ceiling and range finders, as flown
+  if (!protocol.trajectories_dir.empty()) {
+    std::filesystem::create_directories(protocol.trajectories_dir);
+    envs::write_scene_json(protocol.trajectories_dir + "/scene.json", world.scene());
+    envs::write_trajectory_csv(protocol.trajectories_dir + "/trajectory.csv", recorder.rows());
+  }
+  result.summary = summarize_missions(result.rows);
+  return result;
+}
+
 EvalSummary summarize_missions(const std::vector<MissionRow>& rows) {
   if (rows.empty()) throw std::runtime_error("cannot summarise an evaluation with 0 missions");
   EvalSummary out;
@@ -189,6 +215,12 @@ MissionRow row_from_json(const nlohmann::json& j) {
   return r;
 }
 
+nlohmann::json protocol_json(const EvalProtocol& p) {
+  nlohmann::json j = {{"scenes", p.scenes}, {"missions_per_scene", p.missions}, {"seed", p.seed}};
+  if (!p.scene_file.empty()) j["scene_file"] = p.scene_file;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const EvalSummary& s) {
@@ -211,7 +243,7 @@ nlohmann::json to_json(const EvalResult& r) {
           {"policy", r.policy},
           {"env_name", r.env_name},
           {"env", r.env.to_json()},
-          {"protocol", {{"scenes", r.protocol.scenes}, {"missions_per_scene", r.protocol.missions}, {"seed", r.protocol.seed}}},
+          {"protocol", protocol_json(r.protocol)},
           {"summary", to_json(r.summary)},
           {"missions", rows}};
 }
@@ -227,6 +259,7 @@ EvalResult eval_result_from_json(const nlohmann::json& j) {
     r.protocol.scenes = p.at("scenes").get<int>();
     r.protocol.missions = p.at("missions_per_scene").get<int>();
     r.protocol.seed = p.at("seed").get<std::uint64_t>();
+    r.protocol.scene_file = p.value("scene_file", std::string());
     for (const auto& row : j.at("missions")) r.rows.push_back(row_from_json(row));
     // The summary is recomputed from the rows, so the file's numbers and its rows cannot disagree.
     r.summary = summarize_missions(r.rows);
@@ -241,8 +274,10 @@ void write_eval_json(const std::string& path, const EvalResult& result) {
 }
 
 EvalResult read_eval_json(const std::string& path) {
+  // Our own output, as large as the protocol made it (a result row per mission): no size limit.
+  const nlohmann::json j = base::read_json_file(path, {.max_bytes = SIZE_MAX, .max_values = SIZE_MAX});
   try {
-    return eval_result_from_json(nlohmann::json::parse(base::read_file_bytes(path)));
+    return eval_result_from_json(j);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

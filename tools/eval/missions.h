@@ -37,6 +37,7 @@ struct EvalProtocol {
   std::uint64_t seed = 1000;   // evaluation seed (keep it apart from training seeds)
   std::string trajectories_dir;  // non-empty: DIR/scene_SS/mission_MMM/{scene.json,trajectory.csv}
   std::optional<int> trajectory_limit;  // write files for the first N missions only (absent: every mission)
+  std::string scene_file;      // set by run_scene: the one saved task flown (scenes = missions = 1)
   void validate() const;       // throws naming a count out of its range
 };
 
@@ -76,6 +77,12 @@ using MissionProgress = std::function<void(int, int)>;
 
 EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const EvalProtocol& protocol,
                         const MissionProgress& progress = {});
+
+// One saved task (a scene.json, e.g. from --trajectories) flown once: its world size, range finders,
+// start, goal and obstacle sets; the rest of the world from `env`. With protocol.trajectories_dir,
+// DIR/scene.json + DIR/trajectory.csv. A bad scene file is refused naming the field.
+EvalResult run_scene(nets::Policy& policy, const envs::EnvConfig& env, const std::string& scene_path,
+                     const EvalProtocol& protocol);
 
 // Summary of any set of rows (also used to re-summarise a JSON file's rows).
 EvalSummary summarize_missions(const std::vector<MissionRow>& rows);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/base/files.h"
+#include "core/base/json_file.h"
 #include "core/base/number_text.h"
 
 namespace sdnav::tools {
@@ -134,8 +135,10 @@ void write_sweep_files(const std::string& json_path, const SweepResult& sweep) {
 }
 
 SweepResult read_sweep_json(const std::string& path) {
+  // Our own output, as large as the protocol made it (a result row per mission): no size limit.
+  const nlohmann::json j = base::read_json_file(path, {.max_bytes = SIZE_MAX, .max_values = SIZE_MAX});
   try {
-    return sweep_from_json(nlohmann::json::parse(base::read_file_bytes(path)));
+    return sweep_from_json(j);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
