@@ -53,6 +53,14 @@ class OtherLevelCheckpoint : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The checkpoint's record of episodes.csv: core's content checksum of the file's bytes.
+constexpr const char* kEpisodesDigestKey = "episodes_csv";
+std::string episodes_digest(std::string_view csv) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(core::fnv1a64(csv)));
+  return std::string(core::kChecksumPrefix) + hex;
+}
+
 void add_tensor(core::TensorFile& file, const std::string& name, int64_t rows, int64_t cols,
                 const std::vector<float>& data) {
   file.tensors.push_back({name, {rows, cols}, data});
@@ -231,6 +239,8 @@ void Trainer::write_checkpoint() {
   file.metadata["wall_seconds"] = base::json_text(wall_offset_ + (now_seconds() - process_start_));
   file.metadata["env_rng"] = env_.rng_state();
   file.metadata["replay_rng"] = replay_rng_.state();
+  // What episodes.csv held when this state was saved: a resume refuses a file edited since.
+  file.metadata[kEpisodesDigestKey] = episodes_digest(base::read_file_bytes(out_dir_ + "/episodes.csv"));
   agent_->save_state(file, "agent.");
   const ReplayBuffer::Contents replay = replay_.contents();
   file.metadata["replay.size"] = std::to_string(replay.size);
@@ -247,19 +257,28 @@ void Trainer::write_checkpoint() {
   for (size_t i = 0; i + config_.train.keep_checkpoints < all.size(); ++i) fs::remove(all[i]);
 }
 
+// The newest checkpoint that restores, skipping damaged ones (and ones that episodes.csv no
+// longer matches) for older ones: an older state is re-run to the same bits. When checkpoints
+// exist but none restores, the resume stops with the newest one's reason instead of starting
+// afresh, which would cut episodes.csv: the folder is left as it was.
 bool Trainer::restore_newest_checkpoint() {
   const std::vector<fs::path> all = list_checkpoints(checkpoint_dir());
+  std::vector<std::string> skipped;
   for (auto it = all.rbegin(); it != all.rend(); ++it) {
-    const fs::path& path = *it;
     try {
-      restore_checkpoint(path.string());
+      restore_checkpoint(it->string());
+      for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
       return true;
     } catch (const OtherLevelCheckpoint&) {
       throw;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "sdnav: skipping damaged checkpoint %s: %s\n", path.c_str(), e.what());
+      skipped.push_back(it->filename().string() + ": " + e.what());
     }
   }
+  if (!all.empty())
+    throw std::runtime_error("cannot resume " + out_dir_ + ": none of its " + std::to_string(all.size()) +
+                             " checkpoints restores (newest " + skipped.front() +
+                             "); nothing was changed — remove checkpoints/ to start the run afresh");
   return false;
 }
 
@@ -290,6 +309,12 @@ void Trainer::restore_checkpoint(const std::string& path) {
   ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
   buffer.restore(replay);
   const int episodes = std::stoi(file.meta("episodes_done"));
+  const std::string kept = kept_episode_rows(episodes);  // throws for a file with fewer rows
+  // Checkpoints from before the digest was recorded carry none and are taken as they are.
+  const auto digest = file.metadata.find(kEpisodesDigestKey);
+  if (digest != file.metadata.end() && digest->second != episodes_digest(kept))
+    throw std::runtime_error("episodes.csv's first " + std::to_string(episodes) +
+                             " rows are not the ones it recorded (edited or replaced since)");
   env_.set_rng_state(file.meta("env_rng"));
   replay_rng_.set_state(file.meta("replay_rng"));
   agent_ = std::move(agent);
@@ -297,20 +322,17 @@ void Trainer::restore_checkpoint(const std::string& path) {
   episodes_done_ = episodes;
   total_steps_ = std::stoll(file.meta("total_steps"));
   wall_offset_ = std::stod(file.meta("wall_seconds"));
-  truncate_episodes_csv(episodes_done_);
+  base::write_file_atomic(out_dir_ + "/episodes.csv", kept);
 }
 
 void Trainer::append_episode_row(const EpisodeRecord& record) {
-  std::ofstream out(out_dir_ + "/episodes.csv", std::ios::app);
-  out << record.csv_row() << '\n';
-  out.flush();
-  if (!out) throw std::runtime_error("cannot append to " + out_dir_ + "/episodes.csv");
+  base::append_to_file(out_dir_ + "/episodes.csv", record.csv_row() + "\n");
 }
 
-// Keeps the header and the first `rows` episodes; rows after a checkpoint are re-run identically.
-// The last 100 kept rows seed the progress line, so a resumed run's mean100 and success100 go on
-// from where the killed one stood.
-void Trainer::truncate_episodes_csv(int rows) {
+// The header and the first `rows` episodes of episodes.csv; rows after a checkpoint are re-run
+// identically. The last 100 kept rows seed the progress line, so a resumed run's mean100 and
+// success100 go on from where the killed one stood.
+std::string Trainer::kept_episode_rows(int rows) {
   const std::string path = out_dir_ + "/episodes.csv";
   std::string kept = std::string(EpisodeRecord::csv_header()) + "\n";
   std::ifstream in(path);
@@ -323,8 +345,10 @@ void Trainer::truncate_episodes_csv(int rows) {
     kept += line + "\n";
     if (rows - i <= 100) recent_.push_back(EpisodeRecord::from_csv_row(line));
   }
-  base::write_file_atomic(path, kept);
+  return kept;
 }
+
+void Trainer::truncate_episodes_csv(int rows) { base::write_file_atomic(out_dir_ + "/episodes.csv", kept_episode_rows(rows)); }
 
 TrainProgress Trainer::progress_after(const EpisodeRecord& record) {
   recent_.push_back(record);

@@ -80,6 +80,7 @@ class Trainer {
   bool restore_newest_checkpoint();
   void restore_checkpoint(const std::string& path);
   void append_episode_row(const EpisodeRecord& record);
+  std::string kept_episode_rows(int rows);
   void truncate_episodes_csv(int rows);
   TrainProgress progress_after(const EpisodeRecord& record);
   std::string checkpoint_dir() const;

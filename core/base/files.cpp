@@ -11,35 +11,57 @@
 
 namespace sdnav::base {
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const auto system_error = [](const std::string& what) { return std::runtime_error(what + ": " + std::strerror(errno)); };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw system_error("cannot create temporary file '" + tmp + "'");
+namespace {
+
+WriteFault injected_fault;  // empty outside tests
+
+// errno for a stage that the test seam makes fail, else 0.
+int injected(std::string_view stage, const std::string& path) { return injected_fault ? injected_fault(stage, path) : 0; }
+
+std::runtime_error write_error(const std::string& what, const std::string& path, int error) {
+  return std::runtime_error("cannot " + what + " '" + path + "': " + std::strerror(error));
+}
+
+// Writes all of `bytes` to `fd`; 0, or the errno of the failure.
+int write_all(int fd, std::string_view bytes, const std::string& path) {
+  if (const int e = injected("write", path)) return e;
   size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const auto error = system_error("cannot write '" + tmp + "'");
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw error;
-    }
+    if (n < 0) return errno;
     written += static_cast<size_t>(n);
   }
+  return 0;
+}
+
+}  // namespace
+
+void set_write_fault_for_testing(WriteFault fault) { injected_fault = std::move(fault); }
+
+void write_file_atomic(const std::string& path, std::string_view bytes) {
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  int error = injected("create", path);
+  const int fd = error ? -1 : ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw write_error("create a file beside", path, error ? error : errno);
+  // Every failure below removes the temporary file: `path` keeps its old content, and a full disk
+  // is not made fuller by the attempt.
+  const auto fail = [&](const char* what, int e) {
+    ::unlink(tmp.c_str());
+    return write_error(what, path, e);
+  };
+  if (const int e = write_all(fd, bytes, path)) {
+    ::close(fd);
+    throw fail("write", e);
+  }
   // fsync before rename: otherwise a power cut may leave the new name pointing at empty blocks.
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const auto error = system_error("cannot flush '" + tmp + "'");
-    ::unlink(tmp.c_str());
-    throw error;
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const auto error = system_error("cannot rename '" + tmp + "' to '" + path + "'");
-    ::unlink(tmp.c_str());
-    throw error;
-  }
+  error = injected("fsync", path);
+  if (error || ::fsync(fd) != 0) error = error ? error : errno;
+  if (::close(fd) != 0 && !error) error = errno;
+  if (error) throw fail("flush", error);
+  error = injected("rename", path);
+  if (error || ::rename(tmp.c_str(), path.c_str()) != 0) throw fail("replace", error ? error : errno);
   // Make the rename itself durable; best effort, as some file systems refuse fsync on folders.
   std::string dir = std::filesystem::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
@@ -47,6 +69,19 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+void append_to_file(const std::string& path, std::string_view bytes) {
+  int error = injected("create", path);
+  const int fd = error ? -1 : ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw write_error("open for appending", path, error ? error : errno);
+  struct stat before {};
+  ::fstat(fd, &before);
+  error = write_all(fd, bytes, path);
+  // A full disk may take part of the bytes: cut them off again, so the file ends where it did.
+  if (error && ::ftruncate(fd, before.st_size) != 0) error = errno;
+  if (::close(fd) != 0 && !error) error = errno;
+  if (error) throw write_error("append to", path, error);
 }
 
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {

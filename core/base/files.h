@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,17 @@ namespace sdnav::base {
 // `path`, then the folder fsync'ed so that the rename itself survives a power cut. A crash leaves
 // either the old file or the new one. Throws std::runtime_error naming the path and the system error.
 void write_file_atomic(const std::string& path, std::string_view bytes);
+
+// Appends `bytes` to `path` (created if absent), for files that grow a row at a time (episodes.csv).
+// On failure the file is cut back to its old length and std::runtime_error names the path and the
+// system error: a full disk never leaves half a row behind.
+void append_to_file(const std::string& path, std::string_view bytes);
+
+// The test seam for what a full tmpfs cannot show (a failing fsync or rename, EIO): while set, the
+// writers above call it at each stage ("create", "write", "fsync", "rename") with the final path,
+// and a non-zero return is taken as that stage's errno. Pass {} to clear.
+using WriteFault = std::function<int(std::string_view stage, const std::string& path)>;
+void set_write_fault_for_testing(WriteFault fault);
 
 // The whole content of a regular file; throws std::runtime_error naming the path otherwise, and
 // before reading anything when the file is larger than `max_bytes` (a damaged or hostile input

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iterator>
 #include <stdexcept>
@@ -25,6 +27,45 @@ TEST(Files, WriteReplacesTheFileAndLeavesNoTemporary) {
   EXPECT_THROW(write_file_atomic((dir / "no" / "t.md").string(), "x"), std::runtime_error);
   EXPECT_THROW(read_file_bytes((dir / "absent").string()), std::runtime_error);
   EXPECT_THROW(read_file_bytes(dir.string()), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// What a full tmpfs cannot show: each stage of the writer failing (an fsync reporting EIO, a
+// rename refused). Each leaves the old file as it was and no temporary behind, and says which file.
+TEST(Files, AFailingStageKeepsTheOldFileAndNamesIt) {
+  const fs::path dir = fs::temp_directory_path() / ("sdnav_files_fault_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "model.safetensors").string();
+  write_file_atomic(path, "the last good model");
+  for (const char* stage : {"create", "write", "fsync", "rename"}) {
+    set_write_fault_for_testing([&](std::string_view s, const std::string&) { return s == stage ? EIO : 0; });
+    try {
+      write_file_atomic(path, "half a new model");
+      ADD_FAILURE() << stage << ": no error";
+    } catch (const std::runtime_error& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("'" + path + "'"), std::string::npos) << message;
+      EXPECT_NE(message.find(std::strerror(EIO)), std::string::npos) << message;
+    }
+    set_write_fault_for_testing({});
+    EXPECT_EQ(read_file_bytes(path), "the last good model") << stage;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << stage << ": a temporary is left";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Files, AppendAddsBytesAndAFailureAddsNone) {
+  const fs::path dir = fs::temp_directory_path() / ("sdnav_files_append_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "episodes.csv").string();
+  append_to_file(path, "header\n");
+  append_to_file(path, "1,2\n");
+  EXPECT_EQ(read_file_bytes(path), "header\n1,2\n");
+  set_write_fault_for_testing([](std::string_view s, const std::string&) { return s == "write" ? ENOSPC : 0; });
+  EXPECT_THROW(append_to_file(path, "3,4\n"), std::runtime_error);
+  set_write_fault_for_testing({});
+  EXPECT_EQ(read_file_bytes(path), "header\n1,2\n");
+  EXPECT_THROW(append_to_file((dir / "no" / "such.csv").string(), "x"), std::runtime_error);
   fs::remove_all(dir);
 }
 

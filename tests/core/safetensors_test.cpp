@@ -325,7 +325,7 @@ TEST_F(SafetensorsFiles, ErrorsNameThePath) {
   EXPECT_THAT([&] { read_safetensors(dir_.string()); },
               ThrowsMessage<std::runtime_error>(HasSubstr("not a regular file")));
   EXPECT_THAT([&] { base::write_file_atomic((dir_ / "no" / "such" / "dir").string(), "x"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("cannot create temporary file")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("cannot create a file beside")));
 }
 
 // A file written by tests/data/models/make_fixtures.py (Python's struct + json, no C++ involved):

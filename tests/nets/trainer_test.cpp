@@ -146,6 +146,50 @@ TEST(Trainer, ADamagedCheckpointIsSkippedForAnOlderOne) {
   EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
 }
 
+// Damaged run folders: what a resume finds and does.
+std::string file_text(const fs::path& p) { return base::read_file_bytes(p.string()); }
+
+TEST(Trainer, AShortenedEpisodesCsvResumesFromTheNewestCheckpointItStillCovers) {
+  const std::string uncut = train(tiny("sddpg", 6), fresh_dir("short_uncut"));
+  const fs::path dir = fresh_dir("short");
+  train(tiny("sddpg", 6), dir);
+  const std::string csv = file_text(dir / "episodes.csv");
+  size_t end = 0;
+  for (int line = 0; line < 4; ++line) end = csv.find('\n', end) + 1;  // the header and 3 rows
+  base::write_file_atomic((dir / "episodes.csv").string(), csv.substr(0, end));
+  // Checkpoints 6 and 4 need rows the file lost; checkpoint 2 restores, and episodes 3..6 run again.
+  EXPECT_EQ(train(tiny("sddpg", 6), dir, /*resume=*/true), uncut);
+}
+
+TEST(Trainer, AnEditedEpisodesCsvIsRefusedAndTheFolderLeftAsItWas) {
+  const fs::path dir = fresh_dir("edited");
+  train(tiny("sddpg", 4), dir);
+  std::string csv = file_text(dir / "episodes.csv");
+  const size_t row1 = csv.find('\n') + 1;
+  csv.replace(csv.find(',', row1) + 1, 1, "9");  // episode 1's return, changed by hand
+  base::write_file_atomic((dir / "episodes.csv").string(), csv);
+  const std::string newest = file_text(dir / "checkpoints" / "episode-0000004.ckpt");
+  EXPECT_THAT([&] { Trainer(tiny("sddpg", 4), dir.string(), true); },
+              testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  testing::HasSubstr("none of its 2 checkpoints restores"),
+                  testing::HasSubstr("episodes.csv's first 4 rows are not the ones it recorded"))));
+  EXPECT_EQ(file_text(dir / "episodes.csv"), csv);
+  EXPECT_EQ(file_text(dir / "checkpoints" / "episode-0000004.ckpt"), newest);
+}
+
+TEST(Trainer, ACheckpointOfAnotherRunIsSkippedForTheRunsOwn) {
+  const std::string uncut = train(tiny("sddpg", 4), fresh_dir("foreign_uncut"));
+  const fs::path dir = fresh_dir("foreign");
+  train(tiny("sddpg", 4), dir);
+  RunConfig other = tiny("sddpg", 4);
+  other.train.seed = 6;
+  const fs::path other_dir = fresh_dir("foreign_other");
+  train(other, other_dir);
+  fs::copy_file(other_dir / "checkpoints" / "episode-0000004.ckpt", dir / "checkpoints" / "episode-0000004.ckpt",
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
+}
+
 TEST(Trainer, ResumeRefusesADifferentConfig) {
   const fs::path dir = fresh_dir("mismatch");
   train(tiny("sddpg", 2), dir);

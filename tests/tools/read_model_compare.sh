@@ -43,7 +43,7 @@ if [ "$mode" = errors ]; then
   expect_error "text in a headerless first row" 1 "text_first.csv line 1 column 1: 'speed' is not a finite number" act --model "$model" --input "$work/text_first.csv" --output "$out"
   expect_error "header of the wrong width" 1 "short_header.csv line 1: a header of 3 column names, expected 20" act --model "$model" --input "$work/short_header.csv" --output "$out"
   expect_error "no rows" 1 "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
-  expect_error "unwritable output" 1 "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
+  expect_error "unwritable output" 1 "cannot create a file beside" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
   expect_error "neither model nor policy" 2 "exactly one of --model" act --input "$good" --output "$out"
   expect_error "unknown policy" 2 "zigzag" act --policy zigzag --input "$good" --output "$out"
   [ ! -e "$out" ] || fail "an output file was written despite the errors"

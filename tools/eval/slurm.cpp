@@ -252,7 +252,7 @@ std::string submit(const fs::path& root, const std::string& phase, const std::ve
   }
   if (r.status != 0 || id.empty())
     throw std::runtime_error(one_line(r.output.empty() ? "sbatch exited with " + std::to_string(r.status) : r.output));
-  std::ofstream(state / "submitted.tsv", std::ios::app) << phase << '\t' << id << '\t' << stamp << '\n';
+  base::append_to_file((state / "submitted.tsv").string(), phase + '\t' + id + '\t' + stamp + '\n');
   return id;
 }
 
