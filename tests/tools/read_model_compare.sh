@@ -35,6 +35,9 @@ if [ "$mode" = errors ]; then
   { tail -n 1 "$good" | sed 's/^[^,]*,/speed,/'; tail -n 1 "$good"; } >"$work/text_first.csv"
   { printf 'a,b,c\n'; tail -n 1 "$good"; } >"$work/short_header.csv"
   head -c 100 "$model" >"$work/truncated.safetensors"
+  "$fixture" critic "$work/critic.safetensors" "$work/unused.csv" 1 2
+  expect_error "a critic for a model" 1 "not an actor" act --model "$work/critic.safetensors" --input "$good" --output "$out"
+  expect_error "a critic to evaluate" 1 "not an actor" eval --model "$work/critic.safetensors" --scenes 1 --missions 1
   expect_error "missing model" 1 "cannot open" act --model "$work/absent" --input "$good" --output "$out"
   expect_error "truncated model" 1 "runs past the end of the file" act --model "$work/truncated.safetensors" --input "$good" --output "$out"
   expect_error "wrong column count" 1 "short.csv line 1: 2 columns, expected 20" act --model "$model" --input "$work/short.csv" --output "$out"

@@ -50,9 +50,12 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string kind = argv[1];
-    if (kind != "mlp_actor" && kind != "sddpg_actor") throw std::runtime_error("unknown kind '" + kind + "'");
+    if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic")
+      throw std::runtime_error("unknown kind '" + kind + "'");
     base::Rng rng(std::strtoull(argv[5], nullptr, 10));
+    // A critic is a valid model file that no policy may fly: the refusal is tested.
     const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
+                                   : kind == "critic"  ? nets::critic_spec({16, 16})
                                                        : nets::sddpg_actor_spec(nets::SddpgActorSizes{});
     nets::Network network(spec, rng);
     nets::save_model(argv[2], network, nets::model_info_for(envs::EnvConfig{}, "none (random init)", 0, 0));

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/base/files.h"
 #include "nets/recipe.h"
 #include "nets/run_config.h"
 #include "tools/cli/commands.h"
@@ -171,8 +172,9 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
     throw Interrupted(r.stopped_by, std::string("stopped by ") + signal_name(r.stopped_by) + " during " + phase +
                                         "; re-run the same command to continue (training resumes from its checkpoints)");
   if (!r.failed.empty()) {
-    std::string what = phase + ": " + std::to_string(r.failed.size()) + " job(s) failed:";
-    for (const auto& f : r.failed) what += " " + f + ";";
+    // One line: the first failure with its reason; the others' logs lie beside its log.
+    std::string what = phase + ": " + std::to_string(r.failed.size()) + " job(s) failed; the first, " + r.failed.front();
+    if (r.failed.size() > 1) what += "; the others' logs are beside its log";
     throw std::runtime_error(what);
   }
 }
@@ -204,10 +206,13 @@ void draw(const Budget& b, const std::string& recipe, const fs::path& root, cons
 void require_writable(const fs::path& root) {
   std::error_code ec;
   fs::create_directories(root / "logs", ec);
+  if (ec) throw std::runtime_error("cannot write the output folder " + root.string() + ": " + ec.message());
   const fs::path probe = root / "logs" / ".writable";
-  if (!ec) std::ofstream(probe) << "ok\n";
-  if (ec || !fs::exists(probe))
-    throw std::runtime_error("cannot write the output folder " + root.string() + (ec ? ": " + ec.message() : ""));
+  try {
+    base::write_file_atomic(probe.string(), "ok\n");  // real bytes: an empty file fits even on a full disk
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write the output folder " + root.string() + ": " + e.what());
+  }
   fs::remove(probe);
 }
 

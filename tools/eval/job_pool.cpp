@@ -1,6 +1,8 @@
 // fork/exec job pool with a progress line.
 #include "tools/eval/job_pool.h"
 
+#include "core/base/files.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -34,6 +36,21 @@ pid_t spawn(const Job& job) {
   }
   ::close(fd);
   return pid;
+}
+
+// The last line a failed job wrote (its error line), so the pool's one-line report says why; a
+// job whose log stayed empty could not even write that (a full or read-only disk).
+std::string last_log_line(const std::filesystem::path& log) {
+  std::string text;
+  try {
+    text = base::read_file_bytes(log.string(), std::size_t{1} << 24);
+  } catch (const std::exception&) {
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const size_t from = text.find_last_of("\r\n");
+  std::string line = from == std::string::npos ? text : text.substr(from + 1);
+  if (line.size() > 300) line = line.substr(0, 300) + "...";
+  return line.empty() ? "its log is empty: could it be written?" : line;
 }
 
 }  // namespace
@@ -91,7 +108,8 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
       if (code == 0)
         ++report.succeeded;
       else
-        report.failed.push_back(job.label + " (exit " + std::to_string(code) + ", log " + job.log.string() + ")");
+        report.failed.push_back(job.label + " (exit " + std::to_string(code) + ", log " + job.log.string() +
+                                "): " + last_log_line(job.log));
       continue;
     }
     const auto now = Clock::now();
