@@ -146,6 +146,10 @@ TEST_F(FullDisk, AReadOnlyFolderIsRefusedInOneLineAndNothingThereChanges) {
   expect_one_line_naming(train(disk_->path() / "run", /*resume=*/true), "Read-only file system",
                          (disk_->path() / "run").string());
   expect_one_line_naming(train(disk_->path() / "new_run"), "Read-only file system", (disk_->path() / "new_run").string());
+  expect_one_line_naming(run_sdnav({"figures", "--runs", disk_->path().string(), "--out", (disk_->path() / "figs").string()}),
+                         "Read-only file system", (disk_->path() / "figs").string());
+  expect_one_line_naming(run_sdnav({"reproduce", "--budget", "tiny", "--quiet", "--out", (disk_->path() / "rep").string()}),
+                         "Read-only file system", (disk_->path() / "rep").string());
   EXPECT_EQ(slurp(result), earlier);
   EXPECT_EQ(slurp(disk_->path() / "run" / "episodes.csv"), episodes);
   disk_->remount("rw");
