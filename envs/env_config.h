@@ -107,6 +107,10 @@ struct EnvConfig {
   static EnvConfig from_json(const nlohmann::json& j);
   // Throws naming the field and value of an impossible setting.
   void validate() const;
+  // The scales that give the observation's entries their meaning in this world.
+  ObservationScales observation_scales() const {
+    return {max_speed, max_climb_rate, ceiling, range_finder_max_range, target_distance_scale};
+  }
 };
 
 // The ranges validate() checks these settings with; `sdnav eval` checks --density, --area-factor,

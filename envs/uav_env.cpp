@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 
 #include "core/base/angles.h"
@@ -13,8 +12,6 @@
 
 namespace sdnav::envs {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 float clamp_action(float a) { return std::isnan(a) ? 0.0f : std::clamp(a, -1.0f, 1.0f); }
 
@@ -241,21 +238,19 @@ double UavEnv::approach_distance() const {
 }
 
 Observation UavEnv::observe(const std::array<double, kRangeFinderCount>& ranges) const {
-  Observation obs{};
-  obs[kInternal.begin + 0] = static_cast<float>(uav_.speed / config_.max_speed);
-  obs[kInternal.begin + 1] = static_cast<float>(uav_.heading / kPi);
-  obs[kInternal.begin + 2] = static_cast<float>(uav_.climb / config_.max_climb_rate);
-  obs[kInternal.begin + 3] = static_cast<float>(uav_.position.z / scene_.ceiling);
-  for (int i = 0; i < kRangeFinderCount; ++i)
-    obs[kRanges.begin + i] = static_cast<float>(ranges[i] / scene_.max_range);
+  ObservationFields f;
+  f.speed = uav_.speed;
+  f.heading = uav_.heading;
+  f.climb_rate = uav_.climb;
+  f.altitude = uav_.position.z;
+  f.ranges = ranges;
   const Vec3 d = scene_.goal - uav_.position;
-  const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
-  const double bearing = horizontal > 0 ? base::wrap_angle(std::atan2(d.y, d.x) - uav_.heading) : 0.0;
-  obs[kTarget.begin + 0] = static_cast<float>(horizontal / config_.target_distance_scale);
-  obs[kTarget.begin + 1] = static_cast<float>(std::clamp(d.z / scene_.ceiling, -1.0, 1.0));
-  obs[kTarget.begin + 2] = static_cast<float>(bearing / kPi);
-  obs[kTarget.begin + 3] = static_cast<float>(std::atan2(d.z, horizontal) / (kPi / 2));
-  return obs;
+  f.goal_distance = std::sqrt(d.x * d.x + d.y * d.y);
+  f.goal_dz = d.z;
+  f.goal_bearing = f.goal_distance > 0 ? base::wrap_angle(std::atan2(d.y, d.x) - uav_.heading) : 0.0;
+  f.goal_elevation = std::atan2(d.z, f.goal_distance);
+  // config_ holds the episode's ceiling and range (a replayed scene's own, see reset(scene)).
+  return encode(f, config_.observation_scales());
 }
 
 StepInfo UavEnv::make_info(const std::array<double, kRangeFinderCount>& ranges) const {

@@ -78,47 +78,6 @@ void validate_apf(const ApfSettings& s) {
 
 // ---- shared flight logic ------------------------------------------------------------------------
 
-// The UAV's altitude, which it does not observe: z = goal_z - goal_dz, and the goal's altitude is
-// known only to lie in the start/goal band until the ceiling hold pins it down.
-class AltitudeEstimate {
- public:
-  explicit AltitudeEstimate(const envs::EnvConfig& env) : env_(env) {}
-
-  void reset() {
-    first_ = true;
-    calibrated_ = false;
-  }
-
-  // `expected_climb`: the climb rate the previous action asked for (0 before the first action).
-  void observe(const Perception& p, double expected_climb) {
-    const double rel = -p.goal_dz;  // own altitude - goal altitude, observed exactly
-    if (first_) {
-      // Start and goal altitudes both lie in the band.
-      goal_lo_ = std::max(env_.start_goal_altitude_min, env_.start_goal_altitude_min - rel);
-      goal_hi_ = std::min(env_.start_goal_altitude_max, env_.start_goal_altitude_max - rel);
-      first_ = false;
-    }
-    goal_lo_ = std::max(goal_lo_, -rel);               // the UAV is above the ground
-    goal_hi_ = std::min(goal_hi_, env_.ceiling - rel); // and not above the ceiling
-    // The autopilot zeroes the climb rate when a climb would pass the ceiling, and holds z there.
-    if (expected_climb > 1e-6 && std::abs(p.climb) < 1e-6) {
-      goal_lo_ = goal_hi_ = env_.ceiling - rel;
-      calibrated_ = true;
-    }
-    if (goal_lo_ > goal_hi_) goal_lo_ = goal_hi_ = 0.5 * (goal_lo_ + goal_hi_);
-    lowest_ = goal_lo_ + rel;
-  }
-
-  double lowest() const { return lowest_; }  // the altitude the UAV is surely at or above
-  bool calibrated() const { return calibrated_; }
-
- private:
-  const envs::EnvConfig& env_;
-  bool first_ = true;
-  bool calibrated_ = false;
-  double goal_lo_ = 0, goal_hi_ = 0, lowest_ = 0;
-};
-
 // What a controller wants for the next step, in the world's units.
 struct Command {
   double speed = 0;           // m/step
@@ -142,31 +101,26 @@ double braking_rate(double distance, double deceleration) {
 // direction (relative to the heading) and a speed cap from the caller.
 class Flight {
  public:
-  Flight(const FlightSettings& s, const envs::EnvConfig& env) : s_(s), env_(env), altitude_(env) {}
+  Flight(const FlightSettings& s, const envs::EnvConfig& env) : s_(s), env_(env) {}
 
-  void reset() {
-    altitude_.reset();
-    expected_climb_ = 0;
+  // Still below the cruise altitude (observed, s_u) before the final approach: climb at the full
+  // rate before flying on. The descent onto the goal is not a climb: it keeps its horizontal speed
+  // to stay on the goal.
+  bool climbing(const envs::ObservationFields& p) const {
+    return !final_approach(p) && p.altitude < cruise_altitude() - 1.0;
   }
-  void observe(const Perception& p) { altitude_.observe(p, expected_climb_); }
+  bool final_approach(const envs::ObservationFields& p) const { return p.goal_distance < s_.descent_radius; }
 
-  bool climbing() const {
-    // Below the cruise altitude unless proven otherwise; the ceiling hold ends the climb at the
-    // latest, because it calibrates the estimate.
-    return !altitude_.calibrated() && altitude_.lowest() < cruise_altitude() - 1.0;
-  }
-  bool final_approach(const Perception& p) const { return p.goal_distance < s_.descent_radius; }
-
-  Command command(const Perception& p, double direction, double speed_cap) const {
+  Command command(const envs::ObservationFields& p, double direction, double speed_cap) const {
     Command c;
-    const double vertical_error = final_approach(p) ? p.goal_dz : cruise_altitude() - altitude_.lowest();
+    const double vertical_error = final_approach(p) ? p.goal_dz : cruise_altitude() - p.altitude;
     const double climb_brake = env_.max_climb_rate_change * s_.vertical_braking_margin;
     c.climb = std::copysign(std::min(env_.max_climb_rate, braking_rate(std::abs(vertical_error), climb_brake)),
                             vertical_error);
-    if (climbing() && !final_approach(p)) c.climb = env_.max_climb_rate;  // the ceiling hold stops it
+    if (climbing(p)) c.climb = env_.max_climb_rate;  // the ceiling hold stops it
     double speed = std::min({s_.cruise_speed, env_.max_speed, speed_cap,
                              braking_rate(p.goal_distance, env_.max_speed_change * s_.braking_margin)});
-    if (climbing()) speed = std::min(speed, s_.climb_speed);
+    if (climbing(p)) speed = std::min(speed, s_.climb_speed);
     if (std::abs(direction) > s_.turn_angle_deg * kDegree) speed = std::min(speed, s_.turn_speed);
     c.speed = std::max(0.0, speed);
     // Right above the goal the bearing is noise: keep the heading.
@@ -174,13 +128,11 @@ class Flight {
     return c;
   }
 
-  envs::Action to_action(const Command& c, const Perception& p) {
+  envs::Action to_action(const Command& c, const envs::ObservationFields& p) const {
     envs::Action a;
     a[envs::kSpeedChange] = to_unit(c.speed - p.speed, env_.max_speed_change);
     a[envs::kHeadingChange] = to_unit(base::wrap_angle(c.heading_change), env_.max_heading_change);
-    a[envs::kClimbRateChange] = to_unit(c.climb - p.climb, env_.max_climb_rate_change);
-    expected_climb_ = std::clamp(p.climb + a[envs::kClimbRateChange] * env_.max_climb_rate_change,
-                                 -env_.max_climb_rate, env_.max_climb_rate);
+    a[envs::kClimbRateChange] = to_unit(c.climb - p.climb_rate, env_.max_climb_rate_change);
     return a;
   }
 
@@ -189,8 +141,6 @@ class Flight {
  private:
   const FlightSettings& s_;
   const envs::EnvConfig& env_;
-  AltitudeEstimate altitude_;
-  double expected_climb_ = 0;
 };
 
 // ---- straight -----------------------------------------------------------------------------------
@@ -200,11 +150,10 @@ class StraightPolicy : public Policy {
   StraightPolicy(const StraightSettings& s, const envs::EnvConfig& env) : s_(s), env_(env), flight_(s_, env_) {}
 
   envs::Action act(const envs::Observation& observation) override {
-    const Perception p = perceive(observation, env_);
-    flight_.observe(p);
+    const envs::ObservationFields p = envs::decode(observation, env_.observation_scales());
     return flight_.to_action(flight_.command(p, p.goal_bearing, env_.max_speed), p);
   }
-  void reset() override { flight_.reset(); }
+  void reset() override {}  // nothing carries over from one mission to the next
   std::string series() const override { return "straight"; }
   nlohmann::json describe() const override {
     return {{"kind", "controller"}, {"name", "straight"}, {"settings", BaselineSettings{s_, {}}.to_json()["straight"]}};
@@ -233,13 +182,11 @@ class ApfPolicy : public Policy {
   ApfPolicy(const ApfSettings& s, const envs::EnvConfig& env) : s_(s), env_(env), flight_(s_, env_) {}
 
   envs::Action act(const envs::Observation& observation) override {
-    const Perception p = perceive(observation, env_);
-    flight_.observe(p);
+    const envs::ObservationFields p = envs::decode(observation, env_.observation_scales());
     const double direction = field_direction(p);
     return flight_.to_action(flight_.command(p, direction, speed_cap(p, direction)), p);
   }
   void reset() override {
-    flight_.reset();
     side_ = 0;
     quiet_steps_ = 0;
   }
@@ -250,7 +197,7 @@ class ApfPolicy : public Policy {
 
  private:
   // Body frame: x ahead, y to the left, as the ray angles and the bearing are given.
-  double field_direction(const Perception& p) {
+  double field_direction(const envs::ObservationFields& p) {
     const Vec2 goal = unit_at(p.goal_bearing);
     Vec2 repulsion;
     for (int i = 0; i < envs::kRangeFinderCount; ++i) {
@@ -278,7 +225,7 @@ class ApfPolicy : public Policy {
   }
 
   // The side whose tangent points more toward the goal; head-on, the side with more free space.
-  int choose_side(const Perception& p, Vec2 along, Vec2 goal) const {
+  int choose_side(const envs::ObservationFields& p, Vec2 along, Vec2 goal) const {
     const double toward = dot(along, goal);
     if (std::abs(toward) > 0.1) return toward > 0 ? 1 : -1;
     double left = 0, right = 0;
@@ -290,7 +237,7 @@ class ApfPolicy : public Policy {
   }
 
   // Slower as the clearance along the chosen direction (the rays within 45 degrees of it) shrinks.
-  double speed_cap(const Perception& p, double direction) const {
+  double speed_cap(const envs::ObservationFields& p, double direction) const {
     double clearance = env_.range_finder_max_range;
     for (int i = 0; i < envs::kRangeFinderCount; ++i)
       if (std::abs(base::wrap_angle(env_.range_finder_angles[i] - direction)) <= 45.0 * kDegree + 1e-9)
@@ -346,18 +293,6 @@ BaselineSettings read_baseline_settings(const std::string& path) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }
   return BaselineSettings::from_json(j);
-}
-
-Perception perceive(const envs::Observation& o, const envs::EnvConfig& env) {
-  Perception p;
-  p.speed = o[envs::kInternal.begin + 0] * env.max_speed;
-  p.heading = o[envs::kInternal.begin + 1] * kPi;
-  p.climb = o[envs::kInternal.begin + 2] * env.max_climb_rate;
-  for (int i = 0; i < envs::kRangeFinderCount; ++i) p.ranges[i] = o[envs::kRanges.begin + i] * env.range_finder_max_range;
-  p.goal_distance = o[envs::kTarget.begin + 0] * env.target_distance_scale;
-  p.goal_dz = o[envs::kTarget.begin + 1] * env.ceiling;
-  p.goal_bearing = o[envs::kTarget.begin + 2] * kPi;
-  return p;
 }
 
 std::unique_ptr<Policy> make_straight_policy(const StraightSettings& settings, const envs::EnvConfig& env) {

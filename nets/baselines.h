@@ -8,16 +8,14 @@
 //             and a tangential escape term (side kept with hysteresis) against the local minimum
 //             in front of an obstacle that lies between the UAV and the goal.
 //
-// The UAV does not observe its altitude, only the goal's vertical offset. Both controllers bound
-// it from the start/goal altitude band and calibrate it exactly when the autopilot's ceiling hold
-// shows (a commanded climb observed as climb rate 0 means the UAV is at the ceiling).
+// Both read the observation through envs::decode (envs/observation.h), in metres and radians,
+// including the UAV's own altitude (s_u), which decides when the climb to cruise altitude is over.
 //
 // Every gain is a named setting; data/configs/baselines.json holds the tuned values, which are also
 // the built-in defaults below (a test checks that they agree). docs/results.md gives the tuning
 // seeds and the numbers.
 #pragma once
 
-#include <array>
 #include <memory>
 #include <string>
 
@@ -69,18 +67,6 @@ struct BaselineSettings {
 
 // Reads a baselines.json (data/configs/baselines.json is the tuned one).
 BaselineSettings read_baseline_settings(const std::string& path);
-
-// A normalised observation in metres and radians, using the world's scales.
-struct Perception {
-  double speed = 0;         // m/step
-  double heading = 0;       // rad
-  double climb = 0;         // m/step
-  std::array<double, envs::kRangeFinderCount> ranges{};  // m
-  double goal_distance = 0; // m, horizontal
-  double goal_dz = 0;       // m, goal altitude - own altitude
-  double goal_bearing = 0;  // rad, relative to the heading, positive to the left
-};
-Perception perceive(const envs::Observation& observation, const envs::EnvConfig& env);
 
 std::unique_ptr<Policy> make_straight_policy(const StraightSettings& settings, const envs::EnvConfig& env);
 std::unique_ptr<Policy> make_apf_policy(const ApfSettings& settings, const envs::EnvConfig& env);

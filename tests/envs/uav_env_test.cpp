@@ -261,8 +261,8 @@ TEST(UavEnv, RangeFindersMeasureAnalyticDistances) {
   EXPECT_NEAR(r.info.ranges[0], 40.0, 1e-9);  // ahead
   EXPECT_NEAR(r.info.ranges[3], 50.0, 1e-9);  // 90 degrees to the left
   EXPECT_DOUBLE_EQ(r.info.ranges[6], 100.0);  // behind: nothing within range
-  EXPECT_FLOAT_EQ(r.observation[kRanges.begin + 0], 0.4f);
-  EXPECT_FLOAT_EQ(r.observation[kRanges.begin + 3], 0.5f);
+  EXPECT_FLOAT_EQ(r.observation[kFirstRange + 0], 0.4f);
+  EXPECT_FLOAT_EQ(r.observation[kFirstRange + 3], 0.5f);
   // Readings turn with the heading: facing +y, the box is ahead.
   const ResetResult turned = env.reset(hand_made(
       c, {{Shape::cylinder, 600, 500, 60, 200, 0}, {Shape::box, 500, 570, 20, 200, 0}}, {500, 500, 50}, {1500, 1500, 50},
@@ -286,13 +286,13 @@ TEST(UavEnv, TargetObservationIsNormalisedAsDocumented) {
   // Goal 300 m east, 400 m north, 30 m higher; heading north.
   const ResetResult r = env.reset(hand_made(c, {}, {500, 500, 50}, {800, 900, 80}, kPi / 2));
   const Observation& o = r.observation;
-  EXPECT_FLOAT_EQ(o[kInternal.begin + 0], 0.0f);
-  EXPECT_FLOAT_EQ(o[kInternal.begin + 1], 0.5f);
-  EXPECT_FLOAT_EQ(o[kInternal.begin + 3], float(50.0 / c.ceiling));
-  EXPECT_FLOAT_EQ(o[kTarget.begin + 0], float(500.0 / 1800.0));
-  EXPECT_FLOAT_EQ(o[kTarget.begin + 1], float(30.0 / c.ceiling));
-  EXPECT_FLOAT_EQ(o[kTarget.begin + 2], float((std::atan2(400.0, 300.0) - kPi / 2) / kPi));  // to the right
-  EXPECT_FLOAT_EQ(o[kTarget.begin + 3], float(std::atan2(30.0, 500.0) / (kPi / 2)));
+  EXPECT_FLOAT_EQ(o[kSpeed], 0.0f);
+  EXPECT_FLOAT_EQ(o[kHeading], 0.5f);
+  EXPECT_FLOAT_EQ(o[kAltitude], float(50.0 / c.ceiling));
+  EXPECT_FLOAT_EQ(o[kGoalDistance], float(500.0 / 1800.0));
+  EXPECT_FLOAT_EQ(o[kGoalDz], float(30.0 / c.ceiling));
+  EXPECT_FLOAT_EQ(o[kGoalBearing], float((std::atan2(400.0, 300.0) - kPi / 2) / kPi));  // to the right
+  EXPECT_FLOAT_EQ(o[kGoalElevation], float(std::atan2(30.0, 500.0) / (kPi / 2)));
   EXPECT_NEAR(r.info.distance_to_goal, std::sqrt(500.0 * 500.0 + 900.0), 1e-9);
 }
 
@@ -305,9 +305,8 @@ TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
     r.observation = env.reset().observation;
     do {
       const Observation& o = r.observation;
-      const int in_unit[] = {kInternal.begin + 0, kInternal.begin + 3};  // speed, altitude: [0, 1]
-      const int signed_unit[] = {kInternal.begin + 1, kInternal.begin + 2, kTarget.begin + 1, kTarget.begin + 2,
-                                 kTarget.begin + 3};  // heading, climb, Δz, bearing, elevation: [-1, 1]
+      const int in_unit[] = {kSpeed, kAltitude};
+      const int signed_unit[] = {kHeading, kClimbRate, kGoalDz, kGoalBearing, kGoalElevation};
       for (int i : in_unit) {
         ASSERT_GE(o[i], 0.0f) << i;
         ASSERT_LE(o[i], 1.0f) << i;
@@ -320,7 +319,7 @@ TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
         ASSERT_GE(o[i], 0.0f);
         ASSERT_LE(o[i], 1.0f);
       }
-      ASSERT_GE(o[kTarget.begin], 0.0f);
+      ASSERT_GE(o[kGoalDistance], 0.0f);
       r = env.step({float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1))});
     } while (!r.terminated && !r.truncated);
   }

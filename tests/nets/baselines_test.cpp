@@ -59,7 +59,7 @@ TEST(Baselines, ActionsStayInTheUnitCubeForRandomObservations) {
         envs::Observation o;
         // Beyond the documented ranges too, and now and then a non-finite value.
         for (float& v : o) v = static_cast<float>(rng.uniform(-1.5, 1.5));
-        o[envs::kTarget.begin] = static_cast<float>(rng.uniform(0.0, 3.0));
+        o[envs::kGoalDistance] = static_cast<float>(rng.uniform(0.0, 3.0));
         if (rng.uniform_int(50) == 0) o[rng.uniform_int(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
         for (float a : policy->act(o)) {
           EXPECT_GE(a, -1.0f) << name;

@@ -30,8 +30,8 @@ std::string random_states_csv(base::Rng& rng, int rows) {
   for (int r = 0; r < rows; ++r) {
     const double spread = (r % 10 == 9) ? 20.0 : 1.0;
     for (int c = 0; c < envs::kObservationSize; ++c) {
-      const bool speed_or_altitude = c == envs::kInternal.begin || c == envs::kInternal.begin + 3;
-      const bool unit = speed_or_altitude || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kTarget.begin;
+      const bool speed_or_altitude = c == envs::kSpeed || c == envs::kAltitude;
+      const bool unit = speed_or_altitude || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kGoalDistance;
       const double v = unit ? rng.uniform(0.0, spread) : rng.uniform(-spread, spread);
       std::snprintf(number, sizeof number, "%.9g", v);
       out += (c ? "," : "") + std::string(number);

@@ -66,27 +66,24 @@ namespace {
 
 // Box bounds of each observation component, as envs/observation.h documents them.
 py::tuple observation_bounds() {
-  static_assert(envs::kInternal.size() == 4, "update the bounds of s_u to envs/observation.h's layout");
-  static_assert(envs::kTarget.size() == 4, "update the bounds of s_g to envs/observation.h's layout");
   constexpr float inf = std::numeric_limits<float>::infinity();
   py::array_t<float> low = new_float_array({envs::kObservationSize});
   py::array_t<float> high = new_float_array({envs::kObservationSize});
   float* lo = low.mutable_data();
   float* hi = high.mutable_data();
-  const float internal_low[] = {0, -1, -1, 0}, internal_high[] = {1, 1, 1, 1};  // v, θ, ω, z
-  const float target_low[] = {0, -1, -1, -1}, target_high[] = {inf, 1, 1, 1};   // d_h (not clipped), dz, bearing, elevation
-  for (int i = 0; i < envs::kInternal.size(); ++i) {
-    lo[envs::kInternal.begin + i] = internal_low[i];
-    hi[envs::kInternal.begin + i] = internal_high[i];
-  }
-  for (int i = envs::kRanges.begin; i < envs::kRanges.end; ++i) {
-    lo[i] = 0;
-    hi[i] = 1;
-  }
-  for (int i = 0; i < envs::kTarget.size(); ++i) {
-    lo[envs::kTarget.begin + i] = target_low[i];
-    hi[envs::kTarget.begin + i] = target_high[i];
-  }
+  auto bound = [&](int entry, float low_value, float high_value) {
+    lo[entry] = low_value;
+    hi[entry] = high_value;
+  };
+  bound(envs::kSpeed, 0, 1);
+  bound(envs::kHeading, -1, 1);
+  bound(envs::kClimbRate, -1, 1);
+  bound(envs::kAltitude, 0, 1);
+  for (int i = 0; i < envs::kRangeFinderCount; ++i) bound(envs::kFirstRange + i, 0, 1);
+  bound(envs::kGoalDistance, 0, inf);  // not clipped
+  bound(envs::kGoalDz, -1, 1);
+  bound(envs::kGoalBearing, -1, 1);
+  bound(envs::kGoalElevation, -1, 1);
   return py::make_tuple(low, high);
 }
 
