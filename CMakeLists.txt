@@ -12,7 +12,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SDNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(SDNAV_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 
 # Bit-for-bit determinism: no fast-math, no FMA contraction that differs between
 # scalar and vector code paths chosen by the compiler.

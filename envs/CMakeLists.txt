@@ -3,4 +3,4 @@
 file(GLOB SDNAV_ENVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sdnav_envs STATIC ${SDNAV_ENVS_SOURCES})
 target_include_directories(sdnav_envs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sdnav_envs PUBLIC sdnav_base Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(sdnav_envs PUBLIC sdnav_base nlohmann_json::nlohmann_json)

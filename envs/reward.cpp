@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "envs/uav_env.h"
-
 namespace sdnav::envs {
 
 RewardTerms compute_reward(const EnvConfig& config, double previous_approach, double approach, double distance,

@@ -3,11 +3,17 @@
 #pragma once
 
 #include "envs/env_config.h"
+#include "envs/outcome.h"
 
 namespace sdnav::envs {
 
-enum class Outcome;
-struct RewardTerms;
+struct RewardTerms {
+  double target = 0;    // r_tag, eq. (11)
+  double obstacle = 0;  // r_obs, eq. (12)
+  double step = 0;      // r_step
+  double terminal = 0;  // arrival / collision term (not in the paper)
+  double total() const { return target + obstacle + step + terminal; }
+};
 
 // r_tag (eq. 11): stray_penalty when distance (3-D) > d_0, else sign(Δd) exp(k |Δd|) with Δd =
 //   previous_approach - approach, the change of d_t as EnvConfig::approach_distance measures it;

@@ -7,7 +7,6 @@
 
 #include "core/base/angles.h"
 #include "envs/range_finder.h"
-#include "envs/reward.h"
 #include "envs/scene_generator.h"
 
 namespace sdnav::envs {
@@ -16,22 +15,6 @@ namespace {
 float clamp_action(float a) { return std::isnan(a) ? 0.0f : std::clamp(a, -1.0f, 1.0f); }
 
 }  // namespace
-
-std::string_view to_string(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::none: return "none";
-    case Outcome::success: return "success";
-    case Outcome::collision: return "collision";
-    case Outcome::stray: return "stray";
-  }
-  return "none";
-}
-
-Outcome outcome_from_string(std::string_view text) {
-  for (Outcome o : {Outcome::none, Outcome::success, Outcome::collision, Outcome::stray})
-    if (text == to_string(o)) return o;
-  throw std::runtime_error("outcome must be none, success, collision or stray, got '" + std::string(text) + "'");
-}
 
 UavEnv::UavEnv(EnvConfig config, uint64_t seed) : base_config_(std::move(config)), rng_(seed) {
   base_config_.validate();

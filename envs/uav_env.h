@@ -11,28 +11,17 @@
 #include <array>
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "core/base/rng.h"
 #include "envs/env_config.h"
 #include "envs/observation.h"
+#include "envs/outcome.h"
+#include "envs/reward.h"
 #include "envs/scene.h"
 #include "envs/spatial_grid.h"
 
 namespace sdnav::envs {
-
-enum class Outcome { none, success, collision, stray };
-std::string_view to_string(Outcome outcome);
-Outcome outcome_from_string(std::string_view text);
-
-struct RewardTerms {
-  double target = 0;    // r_tag, eq. (11)
-  double obstacle = 0;  // r_obs, eq. (12)
-  double step = 0;      // r_step
-  double terminal = 0;  // arrival / collision term (not in the paper)
-  double total() const { return target + obstacle + step + terminal; }
-};
 
 // The UAV's state after eq. (1).
 struct UavState {

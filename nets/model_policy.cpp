@@ -81,7 +81,7 @@ std::unique_ptr<Policy> make_policy(const std::string& model_path, const std::st
                                     const envs::EnvConfig& env) {
   if (model_path.empty() == policy_name.empty())
     throw std::runtime_error("give exactly one of --model FILE and --policy straight|apf");
-  return model_path.empty() ? make_baseline_policy(policy_name, env) : load_model_policy(model_path);
+  return model_path.empty() ? make_baseline_policy(policy_name, env) : load_model_policy(model_path, env);
 }
 
 }  // namespace sdnav::nets

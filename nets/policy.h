@@ -51,6 +51,7 @@ void act_rows(Network& actor, const float* observations, int rows, float* action
 std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env);
 
 // --model FILE or --policy NAME, exactly one of them, as every command that runs a policy takes.
+// A model is loaded as load_model_policy(path, env) does: refused when trained with other scales.
 std::unique_ptr<Policy> make_policy(const std::string& model_path, const std::string& policy_name,
                                     const envs::EnvConfig& env);
 

@@ -47,7 +47,7 @@ for level in $levels; do
   build=$work/$level
   echo "== $level: building sdnav in $build"
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSDNAV_ISA="$level" "${launcher[@]}" \
-        -DSDNAV_BUILD_TESTS=OFF -DSDNAV_BUILD_BENCHMARKS=OFF > "$build.configure.log" \
+        -DSDNAV_BUILD_TESTS=OFF > "$build.configure.log" \
     || { cat "$build.configure.log" >&2; exit 1; }
   cmake --build "$build" --target sdnav -j "$jobs"
   # The binary refuses, in one line, a CPU below its level.

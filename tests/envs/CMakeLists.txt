@@ -1,1 +1,1 @@
-sdnav_add_test_suite(envs_tests NEEDS_CLI sdnav_envs)
+sdnav_add_test_suite(envs_tests sdnav_envs)

@@ -44,6 +44,13 @@ if [ "$mode" = errors ]; then
   expect_error "header of the wrong width" 1 "short_header.csv line 1: a header of 3 column names, expected 20" act --model "$model" --input "$work/short_header.csv" --output "$out"
   expect_error "no rows" 1 "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
   expect_error "unwritable output" 1 "cannot create temporary file" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
+  # A model trained with other observation scales is refused, by act as by eval.
+  "$fixture" sddpg_actor "$work/tall.safetensors" "$work/tall.csv" 4 1 300
+  expect_error "model of other scales" 1 "ceiling was 300" act --model "$work/tall.safetensors" --input "$good" --output "$out"
+  expect_error "eval refuses the same model" 1 "ceiling was 300" eval --model "$work/tall.safetensors" --scenes 1 --missions 1 --quiet
+  printf '{"env": {"ceiling": 300}}\n' >"$work/tall-world.json"
+  "$sdnav" act --model "$work/tall.safetensors" --config "$work/tall-world.json" --input "$good" --output "$work/tall-out.csv" ||
+    fail "act refused a model in the world it was trained in"
   expect_error "neither model nor policy" 2 "exactly one of --model" act --input "$good" --output "$out"
   expect_error "unknown policy" 2 "zigzag" act --policy zigzag --input "$good" --output "$out"
   [ ! -e "$out" ] || fail "an output file was written despite the errors"

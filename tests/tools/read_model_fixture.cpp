@@ -1,7 +1,8 @@
 // Test helper for tests/tools/read_model_compare.sh: writes a model file with seeded random
 // weights and a CSV of seeded random observations, so `sdnav act` and tools/read_model.py can be
 // compared on the same inputs without training anything.
-//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED      (KIND: sddpg_actor | mlp_actor)
+//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]   (KIND: sddpg_actor | mlp_actor)
+// CEILING (m) writes the model as trained in a world of that ceiling: other observation scales.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -44,8 +45,8 @@ std::string random_states_csv(base::Rng& rng, int rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED\n");
+  if (argc != 6 && argc != 7) {
+    std::fprintf(stderr, "usage: read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]\n");
     return 2;
   }
   try {
@@ -55,7 +56,9 @@ int main(int argc, char** argv) {
     const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
                                                        : nets::sddpg_actor_spec(nets::SddpgActorSizes{});
     nets::Network network(spec, rng);
-    nets::save_model(argv[2], network, nets::model_info_for(envs::EnvConfig{}, "none (random init)", 0, 0));
+    envs::EnvConfig trained_in;
+    if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);
+    nets::save_model(argv[2], network, nets::model_info_for(trained_in, "none (random init)", 0, 0));
     base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());

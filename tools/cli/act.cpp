@@ -25,6 +25,7 @@
 #include "envs/observation.h"
 #include "nets/model_file.h"
 #include "nets/policy.h"
+#include "nets/run_config.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 
@@ -34,7 +35,10 @@ namespace {
 struct ActOptions {
   std::string model;
   std::string policy;  // straight | apf instead of a model
-  std::string env = "ENV-I";  // the world whose scales a controller reads the observation with
+  // The world whose scales a controller reads the observation with, and a model must have been
+  // trained with: a preset, or the env section of a config file.
+  std::string env = "ENV-I";
+  std::string config_path;
   std::string input;
   std::string output;
 };
@@ -168,13 +172,17 @@ core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states
 void run_act(const ActOptions& options) {
   if (options.model.empty() == options.policy.empty())
     throw UsageError("give exactly one of --model FILE and --policy straight|apf");
+  const envs::EnvConfig world = options.config_path.empty() ? envs::EnvConfig::preset(options.env)
+                                                            : nets::RunConfig::load(options.config_path).env;
   if (!options.policy.empty()) {
-    auto policy = nets::make_policy(options.model, options.policy, envs::EnvConfig::preset(options.env));
+    auto policy = nets::make_policy(options.model, options.policy, world);
     const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
     base::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
     return;
   }
-  const nets::LoadedModel model = nets::load_model(options.model);
+  // What eval refuses, act refuses: a model trained with other observation or action scales
+  // would read these states as something else.
+  const nets::LoadedModel model = nets::load_actor_model(options.model, &world);
   check_is_actor(options.model, model.network->spec());
   const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
   core::NoGradGuard no_grad;
@@ -191,8 +199,12 @@ void add_act_command(CLI::App& app) {
   act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train");
   act->add_option("--policy", options->policy, "a non-learning controller instead of a model: straight | apf")
       ->check(baseline_policy_name());
-  act->add_option("--env", options->env, "with --policy: the world preset whose scales it assumes (ENV-I)")
-      ->check(env_preset_name());
+  CLI::Option* env = act->add_option("--env", options->env,
+                                     "the world preset whose scales the policy reads the states with (ENV-I); "
+                                     "a model trained with other scales is refused")
+                          ->check(env_preset_name());
+  act->add_option("--config", options->config_path, "a config file (e.g. a run's config.json): its env section is the world")
+      ->excludes(env);
   act->add_option("--input", options->input, "CSV of states: 20 columns per row, optional header line")->required();
   act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
   act->callback([options] { run_act(*options); });
