@@ -37,10 +37,12 @@ Linear::Linear(Index in, Index out) {
   bias_ = register_parameter("bias", Matrix::Zero(1, out));
 }
 
+std::shared_ptr<Linear> Linear::zeros(Index in, Index out) { return std::shared_ptr<Linear>(new Linear(in, out)); }
+
 Tensor Linear::forward(const Tensor& x) { return linear(x, weight_, bias_); }
 
 std::shared_ptr<Module> Linear::clone() const {
-  std::shared_ptr<Linear> copy(new Linear(in_features(), out_features()));
+  std::shared_ptr<Linear> copy = zeros(in_features(), out_features());
   copy_parameters(*this, *copy);
   copy->train(is_training());
   return copy;

@@ -14,6 +14,8 @@ class Linear : public UnaryModule {
   // kaiming_uniform(a = sqrt 5) = U(-1/sqrt(in), 1/sqrt(in)) for the weight, then the bias from the
   // same interval; weight row-major first, then bias, as floats from rng.uniform(lo, hi).
   Linear(Index in, Index out, base::Rng& rng);
+  // The same shape with every parameter zero, for a loader or clone() to fill.
+  static std::shared_ptr<Linear> zeros(Index in, Index out);
 
   Tensor forward(const Tensor& x) override;
   std::shared_ptr<Module> clone() const override;
@@ -24,7 +26,7 @@ class Linear : public UnaryModule {
   Index out_features() const { return weight_.rows(); }
 
  private:
-  Linear(Index in, Index out);  // zero parameters: clone() fills them
+  Linear(Index in, Index out);  // zeros()
   Tensor weight_;
   Tensor bias_;
 };

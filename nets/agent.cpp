@@ -6,6 +6,7 @@
 #include "core/loss.h"
 #include "core/no_grad.h"
 #include "core/ops.h"
+#include "core/state_dict.h"
 
 namespace sdnav::nets {
 namespace {
@@ -27,43 +28,6 @@ core::Tensor row_tensor(const envs::Observation& obs) {
 
 core::Tensor critic_loss(const AgentConfig& c, const core::Tensor& q, const core::Tensor& target) {
   return c.critic_loss == "mse" ? core::mse_loss(q, target) : core::smooth_l1_loss(q, target, c.smooth_l1_beta);
-}
-
-// The optimiser's state under "<prefix>step" (metadata) and "<prefix>slot.<i>" (tensors).
-void save_optimizer(const core::Optimizer& opt, core::TensorFile& file, const std::string& prefix) {
-  const core::OptimizerState s = opt.state();
-  file.metadata[prefix + "step"] = std::to_string(s.step);
-  for (size_t i = 0; i < s.slots.size(); ++i) {
-    const core::Matrix& m = s.slots[i];
-    file.tensors.push_back({prefix + "slot." + std::to_string(i), {m.rows(), m.cols()},
-                            std::vector<float>(m.data(), m.data() + m.size())});
-  }
-}
-
-void load_optimizer(core::Optimizer& opt, const core::TensorFile& file, const std::string& prefix) {
-  core::OptimizerState s = opt.state();  // the right number and shapes of slots
-  s.step = std::stoll(file.meta(prefix + "step"));
-  for (size_t i = 0; i < s.slots.size(); ++i) {
-    const core::TensorRecord& r = file.at(prefix + "slot." + std::to_string(i));
-    if (r.numel() != s.slots[i].size()) throw std::runtime_error("checkpoint tensor " + r.name + " has the wrong size");
-    std::copy(r.data.begin(), r.data.end(), s.slots[i].data());
-  }
-  opt.load_state(s);
-}
-
-void save_module(const core::Module& m, core::TensorFile& file, const std::string& prefix) {
-  for (const auto& [name, t] : m.named_parameters()) {
-    const core::Matrix& v = t.value();
-    file.tensors.push_back({prefix + name, {v.rows(), v.cols()}, std::vector<float>(v.data(), v.data() + v.size())});
-  }
-}
-
-void load_module(core::Module& m, const core::TensorFile& file, const std::string& prefix) {
-  for (auto& [name, t] : m.named_parameters()) {
-    const core::TensorRecord& r = file.at(prefix + name);
-    if (r.numel() != t.value().size()) throw std::runtime_error("checkpoint tensor " + r.name + " has the wrong size");
-    std::copy(r.data.begin(), r.data.end(), t.mutable_value().data());
-  }
 }
 
 }  // namespace
@@ -187,14 +151,14 @@ std::vector<std::pair<std::string, const core::Matrix*>> Agent::all_parameters()
 }
 
 void Agent::save_state(core::TensorFile& file, const std::string& prefix) const {
-  save_module(*actor_, file, prefix + "actor.");
-  save_module(*actor_target_, file, prefix + "actor_target.");
-  save_optimizer(*actor_optimizer_, file, prefix + "actor_adam.");
+  core::save_state_dict(*actor_, file, prefix + "actor.");
+  core::save_state_dict(*actor_target_, file, prefix + "actor_target.");
+  core::save_state_dict(*actor_optimizer_, file, prefix + "actor_adam.");
   for (size_t i = 0; i < critics_.size(); ++i) {
     const std::string c = prefix + "critic" + std::to_string(i);
-    save_module(*critics_[i], file, c + ".");
-    save_module(*critic_targets_[i], file, c + "_target.");
-    save_optimizer(*critic_optimizers_[i], file, c + "_adam.");
+    core::save_state_dict(*critics_[i], file, c + ".");
+    core::save_state_dict(*critic_targets_[i], file, c + "_target.");
+    core::save_state_dict(*critic_optimizers_[i], file, c + "_adam.");
   }
   file.metadata[prefix + "explore_rng"] = explore_rng_.state();
   file.metadata[prefix + "smoothing_rng"] = smoothing_rng_.state();
@@ -204,14 +168,14 @@ void Agent::save_state(core::TensorFile& file, const std::string& prefix) const 
 }
 
 void Agent::load_state(const core::TensorFile& file, const std::string& prefix) {
-  load_module(*actor_, file, prefix + "actor.");
-  load_module(*actor_target_, file, prefix + "actor_target.");
-  load_optimizer(*actor_optimizer_, file, prefix + "actor_adam.");
+  core::load_state_dict(*actor_, file, prefix + "actor.");
+  core::load_state_dict(*actor_target_, file, prefix + "actor_target.");
+  core::load_state_dict(*actor_optimizer_, file, prefix + "actor_adam.");
   for (size_t i = 0; i < critics_.size(); ++i) {
     const std::string c = prefix + "critic" + std::to_string(i);
-    load_module(*critics_[i], file, c + ".");
-    load_module(*critic_targets_[i], file, c + "_target.");
-    load_optimizer(*critic_optimizers_[i], file, c + "_adam.");
+    core::load_state_dict(*critics_[i], file, c + ".");
+    core::load_state_dict(*critic_targets_[i], file, c + "_target.");
+    core::load_state_dict(*critic_optimizers_[i], file, c + "_adam.");
   }
   explore_rng_.set_state(file.meta(prefix + "explore_rng"));
   smoothing_rng_.set_state(file.meta(prefix + "smoothing_rng"));

@@ -7,7 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/base/rng.h"
 #include "core/isa.h"
 #include "envs/observation.h"
 
@@ -230,10 +229,8 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   model.info.source_revision = file.meta("source_revision");
   if (file.metadata.count("isa_level")) model.info.isa_level = file.meta("isa_level");
   check_tensors_match(file, spec);
-  // The initial values are overwritten below; the generator only satisfies the constructor.
-  base::Rng unused(0);
   try {
-    model.network = std::make_shared<Network>(std::move(spec), unused);
+    model.network = Network::zeros(std::move(spec));  // filled by load_parameters below
   } catch (const std::invalid_argument& e) {  // e.g. a block name the module tree cannot hold
     fail(std::string("metadata malformed: 'network': ") + e.what());
   }

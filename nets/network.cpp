@@ -27,11 +27,13 @@ std::shared_ptr<core::UnaryModule> make_activation(const std::string& name) {
 }
 
 // Linear, activation, Linear, activation, ... so parameter indices match nn.Sequential's.
-std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng& rng) {
+// The block's layers drawn from `rng`, or all zero without one.
+std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rng) {
   auto seq = std::make_shared<core::Sequential>();
   const size_t layers = block.sizes.size() - 1;
   for (size_t i = 0; i < layers; ++i) {
-    seq->push_back(std::make_shared<core::Linear>(block.sizes[i], block.sizes[i + 1], rng));
+    const int in = block.sizes[i], out = block.sizes[i + 1];
+    seq->push_back(rng ? std::make_shared<core::Linear>(in, out, *rng) : core::Linear::zeros(in, out));
     const bool last = i + 1 == layers;
     seq->push_back(make_activation(last ? block.output_activation : block.hidden_activation));
   }
@@ -156,7 +158,14 @@ int NetworkSpec::output_size() const {
 }
 
 Network::Network(NetworkSpec spec, base::Rng& rng) : Network(std::move(spec), Uninitialised{}) {
-  for (const BlockSpec& block : spec_.blocks) blocks_.push_back(register_module(block.name, make_mlp(block, rng)));
+  for (const BlockSpec& block : spec_.blocks) blocks_.push_back(register_module(block.name, make_mlp(block, &rng)));
+}
+
+std::shared_ptr<Network> Network::zeros(NetworkSpec spec) {
+  auto network = std::shared_ptr<Network>(new Network(std::move(spec), Uninitialised{}));
+  for (const BlockSpec& block : network->spec_.blocks)
+    network->blocks_.push_back(network->register_module(block.name, make_mlp(block, nullptr)));
+  return network;
 }
 
 Network::Network(NetworkSpec spec, Uninitialised) : spec_(std::move(spec)) { spec_.validate(); }

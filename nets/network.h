@@ -54,6 +54,8 @@ struct NetworkSpec {
 class Network : public core::Module {
  public:
   Network(NetworkSpec spec, base::Rng& rng);
+  // The spec's shape with every parameter zero, for a loader to fill (nets/model_file.h).
+  static std::shared_ptr<Network> zeros(NetworkSpec spec);
 
   // One tensor per spec input, in spec order, each batch x width.
   core::Tensor forward(const std::vector<core::Tensor>& inputs);

@@ -83,4 +83,30 @@ void ReplayBuffer::restore(const Contents& c) {
   cursor_ = c.cursor;
 }
 
+void ReplayBuffer::save_state(core::TensorFile& file, const std::string& prefix) const {
+  const Contents c = contents();
+  file.metadata[prefix + "size"] = std::to_string(c.size);
+  file.metadata[prefix + "cursor"] = std::to_string(c.cursor);
+  const auto add = [&](const char* name, int64_t cols, const std::vector<float>& data) {
+    file.tensors.push_back({prefix + name, {c.size, cols}, data});
+  };
+  add("observations", obs_size_, c.observations);
+  add("actions", action_size_, c.actions);
+  add("rewards", 1, c.rewards);
+  add("next_observations", obs_size_, c.next_observations);
+  add("terminated", 1, c.terminated);
+}
+
+void ReplayBuffer::load_state(const core::TensorFile& file, const std::string& prefix) {
+  Contents c;
+  c.size = std::stoll(file.meta(prefix + "size"));
+  c.cursor = std::stoll(file.meta(prefix + "cursor"));
+  c.observations = file.at(prefix + "observations").data;
+  c.actions = file.at(prefix + "actions").data;
+  c.rewards = file.at(prefix + "rewards").data;
+  c.next_observations = file.at(prefix + "next_observations").data;
+  c.terminated = file.at(prefix + "terminated").data;
+  restore(c);
+}
+
 }  // namespace sdnav::nets

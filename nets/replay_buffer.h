@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/base/rng.h"
+#include "core/safetensors.h"
 #include "core/tensor.h"
 
 namespace sdnav::nets {
@@ -39,7 +41,14 @@ class ReplayBuffer {
   int observation_size() const { return obs_size_; }
   int action_size() const { return action_size_; }
 
-  // Checkpointing: the stored rows (oldest storage slot first) and the cursor.
+  // Checkpointing, as state-dict entries under `prefix` (core/state_dict.h): metadata
+  // "<prefix>size" and "<prefix>cursor", tensors "<prefix>observations", "<prefix>actions",
+  // "<prefix>rewards", "<prefix>next_observations", "<prefix>terminated" (one row per stored
+  // transition, in storage order). load_state throws when they do not fit this buffer.
+  void save_state(core::TensorFile& file, const std::string& prefix) const;
+  void load_state(const core::TensorFile& file, const std::string& prefix);
+
+  // The same state as plain arrays: the stored rows (oldest storage slot first) and the cursor.
   struct Contents {
     std::vector<float> observations, actions, rewards, next_observations, terminated;
     int64_t size = 0, cursor = 0;

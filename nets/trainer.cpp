@@ -53,10 +53,6 @@ class OtherLevelCheckpoint : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void add_tensor(core::TensorFile& file, const std::string& name, int64_t rows, int64_t cols,
-                const std::vector<float>& data) {
-  file.tensors.push_back({name, {rows, cols}, data});
-}
 
 }  // namespace
 
@@ -232,14 +228,7 @@ void Trainer::write_checkpoint() {
   file.metadata["env_rng"] = env_.rng_state();
   file.metadata["replay_rng"] = replay_rng_.state();
   agent_->save_state(file, "agent.");
-  const ReplayBuffer::Contents replay = replay_.contents();
-  file.metadata["replay.size"] = std::to_string(replay.size);
-  file.metadata["replay.cursor"] = std::to_string(replay.cursor);
-  add_tensor(file, "replay.observations", replay.size, envs::kObservationSize, replay.observations);
-  add_tensor(file, "replay.actions", replay.size, envs::kActionSize, replay.actions);
-  add_tensor(file, "replay.rewards", replay.size, 1, replay.rewards);
-  add_tensor(file, "replay.next_observations", replay.size, envs::kObservationSize, replay.next_observations);
-  add_tensor(file, "replay.terminated", replay.size, 1, replay.terminated);
+  replay_.save_state(file, "replay.");
   core::write_safetensors_atomic(checkpoint_dir() + "/" + checkpoint_name(episodes_done_), file);
 
   // Keep the newest few: each one holds the whole replay buffer.
@@ -279,16 +268,8 @@ void Trainer::restore_checkpoint(const std::string& path) {
   // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
   auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
   agent->load_state(file, "agent.");
-  ReplayBuffer::Contents replay;
-  replay.size = std::stoll(file.meta("replay.size"));
-  replay.cursor = std::stoll(file.meta("replay.cursor"));
-  replay.observations = file.at("replay.observations").data;
-  replay.actions = file.at("replay.actions").data;
-  replay.rewards = file.at("replay.rewards").data;
-  replay.next_observations = file.at("replay.next_observations").data;
-  replay.terminated = file.at("replay.terminated").data;
   ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
-  buffer.restore(replay);
+  buffer.load_state(file, "replay.");
   const int episodes = std::stoi(file.meta("episodes_done"));
   env_.set_rng_state(file.meta("env_rng"));
   replay_rng_.set_state(file.meta("replay_rng"));
