@@ -27,7 +27,7 @@ core::Tensor row_tensor(const envs::Observation& obs) {
 }
 
 core::Tensor critic_loss(const AgentConfig& c, const core::Tensor& q, const core::Tensor& target) {
-  return c.critic_loss == "mse" ? core::mse_loss(q, target) : core::smooth_l1_loss(q, target, c.smooth_l1_beta);
+  return c.critic_loss == CriticLoss::mse ? core::mse_loss(q, target) : core::smooth_l1_loss(q, target, c.smooth_l1_beta);
 }
 
 }  // namespace
@@ -62,7 +62,7 @@ envs::Action Agent::act(const envs::Observation& observation) const {
 
 envs::Action Agent::explore(const envs::Observation& observation) {
   envs::Action action = act(observation);
-  const std::vector<double> noise = config_.noise == "ou" ? ou_.sample(explore_rng_)
+  const std::vector<double> noise = config_.noise == ExplorationNoise::ou ? ou_.sample(explore_rng_)
                                                           : gaussian_noise(envs::kActionSize, config_.gaussian_sigma,
                                                                            explore_rng_);
   for (int i = 0; i < envs::kActionSize; ++i)

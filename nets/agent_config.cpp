@@ -14,12 +14,12 @@ AgentConfig AgentConfig::defaults(const std::string& algorithm) {
   // The baselines share Table II's optimisation settings, so that the comparison isolates what
   // the paper claims (decomposition, smooth L1, decayed noise); their own papers' ingredients:
   c.decomposed_actor = false;
-  c.critic_loss = "mse";
+  c.critic_loss = CriticLoss::mse;
   c.decay_epsilon = false;
   c.epsilon_start = 1.0;
   if (algorithm == "ddpg") return c;  // OU(0.15, 0.2), Lillicrap et al. 2016
   if (algorithm == "td3") {           // Fujimoto et al. 2018
-    c.noise = "gaussian";
+    c.noise = ExplorationNoise::gaussian;
     c.gaussian_sigma = 0.1;
     c.twin_critics = true;
     c.policy_delay = 2;
@@ -30,85 +30,107 @@ AgentConfig AgentConfig::defaults(const std::string& algorithm) {
   throw std::runtime_error("unknown algorithm \"" + algorithm + "\" (expected sddpg, ddpg or td3)");
 }
 
+namespace {
+
+// One list of the settings serves to_json and from_json (and so the unknown-key check), so a new
+// setting is added here and in validate(). The visitor `v` is called as
+//   v(key, field)                 a number, a flag, a word or a list
+//   v(key, field, names)          one of a few words, held as an enum
+//   v.section(key, body)          a nested object; body(v') visits its settings
+template <class Config, class Visitor>
+void visit_settings(Config& c, Visitor& v) {
+  v("algorithm", c.algorithm);
+  v("decomposed_actor", c.decomposed_actor);
+  v.section("sddpg_actor", [&](auto& s) {
+    s("obstacle_hidden", c.sddpg_actor.obstacle_hidden);
+    s("target_hidden", c.sddpg_actor.target_hidden);
+    s("branch_output", c.sddpg_actor.branch_output);
+    s("global_hidden", c.sddpg_actor.global_hidden);
+    s("target_branch_sees_internal", c.sddpg_actor.target_branch_sees_internal);
+  });
+  v("actor_hidden", c.actor_hidden);
+  v("critic_hidden", c.critic_hidden);
+  v("actor_lr", c.actor_lr);
+  v("critic_lr", c.critic_lr);
+  v("gamma", c.gamma);
+  v("batch_size", c.batch_size);
+  v("replay_capacity", c.replay_capacity);
+  v("tau", c.tau);
+  v("critic_loss", c.critic_loss, kCriticLossNames);
+  v("smooth_l1_beta", c.smooth_l1_beta);
+  v("reward_scale", c.reward_scale);
+  v("action_l2", c.action_l2);
+  v("learning_starts", c.learning_starts);
+  v("updates_per_step", c.updates_per_step);
+  v("noise", c.noise, kExplorationNoiseNames);
+  v.section("ou", [&](auto& s) {
+    s("theta", c.ou.theta);
+    s("sigma", c.ou.sigma);
+    s("mu", c.ou.mu);
+  });
+  v("gaussian_sigma", c.gaussian_sigma);
+  v("decay_epsilon", c.decay_epsilon);
+  v("epsilon_start", c.epsilon_start);
+  v("epsilon_decay", c.epsilon_decay);
+  v("epsilon_min", c.epsilon_min);
+  v("twin_critics", c.twin_critics);
+  v("policy_delay", c.policy_delay);
+  v("target_noise", c.target_noise);
+  v("target_noise_clip", c.target_noise_clip);
+}
+
+struct JsonWriter {
+  nlohmann::json& out;
+  template <class T>
+  void operator()(const char* key, const T& field) {
+    out[key] = field;
+  }
+  template <class Mode, std::size_t N>
+  void operator()(const char* key, const Mode& field, const std::array<std::pair<std::string_view, Mode>, N>& names) {
+    out[key] = std::string(base::choice_name(names, field));
+  }
+  template <class Body>
+  void section(const char* key, Body&& body) {
+    JsonWriter inner{out[key] = nlohmann::json::object()};
+    body(inner);
+  }
+};
+
+struct JsonReader {
+  base::SettingsReader& in;
+  std::string section_path;
+  template <class T>
+  void operator()(const char* key, T& field) {
+    in.read(key, field);
+  }
+  template <class Mode, std::size_t N>
+  void operator()(const char* key, Mode& field, const std::array<std::pair<std::string_view, Mode>, N>& names) {
+    in.read_choice(key, field, names);
+  }
+  template <class Body>
+  void section(const char* key, Body&& body) {
+    const std::string path = section_path + "." + key;
+    base::SettingsReader sub(in.child(key), path);
+    JsonReader inner{sub, path};
+    body(inner);
+    sub.finish();
+  }
+};
+
+}  // namespace
+
 nlohmann::json AgentConfig::to_json() const {
-  return {
-      {"algorithm", algorithm},
-      {"decomposed_actor", decomposed_actor},
-      {"sddpg_actor",
-       {{"obstacle_hidden", sddpg_actor.obstacle_hidden},
-        {"target_hidden", sddpg_actor.target_hidden},
-        {"branch_output", sddpg_actor.branch_output},
-        {"global_hidden", sddpg_actor.global_hidden},
-        {"target_branch_sees_internal", sddpg_actor.target_branch_sees_internal}}},
-      {"actor_hidden", actor_hidden},
-      {"critic_hidden", critic_hidden},
-      {"actor_lr", actor_lr},
-      {"critic_lr", critic_lr},
-      {"gamma", gamma},
-      {"batch_size", batch_size},
-      {"replay_capacity", replay_capacity},
-      {"tau", tau},
-      {"critic_loss", critic_loss},
-      {"smooth_l1_beta", smooth_l1_beta},
-      {"reward_scale", reward_scale},
-      {"action_l2", action_l2},
-      {"learning_starts", learning_starts},
-      {"updates_per_step", updates_per_step},
-      {"noise", noise},
-      {"ou", {{"theta", ou.theta}, {"sigma", ou.sigma}, {"mu", ou.mu}}},
-      {"gaussian_sigma", gaussian_sigma},
-      {"decay_epsilon", decay_epsilon},
-      {"epsilon_start", epsilon_start},
-      {"epsilon_decay", epsilon_decay},
-      {"epsilon_min", epsilon_min},
-      {"twin_critics", twin_critics},
-      {"policy_delay", policy_delay},
-      {"target_noise", target_noise},
-      {"target_noise_clip", target_noise_clip},
-  };
+  nlohmann::json j = nlohmann::json::object();
+  JsonWriter writer{j};
+  visit_settings(*this, writer);
+  return j;
 }
 
 AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& defaults) {
   AgentConfig c = defaults;
   base::SettingsReader r(j, "agent");
-  r.read("algorithm", c.algorithm);
-  r.read("decomposed_actor", c.decomposed_actor);
-  base::SettingsReader sub(r.child("sddpg_actor"), "agent.sddpg_actor");
-  sub.read("obstacle_hidden", c.sddpg_actor.obstacle_hidden);
-  sub.read("target_hidden", c.sddpg_actor.target_hidden);
-  sub.read("branch_output", c.sddpg_actor.branch_output);
-  sub.read("global_hidden", c.sddpg_actor.global_hidden);
-  sub.read("target_branch_sees_internal", c.sddpg_actor.target_branch_sees_internal);
-  sub.finish();
-  r.read("actor_hidden", c.actor_hidden);
-  r.read("critic_hidden", c.critic_hidden);
-  r.read("actor_lr", c.actor_lr);
-  r.read("critic_lr", c.critic_lr);
-  r.read("gamma", c.gamma);
-  r.read("batch_size", c.batch_size);
-  r.read("replay_capacity", c.replay_capacity);
-  r.read("tau", c.tau);
-  r.read("critic_loss", c.critic_loss);
-  r.read("smooth_l1_beta", c.smooth_l1_beta);
-  r.read("reward_scale", c.reward_scale);
-  r.read("action_l2", c.action_l2);
-  r.read("learning_starts", c.learning_starts);
-  r.read("updates_per_step", c.updates_per_step);
-  r.read("noise", c.noise);
-  base::SettingsReader ou(r.child("ou"), "agent.ou");
-  ou.read("theta", c.ou.theta);
-  ou.read("sigma", c.ou.sigma);
-  ou.read("mu", c.ou.mu);
-  ou.finish();
-  r.read("gaussian_sigma", c.gaussian_sigma);
-  r.read("decay_epsilon", c.decay_epsilon);
-  r.read("epsilon_start", c.epsilon_start);
-  r.read("epsilon_decay", c.epsilon_decay);
-  r.read("epsilon_min", c.epsilon_min);
-  r.read("twin_critics", c.twin_critics);
-  r.read("policy_delay", c.policy_delay);
-  r.read("target_noise", c.target_noise);
-  r.read("target_noise_clip", c.target_noise_clip);
+  JsonReader reader{r, "agent"};
+  visit_settings(c, reader);
   r.finish();
   c.validate();
   return c;
@@ -141,15 +163,12 @@ void AgentConfig::validate() const {
   base::require_setting(replay_capacity >= batch_size, "agent.replay_capacity", ">= batch_size",
                   std::to_string(replay_capacity));
   base::require_setting(tau > 0 && tau <= 1, "agent.tau", "in (0, 1]", base::json_text(tau));
-  base::require_setting(critic_loss == "smooth_l1" || critic_loss == "mse", "agent.critic_loss", "smooth_l1 or mse",
-                  critic_loss);
   base::require_setting(positive_finite(smooth_l1_beta), "agent.smooth_l1_beta", "> 0", base::json_text(smooth_l1_beta));
   base::require_setting(positive_finite(reward_scale), "agent.reward_scale", "> 0", base::json_text(reward_scale));
   base::require_setting(std::isfinite(action_l2) && action_l2 >= 0, "agent.action_l2", ">= 0", base::json_text(action_l2));
   base::require_setting(learning_starts >= batch_size, "agent.learning_starts", ">= batch_size",
                   std::to_string(learning_starts));
   base::require_setting(updates_per_step >= 0, "agent.updates_per_step", ">= 0", std::to_string(updates_per_step));
-  base::require_setting(noise == "ou" || noise == "gaussian", "agent.noise", "ou or gaussian", noise);
   base::require_setting(ou.theta >= 0 && ou.theta <= 1, "agent.ou.theta", "in [0, 1]", base::json_text(ou.theta));
   base::require_setting(ou.sigma >= 0 && std::isfinite(ou.sigma), "agent.ou.sigma", ">= 0", base::json_text(ou.sigma));
   base::require_setting(std::isfinite(ou.mu), "agent.ou.mu", "finite", base::json_text(ou.mu));

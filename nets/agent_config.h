@@ -5,8 +5,11 @@
 // distinguish them, so each ingredient can also be ablated on its own.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +18,15 @@
 #include "nets/noise.h"
 
 namespace sdnav::nets {
+
+enum class CriticLoss { smooth_l1, mse };  // eq. (9) | eq. (6)
+enum class ExplorationNoise { ou, gaussian };
+
+// The words a config file uses for them (read and written only in agent_config.cpp).
+inline constexpr std::array<std::pair<std::string_view, CriticLoss>, 2> kCriticLossNames{
+    {{"smooth_l1", CriticLoss::smooth_l1}, {"mse", CriticLoss::mse}}};
+inline constexpr std::array<std::pair<std::string_view, ExplorationNoise>, 2> kExplorationNoiseNames{
+    {{"ou", ExplorationNoise::ou}, {"gaussian", ExplorationNoise::gaussian}}};
 
 struct AgentConfig {
   std::string algorithm = "sddpg";  // label written to files: sddpg | ddpg | td3
@@ -33,7 +45,7 @@ struct AgentConfig {
   int batch_size = 128;
   int64_t replay_capacity = 1'000'000;
   double tau = 1e-3;
-  std::string critic_loss = "smooth_l1";  // smooth_l1 (eq. 9) | mse (eq. 6)
+  CriticLoss critic_loss = CriticLoss::smooth_l1;
   double smooth_l1_beta = 1.0;
   // Multiplies every reward before it enters the critic's target, so Q is learnt in units the
   // network and smooth L1 suit; the policy it ranks is unchanged (docs/paper-notes.md). 1 = paper.
@@ -46,7 +58,7 @@ struct AgentConfig {
   int updates_per_step = 1;       // Algorithm 1: one minibatch per environment step
 
   // Exploration (eq. 10, Algorithm 1 line 23).
-  std::string noise = "ou";  // ou | gaussian
+  ExplorationNoise noise = ExplorationNoise::ou;
   OuNoiseOptions ou;
   double gaussian_sigma = 0.1;
   bool decay_epsilon = true;  // false: epsilon stays at epsilon_start

@@ -73,7 +73,7 @@ TEST(RunConfig, TableTwoValuesAreTheSddpgDefaults) {
   EXPECT_EQ(c.env.step_reward, -5.0);
   EXPECT_EQ(c.env.range_finder_max_range, 100.0);
   EXPECT_EQ(c.train.episodes, 2000);
-  EXPECT_EQ(c.agent.critic_loss, "smooth_l1");
+  EXPECT_EQ(c.agent.critic_loss, CriticLoss::smooth_l1);
   EXPECT_TRUE(c.agent.decomposed_actor);
 }
 
@@ -104,7 +104,7 @@ TEST(RunConfig, AlgorithmDefaultsDifferOnlyInTheirIngredients) {
   const AgentConfig td3 = RunConfig::from_json({{"agent", {{"algorithm", "td3"}}}}).agent;
   EXPECT_TRUE(td3.twin_critics);
   EXPECT_EQ(td3.policy_delay, 2);
-  EXPECT_EQ(td3.noise, "gaussian");
+  EXPECT_EQ(td3.noise, ExplorationNoise::gaussian);
   EXPECT_FALSE(td3.decomposed_actor);
   EXPECT_EQ(td3.actor_lr, 4e-4);  // shared Table II optimisation settings
 }
