@@ -61,11 +61,6 @@ std::string episodes_digest(std::string_view csv) {
   return std::string(core::kChecksumPrefix) + hex;
 }
 
-void add_tensor(core::TensorFile& file, const std::string& name, int64_t rows, int64_t cols,
-                const std::vector<float>& data) {
-  file.tensors.push_back({name, {rows, cols}, data});
-}
-
 }  // namespace
 
 const char* EpisodeRecord::csv_header() {
@@ -242,14 +237,7 @@ void Trainer::write_checkpoint() {
   // What episodes.csv held when this state was saved: a resume refuses a file edited since.
   file.metadata[kEpisodesDigestKey] = episodes_digest(base::read_file_bytes(out_dir_ + "/episodes.csv"));
   agent_->save_state(file, "agent.");
-  const ReplayBuffer::Contents replay = replay_.contents();
-  file.metadata["replay.size"] = std::to_string(replay.size);
-  file.metadata["replay.cursor"] = std::to_string(replay.cursor);
-  add_tensor(file, "replay.observations", replay.size, envs::kObservationSize, replay.observations);
-  add_tensor(file, "replay.actions", replay.size, envs::kActionSize, replay.actions);
-  add_tensor(file, "replay.rewards", replay.size, 1, replay.rewards);
-  add_tensor(file, "replay.next_observations", replay.size, envs::kObservationSize, replay.next_observations);
-  add_tensor(file, "replay.terminated", replay.size, 1, replay.terminated);
+  replay_.save_state(file, "replay.");
   core::write_safetensors_atomic(checkpoint_dir() + "/" + checkpoint_name(episodes_done_), file);
 
   // Keep the newest few: each one holds the whole replay buffer.
@@ -298,16 +286,8 @@ void Trainer::restore_checkpoint(const std::string& path) {
   // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
   auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
   agent->load_state(file, "agent.");
-  ReplayBuffer::Contents replay;
-  replay.size = std::stoll(file.meta("replay.size"));
-  replay.cursor = std::stoll(file.meta("replay.cursor"));
-  replay.observations = file.at("replay.observations").data;
-  replay.actions = file.at("replay.actions").data;
-  replay.rewards = file.at("replay.rewards").data;
-  replay.next_observations = file.at("replay.next_observations").data;
-  replay.terminated = file.at("replay.terminated").data;
   ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
-  buffer.restore(replay);
+  buffer.load_state(file, "replay.");
   const int episodes = std::stoi(file.meta("episodes_done"));
   const std::string kept = kept_episode_rows(episodes);  // throws for a file with fewer rows
   // Checkpoints from before the digest was recorded carry none and are taken as they are.

@@ -1,7 +1,8 @@
 // Test helper for tests/tools/read_model_compare.sh: writes a model file with seeded random
 // weights and a CSV of seeded random observations, so `sdnav act` and tools/read_model.py can be
 // compared on the same inputs without training anything.
-//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED      (KIND: sddpg_actor | mlp_actor)
+//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]   (KIND: sddpg_actor | mlp_actor)
+// CEILING (m) writes the model as trained in a world of that ceiling: other observation scales.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -30,8 +31,8 @@ std::string random_states_csv(base::Rng& rng, int rows) {
   for (int r = 0; r < rows; ++r) {
     const double spread = (r % 10 == 9) ? 20.0 : 1.0;
     for (int c = 0; c < envs::kObservationSize; ++c) {
-      const bool speed_or_altitude = c == envs::kInternal.begin || c == envs::kInternal.begin + 3;
-      const bool unit = speed_or_altitude || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kTarget.begin;
+      const bool speed_or_altitude = c == envs::kSpeed || c == envs::kAltitude;
+      const bool unit = speed_or_altitude || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kGoalDistance;
       const double v = unit ? rng.uniform(0.0, spread) : rng.uniform(-spread, spread);
       std::snprintf(number, sizeof number, "%.9g", v);
       out += (c ? "," : "") + std::string(number);
@@ -44,8 +45,8 @@ std::string random_states_csv(base::Rng& rng, int rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED\n");
+  if (argc != 6 && argc != 7) {
+    std::fprintf(stderr, "usage: read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]\n");
     return 2;
   }
   try {
@@ -58,7 +59,9 @@ int main(int argc, char** argv) {
                                    : kind == "critic"  ? nets::critic_spec({16, 16})
                                                        : nets::sddpg_actor_spec(nets::SddpgActorSizes{});
     nets::Network network(spec, rng);
-    nets::save_model(argv[2], network, nets::model_info_for(envs::EnvConfig{}, "none (random init)", 0, 0));
+    envs::EnvConfig trained_in;
+    if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);
+    nets::save_model(argv[2], network, nets::model_info_for(trained_in, "none (random init)", 0, 0));
     base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
