@@ -7,6 +7,7 @@
 // exploration (docs/results.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
 // 89 % and 91 % with 0.05).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -55,7 +56,7 @@ double greedy_success_rate(const Controller& act, const envs::EnvConfig& world) 
 
 // Trains `config` and returns {success before training, success of the saved model.safetensors}.
 std::pair<double, double> train_and_evaluate(const RunConfig& config, const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("sdnav_learning_" + name);
+  const fs::path dir = fs::path(testing::TempDir()) / ("sdnav_learning_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   const Agent untrained(config.agent, config.train.seed);
   const double before = greedy_success_rate([&](const envs::Observation& o) { return untrained.act(o); }, config.env);

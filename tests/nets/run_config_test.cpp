@@ -1,6 +1,7 @@
 #include "nets/run_config.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 
@@ -116,7 +117,7 @@ TEST(RunConfig, MissingFileAndBrokenJsonNameTheFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/x.json"), std::string::npos);
   }
-  const std::string path = testing::TempDir() + "/broken.json";
+  const std::string path = testing::TempDir() + "/broken_" + std::to_string(::getpid()) + ".json";
   std::ofstream(path) << "{\"agent\": ";
   EXPECT_THROW(RunConfig::load(path), std::runtime_error);
 }
