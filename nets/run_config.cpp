@@ -26,8 +26,8 @@ nlohmann::json RunConfig::to_json() const {
             {"seed", train.seed},
             {"checkpoint_every", train.checkpoint_every},
             {"keep_checkpoints", train.keep_checkpoints},
-            {"saved_actor", train.saved_actor},
-            {"helper", train.helper},
+            {"saved_actor", base::choice_name(kSavedActorNames, train.saved_actor)},
+            {"helper", base::choice_name(kTrainingHelperNames, train.helper)},
             {"helper_episodes", train.helper_episodes},
             {"helper_share", train.helper_share}}}};
 }
@@ -49,8 +49,8 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   t.read("seed", c.train.seed);
   t.read("checkpoint_every", c.train.checkpoint_every);
   t.read("keep_checkpoints", c.train.keep_checkpoints);
-  t.read("saved_actor", c.train.saved_actor);
-  t.read("helper", c.train.helper);
+  t.read_choice("saved_actor", c.train.saved_actor, kSavedActorNames);
+  t.read_choice("helper", c.train.helper, kTrainingHelperNames);
   t.read("helper_episodes", c.train.helper_episodes);
   t.read("helper_share", c.train.helper_share);
   t.finish();
@@ -80,9 +80,6 @@ void RunConfig::validate() const {
   for (auto [key, range, value] : {std::tuple{"train.episodes", kEpisodesRange, train.episodes},
                                    {"train.checkpoint_every", kCheckpointEveryRange, train.checkpoint_every}})
     if (!range.contains(value)) throw std::runtime_error(range.violation("config key " + std::string(key), std::to_string(value)));
-  base::require_setting(train.saved_actor == "target" || train.saved_actor == "online", "train.saved_actor",
-                  "target or online", train.saved_actor);
-  base::require_setting(train.helper == "none" || train.helper == "apf", "train.helper", "none or apf", train.helper);
   base::require_setting(train.helper_episodes >= 0, "train.helper_episodes", ">= 0", std::to_string(train.helper_episodes));
   base::require_setting(train.helper_share >= 0 && train.helper_share <= 1, "train.helper_share", "in [0, 1]",
                   std::to_string(train.helper_share));

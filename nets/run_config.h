@@ -6,8 +6,10 @@
 // docs/configuration.md, and an unknown key or an out-of-range value is refused naming it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +25,14 @@ inline constexpr envs::SettingRange kEpisodesRange = envs::SettingRange::above(0
 inline constexpr envs::SettingRange kCheckpointEveryRange =
     envs::SettingRange::at_least(0).whole_numbers().noting("0 = only at the end");
 
+enum class SavedActor { target, online };
+enum class TrainingHelper { none, apf };
+// The words a config file uses for them (read and written only in run_config.cpp).
+inline constexpr std::array<std::pair<std::string_view, SavedActor>, 2> kSavedActorNames{
+    {{"target", SavedActor::target}, {"online", SavedActor::online}}};
+inline constexpr std::array<std::pair<std::string_view, TrainingHelper>, 2> kTrainingHelperNames{
+    {{"none", TrainingHelper::none}, {"apf", TrainingHelper::apf}}};
+
 struct TrainSettings {
   int episodes = 2000;        // E in Algorithm 1 (§IV-A)
   uint64_t seed = 0;
@@ -30,12 +40,12 @@ struct TrainSettings {
   int keep_checkpoints = 2;    // older checkpoints are deleted (each holds the replay buffer)
   // Which actor model.safetensors holds: "target" (the Polyak-averaged one) or "online". The paper
   // does not say; frozen, the target actor flew better (docs/paper-notes.md, "Saved actor").
-  std::string saved_actor = "target";
+  SavedActor saved_actor = SavedActor::target;
   // A non-expert helper (the paper's [25] is "DRL with non-expert helpers"): in episode e the
   // world's own controller `helper` ("none" or "apf") flies instead of the actor with probability
   // helper_share * (1 - (e - 1) / helper_episodes), so its share decays to 0 after helper_episodes.
   // Its transitions train the agent like any other; the saved actor always flies alone.
-  std::string helper = "none";
+  TrainingHelper helper = TrainingHelper::none;
   int helper_episodes = 0;
   double helper_share = 1.0;
 };

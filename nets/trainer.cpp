@@ -11,6 +11,7 @@
 #include "core/base/files.h"
 #include "core/base/number_text.h"
 #include "core/base/rng.h"
+#include "core/base/settings_reader.h"
 #include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
@@ -107,8 +108,8 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
       replay_rng_(config_.train.seed ^ kReplayStream) {
   config_.validate();
-  if (config_.train.helper != "none" && config_.train.helper_episodes > 0)
-    helper_ = make_baseline_policy(config_.train.helper, config_.env);
+  if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
+    helper_ = make_baseline_policy(std::string(base::choice_name(kTrainingHelperNames, config_.train.helper)), config_.env);
   fs::create_directories(checkpoint_dir());
   const std::string config_path = out_dir_ + "/config.json";
   const std::string config_text = config_.to_json().dump(2) + "\n";
@@ -145,7 +146,7 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
       return false;
     }
   }
-  const Network& saved = config_.train.saved_actor == "target" ? agent_->actor_target() : agent_->actor();
+  const Network& saved = config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
   save_model(out_dir_ + "/model.safetensors", saved,
              model_info_for(config_.env, config_.agent.algorithm, config_.train.seed, episodes_done_));
   write_checkpoint();

@@ -56,7 +56,7 @@ TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
   EXPECT_EQ(message_of({{"train", {{"episodes", -3}}}}), "config key train.episodes must be a whole number > 0, got -3");
   EXPECT_EQ(message_of({{"agent", {{"batch_size", "many"}}}}), "config key agent.batch_size must be a whole number, got \"many\"");
   EXPECT_EQ(message_of({{"train", {{"saved_actor", "best"}}}}),
-            "config key train.saved_actor must be target or online, got best");
+            "config key train.saved_actor must be \"target\" or \"online\", got \"best\"");
   EXPECT_EQ(message_of(nlohmann::json::parse(R"({"train": {"seed": 3}, "agent": {"batch_size": 64}})")), "");
 }
 

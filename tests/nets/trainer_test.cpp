@@ -75,7 +75,7 @@ TEST(Trainer, WritesTheRunDirectory) {
 TEST(Trainer, SavesTheTargetActorUnlessToldOtherwise) {
   for (const char* which : {"target", "online"}) {
     RunConfig c = tiny("sddpg", 2);
-    c.train.saved_actor = which;
+    c.train.saved_actor = std::string(which) == "target" ? SavedActor::target : SavedActor::online;
     const fs::path dir = fresh_dir(std::string("saved_") + which);
     Trainer trainer(c, dir.string(), false);
     trainer.run();
@@ -99,7 +99,7 @@ TEST(Trainer, TheHelperFliesTheEarlyEpisodesAndItsShareDecays) {
   RunConfig c = tiny("sddpg", 6);
   c.env.density = 0;
   c.env.max_steps = 300;
-  c.train.helper = "apf";
+  c.train.helper = TrainingHelper::apf;
   c.train.helper_episodes = 3;  // share 1, 2/3, 1/3, then never
   const fs::path dir = fresh_dir("helper");
   train(c, dir);
