@@ -46,7 +46,7 @@ LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* wor
     if (!mismatch.empty())
       throw std::runtime_error(path + ": " + mismatch + "; its inputs would mean something else here");
   }
-  if (model.network->spec().kind == "critic")
+  if (!model.network->spec().is_actor())
     throw std::runtime_error(path + ": holds a critic, not an actor; a policy needs an actor model");
   const NetworkSpec& spec = model.network->spec();
   if (spec.inputs.size() != 1 || spec.inputs[0].second != envs::kObservationSize ||

@@ -1,9 +1,11 @@
 #include "nets/network.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
 #include "core/activation.h"
+#include "core/base/settings_reader.h"
 #include "core/linear.h"
 #include "core/ops.h"
 #include "envs/observation.h"
@@ -76,9 +78,11 @@ std::pair<int, int> columns(const envs::Block& b) { return {b.begin, b.end}; }
 
 }  // namespace
 
+std::string_view to_string(NetworkKind kind) { return base::choice_name(kNetworkKindNames, kind); }
+
 nlohmann::json NetworkSpec::to_json() const {
   nlohmann::json j;
-  j["kind"] = kind;
+  j["kind"] = to_string(kind);
   j["inputs"] = nlohmann::json::array();
   for (const auto& [name, width] : inputs) j["inputs"].push_back({name, width});
   j["output"] = output;
@@ -102,7 +106,11 @@ nlohmann::json NetworkSpec::to_json() const {
 
 NetworkSpec NetworkSpec::from_json(const nlohmann::json& j) {
   NetworkSpec spec;
-  spec.kind = required<std::string>(j, "kind", "network");
+  const std::string kind = required<std::string>(j, "kind", "network");
+  const auto named = std::find_if(kNetworkKindNames.begin(), kNetworkKindNames.end(),
+                                  [&](const auto& entry) { return entry.first == kind; });
+  if (named == kNetworkKindNames.end()) fail("unknown kind \"" + kind + "\"");
+  spec.kind = named->second;
   spec.output = required<std::string>(j, "output", "network");
   for (const auto& in : required<nlohmann::json>(j, "inputs", "network")) {
     if (!in.is_array() || in.size() != 2 || !in[0].is_string() || !in[1].is_number_integer())
@@ -116,7 +124,6 @@ NetworkSpec NetworkSpec::from_json(const nlohmann::json& j) {
 }
 
 void NetworkSpec::validate() const {
-  if (kind != "sddpg_actor" && kind != "mlp_actor" && kind != "critic") fail("unknown kind \"" + kind + "\"");
   std::map<std::string, int> widths;  // every name a block may read, with its width
   for (const auto& [name, width] : inputs) {
     if (width <= 0) fail("input \"" + name + "\" has width " + std::to_string(width));
@@ -232,7 +239,7 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes) {
   const int global_in = 2 * sizes.branch_output + envs::kObservationSize;
   BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}},
                    mlp(global_in, sizes.global_hidden, envs::kActionSize)};
-  NetworkSpec spec{"sddpg_actor", {{"obs", envs::kObservationSize}}, {obstacle, target, global}, "global"};
+  NetworkSpec spec{NetworkKind::sddpg_actor, {{"obs", envs::kObservationSize}}, {obstacle, target, global}, "global"};
   spec.validate();
   return spec;
 }
@@ -241,7 +248,7 @@ NetworkSpec mlp_actor_spec(const std::vector<int>& hidden) {
   std::vector<int> sizes{envs::kObservationSize};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(envs::kActionSize);
-  NetworkSpec spec{"mlp_actor", {{"obs", envs::kObservationSize}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
+  NetworkSpec spec{NetworkKind::mlp_actor, {{"obs", envs::kObservationSize}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
   spec.validate();
   return spec;
 }
@@ -251,7 +258,7 @@ NetworkSpec critic_spec(const std::vector<int>& hidden) {
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(1);
   BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity"};
-  NetworkSpec spec{"critic", {{"obs", envs::kObservationSize}, {"action", envs::kActionSize}}, {q}, "q"};
+  NetworkSpec spec{NetworkKind::critic, {{"obs", envs::kObservationSize}, {"action", envs::kActionSize}}, {q}, "q"};
   spec.validate();
   return spec;
 }

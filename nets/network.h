@@ -6,8 +6,10 @@
 // that file alone, so there is exactly one description of each architecture.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -37,8 +39,14 @@ struct BlockSpec {
   std::string output_activation = "tanh";
 };
 
+enum class NetworkKind { sddpg_actor, mlp_actor, critic };
+// The words a model file's "network.kind" uses (read and written only in network.cpp).
+inline constexpr std::array<std::pair<std::string_view, NetworkKind>, 3> kNetworkKindNames{
+    {{"sddpg_actor", NetworkKind::sddpg_actor}, {"mlp_actor", NetworkKind::mlp_actor}, {"critic", NetworkKind::critic}}};
+std::string_view to_string(NetworkKind kind);
+
 struct NetworkSpec {
-  std::string kind;                                  // sddpg_actor | mlp_actor | critic
+  NetworkKind kind = NetworkKind::mlp_actor;
   std::vector<std::pair<std::string, int>> inputs;   // named inputs and their widths, in call order
   std::vector<BlockSpec> blocks;                     // in evaluation order
   std::string output;                                // the block whose output the network returns
@@ -47,6 +55,7 @@ struct NetworkSpec {
   static NetworkSpec from_json(const nlohmann::json& j);  // throws naming the malformed field
   void validate() const;                                  // widths, references, activations
   int output_size() const;
+  bool is_actor() const { return kind != NetworkKind::critic; }
 };
 
 // A NetworkSpec made into parameters. Parameter names follow PyTorch's nn.Sequential with the

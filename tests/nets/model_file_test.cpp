@@ -95,8 +95,8 @@ TEST_F(ModelFileTest, SaveLoadRebuildsTheSameNetworkFromTheFileAlone) {
 TEST_F(ModelFileTest, EveryNetworkKindRoundTrips) {
   for (const NetworkSpec& spec : {mlp_actor_spec({16, 8}), critic_spec({16, 8})}) {
     Network net(spec, rng_);
-    save_model(path(spec.kind), net, sample_info());
-    const LoadedModel loaded = load_model(path(spec.kind));
+    save_model(path(std::string(to_string(spec.kind))), net, sample_info());
+    const LoadedModel loaded = load_model(path(std::string(to_string(spec.kind))));
     EXPECT_EQ(loaded.network->spec().kind, spec.kind);
     expect_same_parameters(net, *loaded.network);
   }
@@ -228,7 +228,7 @@ TEST_F(ModelFileTest, LoadErrorsNameTheFile) {
 // The fixture written by tests/data/models/make_fixtures.py (Python, random weights) loads too.
 TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
   const LoadedModel loaded = load_model(std::string(SDNAV_TEST_DATA_DIR) + "/models/tiny_actor.safetensors");
-  EXPECT_EQ(loaded.network->spec().kind, "sddpg_actor");
+  EXPECT_EQ(loaded.network->spec().kind, NetworkKind::sddpg_actor);
   EXPECT_EQ(loaded.network->spec().output_size(), envs::kActionSize);
   EXPECT_EQ(loaded.info.seed, 4u);
   EXPECT_EQ(loaded.network->named_parameters().size(), 18u);
@@ -265,7 +265,7 @@ TEST(ShippedModels, LoadWithTheirMetadata) {
     const LoadedModel model = load_model(path);
     EXPECT_EQ(model.info.algorithm, algo);
     EXPECT_EQ(model.info.episodes, 2000);
-    EXPECT_EQ(model.network->spec().kind, std::string(algo) == "sddpg" ? "sddpg_actor" : "mlp_actor");
+    EXPECT_EQ(model.network->spec().kind, std::string(algo) == "sddpg" ? NetworkKind::sddpg_actor : NetworkKind::mlp_actor);
     EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset("ENV-I")), "") << path;
   }
 }

@@ -64,7 +64,7 @@ TEST(Trainer, WritesTheRunDirectory) {
   EXPECT_TRUE(fs::exists(dir / "config.json"));
   EXPECT_EQ(RunConfig::load((dir / "config.json").string()).to_json(), tiny("sddpg", 3).to_json());
   const LoadedModel model = load_model((dir / "model.safetensors").string());
-  EXPECT_EQ(model.network->spec().kind, "sddpg_actor");
+  EXPECT_EQ(model.network->spec().kind, NetworkKind::sddpg_actor);
   EXPECT_EQ(model.info.episodes, 3);
   std::ifstream in(dir / "episodes.csv");
   std::string header;

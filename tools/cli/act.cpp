@@ -125,7 +125,7 @@ core::Matrix read_states_csv(const std::string& path, int width) {
 // `act` is for actors on this build's observation: refuse anything else before reading states.
 void check_is_actor(const std::string& path, const nets::NetworkSpec& spec) {
   const auto reject = [&](const std::string& why) { throw std::runtime_error(path + ": " + why); };
-  if (spec.kind != "sddpg_actor" && spec.kind != "mlp_actor") reject("network kind '" + spec.kind + "' is not an actor");
+  if (!spec.is_actor()) reject("network kind '" + std::string(nets::to_string(spec.kind)) + "' is not an actor");
   if (spec.inputs.size() != 1 || spec.inputs[0].second != envs::kObservationSize) {
     reject("the actor must take one input of " + std::to_string(envs::kObservationSize) + " columns");
   }
