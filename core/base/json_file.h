@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -27,5 +28,17 @@ nlohmann::json parse_json_strict(std::string_view text, const JsonLimits& limits
 // The file at `path`, parsed strictly: "'<path>' is not valid JSON: <reason>" on any failure,
 // "'<path>' is N bytes, more than the M a JSON file may be" before reading a file too large.
 nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits = {});
+
+// The file parsed strictly, then turned into a value by `convert` (a from_json); an error of the
+// conversion is prefixed with the path, so every file's message names it.
+template <class Convert>
+auto read_json_file_as(const std::string& path, Convert convert, const JsonLimits& limits = {}) {
+  const nlohmann::json j = read_json_file(path, limits);
+  try {
+    return convert(j);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
 
 }  // namespace sdnav::base

@@ -275,12 +275,7 @@ void write_eval_json(const std::string& path, const EvalResult& result) {
 
 EvalResult read_eval_json(const std::string& path) {
   // Our own output, as large as the protocol made it (a result row per mission): no size limit.
-  const nlohmann::json j = base::read_json_file(path, {.max_bytes = SIZE_MAX, .max_values = SIZE_MAX});
-  try {
-    return eval_result_from_json(j);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  return base::read_json_file_as(path, eval_result_from_json, {.max_bytes = SIZE_MAX, .max_values = SIZE_MAX});
 }
 
 }  // namespace sdnav::tools

@@ -136,12 +136,7 @@ void write_sweep_files(const std::string& json_path, const SweepResult& sweep) {
 
 SweepResult read_sweep_json(const std::string& path) {
   // Our own output, as large as the protocol made it (a result row per mission): no size limit.
-  const nlohmann::json j = base::read_json_file(path, {.max_bytes = SIZE_MAX, .max_values = SIZE_MAX});
-  try {
-    return sweep_from_json(j);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  return base::read_json_file_as(path, sweep_from_json, {.max_bytes = SIZE_MAX, .max_values = SIZE_MAX});
 }
 
 }  // namespace sdnav::tools
