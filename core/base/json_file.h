@@ -14,7 +14,7 @@
 namespace sdnav::base {
 
 struct JsonLimits {
-  std::size_t max_bytes = std::size_t{64} << 20;  // the largest file a user's world makes is ~30 MB
+  std::size_t max_bytes = std::size_t{64} << 20;  // a scene at its obstacle limit is ~40 MB
   int max_depth = 16;                              // our files nest 5 levels at most
   // Every number, string, list and object counts one: the parsed document takes ~50 bytes per value.
   std::size_t max_values = 8'000'000;               // the largest scene file a world makes holds ~4 M

@@ -1,15 +1,15 @@
 // fork/exec job pool with a progress line.
 #include "tools/eval/job_pool.h"
 
-#include "core/base/files.h"
-
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -41,11 +41,12 @@ pid_t spawn(const Job& job) {
 // The last line a failed job wrote (its error line), so the pool's one-line report says why; a
 // job whose log stayed empty could not even write that (a full or read-only disk).
 std::string last_log_line(const std::filesystem::path& log) {
-  std::string text;
-  try {
-    text = base::read_file_bytes(log.string(), std::size_t{1} << 24);
-  } catch (const std::exception&) {
-  }
+  std::ifstream in(log, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : 0;
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);  // a long log's last line is in its end
+  std::string text(static_cast<size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(text.data(), tail);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   const size_t from = text.find_last_of("\r\n");
   std::string line = from == std::string::npos ? text : text.substr(from + 1);
