@@ -10,9 +10,14 @@ it allows:
 - sdnav prints it (cpu_us_per_update, thread CPU time around the timed loop);
 - the PyTorch anchor runs unchanged in this interpreter's child with time.perf_counter replaced by
   time.thread_time (its single compute thread's CPU time);
-- the LibTorch binary runs twice, with N and 2N timed updates; the difference of the child's CPU
-  time (getrusage, user + sys) over N removes start-up and warm-up.
-Repeats keep the median. The wall-clock numbers the engines print themselves are reported too.
+- the LibTorch binary runs twice, with 1 and N timed updates; the difference of the child's CPU
+  time (getrusage, user + sys) over N - 1 removes start-up and the 200 warm-up updates. (An earlier
+  version differenced N and 2N updates: a run-to-run speed change of the shared host, up to 30 %
+  here, then entered N times over and once gave a LibTorch update 2.6x faster than any single run.)
+Repeats are interleaved, every engine once per round, so that a change of the host's speed
+during the session reaches all engines alike; each engine keeps the median of its rounds, and the
+speed ratios are the median of the per-round ratios. The wall-clock numbers the engines print
+themselves are reported too.
 """
 import argparse
 import os
@@ -52,9 +57,9 @@ def measure_pytorch(script, h, b, n):
 
 
 def measure_libtorch(binary, h, b, n):
-    cpu_short, out_short = run([binary, str(n), str(b), str(h), "1"])
-    cpu_long, _ = run([binary, str(2 * n), str(b), str(h), "1"])
-    return (cpu_long - cpu_short) / n * 1e6, last_value(out_short, "libtorch_update_us_per_update")
+    cpu_start, _ = run([binary, "1", str(b), str(h), "1"])
+    cpu_full, out = run([binary, str(n), str(b), str(h), "1"])
+    return (cpu_full - cpu_start) / (n - 1) * 1e6, last_value(out, "libtorch_update_us_per_update")
 
 
 def measure_sdnav(binary, h, b, n, agent=None):
@@ -65,11 +70,9 @@ def measure_sdnav(binary, h, b, n, agent=None):
     return last_value(out, "cpu_us_per_update"), last_value(out, "us_per_update")
 
 
-def median_of(repeats, measure):
-    runs = [measure() for _ in range(repeats)]
-    cpu = statistics.median(r[0] for r in runs)
+def median_wall(runs):
     walls = [r[1] for r in runs if r[1] is not None]
-    return cpu, (statistics.median(walls) if walls else float("nan"))
+    return statistics.median(walls) if walls else float("nan")
 
 
 def main():
@@ -87,22 +90,25 @@ def main():
     h, b = args.hidden, args.batch
     script = os.path.join(args.anchors, "torch_update_bench.py")
     n, r = args.updates, args.repeats
-    results = {
-        "pytorch": median_of(r, lambda: measure_pytorch(script, h, b, n)),
-        "libtorch": median_of(r, lambda: measure_libtorch(args.libtorch, h, b, n)),
+    engines = {
+        "pytorch": lambda: measure_pytorch(script, h, b, n),
+        "libtorch": lambda: measure_libtorch(args.libtorch, h, b, n),
     }
     for path in args.sdnav.split(","):
-        results[path] = median_of(r, lambda path=path: measure_sdnav(path, h, b, n))
+        engines[path] = lambda path=path: measure_sdnav(path, h, b, n)
         for agent in filter(None, args.agents.split(",")):
-            results[f"{path} --agent {agent}"] = median_of(
-                r, lambda path=path, agent=agent: measure_sdnav(path, h, b, n, agent))
-    libtorch_cpu = results["libtorch"][0]
-    pytorch_cpu = results["pytorch"][0]
+            engines[f"{path} --agent {agent}"] = lambda path=path, agent=agent: measure_sdnav(path, h, b, n, agent)
+    rounds = [{name: measure() for name, measure in engines.items()} for _ in range(r)]
     print(f"hidden={h} batch={b} updates={args.updates} repeats={args.repeats} "
           f"load={' '.join(f'{x:.1f}' for x in os.getloadavg())}")
-    print(f"{'engine':<60} {'cpu_us':>10} {'wall_us':>10} {'vs libtorch':>12} {'vs pytorch':>11} {'x libtorch speed':>17}")
-    for name, (cpu, wall) in results.items():
-        print(f"{name:<60} {cpu:>10.1f} {wall:>10.1f} {cpu / libtorch_cpu:>12.3f} {cpu / pytorch_cpu:>11.3f} {libtorch_cpu / cpu:>17.2f}")
+    print(f"{'engine':<52} {'cpu_us':>10} {'wall_us':>10} {'x libtorch (cpu)':>17} {'x libtorch (wall)':>18}")
+    for name in engines:
+        runs = [rd[name] for rd in rounds]
+        cpu = statistics.median(x[0] for x in runs)
+        speed_cpu = statistics.median(rd["libtorch"][0] / rd[name][0] for rd in rounds)
+        walls = [(rd["libtorch"][1], rd[name][1]) for rd in rounds if rd[name][1] is not None]
+        speed_wall = statistics.median(lt / w for lt, w in walls) if walls else float("nan")
+        print(f"{name:<52} {cpu:>10.1f} {median_wall(runs):>10.1f} {speed_cpu:>17.2f} {speed_wall:>18.2f}")
     return 0
 
 
