@@ -70,9 +70,9 @@ def measure_sdnav(binary, h, b, n, agent=None):
     return last_value(out, "cpu_us_per_update"), last_value(out, "us_per_update")
 
 
-def median_wall(runs):
-    walls = [r[1] for r in runs if r[1] is not None]
-    return statistics.median(walls) if walls else float("nan")
+def median_or_nan(values):
+    values = list(values)
+    return statistics.median(values) if values else float("nan")
 
 
 def main():
@@ -87,6 +87,8 @@ def main():
     ap.add_argument("--agents", default="",
                     help="also time nets::Agent::update (sdnav bench update --agent X) for these, comma separated")
     args = ap.parse_args()
+    if args.updates < 2:
+        ap.error("--updates must be at least 2 (LibTorch's CPU time is the difference of 1 and N updates)")
     h, b = args.hidden, args.batch
     script = os.path.join(args.anchors, "torch_update_bench.py")
     n, r = args.updates, args.repeats
@@ -103,12 +105,12 @@ def main():
           f"load={' '.join(f'{x:.1f}' for x in os.getloadavg())}")
     print(f"{'engine':<52} {'cpu_us':>10} {'wall_us':>10} {'x libtorch (cpu)':>17} {'x libtorch (wall)':>18}")
     for name in engines:
-        runs = [rd[name] for rd in rounds]
-        cpu = statistics.median(x[0] for x in runs)
+        cpu = statistics.median(rd[name][0] for rd in rounds)
         speed_cpu = statistics.median(rd["libtorch"][0] / rd[name][0] for rd in rounds)
-        walls = [(rd["libtorch"][1], rd[name][1]) for rd in rounds if rd[name][1] is not None]
-        speed_wall = statistics.median(lt / w for lt, w in walls) if walls else float("nan")
-        print(f"{name:<52} {cpu:>10.1f} {median_wall(runs):>10.1f} {speed_cpu:>17.2f} {speed_wall:>18.2f}")
+        timed = [rd for rd in rounds if rd[name][1] is not None]  # PyTorch reports no wall time here
+        wall = median_or_nan(rd[name][1] for rd in timed)
+        speed_wall = median_or_nan(rd["libtorch"][1] / rd[name][1] for rd in timed)
+        print(f"{name:<52} {cpu:>10.1f} {wall:>10.1f} {speed_cpu:>17.2f} {speed_wall:>18.2f}")
     return 0
 
 
