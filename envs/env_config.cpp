@@ -41,7 +41,6 @@ void visit_fields(Config& c, Visitor&& f) {
   f("min_speed", c.min_speed);
   f("initial_speed", c.initial_speed);
   f("max_speed_change", c.max_speed_change);
-  f("speed_action", c.speed_action);
   f("max_heading_change", c.max_heading_change);
   f("max_climb_rate", c.max_climb_rate);
   f("max_climb_rate_change", c.max_climb_rate_change);
@@ -56,11 +55,19 @@ void visit_fields(Config& c, Visitor&& f) {
   f("target_distance_scale", c.target_distance_scale);
   f("reward_mode", c.reward_mode);
   f("approach_distance", c.approach_distance);
-  f("walls_in_obstacle_reward", c.walls_in_obstacle_reward);
+  f("target_reward", c.target_reward);
   f("approach_exponent", c.approach_exponent);
+  f("target_reward_scale", c.target_reward_scale);
+  f("approach_gain_limit", c.approach_gain_limit);
   f("stray_penalty", c.stray_penalty);
+  f("obstacle_reward", c.obstacle_reward);
   f("obstacle_penalty_scale", c.obstacle_penalty_scale);
+  f("walls_in_obstacle_reward", c.walls_in_obstacle_reward);
+  f("shaping_gamma", c.shaping_gamma);
   f("step_reward", c.step_reward);
+  f("ground_penalty_scale", c.ground_penalty_scale);
+  f("ground_clearance", c.ground_clearance);
+  f("overspeed_penalty_scale", c.overspeed_penalty_scale);
   f("arrival_reward", c.arrival_reward);
   f("collision_reward", c.collision_reward);
 }
@@ -70,12 +77,18 @@ constexpr std::array<std::pair<std::string_view, RewardMode>, 2> kRewardModeName
     {{"shaped", RewardMode::shaped}, {"sparse", RewardMode::sparse}}};
 constexpr std::array<std::pair<std::string_view, ApproachDistance>, 2> kApproachDistanceNames{
     {{"3d", ApproachDistance::three_d}, {"horizontal", ApproachDistance::horizontal}}};
-constexpr std::array<std::pair<std::string_view, SpeedAction>, 2> kSpeedActionNames{
-    {{"change", SpeedAction::change}, {"target", SpeedAction::target}}};
+constexpr std::array<std::pair<std::string_view, TargetReward>, 3> kTargetRewardNames{
+    {{"paper", TargetReward::paper}, {"linear", TargetReward::linear}, {"potential", TargetReward::potential}}};
+constexpr std::array<std::pair<std::string_view, ObstacleReward>, 2> kObstacleRewardNames{
+    {{"paper", ObstacleReward::paper}, {"potential", ObstacleReward::potential}}};
+constexpr std::array<std::pair<std::string_view, ApproachGainLimit>, 2> kApproachGainLimitNames{
+    {{"none", ApproachGainLimit::none}, {"stopping", ApproachGainLimit::stopping}}};
 
 constexpr const auto& names_of(RewardMode) { return kRewardModeNames; }
 constexpr const auto& names_of(ApproachDistance) { return kApproachDistanceNames; }
-constexpr const auto& names_of(SpeedAction) { return kSpeedActionNames; }
+constexpr const auto& names_of(TargetReward) { return kTargetRewardNames; }
+constexpr const auto& names_of(ObstacleReward) { return kObstacleRewardNames; }
+constexpr const auto& names_of(ApproachGainLimit) { return kApproachGainLimitNames; }
 
 template <class T>
 constexpr bool is_mode = std::is_enum_v<T>;
@@ -132,6 +145,9 @@ nlohmann::json EnvConfig::to_json() const {
 }
 
 EnvConfig EnvConfig::from_json(const nlohmann::json& j, EnvConfig defaults) {
+  if (j.is_object() && j.contains("speed_action"))
+    throw std::runtime_error("config key env.speed_action is now agent.speed_action: a target speed is the policy's "
+                             "command, not the world's (docs/configuration.md)");
   base::SettingsReader r(j, "env");
   visit_fields(defaults, [&](const char* key, auto& field) { read_field(r, key, field); });
   r.finish();
@@ -195,6 +211,14 @@ void EnvConfig::validate() const {
   require(approach_exponent >= 0 && approach_exponent * max_speed * 2 < 700, "approach_exponent",
           ">= 0 and keep exp(approach_exponent * 2 max_speed) finite", approach_exponent);
   require(obstacle_penalty_scale >= 0, "obstacle_penalty_scale", ">= 0", obstacle_penalty_scale);
+  require(std::isfinite(target_reward_scale) && target_reward_scale >= 0, "target_reward_scale", ">= 0 per m",
+          target_reward_scale);
+  require(shaping_gamma > 0 && shaping_gamma <= 1, "shaping_gamma", "in (0, 1]", shaping_gamma);
+  require(std::isfinite(ground_penalty_scale) && ground_penalty_scale >= 0, "ground_penalty_scale", ">= 0",
+          ground_penalty_scale);
+  require(ground_clearance > 0 && std::isfinite(ground_clearance), "ground_clearance", "> 0 m", ground_clearance);
+  require(std::isfinite(overspeed_penalty_scale) && overspeed_penalty_scale >= 0, "overspeed_penalty_scale", ">= 0 per m/step",
+          overspeed_penalty_scale);
   for (auto [name, v] : {std::pair{"stray_penalty", stray_penalty}, {"step_reward", step_reward},
                          {"arrival_reward", arrival_reward}, {"collision_reward", collision_reward}})
     require(std::isfinite(v), name, "finite", v);

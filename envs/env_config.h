@@ -19,10 +19,15 @@ enum class RewardMode { shaped, sparse };
 // What d_t in r_tag (eq. 11) measures: the 3-D distance to the goal (the paper's reading) or its
 // horizontal part, which does not pay for descending before the goal is near (docs/paper-notes.md).
 enum class ApproachDistance { three_d, horizontal };
-// What the speed action commands: a change of speed (eq. 1: v += a * max_speed_change) or a target
-// speed (v moves toward min_speed + (a + 1) / 2 * (max_speed - min_speed) by at most
-// max_speed_change), which keeps the action effective at a hover, where braking has no effect.
-enum class SpeedAction { change, target };
+// The form of r_tag (eq. 11): the paper's exponential, linear in the gain, or potential-based
+// (envs/reward.h gives each formula).
+enum class TargetReward { paper, linear, potential };
+// The form of r_obs (eq. 12): the paper's, or potential-based.
+enum class ObstacleReward { paper, potential };
+// Whether r_tag pays for approach speed the range finders cannot justify: "none" (the paper), or
+// "stopping": the gain counts at most the speed from which the UAV could stop within its nearest
+// reading (envs::stopping_speed).
+enum class ApproachGainLimit { none, stopping };
 
 // Evenly around the UAV, the first straight ahead, counter-clockwise, 30 degrees apart (radians,
 // relative to the heading).
@@ -66,7 +71,6 @@ struct EnvConfig {
   double min_speed = 0.0;           // m/step (a multicopter may hover)
   double initial_speed = 0.0;       // m/step
   double max_speed_change = 5.0;    // m/step per step
-  SpeedAction speed_action = SpeedAction::change;
   double max_heading_change = 0.7853981633974483;  // rad per step (45 deg)
   double max_climb_rate = 10.0;     // m/step
   double max_climb_rate_change = 2.0;  // m/step per step
@@ -84,14 +88,25 @@ struct EnvConfig {
   double stray_distance = 10000.0;  // m, d_0: farther than this from the goal ends the episode (stray)
   int max_steps = 300;              // steps; reaching it truncates the episode (outcome stray)
   double target_distance_scale = 1800.0;  // m, divides the horizontal goal distance in s_g
-  // --- reward, eq. (11-13) and Table II, plus terminal terms the paper lacks ---
+  // --- reward, eq. (11-13) and Table II, plus terms the paper lacks (envs/reward.h) ---
+  // A reward setting changes what training pays, never what an observation means: a model is
+  // never refused in a world for its reward settings (nets::observation_scale_mismatch).
   RewardMode reward_mode = RewardMode::shaped;  // sparse: only the terminal terms
   ApproachDistance approach_distance = ApproachDistance::three_d;  // d_t in r_tag
-  bool walls_in_obstacle_reward = true;  // r_obs's min_i d_i includes the boundary wall readings
-  double approach_exponent = 0.05;  // r_tag = sign(Δd) exp(approach_exponent |Δd|)
+  TargetReward target_reward = TargetReward::paper;  // r_tag's form
+  double approach_exponent = 0.05;  // paper form: r_tag = sign(Δd) exp(approach_exponent |Δd|)
+  double target_reward_scale = 0.2; // 1/m, k of the linear (k Δd) and potential (Φ = -k d_t) forms
+  ApproachGainLimit approach_gain_limit = ApproachGainLimit::none;  // cap on r_tag's Δd
   double stray_penalty = -30.0;     // r_tag when d_t > d_0
+  ObstacleReward obstacle_reward = ObstacleReward::paper;  // r_obs's form
   double obstacle_penalty_scale = 50.0;  // σ in r_obs = σ (min_i d_i / D_r - 1)
+  bool walls_in_obstacle_reward = true;  // r_obs's min_i d_i includes the boundary wall readings
+  double shaping_gamma = 0.99;      // γ of the potential forms, γ Φ(s') - Φ(s): the agent's gamma
   double step_reward = -5.0;        // r_step
+  double ground_penalty_scale = 0.0;  // c of the ground term -c max(0, 1 - z / ground_clearance); 0 = off
+  double ground_clearance = 20.0;   // m, the altitude below which the ground term charges
+  // per m/step of the overspeed term -c max(0, v - stopping_speed(nearest reading before the move)); 0 = off
+  double overspeed_penalty_scale = 0.0;
   double arrival_reward = 500.0;    // terminal term on arrival (docs/paper-notes.md: why 500)
   double collision_reward = -500.0; // terminal term on collision
 

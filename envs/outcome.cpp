@@ -21,4 +21,20 @@ Outcome outcome_from_string(std::string_view text) {
   throw std::runtime_error("outcome must be none, success, collision or stray, got '" + std::string(text) + "'");
 }
 
+std::string_view to_string(Contact contact) {
+  switch (contact) {
+    case Contact::none: return "none";
+    case Contact::ground: return "ground";
+    case Contact::obstacle: return "obstacle";
+    case Contact::boundary: return "boundary";
+  }
+  return "none";
+}
+
+Contact contact_from_string(std::string_view text) {
+  for (Contact c : {Contact::none, Contact::ground, Contact::obstacle, Contact::boundary})
+    if (text == to_string(c)) return c;
+  throw std::runtime_error("contact must be none, ground, obstacle or boundary, got '" + std::string(text) + "'");
+}
+
 }  // namespace sdnav::envs

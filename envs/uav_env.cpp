@@ -62,7 +62,7 @@ ResetResult UavEnv::begin_episode() {
   step_ = 0;
   done_ = false;
   previous_distance_ = approach_distance();
-  const auto ranges = read_ranges();
+  const auto ranges = read_ranges(&previous_nearest_);
   return {observe(ranges), make_info(ranges)};
 }
 
@@ -81,13 +81,8 @@ void UavEnv::refresh_obstacles() {
 StepResult UavEnv::step(const Action& action) {
   if (done_) throw std::runtime_error("step called on a finished episode (call reset first)");
   // Eq. (1): the new speed, heading and climb rate are used for this step's move.
-  const double speed_action = clamp_action(action[kSpeedChange]);
-  if (config_.speed_action == SpeedAction::change) {
-    uav_.speed = std::clamp(uav_.speed + speed_action * config_.max_speed_change, config_.min_speed, config_.max_speed);
-  } else {
-    const double target = config_.min_speed + 0.5 * (speed_action + 1.0) * (config_.max_speed - config_.min_speed);
-    uav_.speed += std::clamp(target - uav_.speed, -config_.max_speed_change, config_.max_speed_change);
-  }
+  uav_.speed = std::clamp(uav_.speed + clamp_action(action[kSpeedChange]) * config_.max_speed_change, config_.min_speed,
+                          config_.max_speed);
   uav_.heading = base::wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
   update_heading_trig();
   uav_.climb = std::clamp(uav_.climb + clamp_action(action[kClimbRateChange]) * config_.max_climb_rate_change,
@@ -105,16 +100,18 @@ StepResult UavEnv::step(const Action& action) {
 
   const Vec3 move = to - from;
   const double length = norm(move);
-  const double hit = length > 0 ? first_contact(from, (1.0 / length) * move, length) : length + 1;
+  const Hit hit = length > 0 ? first_contact(from, (1.0 / length) * move, length) : Hit{length + 1, Contact::none};
   const auto arrival = segment_enters_sphere(from, to, scene_.goal, config_.arrival_radius);
   Outcome outcome = Outcome::none;
+  Contact contact = Contact::none;
   double travelled = 1.0;  // fraction of the move actually flown
-  if (arrival && *arrival * length <= hit) {
+  if (arrival && *arrival * length <= hit.distance) {
     outcome = Outcome::success;
     travelled = *arrival;
-  } else if (hit <= length) {
+  } else if (hit.distance <= length) {
     outcome = Outcome::collision;
-    travelled = length > 0 ? hit / length : 0.0;
+    contact = hit.what;
+    travelled = length > 0 ? hit.distance / length : 0.0;
   }
   uav_.position = from + travelled * move;
   ++step_;
@@ -132,12 +129,15 @@ StepResult UavEnv::step(const Action& action) {
   if (result.truncated) outcome = Outcome::stray;
   result.info = make_info(ranges);
   result.info.outcome = outcome;
+  result.info.contact = contact;
   result.info.refreshed = refreshed;
   const double approach = approach_distance();
-  result.info.reward = compute_reward(config_, previous_distance_, approach, distance, min_range, outcome);
+  result.info.reward = compute_reward(config_, {previous_distance_, approach, distance, previous_nearest_, min_range,
+                                                uav_.position.z, uav_.speed, outcome});
   result.reward = result.info.reward.total();
   result.observation = observe(ranges);
   previous_distance_ = approach;
+  previous_nearest_ = min_range;
   done_ = result.terminated || result.truncated;
   return result;
 }
@@ -155,20 +155,23 @@ bool UavEnv::maybe_refresh() {
   return true;
 }
 
-double UavEnv::first_contact(Vec3 from, Vec3 dir, double length) const {
-  double hit = std::numeric_limits<double>::infinity();
+UavEnv::Hit UavEnv::first_contact(Vec3 from, Vec3 dir, double length) const {
+  Hit hit{std::numeric_limits<double>::infinity(), Contact::none};
+  const auto nearer = [&](double t, Contact what) {  // ties keep the earlier kind
+    if (t < hit.distance) hit = {t, what};
+  };
   // The ground: z = 0 reached along the move.
   if (dir.z < 0) {
     const double t = from.z / -dir.z;
-    if (t <= length) hit = t;
+    if (t <= length) nearer(t, Contact::ground);
   }
-  if (auto t = ray_exit_rectangle(scene_.size_x, scene_.size_y, from, dir, length)) hit = std::min(hit, *t);
+  if (auto t = ray_exit_rectangle(scene_.size_x, scene_.size_y, from, dir, length)) nearer(*t, Contact::boundary);
   const double half = 0.5 * length;
   const double lowest = std::min(from.z, from.z + length * dir.z);
   const auto& obstacles = this->obstacles();
   grid_.for_each_near(from.x + half * dir.x, from.y + half * dir.y, half, [&](int i) {
     if (obstacles[i].height < lowest) return;  // the whole move passes above it
-    if (auto t = ray_hit(obstacles[i], from, dir, std::min(hit, length))) hit = std::min(hit, *t);
+    if (auto t = ray_hit(obstacles[i], from, dir, std::min(hit.distance, length))) nearer(*t, Contact::obstacle);
   });
   return hit;
 }

@@ -33,6 +33,7 @@ struct UavState {
 
 struct StepInfo {
   Outcome outcome = Outcome::none;
+  Contact contact = Contact::none;  // what a collision hit
   RewardTerms reward;
   double distance_to_goal = 0;  // m, 3-D
   int step = 0;                 // steps taken so far in this episode
@@ -83,9 +84,13 @@ class UavEnv {
   void activate_set(size_t index);
   void refresh_obstacles();
   bool maybe_refresh();
+  struct Hit {
+    double distance;  // +infinity when nothing is hit
+    Contact what;
+  };
   // Distance along the unit direction `dir` from `from` to the first obstacle, the ground or the
   // world's boundary, or +infinity if none within `length`.
-  double first_contact(Vec3 from, Vec3 dir, double length) const;
+  Hit first_contact(Vec3 from, Vec3 dir, double length) const;
   void update_heading_trig();
   // The range finder readings; `nearest_for_reward` gets r_obs's min_i d_i (without the walls'
   // readings when walls_in_obstacle_reward is off).
@@ -104,7 +109,8 @@ class UavEnv {
   int step_ = 0;
   bool done_ = true;
   bool replaying_ = false;
-  double previous_distance_ = 0;
+  double previous_distance_ = 0;  // d_t of r_tag before the next move
+  double previous_nearest_ = 0;   // r_obs's min_i d_i before the next move
   double heading_cos_ = 1, heading_sin_ = 0;  // of uav_.heading, shared by the move and the rays
   std::array<double, kRangeFinderCount> angle_cos_{}, angle_sin_{};  // of the range finder angles
 };

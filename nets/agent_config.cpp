@@ -50,6 +50,7 @@ void visit_settings(Config& c, Visitor& v) {
   });
   v("actor_hidden", c.actor_hidden);
   v("critic_hidden", c.critic_hidden);
+  v("speed_action", c.speed_action, kSpeedActionNames);
   v("actor_lr", c.actor_lr);
   v("critic_lr", c.critic_lr);
   v("gamma", c.gamma);

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nets/action_mapping.h"
 #include "nets/network.h"
 #include "nets/noise.h"
 
@@ -37,6 +38,9 @@ struct AgentConfig {
   SddpgActorSizes sddpg_actor;
   std::vector<int> actor_hidden{64, 64};  // the single MLP actor when decomposed_actor is false
   std::vector<int> critic_hidden{64, 64};
+  // What the actor's speed output commands (nets/action_mapping.h): "change", eq. (1)'s Δv (the
+  // paper), or "target", a speed the mapping approaches. The world's action is eq. (1)'s either way.
+  SpeedAction speed_action = SpeedAction::change;
 
   // Optimisation (Table II).
   double actor_lr = 4e-4;

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "core/base/settings_reader.h"
 #include "core/isa.h"
 #include "envs/observation.h"
 
@@ -148,6 +150,33 @@ void load_parameters(const core::TensorFile& file, Network& network) {
   }
 }
 
+SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
+  if (!file.metadata.count("speed_action")) {
+    // Before it was the policy's, a target speed was a world setting, env.speed_action.
+    const auto old = env.find("speed_action");
+    return old != env.end() && *old == "target" ? SpeedAction::target : SpeedAction::change;
+  }
+  const std::string& word = file.meta("speed_action");
+  for (const auto& [name, value] : kSpeedActionNames)
+    if (word == name) return value;
+  fail("metadata malformed: 'speed_action' must be change or target, got '" + word.substr(0, 40) + "'");
+}
+
+// The world's speed settings the model was trained with (the paper's where the file has none),
+// read one key at a time: a file's env may hold keys of another build.
+envs::EnvConfig speed_scales(const json& env) {
+  envs::EnvConfig c;
+  for (auto [key, field] : {std::pair{"max_speed", &c.max_speed}, {"min_speed", &c.min_speed},
+                            {"max_speed_change", &c.max_speed_change}}) {
+    const auto it = env.find(key);
+    if (it == env.end()) continue;
+    if (!it->is_number() || !std::isfinite(it->get<double>()))
+      fail(std::string("metadata malformed: env.") + key + " must be a number, got " + it->dump());
+    *field = it->get<double>();
+  }
+  return c;
+}
+
 }  // namespace
 
 nlohmann::json action_scale_json(const envs::EnvConfig& env) {
@@ -168,8 +197,8 @@ std::string observation_scale_mismatch(const ModelInfo& info, const envs::EnvCon
   static const char* const kScaleKeys[] = {"max_speed",         "max_climb_rate",        "ceiling",
                                            "range_finder_max_range", "range_finder_angles", "target_distance_scale",
                                            "max_speed_change",  "max_heading_change",    "max_climb_rate_change",
-                                           // what the rays and the speed action mean (nets/recipe.h)
-                                           "range_finder_beam_depth", "speed_action", "min_speed"};
+                                           // what the rays and a target speed mean
+                                           "range_finder_beam_depth", "min_speed"};
   if (!info.env.is_object() || info.env.empty()) return "";  // a model without env metadata
   const nlohmann::json here = world.to_json();
   // A key the model's metadata lacks was added after it was trained, with the paper's value.
@@ -183,11 +212,13 @@ std::string observation_scale_mismatch(const ModelInfo& info, const envs::EnvCon
   return "";
 }
 
-ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes) {
+ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, SpeedAction speed_action, uint64_t seed,
+                         int64_t episodes) {
   ModelInfo info;
   info.action_scale = action_scale_json(env);
   info.env = env.to_json();
   info.algorithm = std::move(algorithm);
+  info.speed_action = speed_action;
   info.seed = seed;
   info.episodes = episodes;
   return info;
@@ -203,6 +234,7 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"action_scale", info.action_scale.dump()},
       {"env", info.env.dump()},
       {"algorithm", info.algorithm},
+      {"speed_action", std::string(base::choice_name(kSpeedActionNames, info.speed_action))},
       {"seed", std::to_string(info.seed)},
       {"episodes", std::to_string(info.episodes)},
       {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
@@ -224,6 +256,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   model.info.action_scale = json_object_entry(file, "action_scale");
   model.info.env = json_object_entry(file, "env");
   model.info.algorithm = file.meta("algorithm");
+  model.info.speed_action = speed_action_entry(file, model.info.env);
   model.info.seed = integer_entry<uint64_t>(file, "seed");
   model.info.episodes = integer_entry<int64_t>(file, "episodes");
   model.info.source_revision = file.meta("source_revision");
@@ -235,6 +268,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
     fail(std::string("metadata malformed: 'network': ") + e.what());
   }
   load_parameters(file, *model.network);
+  model.mapping = ActionMapping(model.info.speed_action, speed_scales(model.info.env));
   return model;
 }
 

@@ -14,6 +14,7 @@
 
 #include "core/safetensors.h"
 #include "envs/env_config.h"
+#include "nets/action_mapping.h"
 #include "nets/network.h"
 
 namespace sdnav::nets {
@@ -26,6 +27,9 @@ struct ModelInfo {
   nlohmann::json action_scale = nlohmann::json::object();  // per-step maxima of the env's actions
   nlohmann::json env = nlohmann::json::object();           // the EnvConfig trained on
   std::string algorithm;                                   // agent.algorithm: "sddpg", "ddpg", "td3"
+  // What the actor's speed output commands (agent.speed_action). Files written before it was
+  // recorded carry none: "change", or "target" when their env says the world took target speeds.
+  SpeedAction speed_action = SpeedAction::change;
   uint64_t seed = 0;
   int64_t episodes = 0;                                    // episodes trained
   std::string source_revision;  // empty: save_model writes this build's git revision
@@ -36,7 +40,8 @@ struct ModelInfo {
 };
 
 // action_scale and env filled from the env config trained on.
-ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, uint64_t seed, int64_t episodes);
+ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, SpeedAction speed_action, uint64_t seed,
+                         int64_t episodes);
 // Empty when `world` gives observations and actions the meaning they had in training; else names
 // the first differing scale (a model trained with another target_distance_scale, say, would be fed
 // numbers that mean something else). Models without env metadata are not checked.
@@ -52,6 +57,9 @@ struct LoadedModel {
   std::shared_ptr<Network> network;
   ModelInfo info;
   nlohmann::json observation_layout;
+  // The actor's outputs -> the world's action, with the speed scales it was trained with (a world
+  // it flies in has the same ones: observation_scale_mismatch).
+  ActionMapping mapping;
 };
 
 // The container image of a model, and back. from_tensor_file checks every metadata key and that

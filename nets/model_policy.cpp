@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/base/settings_reader.h"
 #include "core/no_grad.h"
 #include "nets/model_file.h"
 #include "nets/policy.h"
@@ -16,7 +17,7 @@ class ModelPolicy : public Policy {
 
   envs::Action act(const envs::Observation& observation) override {
     envs::Action action;
-    act_rows(*model_.network, observation.data(), 1, action.data());
+    act_rows(model_, observation.data(), 1, action.data());
     return action;
   }
 
@@ -28,6 +29,7 @@ class ModelPolicy : public Policy {
             {"algorithm", model_.info.algorithm},
             {"seed", model_.info.seed},
             {"episodes", model_.info.episodes},
+            {"speed_action", base::choice_name(kSpeedActionNames, model_.info.speed_action)},
             {"source_revision", model_.info.source_revision},
             {"isa_level", model_.info.isa_level.empty() ? "unknown" : model_.info.isa_level}};
   }
@@ -56,13 +58,16 @@ LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* wor
   return model;
 }
 
-void act_rows(Network& actor, const float* observations, int rows, float* actions) {
+void act_rows(const LoadedModel& actor, const float* observations, int rows, float* actions) {
   core::NoGradGuard no_grad;
   core::Matrix batch(rows, envs::kObservationSize);
   std::copy(observations, observations + rows * envs::kObservationSize, batch.data());
-  const core::Matrix a = actor.forward({core::Tensor(std::move(batch))}).value();
-  for (int r = 0; r < rows; ++r)
-    for (int i = 0; i < envs::kActionSize; ++i) actions[r * envs::kActionSize + i] = std::clamp(a(r, i), -1.0f, 1.0f);
+  const core::Matrix a = actor.network->forward({core::Tensor(std::move(batch))}).value();
+  for (int r = 0; r < rows; ++r) {
+    float* row = actions + r * envs::kActionSize;
+    for (int i = 0; i < envs::kActionSize; ++i) row[i] = a(r, i);
+    actor.mapping.to_world(observations + r * envs::kObservationSize, row);  // also clamps to [-1, 1]
+  }
 }
 
 std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor) {

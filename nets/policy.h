@@ -41,9 +41,10 @@ std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::E
 LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* world);
 // The Policy of an actor load_actor_model returned (it shares the network).
 std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor);
-// The actor's actions for `rows` observations (row-major rows x kObservationSize) into `actions`
-// (rows x kActionSize), clamped to [-1, 1]; one row is exactly what a model Policy's act() returns.
-void act_rows(Network& actor, const float* observations, int rows, float* actions);
+// The world actions for `rows` observations (row-major rows x kObservationSize) into `actions`
+// (rows x kActionSize): the actor's outputs through its action mapping (LoadedModel::mapping),
+// clamped to [-1, 1]; one row is exactly what a model Policy's act() returns.
+void act_rows(const LoadedModel& actor, const float* observations, int rows, float* actions);
 
 // "straight" or "apf" with their settings from data/configs/baselines.json (or built-in defaults)
 // for the world `env` (the controllers need its scales to read the normalised observation).

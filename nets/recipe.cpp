@@ -2,22 +2,33 @@
 
 #include <stdexcept>
 
+#include "core/base/settings_reader.h"
+
 namespace sdnav::nets {
 
-std::string_view to_string(Recipe recipe) { return recipe == Recipe::paper ? "paper" : "sdnav-1"; }
+std::string_view to_string(Recipe recipe) { return base::choice_name(kRecipeNames, recipe); }
+
+std::string recipe_choices() {
+  std::string out;
+  for (const auto& [name, recipe] : kRecipeNames) out += (out.empty() ? "" : " | ") + std::string(name);
+  return out;
+}
 
 Recipe recipe_from_string(std::string_view text) {
-  if (text == "paper") return Recipe::paper;
-  if (text == "sdnav-1") return Recipe::sdnav1;
-  throw std::runtime_error("unknown recipe '" + std::string(text) + "' (known: paper, sdnav-1)");
+  for (const auto& [name, recipe] : kRecipeNames)
+    if (text == name) return recipe;
+  std::string known;
+  for (const auto& [name, recipe] : kRecipeNames) known += (known.empty() ? "" : ", ") + std::string(name);
+  throw std::runtime_error("unknown recipe '" + std::string(text) + "' (known: " + known + ")");
 }
 
 envs::EnvConfig recipe_world(Recipe recipe, std::string_view preset_name) {
-  // sdnav-1 flies the paper's world and UAV: the world-side candidates (range_finder_beam_depth,
-  // speed_action, approach_distance, walls_in_obstacle_reward, altitude_floor) were measured on
-  // seed sets and none helped (docs/results.md, "Learning recipe"); they stay settings.
-  (void)recipe;
-  return envs::EnvConfig::preset(preset_name);
+  envs::EnvConfig c = envs::EnvConfig::preset(preset_name);
+  if (recipe != Recipe::sdnav2) return c;
+  // docs/paper-notes.md, "Learning recipe", gives the measurement behind each line.
+  c.obstacle_penalty_scale = 0.0;  // paper: σ = 50 makes every step through clutter cost more than approaching earns
+  c.step_reward = -1.0;            // paper: -5 makes a hover or a crash the cheaper failure
+  return c;
 }
 
 AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {

@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "core/base/json_file.h"
+#include "core/base/number_text.h"
 #include "core/base/settings_reader.h"
 
 namespace sdnav::nets {
@@ -84,6 +85,12 @@ void RunConfig::validate() const {
   base::require_setting(train.helper_share >= 0 && train.helper_share <= 1, "train.helper_share", "in [0, 1]",
                   std::to_string(train.helper_share));
   base::require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));
+  // Potential-based shaping leaves the optimal policy unchanged only with the agent's own discount.
+  const bool shaped_by_potential = env.target_reward == envs::TargetReward::potential ||
+                                   env.obstacle_reward == envs::ObstacleReward::potential;
+  base::require_setting(!shaped_by_potential || env.shaping_gamma == agent.gamma, "env.shaping_gamma",
+                        "equal to agent.gamma (" + base::short_text(agent.gamma) + ") when a reward term is potential-based",
+                        base::short_text(env.shaping_gamma));
 }
 
 }  // namespace sdnav::nets

@@ -64,8 +64,13 @@ std::string episodes_digest(std::string_view csv) {
 
 }  // namespace
 
-const char* EpisodeRecord::csv_header() {
-  return "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds";
+std::string EpisodeRecord::csv_header() {
+  std::string header = "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss";
+  for (const auto& [name, term] : envs::kRewardTerms) {
+    header += ",return_";
+    header += name;
+  }
+  return header + ",wall_seconds";
 }
 
 std::string EpisodeRecord::csv_row() const {
@@ -73,8 +78,10 @@ std::string EpisodeRecord::csv_row() const {
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.3f", wall_seconds);
   row << episode << ',' << base::json_text(episode_return) << ',' << steps << ',' << envs::to_string(outcome) << ','
-      << base::json_text(final_distance) << ',' << base::json_text(epsilon) << ',' << base::json_text(critic_loss) << ',' << base::json_text(actor_loss)
-      << ',' << wall;
+      << base::json_text(final_distance) << ',' << base::json_text(epsilon) << ',' << base::json_text(critic_loss) << ','
+      << base::json_text(actor_loss);
+  for (const auto& [name, term] : envs::kRewardTerms) row << ',' << base::json_text(return_terms.*term);
+  row << ',' << wall;
   return row.str();
 }
 
@@ -82,7 +89,10 @@ EpisodeRecord EpisodeRecord::from_csv_row(const std::string& row) {
   std::vector<std::string> f;
   std::stringstream fields(row);
   for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
-  if (f.size() != 9) throw std::runtime_error("episodes.csv row has " + std::to_string(f.size()) + " fields, not 9: " + row);
+  constexpr size_t kFields = 9 + envs::kRewardTerms.size();
+  if (f.size() != kFields)
+    throw std::runtime_error("episodes.csv row has " + std::to_string(f.size()) + " fields, not " +
+                             std::to_string(kFields) + ": " + row);
   EpisodeRecord r;
   try {
     r.episode = std::stoi(f[0]);
@@ -93,7 +103,9 @@ EpisodeRecord EpisodeRecord::from_csv_row(const std::string& row) {
     r.epsilon = std::stod(f[5]);
     r.critic_loss = std::stod(f[6]);
     r.actor_loss = std::stod(f[7]);
-    r.wall_seconds = std::stod(f[8]);
+    size_t i = 8;
+    for (const auto& [name, term] : envs::kRewardTerms) r.return_terms.*term = std::stod(f[i++]);
+    r.wall_seconds = std::stod(f[i]);
   } catch (const std::logic_error&) {  // stoi/stod's invalid_argument and out_of_range
     throw std::runtime_error("episodes.csv row is not a number where one belongs: " + row);
   }
@@ -105,6 +117,7 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       out_dir_(std::move(out_dir)),
       env_(config_.env, config_.train.seed),
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
+      mapping_(config_.agent.speed_action, config_.env),
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
       replay_rng_(config_.train.seed ^ kReplayStream) {
   config_.validate();
@@ -148,7 +161,8 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
   }
   const Network& saved = config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
   save_model(out_dir_ + "/model.safetensors", saved,
-             model_info_for(config_.env, config_.agent.algorithm, config_.train.seed, episodes_done_));
+             model_info_for(config_.env, config_.agent.algorithm, config_.agent.speed_action, config_.train.seed,
+                            episodes_done_));
   write_checkpoint();
   return true;
 }
@@ -164,9 +178,12 @@ EpisodeRecord Trainer::run_episode() {
   double critic_sum = 0, actor_sum = 0;
   int critic_n = 0, actor_n = 0;
   while (true) {
-    const envs::Action action = helper ? helper->act(obs) : agent_->explore(obs);
-    const envs::StepResult result = env_.step(action);
-    replay_.push({obs.data(), action.data(), static_cast<float>(result.reward), result.observation.data(),
+    // The replay buffer holds the actor's outputs (a helper's action in the actor's terms); the
+    // world gets what they command.
+    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(obs);
+    const envs::Action world_action = mapping_.to_world(obs, actor_action);
+    const envs::StepResult result = env_.step(world_action);
+    replay_.push({obs.data(), actor_action.data(), static_cast<float>(result.reward), result.observation.data(),
                   result.terminated});
     ++total_steps_;
     ++process_steps_;
@@ -184,6 +201,7 @@ EpisodeRecord Trainer::run_episode() {
       }
     }
     record.episode_return += result.reward;
+    for (const auto& [name, term] : envs::kRewardTerms) record.return_terms.*term += result.info.reward.*term;
     obs = result.observation;
     if (result.terminated || result.truncated) {
       record.steps = result.info.step;

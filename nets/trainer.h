@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "envs/uav_env.h"
+#include "nets/action_mapping.h"
 #include "nets/agent.h"
 #include "nets/policy.h"
 #include "nets/replay_buffer.h"
@@ -24,6 +25,7 @@ namespace sdnav::nets {
 struct EpisodeRecord {
   int episode = 0;  // 1-based
   double episode_return = 0;
+  envs::RewardTerms return_terms;  // each reward term summed over the episode: what the return is made of
   int steps = 0;
   envs::Outcome outcome = envs::Outcome::none;
   double final_distance = 0;
@@ -32,7 +34,7 @@ struct EpisodeRecord {
   double actor_loss = 0;
   double wall_seconds = 0;  // since the run first started, summed over resumes
 
-  static const char* csv_header();
+  static std::string csv_header();
   std::string csv_row() const;
   static EpisodeRecord from_csv_row(const std::string& row);  // throws naming a malformed row
 };
@@ -89,6 +91,7 @@ class Trainer {
   std::string out_dir_;
   envs::UavEnv env_;
   std::unique_ptr<Agent> agent_;
+  ActionMapping mapping_;           // the actor's outputs -> the world's action
   std::unique_ptr<Policy> helper_;  // train.helper's controller, when there is one
   ReplayBuffer replay_;
   base::Rng replay_rng_;

@@ -123,6 +123,22 @@ def forward(network, tensors, inputs):
     return outputs[network["output"]]
 
 
+def to_world_actions(metadata, states, actions):
+    """The world's actions for an actor's outputs (nets/action_mapping.h): a "target" speed output
+    names a speed in [min_speed, max_speed], sent as the change toward it from the observed speed."""
+    actions = np.clip(actions, -1.0, 1.0)
+    if metadata.get("speed_action", "change") != "target":
+        return actions
+    env = json.loads(metadata.get("env", "{}"))
+    max_speed, min_speed = env.get("max_speed", 50.0), env.get("min_speed", 0.0)
+    change = env.get("max_speed_change", 5.0)
+    speed = states[:, 0] * max_speed  # observation column 0 is v / max_speed (envs/observation.h)
+    target = min_speed + 0.5 * (actions[:, 0] + 1.0) * (max_speed - min_speed)
+    actions = actions.copy()
+    actions[:, 0] = np.clip((target - speed) / change, -1.0, 1.0) if change > 0 else 0.0
+    return actions
+
+
 def read_states(path, width):
     """A CSV of `width` numbers per row; a first line that does not start with a number is a header."""
     rows = []
@@ -186,7 +202,8 @@ def main(argv=None):
             if len(network["inputs"]) != 1:
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")
             name, width = network["inputs"][0]
-            actions = forward(network, tensors, {name: read_states(args.input, width)})
+            states = read_states(args.input, width)
+            actions = to_world_actions(metadata, states, forward(network, tensors, {name: states}))
             header = ",".join(ACTION_NAMES if actions.shape[1] == len(ACTION_NAMES)
                               else ["a%d" % i for i in range(actions.shape[1])])
             text = header + "\n" + "".join(",".join("%.9g" % v for v in row) + "\n" for row in actions)

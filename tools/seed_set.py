@@ -7,6 +7,8 @@ for a learning claim (docs/results.md). Re-running skips seeds already trained a
 
 --set takes a dotted config key and a JSON value (strings may be bare). Evaluation uses
 --eval-seed (777 by default: a tuning seed, never the protocol's 1000) unless told otherwise.
+--eval-density 0.4,0.8 flies every model in its training world at each density (0.8 is ENV-II's),
+so a candidate is judged in the dense world too; the default is the training world alone.
 """
 import argparse
 import concurrent.futures as cf
@@ -58,23 +60,34 @@ def one_seed(a, seed, config_path):
     if not os.path.exists(os.path.join(d, 'model.safetensors')):
         run([a.sdnav, 'train', '--algo', a.algo, '--config', config_path, '--seed', str(seed),
              '--episodes', str(a.episodes), '--out', d, '--resume'], log)
-    result = os.path.join(d, f'eval-{a.eval_seed}.json')
-    if not os.path.exists(result):
-        run([a.sdnav, 'eval', '--model', os.path.join(d, 'model.safetensors'), '--config', config_path,
-             '--scenes', str(a.eval_scenes), '--missions', str(a.eval_missions), '--seed', str(a.eval_seed),
-             '--out', result, '--quiet'], log)
-    return seed, d, result
+    results = {}
+    for density in a.eval_density:
+        suffix = '' if density is None else f'-d{density:g}'
+        result = os.path.join(d, f'eval-{a.eval_seed}{suffix}.json')
+        if not os.path.exists(result):
+            extra = [] if density is None else ['--density', f'{density:g}']
+            run([a.sdnav, 'eval', '--model', os.path.join(d, 'model.safetensors'), '--config', config_path,
+                 '--scenes', str(a.eval_scenes), '--missions', str(a.eval_missions), '--seed', str(a.eval_seed),
+                 '--out', result, '--quiet'] + extra, log)
+        results[density] = result
+    return seed, d, results
 
 
-def summarise(seed, d, result):
-    r = json.load(open(result))['summary']
-    rates = {k: r[k]['rate'] for k in ('success', 'collision', 'stray')}
+def summarise(seed, d, results):
+    worlds = {}
+    for density, result in results.items():
+        r = json.load(open(result))['summary']
+        worlds[density] = {**{k: r[k]['rate'] for k in ('success', 'collision', 'stray')},
+                           'path': r.get('mean_path_length')}
     with open(os.path.join(d, 'episodes.csv')) as f:
         rows = list(csv.DictReader(f))
     last = rows[-200:]
     train_success = sum(row['outcome'] == 'success' for row in last) / max(1, len(last))
-    return {'seed': seed, **rates, 'train_success_last200': train_success,
-            'path': r.get('mean_path_length')}
+    return {'seed': seed, 'worlds': worlds, 'train_success_last200': train_success}
+
+
+def world_name(density):
+    return 'training world' if density is None else f'density {density:g}'
 
 
 def main():
@@ -90,7 +103,10 @@ def main():
     p.add_argument('--eval-scenes', type=int, default=4)
     p.add_argument('--eval-missions', type=int, default=50)
     p.add_argument('--eval-seed', type=int, default=777)
+    p.add_argument('--eval-density', default='',
+                   help='comma-separated densities to fly every model at (default: the training world only)')
     a = p.parse_args()
+    a.eval_density = [float(x) for x in a.eval_density.split(',')] if a.eval_density else [None]
 
     os.makedirs(a.out, exist_ok=True)
     if a.base:
@@ -114,14 +130,24 @@ def main():
             rows.append(summarise(*fut.result()))
     rows.sort(key=lambda r: r['seed'])
     with open(os.path.join(a.out, 'summary.json'), 'w') as f:
-        json.dump(rows, f, indent=1)
+        json.dump([{**r, 'worlds': {world_name(k): v for k, v in r['worlds'].items()}} for r in rows], f, indent=1)
     print(f"{a.out}: {a.algo}, {a.episodes} episodes, eval {a.eval_scenes}x{a.eval_missions} seed {a.eval_seed}")
-    for r in rows:
-        print(f"  seed {r['seed']:>3}: success {100*r['success']:5.1f} %  collision {100*r['collision']:5.1f} %  "
-              f"stray {100*r['stray']:5.1f} %  (training, last 200: {100*r['train_success_last200']:5.1f} %)")
-    s = [r['success'] for r in rows]
-    sd = statistics.stdev(s) if len(s) > 1 else 0.0
-    print(f"  mean success {100*statistics.mean(s):.1f} % (sd {100*sd:.1f}), min {100*min(s):.1f}, max {100*max(s):.1f}")
+    for density in a.eval_density:
+        print(f" {world_name(density)}:")
+        for r in rows:
+            w = r['worlds'][density]
+            print(f"  seed {r['seed']:>3}: success {100*w['success']:5.1f} %  collision {100*w['collision']:5.1f} %  "
+                  f"stray {100*w['stray']:5.1f} %  (training, last 200: {100*r['train_success_last200']:5.1f} %)")
+        s = [r['worlds'][density]['success'] for r in rows]
+        c = [r['worlds'][density]['collision'] for r in rows]
+        st = [r['worlds'][density]['stray'] for r in rows]
+        paths = [p for p in (r['worlds'][density]['path'] for r in rows) if p is not None and p == p]
+        sd = statistics.stdev(s) if len(s) > 1 else 0.0
+        path = f", path {statistics.mean(paths):.0f} m" if paths else ""
+        print(f"  mean success {100*statistics.mean(s):.1f} % (sd {100*sd:.1f}), min {100*min(s):.1f}, "
+              f"max {100*max(s):.1f}; collision {100*statistics.mean(c):.1f}, stray {100*statistics.mean(st):.1f}{path}")
+        print(f"  row: {', '.join(f'{100*x:g}' for x in s)} | {100*statistics.mean(s):.1f} ± {100*sd:.1f} | "
+              f"{100*statistics.mean(c):.0f} / {100*statistics.mean(st):.0f}")
 
 
 if __name__ == '__main__':

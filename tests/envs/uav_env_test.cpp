@@ -112,18 +112,6 @@ TEST(UavEnv, ABeamDepthSeesObstacleTopsBelowAtTheSlantDistance) {
   for (double d : above.reset(hand_made(c, low, {560, 500, 50})).info.ranges) EXPECT_NEAR(d, 10.0, 1e-9);
 }
 
-TEST(UavEnv, TargetSpeedActionApproachesTheCommandedSpeed) {
-  EnvConfig c;
-  c.speed_action = SpeedAction::target;
-  UavEnv env(c);
-  env.reset(hand_made(c, {}));
-  EXPECT_DOUBLE_EQ(env.step({1, 0, 0}).info.uav.speed, 5.0);      // toward 50, by at most 5
-  EXPECT_NEAR(env.step({-0.8f, 0, 0}).info.uav.speed, 5.0, 1e-6);  // target 5: stays
-  EXPECT_DOUBLE_EQ(env.step({-1, 0, 0}).info.uav.speed, 0.0);     // target 0: a hover
-  // At a hover every action above -1 moves the UAV (eq. 1's braking has no effect there).
-  EXPECT_NEAR(env.step({-0.9f, 0, 0}).info.uav.speed, 2.5, 1e-6);
-}
-
 TEST(UavEnv, WallsCanStayOutOfTheObstacleReward) {
   EnvConfig c = cruising(0);
   UavEnv with_walls(c);

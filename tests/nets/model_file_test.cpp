@@ -36,7 +36,7 @@ core::Matrix run(Network& net, base::Rng& rng) {
 }
 
 ModelInfo sample_info() {
-  ModelInfo info = model_info_for(envs::EnvConfig{}, "sddpg_nav", 12345678901234ull, 2000);
+  ModelInfo info = model_info_for(envs::EnvConfig{}, "sddpg_nav", SpeedAction::change, 12345678901234ull, 2000);
   info.source_revision = "abc123";
   return info;
 }
@@ -237,7 +237,7 @@ TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
 
 TEST(ModelFileScales, AWorldWithOtherObservationScalesIsNamed) {
   const envs::EnvConfig trained = envs::EnvConfig::preset("ENV-I");
-  const ModelInfo info = model_info_for(trained, "sddpg", 0, 1);
+  const ModelInfo info = model_info_for(trained, "sddpg", SpeedAction::change, 0, 1);
   EXPECT_EQ(observation_scale_mismatch(info, trained), "");
   EXPECT_EQ(observation_scale_mismatch(info, envs::EnvConfig::preset("ENV-III")), "");  // area is not a scale
   envs::EnvConfig other = trained;
@@ -251,11 +251,73 @@ TEST(ModelFileScales, AWorldWithOtherObservationScalesIsNamed) {
 TEST_F(ModelFileTest, APolicyForAWorldWithOtherScalesIsRefused) {
   envs::EnvConfig trained;
   trained.target_distance_scale = 300;
-  save_model(path("actor.safetensors"), actor_, model_info_for(trained, "sddpg", 1, 1));
+  save_model(path("actor.safetensors"), actor_, model_info_for(trained, "sddpg", SpeedAction::change, 1, 1));
   EXPECT_THAT([&] { load_model_policy(path("actor.safetensors"), envs::EnvConfig{}); },
               ThrowsMessage<std::runtime_error>(::testing::HasSubstr(
                   "target_distance_scale was 300.0 in training but is 1800.0 in this world")));
   EXPECT_NE(load_model_policy(path("actor.safetensors"), trained), nullptr);
+}
+
+// A reward setting is a training signal, not part of what an observation means: a model trained
+// with any reward flies in the presets as they are.
+TEST_F(ModelFileTest, RewardSettingsNeverMakeAWorldRefuseAModel) {
+  envs::EnvConfig trained = envs::EnvConfig::preset("ENV-I");
+  trained.obstacle_penalty_scale = 0;
+  trained.step_reward = -1;
+  trained.target_reward = envs::TargetReward::potential;
+  trained.target_reward_scale = 0.5;
+  trained.obstacle_reward = envs::ObstacleReward::potential;
+  trained.shaping_gamma = 0.9;
+  trained.approach_gain_limit = envs::ApproachGainLimit::stopping;
+  trained.ground_penalty_scale = 3;
+  trained.ground_clearance = 40;
+  trained.arrival_reward = 100;
+  trained.collision_reward = -50;
+  trained.stray_penalty = -1;
+  trained.approach_exponent = 0.01;
+  trained.approach_distance = envs::ApproachDistance::horizontal;
+  trained.walls_in_obstacle_reward = false;
+  trained.reward_mode = envs::RewardMode::sparse;
+  save_model(path("actor.safetensors"), actor_, model_info_for(trained, "sddpg", SpeedAction::change, 1, 1));
+  for (const auto name : envs::kEnvPresets)
+    EXPECT_NE(load_model_policy(path("actor.safetensors"), envs::EnvConfig::preset(name)), nullptr) << name;
+}
+
+// A target speed is the policy's command: recorded in the model file, applied by every policy
+// made from it, and a world never refuses it.
+TEST_F(ModelFileTest, TheSpeedActionTravelsWithTheModel) {
+  const envs::EnvConfig world = envs::EnvConfig::preset("ENV-I");
+  save_model(path("target.safetensors"), actor_, model_info_for(world, "sddpg", SpeedAction::target, 1, 1));
+  save_model(path("change.safetensors"), actor_, model_info_for(world, "sddpg", SpeedAction::change, 1, 1));
+  const LoadedModel target = load_model(path("target.safetensors"));
+  EXPECT_EQ(target.info.speed_action, SpeedAction::target);
+  EXPECT_EQ(target.mapping.speed(), SpeedAction::target);
+  EXPECT_EQ(load_model(path("change.safetensors")).info.speed_action, SpeedAction::change);
+
+  // The same actor, one observation: the change model flies the actor's output, the target
+  // model the change toward the speed it names.
+  envs::Observation obs{};
+  obs[envs::kSpeed] = 0.5f;  // 25 m/step
+  envs::Action raw;
+  act_rows(load_model(path("change.safetensors")), obs.data(), 1, raw.data());
+  const envs::Action flown = load_model_policy(path("target.safetensors"), world)->act(obs);
+  EXPECT_EQ(flown, ActionMapping(SpeedAction::target, world).to_world(obs, raw));
+  EXPECT_EQ(flown[envs::kHeadingChange], raw[envs::kHeadingChange]);
+}
+
+TEST_F(ModelFileTest, AFileOfAnOlderBuildWithAWorldSideTargetSpeedReadsAsATargetSpeedModel) {
+  ModelInfo info = model_info_for(envs::EnvConfig{}, "sddpg", SpeedAction::change, 1, 1);
+  info.env["speed_action"] = "target";  // before the speed action was the policy's
+  core::TensorFile file = model_to_tensor_file(actor_, info);
+  file.metadata.erase("speed_action");
+  EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::target);
+  info.env["speed_action"] = "change";
+  file = model_to_tensor_file(actor_, info);
+  file.metadata.erase("speed_action");
+  EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::change);
+  file.metadata["speed_action"] = "fast";
+  EXPECT_THAT([&] { model_from_tensor_file(file); },
+              ThrowsMessage<core::FormatError>(HasSubstr("'speed_action' must be change or target, got 'fast'")));
 }
 
 // data/models/ ships trained actors: they must stay loadable by this build (layout, format).

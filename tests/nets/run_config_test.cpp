@@ -45,7 +45,7 @@ TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
   // A file names its recipe; the absent keys take that recipe's defaults.
   const RunConfig from_file = RunConfig::from_json({{"recipe", "paper"}, {"agent", {{"algorithm", "td3"}}}});
   EXPECT_EQ(from_file.to_json(), RunConfig::defaults("td3", Recipe::paper).to_json());
-  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1)");
+  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2)");
 }
 
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {

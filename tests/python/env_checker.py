@@ -59,8 +59,8 @@ def check_step_result(env, result, step_index):
     if truncated:
         assert info["outcome"] == "stray", "a truncated episode's outcome is stray"
     terms = info["reward_terms"]
-    assert set(terms) == {"target", "obstacle", "step", "terminal"}, f"reward terms {sorted(terms)}"
-    total = terms["target"] + terms["obstacle"] + terms["step"] + terms["terminal"]
+    assert set(terms) == {"target", "obstacle", "step", "terminal", "ground", "overspeed"}, f"reward terms {sorted(terms)}"
+    total = terms["target"] + terms["obstacle"] + terms["step"] + terms["terminal"] + terms["ground"] + terms["overspeed"]
     assert total == reward, f"step {step_index}: reward terms sum to {total}, reward {reward}"
     assert info["step"] == step_index, f"info step {info['step']} != {step_index}"
     return obs, reward, terminated, truncated, info

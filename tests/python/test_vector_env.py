@@ -28,7 +28,7 @@ def single_env_rollout(n, preset, seed, steps, **overrides):
             row = dict(obs=o, final=o, reward=r, terminated=term, truncated=trunc,
                        outcome=sdnav.OUTCOMES.index(info["outcome"]), step=info["step"],
                        distance=info["distance_to_goal"], episode_return=returns[i],
-                       terms=[info["reward_terms"][k] for k in ("target", "obstacle", "step", "terminal")])
+                       terms=[info["reward_terms"][k] for k in ("target", "obstacle", "step", "terminal", "ground", "overspeed")])
             if term or trunc:
                 row["obs"] = env.reset()[0]
                 returns[i] = 0.0
@@ -67,7 +67,7 @@ class EqualsSingleEnvs(unittest.TestCase):
                     np.testing.assert_array_equal(info["step"], [r["step"] for r in rows])
                     np.testing.assert_array_equal(info["distance_to_goal"], [r["distance"] for r in rows])
                     np.testing.assert_array_equal(info["episode_return"], [r["episode_return"] for r in rows])
-                    for k, key in enumerate(("target", "obstacle", "step", "terminal")):
+                    for k, key in enumerate(("target", "obstacle", "step", "terminal", "ground", "overspeed")):
                         np.testing.assert_array_equal(info["reward_terms"][key], [r["terms"][k] for r in rows])
                     episodes_ended += int(np.sum(terminated | truncated))
                 self.assertGreaterEqual(episodes_ended, n)

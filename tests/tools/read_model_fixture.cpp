@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     nets::Network network(spec, rng);
     envs::EnvConfig trained_in;
     if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);
-    nets::save_model(argv[2], network, nets::model_info_for(trained_in, "none (random init)", 0, 0));
+    nets::save_model(argv[2], network, nets::model_info_for(trained_in, "none (random init)", nets::SpeedAction::change, 0, 0));
     base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());

@@ -185,9 +185,9 @@ void run_act(const ActOptions& options) {
   const nets::LoadedModel model = nets::load_actor_model(options.model, &world);
   check_is_actor(options.model, model.network->spec());
   const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
-  core::NoGradGuard no_grad;
-  model.network->eval();
-  const core::Matrix actions = model.network->forward({core::Tensor(states)}).value();
+  // The world actions, as eval flies them: the actor's outputs through its action mapping.
+  core::Matrix actions(states.rows(), envs::kActionSize);
+  nets::act_rows(model, states.data(), static_cast<int>(states.rows()), actions.data());
   base::write_file_atomic(options.output, actions_csv(actions));
 }
 

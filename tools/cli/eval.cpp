@@ -82,9 +82,15 @@ void print_summary(const tools::EvalSummary& s) {
   };
   line("success", s.success);
   line("collision", s.collision);
+  if (s.collision.successes > 0)
+    std::printf("           ground %lld, obstacle %lld, boundary %lld\n", static_cast<long long>(s.ground_contacts),
+                static_cast<long long>(s.obstacle_contacts), static_cast<long long>(s.boundary_contacts));
   line("stray", s.stray);
-  std::printf("path       %.1f m (successful missions; their straight-line start-goal distance %.1f m)\n",
-              s.mean_path_length, s.mean_straight_distance_success);
+  if (s.success.successes > 0)
+    std::printf("path       %.1f m (successful missions; their straight-line start-goal distance %.1f m)\n",
+                s.mean_path_length, s.mean_straight_distance_success);
+  else
+    std::printf("path       n/a (no mission succeeded)\n");
 }
 
 void run_single(const EvalArgs& a) {

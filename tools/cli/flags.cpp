@@ -4,6 +4,7 @@
 
 #include "envs/env_config.h"
 #include "nets/policy.h"
+#include "nets/recipe.h"
 
 namespace sdnav::cli {
 
@@ -34,6 +35,10 @@ CLI::Validator env_preset_name() {
 
 CLI::Validator baseline_policy_name() {
   return checked_by([](const std::string& name) { nets::make_baseline_policy(name, envs::EnvConfig::preset("ENV-I")); });
+}
+
+CLI::Validator recipe_name() {
+  return checked_by([](const std::string& name) { nets::recipe_from_string(name); });
 }
 
 }  // namespace sdnav::cli

@@ -83,5 +83,7 @@ CLI::Validator checked_by(std::function<void(const std::string&)> check);
 CLI::Validator env_preset_name();
 // Checks a non-learning controller's name (straight | apf) with nets::make_baseline_policy's rule.
 CLI::Validator baseline_policy_name();
+// Checks a recipe's name (paper | sdnav-1 | sdnav-2) with nets::recipe_from_string's rule.
+CLI::Validator recipe_name();
 
 }  // namespace sdnav::cli

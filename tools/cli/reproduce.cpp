@@ -292,8 +292,10 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (~10 min on 2 cores) | paper (2000 episodes x 10 seeds)")
       ->check(CLI::IsMember({"tiny", "quick", "paper"}));
   cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
-  cmd->add_option("--recipe", a->recipe, "paper | sdnav-1: the defaults every training run starts from (default sdnav-1)")
-      ->check(CLI::IsMember({"paper", "sdnav-1"}));
+  cmd->add_option("--recipe", a->recipe,
+                  nets::recipe_choices() + ": the defaults every training run starts from (default " +
+                      std::string(nets::to_string(nets::kDefaultRecipe)) + ")")
+      ->check(recipe_name());
   add_number(*cmd, "--jobs", a->jobs, tools::kParallelJobsRange, "parallel processes", "the number of cores");
   cmd->add_flag("--quiet", a->quiet, "no progress display");
   cmd->add_option("--scheduler", a->scheduler, "local (processes on this machine, default) | slurm (job arrays, docs/cluster.md)")

@@ -6,8 +6,10 @@ namespace sdnav::cli {
 
 void RunConfigFlags::add_to(CLI::App& cmd) {
   cmd.add_option("--algo", algorithm, "sddpg | ddpg | td3 (default: the config's, or sddpg)")->check(CLI::IsMember({"sddpg", "ddpg", "td3"}));
-  cmd.add_option("--recipe", recipe, "paper | sdnav-1 (default: the config's, or sdnav-1): whose defaults apply")
-      ->check(CLI::IsMember({"paper", "sdnav-1"}));
+  cmd.add_option("--recipe", recipe,
+                 nets::recipe_choices() + " (default: the config's, or " + std::string(nets::to_string(nets::kDefaultRecipe)) +
+                     "): whose defaults apply")
+      ->check(recipe_name());
   cmd.add_option("--env", env, "world preset replacing the config's world: ENV-I | ENV-II | ENV-III | ENV-IV")
       ->check(env_preset_name());
   cmd.add_option("--config", config_path, "JSON config (default: the algorithm's built-in defaults, "

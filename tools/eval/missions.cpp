@@ -58,6 +58,7 @@ MissionRow fly(nets::Policy& policy, envs::UavEnv& world, const envs::Scene& tas
     observation = r.observation;
     if (r.terminated || r.truncated) {
       row.outcome = r.info.outcome;
+      row.contact = r.info.contact;
       row.steps = r.info.step;
       row.final_distance = r.info.distance_to_goal;
       break;
@@ -163,7 +164,12 @@ EvalSummary summarize_missions(const std::vector<MissionRow>& rows) {
         paths.push_back(r.path_length);
         success_straight.push_back(r.straight_distance);
         break;
-      case envs::Outcome::collision: ++collision; break;
+      case envs::Outcome::collision:
+        ++collision;
+        if (r.contact == envs::Contact::ground) ++out.ground_contacts;
+        if (r.contact == envs::Contact::obstacle) ++out.obstacle_contacts;
+        if (r.contact == envs::Contact::boundary) ++out.boundary_contacts;
+        break;
       default: ++stray; break;
     }
   }
@@ -195,6 +201,7 @@ nlohmann::json row_json(const MissionRow& r) {
   return {{"scene", r.scene},
           {"mission", r.mission},
           {"outcome", std::string(envs::to_string(r.outcome))},
+          {"contact", std::string(envs::to_string(r.contact))},
           {"steps", r.steps},
           {"path_length", r.path_length},
           {"straight_distance", r.straight_distance},
@@ -207,6 +214,11 @@ MissionRow row_from_json(const nlohmann::json& j) {
   r.scene = j.at("scene").get<int>();
   r.mission = j.at("mission").get<int>();
   r.outcome = required_outcome(j.at("outcome").get<std::string>());
+  // Files written before contacts were recorded have none.
+  if (j.contains("contact")) r.contact = envs::contact_from_string(j.at("contact").get<std::string>());
+  if (r.contact != envs::Contact::none && r.outcome != envs::Outcome::collision)
+    throw std::runtime_error("mission contact '" + std::string(envs::to_string(r.contact)) + "' does not fit outcome '" +
+                             std::string(envs::to_string(r.outcome)) + "'");
   r.steps = j.at("steps").get<int>();
   r.path_length = j.at("path_length").get<double>();
   r.straight_distance = j.at("straight_distance").get<double>();
@@ -228,6 +240,8 @@ nlohmann::json to_json(const EvalSummary& s) {
                       {"success", proportion_json(s.success)},
                       {"collision", proportion_json(s.collision)},
                       {"stray", proportion_json(s.stray)},
+                      {"collision_contacts",
+                       {{"ground", s.ground_contacts}, {"obstacle", s.obstacle_contacts}, {"boundary", s.boundary_contacts}}},
                       {"mean_path_length", number_or_null(s.mean_path_length)},
                       {"path_length_ci95", nullptr},
                       {"mean_straight_distance_success", number_or_null(s.mean_straight_distance_success)},
@@ -254,7 +268,9 @@ EvalResult eval_result_from_json(const nlohmann::json& j) {
     r.series = j.at("series").get<std::string>();
     r.policy = j.at("policy");
     r.env_name = j.value("env_name", std::string());
-    r.env = envs::EnvConfig::from_json(j.at("env"));
+    nlohmann::json env = j.at("env");
+    env.erase("speed_action");  // written before the speed action became the policy's (nets/action_mapping.h)
+    r.env = envs::EnvConfig::from_json(env);
     const auto& p = j.at("protocol");
     r.protocol.scenes = p.at("scenes").get<int>();
     r.protocol.missions = p.at("missions_per_scene").get<int>();

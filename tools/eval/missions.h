@@ -45,6 +45,7 @@ struct MissionRow {
   int scene = 0;
   int mission = 0;
   envs::Outcome outcome = envs::Outcome::none;
+  envs::Contact contact = envs::Contact::none;  // what a collision hit
   int steps = 0;
   double path_length = 0;        // m, 3-D, as flown
   double straight_distance = 0;  // m, 3-D start-goal distance
@@ -55,6 +56,8 @@ struct MissionRow {
 struct EvalSummary {
   int missions = 0;
   Proportion success, collision, stray;  // Wilson 95 %
+  // Collisions by what they hit: ground, obstacle, boundary (a mission has one contact at most).
+  std::int64_t ground_contacts = 0, obstacle_contacts = 0, boundary_contacts = 0;
   // Successful missions only; NaN when none succeeded.
   double mean_path_length = std::numeric_limits<double>::quiet_NaN();
   std::optional<Interval> path_length_ci;  // percentile bootstrap of the mean (>= 2 successes)

@@ -55,7 +55,7 @@ class BatchPolicy {
     if (!model_) resize_controllers(static_cast<size_t>(rows));
     py::gil_scoped_release release;
     if (model_) {
-      nets::act_rows(*model_->network, in, static_cast<int>(rows), out);
+      nets::act_rows(*model_, in, static_cast<int>(rows), out);
     } else {
       for (py::ssize_t r = 0; r < rows; ++r) {
         envs::Observation o;

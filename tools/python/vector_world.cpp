@@ -3,6 +3,7 @@
 // episodes do not depend on which thread steps it or on the other worlds: threads > 1 gives the
 // same numbers as threads = 1. The GIL is released while the worlds step.
 #include <algorithm>
+#include <array>
 #include <exception>
 #include <optional>
 #include <string>
@@ -26,7 +27,7 @@ struct StepOutputs {
   bool* terminated = nullptr;
   bool* truncated = nullptr;
   int8_t* outcomes = nullptr;           // index into OUTCOMES
-  double* reward_terms[4] = {};         // target, obstacle, step, terminal
+  std::array<double*, envs::kRewardTerms.size()> reward_terms{};  // in envs::kRewardTerms' order
   double* distances = nullptr;
   int32_t* steps = nullptr;             // the episode's steps at this step (before an autoreset)
   double* episode_returns = nullptr;    // the episode's return including this step
@@ -78,22 +79,22 @@ class VectorWorld {
     py::array_t<bool> terminated(n), truncated(n);
     py::array_t<int8_t> outcomes(n);
     py::array_t<int32_t> steps(n);
-    py::array_t<double> terms[4] = {py::array_t<double>(n), py::array_t<double>(n), py::array_t<double>(n),
-                                    py::array_t<double>(n)};
+    std::vector<py::array_t<double>> terms;
     StepOutputs out{obs.mutable_data(), final_obs.mutable_data(), rewards.mutable_data(),
                     terminated.mutable_data(), truncated.mutable_data(), outcomes.mutable_data(),
-                    {terms[0].mutable_data(), terms[1].mutable_data(), terms[2].mutable_data(), terms[3].mutable_data()},
-                    distances.mutable_data(), steps.mutable_data(), returns.mutable_data()};
+                    {}, distances.mutable_data(), steps.mutable_data(), returns.mutable_data()};
+    for (size_t k = 0; k < envs::kRewardTerms.size(); ++k) {
+      terms.emplace_back(n);
+      out.reward_terms[k] = terms.back().mutable_data();
+    }
     const float* a = actions.data();
     {
       py::gil_scoped_release release;
       run_parallel([&](int i) { step_world(i, a + i * kAct, out); });
     }
     py::dict reward_terms;
-    reward_terms["target"] = terms[0];
-    reward_terms["obstacle"] = terms[1];
-    reward_terms["step"] = terms[2];
-    reward_terms["terminal"] = terms[3];
+    for (size_t k = 0; k < envs::kRewardTerms.size(); ++k)
+      reward_terms[py::str(std::string(envs::kRewardTerms[k].first))] = terms[k];
     py::dict info;
     info["outcome"] = outcomes;
     info["reward_terms"] = reward_terms;
@@ -117,10 +118,7 @@ class VectorWorld {
     out.terminated[i] = r.terminated;
     out.truncated[i] = r.truncated;
     out.outcomes[i] = static_cast<int8_t>(r.info.outcome);
-    out.reward_terms[0][i] = r.info.reward.target;
-    out.reward_terms[1][i] = r.info.reward.obstacle;
-    out.reward_terms[2][i] = r.info.reward.step;
-    out.reward_terms[3][i] = r.info.reward.terminal;
+    for (size_t k = 0; k < envs::kRewardTerms.size(); ++k) out.reward_terms[k][i] = r.info.reward.*envs::kRewardTerms[k].second;
     out.distances[i] = r.info.distance_to_goal;
     out.steps[i] = r.info.step;
     out.episode_returns[i] = returns_[i];

@@ -26,12 +26,10 @@ py::array_t<float> to_array(const envs::Observation& observation) {
 
 py::dict info_dict(const envs::StepInfo& info) {
   py::dict terms;
-  terms["target"] = info.reward.target;
-  terms["obstacle"] = info.reward.obstacle;
-  terms["step"] = info.reward.step;
-  terms["terminal"] = info.reward.terminal;
+  for (const auto& [name, term] : envs::kRewardTerms) terms[py::str(std::string(name))] = info.reward.*term;
   py::dict d;
   d["outcome"] = std::string(envs::to_string(info.outcome));
+  d["contact"] = std::string(envs::to_string(info.contact));
   d["reward_terms"] = terms;
   d["distance_to_goal"] = info.distance_to_goal;
   d["step"] = info.step;

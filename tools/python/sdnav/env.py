@@ -33,9 +33,10 @@ class UavEnv(_EnvBase):
     reset(seed) draws a new scene and task; reset() without a seed continues the world's random
     stream (seeded 0 at construction, so an unseeded run is reproducible too);
     reset(options={"scene": path}) replays a scene.json written by save_scene or `sdnav eval`.
-    info carries "outcome" (none|success|collision|stray), "reward_terms" (target, obstacle,
-    step, terminal; they sum to the reward), distance_to_goal, step, position, heading, speed,
-    climb, ranges (m) and refreshed.
+    info carries "outcome" (none|success|collision|stray), "contact" (what a collision hit:
+    none|ground|obstacle|boundary), "reward_terms" (target, obstacle, step, terminal, ground, overspeed; they
+    sum to the reward), distance_to_goal, step, position, heading, speed, climb, ranges (m) and
+    refreshed.
     """
 
     metadata = {"render_modes": []}

@@ -1,0 +1,56 @@
+// What an actor's outputs command, and the world action that carries it out.
+//
+// The world's action is always the paper's (eq. 1): a change of speed, heading and climb rate,
+// each in [-1, 1] of its per-step maximum. An actor may instead output a *target speed*: a in
+// [-1, 1] names the speed min_speed + (a + 1) / 2 (max_speed - min_speed), and the mapping sends
+// the world the speed change that approaches it by at most max_speed_change, computed from the
+// speed the UAV observes. At a hover, where every braking command of eq. (1) has the same effect,
+// a target speed still moves with its output, so neither the critic's gradient nor the noise
+// sits on a flat edge (docs/paper-notes.md, "Learning recipe").
+//
+// It is the policy's, not the world's: the trainer applies it between the actor and the world,
+// the model file records it (`speed_action` metadata), and eval, act and Python apply it, so a
+// model trained this way flies in the unchanged ENV-I..IV presets. The replay buffer holds the
+// actor's own outputs.
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <utility>
+
+#include "envs/env_config.h"
+#include "envs/observation.h"
+
+namespace sdnav::nets {
+
+enum class SpeedAction { change, target };
+// The words a config file and a model file use (agent.speed_action, the `speed_action` metadata).
+inline constexpr std::array<std::pair<std::string_view, SpeedAction>, 2> kSpeedActionNames{
+    {{"change", SpeedAction::change}, {"target", SpeedAction::target}}};
+
+class ActionMapping {
+ public:
+  ActionMapping() = default;  // change: the identity
+  // The world's speed limits and its per-step speed change give a target speed its meaning.
+  ActionMapping(SpeedAction speed, const envs::EnvConfig& world);
+
+  SpeedAction speed() const { return speed_; }
+  // The world action for the actor's output `action` (clamped to [-1, 1], in place), at the
+  // observed state `observation`.
+  void to_world(const float* observation, float* action) const;
+  envs::Action to_world(const envs::Observation& observation, envs::Action action) const {
+    to_world(observation.data(), action.data());
+    return action;
+  }
+  // The actor output that to_world maps to `world_action` (up to its clamp): how a helper's
+  // flight enters the replay buffer in the actor's terms.
+  envs::Action to_actor(const envs::Observation& observation, envs::Action world_action) const;
+
+ private:
+  SpeedAction speed_ = SpeedAction::change;
+  envs::ObservationScales scales_;
+  double min_speed_ = 0;
+  double max_speed_change_ = 0;
+};
+
+}  // namespace sdnav::nets

@@ -1,0 +1,75 @@
+// The actor's speed output as a change of speed (the paper's, the identity) or a target speed,
+// carried out through the world's own eq. (1).
+#include "nets/action_mapping.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "envs/uav_env.h"
+
+namespace sdnav::nets {
+namespace {
+
+envs::Observation at_speed(double speed, const envs::EnvConfig& world) {
+  envs::Observation o{};
+  o[envs::kSpeed] = static_cast<float>(speed / world.max_speed);
+  return o;
+}
+
+TEST(ActionMapping, ChangeIsTheIdentityUpToTheWorldsClamp) {
+  const ActionMapping change;
+  const envs::Observation obs = at_speed(20, envs::EnvConfig{});
+  EXPECT_EQ(change.to_world(obs, {0.25f, -0.5f, 1.0f}), (envs::Action{0.25f, -0.5f, 1.0f}));
+  EXPECT_EQ(change.to_world(obs, {3.0f, -2.0f, std::numeric_limits<float>::quiet_NaN()}), (envs::Action{1, -1, 0}));
+  EXPECT_EQ(change.to_actor(obs, {0.25f, -0.5f, 1.0f}), (envs::Action{0.25f, -0.5f, 1.0f}));
+}
+
+TEST(ActionMapping, TargetSpeedApproachesTheCommandedSpeedInTheUnchangedWorld) {
+  envs::EnvConfig c;  // the paper's UAV: the world takes eq. (1)'s change of speed
+  c.density = 0;
+  c.task_clearance = 100;  // nothing within the 20 m this test flies
+  envs::UavEnv env(c);
+  const ActionMapping target(SpeedAction::target, c);
+  envs::Observation obs = env.reset(3).observation;
+  const auto fly = [&](float a) {
+    const envs::StepResult r = env.step(target.to_world(obs, {a, 0, 0}));
+    obs = r.observation;
+    return r.info.uav.speed;
+  };
+  EXPECT_NEAR(fly(1), 5.0, 1e-5);      // toward 50, by at most 5 a step
+  EXPECT_NEAR(fly(-0.8f), 5.0, 1e-5);  // target 5: stays
+  EXPECT_NEAR(fly(-1), 0.0, 1e-5);     // target 0: a hover
+  // At a hover every output above -1 moves the UAV, where eq. (1)'s braking has no effect.
+  EXPECT_NEAR(fly(-0.9f), 2.5, 1e-5);
+  EXPECT_NEAR(fly(0), 7.5, 1e-5);
+}
+
+TEST(ActionMapping, TargetSpeedsSpanTheWorldsSpeedRange) {
+  envs::EnvConfig c;
+  c.min_speed = 10;
+  const ActionMapping target(SpeedAction::target, c);
+  // a = 0 names 30 m/step, halfway between 10 and 50; from 28 that is a change of +2 of 5.
+  EXPECT_NEAR(target.to_world(at_speed(28, c), {0, 0, 0})[0], 0.4f, 1e-6);
+  EXPECT_NEAR(target.to_world(at_speed(28, c), {-1, 0, 0})[0], -1.0f, 1e-6);  // 10: as fast as braking allows
+}
+
+TEST(ActionMapping, ToActorInvertsToWorldWhereTheTargetIsReachable) {
+  const envs::EnvConfig c;
+  const ActionMapping target(SpeedAction::target, c);
+  for (double speed : {0.0, 3.0, 25.0, 48.0, 50.0})
+    for (float world : {-1.0f, -0.4f, 0.0f, 0.7f, 1.0f}) {
+      const envs::Observation obs = at_speed(speed, c);
+      const double next = speed + world * c.max_speed_change;
+      if (next < 0 || next > c.max_speed) continue;  // the world's clamp: another change does the same
+      const envs::Action actor = target.to_actor(obs, {world, 0.5f, -0.5f});
+      const envs::Action again = target.to_world(obs, actor);
+      EXPECT_NEAR(again[0], world, 1e-5) << speed << " " << world;
+      EXPECT_EQ(again[1], 0.5f);
+      EXPECT_EQ(again[2], -0.5f);
+    }
+}
+
+}  // namespace
+}  // namespace sdnav::nets
