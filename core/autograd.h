@@ -4,6 +4,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -13,7 +14,7 @@
 namespace sdnav::core::detail {
 
 // True when an op on these inputs must record a node.
-inline bool needs_graph(std::initializer_list<const Tensor*> inputs) {
+inline bool needs_graph(std::span<const Tensor* const> inputs) {
   if (!grad_mode_enabled()) return false;
   for (const Tensor* t : inputs)
     if (t->requires_grad()) return true;
@@ -21,8 +22,9 @@ inline bool needs_graph(std::initializer_list<const Tensor*> inputs) {
 }
 
 // Wraps a computed value as the op's output. `backward` runs only if the graph is recorded; it
-// finds the op's inputs in self.inputs, in the order given here.
-inline Tensor make_result(Matrix value, std::initializer_list<const Tensor*> inputs, BackwardFn backward) {
+// finds the op's inputs in self.inputs, in the order given here (any number: concat's parts, a
+// linear layer's two or three operands).
+inline Tensor make_result(Matrix value, std::span<const Tensor* const> inputs, BackwardFn backward) {
   auto impl = std::make_shared<TensorImpl>();
   impl->value = std::move(value);
   if (needs_graph(inputs)) {
@@ -32,6 +34,9 @@ inline Tensor make_result(Matrix value, std::initializer_list<const Tensor*> inp
     impl->backward = std::move(backward);
   }
   return Tensor::from_impl(std::move(impl));
+}
+inline Tensor make_result(Matrix value, std::initializer_list<const Tensor*> inputs, BackwardFn backward) {
+  return make_result(std::move(value), std::span<const Tensor* const>(inputs.begin(), inputs.size()), std::move(backward));
 }
 
 // grad += contribution, or grad = contribution on the first visit (saves a zero fill and a pass).

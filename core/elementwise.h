@@ -164,9 +164,9 @@ Tensor binary_op(const Tensor& x, const Tensor& y, F f, const char* name) {
     throw std::invalid_argument(detail::shapes_message(
         name, x, y, "shapes must match or broadcast (1 x n row, m x 1 column or 1 x 1)"));
   Matrix out(rows, cols);
-  const detail::BroadcastView va(a), vb(b);
+  const detail::BroadcastView read_a(a), read_b(b);
   for (Index i = 0; i < rows; ++i)
-    for (Index j = 0; j < cols; ++j) out(i, j) = f(a.data()[va.at(i, j)], b.data()[vb.at(i, j)]);
+    for (Index j = 0; j < cols; ++j) out(i, j) = f(a.data()[read_a.at(i, j)], b.data()[read_b.at(i, j)]);
   return detail::make_result(std::move(out), {&x, &y}, [f](detail::TensorImpl& self) {
     using Jet = ceres::Jet<float, 2>;
     detail::TensorImpl& ta = *self.inputs[0];

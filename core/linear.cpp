@@ -41,11 +41,5 @@ std::shared_ptr<Linear> Linear::zeros(Index in, Index out) { return std::shared_
 
 Tensor Linear::forward(const Tensor& x) { return linear(x, weight_, bias_); }
 
-std::shared_ptr<Module> Linear::clone() const {
-  std::shared_ptr<Linear> copy = zeros(in_features(), out_features());
-  copy_parameters(*this, *copy);
-  copy->train(is_training());
-  return copy;
-}
 
 }  // namespace sdnav::core

@@ -8,7 +8,7 @@
 
 namespace sdnav::core {
 
-class Linear : public UnaryModule {
+class Linear : public Cloneable<Linear, UnaryModule> {
  public:
   // weight (out x in, "weight") and bias (1 x out, "bias") drawn like torch.nn.Linear:
   // kaiming_uniform(a = sqrt 5) = U(-1/sqrt(in), 1/sqrt(in)) for the weight, then the bias from the
@@ -18,7 +18,7 @@ class Linear : public UnaryModule {
   static std::shared_ptr<Linear> zeros(Index in, Index out);
 
   Tensor forward(const Tensor& x) override;
-  std::shared_ptr<Module> clone() const override;
+  std::shared_ptr<Module> empty_like() const override { return zeros(in_features(), out_features()); }
 
   const Tensor& weight() const { return weight_; }
   const Tensor& bias() const { return bias_; }

@@ -65,9 +65,10 @@ FrozenParameters::~FrozenParameters() {
   for (auto& [p, on] : previous_) p.set_requires_grad(on);
 }
 
-void Module::train(bool on) {
-  training_ = on;
-  for (auto& [_, child] : children_) child->train(on);
+std::shared_ptr<Module> Module::clone() const {
+  std::shared_ptr<Module> copy = empty_like();
+  copy_parameters(*this, *copy);
+  return copy;
 }
 
 namespace {

@@ -1,9 +1,9 @@
 // Module: the LibTorch-style container of parameters and sub-modules.
 //
 // A concrete module registers its parameters and children in its constructor and keeps the
-// returned handles as members. clone() must return an independent deep copy; the simple recipe
-// is: construct a fresh module of the same configuration, then copy_parameters(*this, *fresh)
-// (see Linear::clone and Sequential::clone).
+// returned handles as members, and says how to make an empty one of its kind and shape
+// (empty_like()); clone(), the deep copy, is that module with this one's values copied in.
+// Deriving from Cloneable<Derived> (LibTorch's name) types clone() as Derived.
 #pragma once
 
 #include <deque>
@@ -44,11 +44,10 @@ class Module {
   // Freezes (false) or unfreezes every parameter, recursively; see Tensor::set_requires_grad.
   // For a freeze that ends with a scope, use FrozenParameters.
   void set_requires_grad(bool on);
-  void train(bool on = true);  // recursive
-  void eval() { train(false); }
-  bool is_training() const { return training_; }
-
-  virtual std::shared_ptr<Module> clone() const = 0;
+  // A module of this one's kind and shape whose parameters are zero: what clone() and a loader fill.
+  virtual std::shared_ptr<Module> empty_like() const = 0;
+  // An independent deep copy: empty_like() with this module's values.
+  std::shared_ptr<Module> clone() const;
 
  private:
   void add_child(const std::string& name, std::shared_ptr<Module> module);
@@ -57,7 +56,14 @@ class Module {
 
   std::deque<std::pair<std::string, Tensor>> parameters_;  // deque: references survive push_back
   std::vector<std::pair<std::string, std::shared_ptr<Module>>> children_;
-  bool training_ = true;
+};
+
+// clone() typed as the module's own class, as torch::nn::Cloneable<Derived> gives it: `Derived`
+// derives from Cloneable<Derived> (or Cloneable<Derived, UnaryModule>) and defines empty_like().
+template <class Derived, class Base = Module>
+class Cloneable : public Base {
+ public:
+  std::shared_ptr<Derived> clone() const { return std::static_pointer_cast<Derived>(Module::clone()); }
 };
 
 // A module with one input and one output: the element type of Sequential.

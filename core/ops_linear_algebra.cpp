@@ -1,6 +1,7 @@
 // matmul and linear (optionally fused with its activation). The GEMMs are written so that Eigen
 // evaluates them straight into the destination (noalias), transposes as views, never as copies.
 // Each forward calls prepare_runtime() first (core/runtime.h: pinned GEMM blocking).
+#include <span>
 #include <stdexcept>
 
 #include "core/elementwise.h"
@@ -41,6 +42,26 @@ void linear_backward(const Matrix& grad_out, TensorImpl& x, TensorImpl& weight, 
   if (bias && bias->requires_grad) detail::accumulate_grad(*bias, grad_out.colwise().sum());
 }
 
+// The operands of a linear layer as an op records them: x, weight and, when there is one, bias.
+struct LinearOperands {
+  const Tensor* all[3];
+  std::span<const Tensor* const> inputs;
+  LinearOperands(const Tensor& x, const Tensor& weight, const Tensor& bias)
+      : all{&x, &weight, &bias}, inputs(all, bias.defined() ? 3 : 2) {}
+};
+
+void backward_through_linear(TensorImpl& self) {
+  linear_backward(self.grad, *self.inputs[0], *self.inputs[1], self.inputs.size() > 2 ? self.inputs[2].get() : nullptr);
+}
+
+// x W^T + b.
+Matrix linear_value(const Tensor& x, const Tensor& weight, const Tensor& bias) {
+  Matrix out(x.rows(), weight.rows());
+  out.noalias() = x.value() * weight.value().transpose();
+  if (bias.defined()) out.rowwise() += bias.value().row(0);
+  return out;
+}
+
 // y = f(x W^T + b). The node keeps the pre-activation (TensorImpl::saved) so that f' comes from the
 // same Jet-evaluated functor as the unfused op; backward turns the output grad into the
 // pre-activation grad in place (the output grad is not needed afterwards).
@@ -48,29 +69,22 @@ template <class F>
 Tensor linear_activation(const char* op, const Tensor& x, const Tensor& weight, const Tensor& bias, F f) {
   check_linear_shapes(op, x, weight, bias);
   prepare_runtime();
-  Matrix pre(x.rows(), weight.rows());
-  pre.noalias() = x.value() * weight.value().transpose();
-  if (bias.defined()) pre.rowwise() += bias.value().row(0);
-  const bool has_bias = bias.defined();
-  const bool record = has_bias ? detail::needs_graph({&x, &weight, &bias}) : detail::needs_graph({&x, &weight});
-  if (!record) {  // no backward: activate in place, keep nothing
+  Matrix pre = linear_value(x, weight, bias);
+  const LinearOperands operands(x, weight, bias);
+  if (!detail::needs_graph(operands.inputs)) {  // no backward: activate in place, keep nothing
     for (Index i = 0; i < pre.size(); ++i) pre.data()[i] = f(pre.data()[i]);
     return Tensor(std::move(pre));
   }
   Matrix out(pre.rows(), pre.cols());
   for (Index i = 0; i < pre.size(); ++i) out.data()[i] = f(pre.data()[i]);
-  Tensor result = has_bias ? detail::make_result(std::move(out), {&x, &weight, &bias}, nullptr)
-                           : detail::make_result(std::move(out), {&x, &weight}, nullptr);
-  const auto& impl = result.impl();
-  impl->saved = std::move(pre);
-  impl->backward = [f](TensorImpl& self) {
+  Tensor result = detail::make_result(std::move(out), operands.inputs, [f](TensorImpl& self) {
     using Jet = ceres::Jet<float, 1>;
     float* g = self.grad.data();
     const float* p = self.saved.data();
     for (Index i = 0; i < self.grad.size(); ++i) g[i] *= f(Jet(p[i], 0)).v[0];
-    linear_backward(self.grad, *self.inputs[0], *self.inputs[1],
-                    self.inputs.size() > 2 ? self.inputs[2].get() : nullptr);
-  };
+    backward_through_linear(self);
+  });
+  result.impl()->saved = std::move(pre);
   return result;
 }
 
@@ -79,15 +93,7 @@ Tensor linear_activation(const char* op, const Tensor& x, const Tensor& weight, 
 Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   check_linear_shapes("linear", x, weight, bias);
   prepare_runtime();
-  Matrix out(x.rows(), weight.rows());
-  out.noalias() = x.value() * weight.value().transpose();
-  if (bias.defined()) out.rowwise() += bias.value().row(0);
-  auto backward = [](TensorImpl& self) {
-    linear_backward(self.grad, *self.inputs[0], *self.inputs[1],
-                    self.inputs.size() > 2 ? self.inputs[2].get() : nullptr);
-  };
-  if (bias.defined()) return detail::make_result(std::move(out), {&x, &weight, &bias}, backward);
-  return detail::make_result(std::move(out), {&x, &weight}, backward);
+  return detail::make_result(linear_value(x, weight, bias), LinearOperands(x, weight, bias).inputs, backward_through_linear);
 }
 
 Tensor linear_relu(const Tensor& x, const Tensor& weight, const Tensor& bias) {

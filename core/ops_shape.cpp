@@ -24,23 +24,16 @@ Tensor concat(const std::vector<Tensor>& parts) {
     out.middleCols(offset, p.cols()) = p.value();
     offset += p.cols();
   }
-  // make_result takes a fixed list, so the node's inputs are filled here.
-  Tensor result = detail::make_result(std::move(out), {}, nullptr);
-  bool record = false;
-  for (const Tensor& p : parts) record = record || detail::needs_graph({&p});
-  if (!record) return result;
-  const auto& impl = result.impl();
-  impl->requires_grad = true;
-  for (const Tensor& p : parts) impl->inputs.push_back(p.impl());
-  impl->backward = [](TensorImpl& self) {
+  std::vector<const Tensor*> inputs;
+  for (const Tensor& p : parts) inputs.push_back(&p);
+  return detail::make_result(std::move(out), inputs, [](TensorImpl& self) {
     Index at = 0;
     for (auto& input : self.inputs) {
       const Index width = input->value.cols();
       if (input->requires_grad) detail::accumulate_grad(*input, self.grad.middleCols(at, width));
       at += width;
     }
-  };
-  return result;
+  });
 }
 
 Tensor slice_cols(const Tensor& x, Index begin, Index end) {

@@ -1,43 +1,50 @@
 #include "core/sequential.h"
 
-#include <stdexcept>
 #include <string>
 
 #include "core/ops.h"
 
 namespace sdnav::core {
 
-void Sequential::push_back(std::shared_ptr<UnaryModule> module) {
+void Sequential::append_child(std::shared_ptr<UnaryModule> module) {
   register_module(std::to_string(modules_.size()), module);
   modules_.push_back(std::move(module));
 }
 
+void Sequential::push_back(std::shared_ptr<UnaryModule> module) {
+  append_child(module);
+  steps_.push_back({std::move(module), nullptr});
+}
+
+void Sequential::push_back(std::shared_ptr<Linear> layer, Activation activation) {
+  const FusedLinear fused = activation == Activation::relu   ? linear_relu
+                            : activation == Activation::tanh ? linear_tanh
+                                                             : nullptr;
+  if (!fused) {
+    push_back(std::static_pointer_cast<UnaryModule>(layer));
+    push_back(make_activation(activation));
+    return;
+  }
+  append_child(layer);
+  append_child(make_activation(activation));
+  steps_.push_back({nullptr, std::move(layer), activation, fused});
+}
+
 Tensor Sequential::forward(const Tensor& x) {
   Tensor h = x;
-  for (size_t i = 0; i < modules_.size(); ++i) {
-    const auto* layer = dynamic_cast<const Linear*>(modules_[i].get());
-    const UnaryModule* next = i + 1 < modules_.size() ? modules_[i + 1].get() : nullptr;
-    if (layer && next && dynamic_cast<const ReLU*>(next)) {
-      h = linear_relu(h, layer->weight(), layer->bias());
-      ++i;
-    } else if (layer && next && dynamic_cast<const Tanh*>(next)) {
-      h = linear_tanh(h, layer->weight(), layer->bias());
-      ++i;
-    } else {
-      h = modules_[i]->forward(h);
-    }
-  }
+  for (const Step& step : steps_)
+    h = step.fused ? step.fused(h, step.layer->weight(), step.layer->bias()) : step.module->forward(h);
   return h;
 }
 
-std::shared_ptr<Module> Sequential::clone() const {
+std::shared_ptr<Module> Sequential::empty_like() const {
   auto copy = std::make_shared<Sequential>();
-  for (const auto& module : modules_) {
-    auto child = std::dynamic_pointer_cast<UnaryModule>(module->clone());
-    if (!child) throw std::logic_error("Sequential::clone: a child's clone() is not a UnaryModule");
-    copy->push_back(std::move(child));
+  for (const Step& step : steps_) {
+    if (step.fused)
+      copy->push_back(std::static_pointer_cast<Linear>(step.layer->empty_like()), step.activation);
+    else
+      copy->push_back(std::static_pointer_cast<UnaryModule>(step.module->empty_like()));
   }
-  copy->train(is_training());
   return copy;
 }
 

@@ -10,21 +10,34 @@
 
 namespace sdnav::core {
 
-class Sequential : public UnaryModule {
+class Sequential : public Cloneable<Sequential, UnaryModule> {
  public:
   Sequential() = default;
   void push_back(std::shared_ptr<UnaryModule> module);
+  // A layer and its activation: two children, as nn.Sequential numbers them, and one step of the
+  // chain. With ReLU or tanh the step is one fused op (linear_relu / linear_tanh: the same numbers,
+  // one graph node and one pass fewer); any other activation runs after the layer.
+  void push_back(std::shared_ptr<Linear> layer, Activation activation);
 
-  // Runs the chain. A Linear directly followed by ReLU or Tanh runs as one fused op
-  // (linear_relu / linear_tanh): the same numbers, one graph node and one pass fewer.
   Tensor forward(const Tensor& x) override;
-  std::shared_ptr<Module> clone() const override;
+  std::shared_ptr<Module> empty_like() const override;
 
   size_t size() const { return modules_.size(); }
   const std::shared_ptr<UnaryModule>& operator[](size_t i) const { return modules_.at(i); }
 
  private:
-  std::vector<std::shared_ptr<UnaryModule>> modules_;
+  using FusedLinear = Tensor (*)(const Tensor& x, const Tensor& weight, const Tensor& bias);
+  struct Step {
+    std::shared_ptr<UnaryModule> module;  // run alone, or
+    std::shared_ptr<Linear> layer;        // run with its activation as `fused`
+    Activation activation = Activation::identity;
+    FusedLinear fused = nullptr;
+  };
+
+  void append_child(std::shared_ptr<UnaryModule> module);
+
+  std::vector<std::shared_ptr<UnaryModule>> modules_;  // the children, in order
+  std::vector<Step> steps_;
 };
 
 }  // namespace sdnav::core

@@ -7,37 +7,57 @@
 namespace sdnav::core {
 namespace {
 
-void add_matrix(TensorFile& file, const std::string& name, const Matrix& m) {
-  file.tensors.push_back({name, {m.rows(), m.cols()}, std::vector<float>(m.data(), m.data() + m.size())});
+bool is_bias(const std::string& name) {
+  const std::string suffix = ".bias";
+  return name == "bias" ||
+         (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0);
 }
 
-// Copies the tensor `name` into `target`, whose size it must have.
-void read_matrix(const TensorFile& file, const std::string& name, Matrix& target) {
+void add_matrix(TensorFile& file, const std::string& name, std::vector<int64_t> shape, const Matrix& m) {
+  file.tensors.push_back({name, std::move(shape), std::vector<float>(m.data(), m.data() + m.size())});
+}
+
+// Copies the tensor `name` into `target`: it must have one of the `shapes` (row-major, as stored).
+void read_matrix(const TensorFile& file, const std::string& name, const std::vector<std::vector<int64_t>>& shapes,
+                 Matrix& target) {
   const TensorRecord& r = file.at(name);
-  if (r.numel() != target.size()) throw std::runtime_error("checkpoint tensor " + r.name + " has the wrong size");
+  if (std::find(shapes.begin(), shapes.end(), r.shape) == shapes.end())
+    throw std::runtime_error("checkpoint tensor " + r.name + " has the wrong size");
   std::copy(r.data.begin(), r.data.end(), target.data());
 }
 
+std::vector<int64_t> matrix_shape(const Matrix& m) { return {m.rows(), m.cols()}; }
+
 }  // namespace
 
+std::vector<int64_t> parameter_file_shape(const std::string& name, const Matrix& value) {
+  if (is_bias(name) && value.rows() == 1) return {value.cols()};
+  return matrix_shape(value);
+}
+
 void save_state_dict(const Module& module, TensorFile& file, const std::string& prefix) {
-  for (const auto& [name, t] : module.named_parameters()) add_matrix(file, prefix + name, t.value());
+  for (const auto& [name, t] : module.named_parameters())
+    add_matrix(file, prefix + name, parameter_file_shape(name, t.value()), t.value());
 }
 
 void load_state_dict(Module& module, const TensorFile& file, const std::string& prefix) {
-  for (auto& [name, t] : module.named_parameters()) read_matrix(file, prefix + name, t.mutable_value());
+  for (auto& [name, t] : module.named_parameters()) {
+    Matrix& value = t.mutable_value();
+    read_matrix(file, prefix + name, {parameter_file_shape(name, value), matrix_shape(value)}, value);
+  }
 }
 
 void save_state_dict(const Optimizer& optimizer, TensorFile& file, const std::string& prefix) {
   const OptimizerState s = optimizer.state();
   file.metadata[prefix + "step"] = std::to_string(s.step);
-  for (size_t i = 0; i < s.slots.size(); ++i) add_matrix(file, prefix + "slot." + std::to_string(i), s.slots[i]);
+  for (size_t i = 0; i < s.slots.size(); ++i) add_matrix(file, prefix + "slot." + std::to_string(i), matrix_shape(s.slots[i]), s.slots[i]);
 }
 
 void load_state_dict(Optimizer& optimizer, const TensorFile& file, const std::string& prefix) {
   OptimizerState s = optimizer.state();  // the right number and shapes of slots
   s.step = std::stoll(file.meta(prefix + "step"));
-  for (size_t i = 0; i < s.slots.size(); ++i) read_matrix(file, prefix + "slot." + std::to_string(i), s.slots[i]);
+  for (size_t i = 0; i < s.slots.size(); ++i)
+    read_matrix(file, prefix + "slot." + std::to_string(i), {matrix_shape(s.slots[i])}, s.slots[i]);
   optimizer.load_state(s);
 }
 

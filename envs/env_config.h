@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/observation.h"
-#include "envs/setting_range.h"
+#include "core/base/setting_range.h"
 
 namespace sdnav::envs {
 
@@ -128,12 +128,14 @@ struct EnvConfig {
   }
 };
 
-// The ranges validate() checks these settings with; `sdnav eval` checks --density, --area-factor,
-// --refresh-interval and its sweep points with the same ones.
-inline constexpr SettingRange kDensityRange = SettingRange::closed(0, 1);
+// The ranges of the settings a flag also sets: `sdnav eval` checks --density, --area-factor,
+// --refresh-interval and its sweep points with them. Every other range is written where
+// env_config.cpp lists the settings.
+inline constexpr base::SettingRange kDensityRange = base::SettingRange::closed(0, 1);
 // At most 100: the side is then 18 km (10,000 obstacle grid cells, 12.5 times ENV-III's area); the
 // scene generator's work grows with the area, and a huge factor would never finish a scene.
-inline constexpr SettingRange kAreaFactorRange = SettingRange::left_open(0, 100);
-inline constexpr SettingRange kRefreshIntervalRange = SettingRange::at_least(0).whole_numbers().noting("0 = static");
+inline constexpr base::SettingRange kAreaFactorRange = base::SettingRange::left_open(0, 100);
+inline constexpr base::SettingRange kRefreshIntervalRange =
+    base::SettingRange::at_least(0).whole_numbers().noting("0 = static");
 
 }  // namespace sdnav::envs

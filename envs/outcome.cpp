@@ -3,38 +3,30 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/base/names.h"
+
 namespace sdnav::envs {
+namespace {
 
-std::string_view to_string(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::none: return "none";
-    case Outcome::success: return "success";
-    case Outcome::collision: return "collision";
-    case Outcome::stray: return "stray";
-  }
-  return "none";
+constexpr base::NameTable<Outcome, 4> kOutcomeNames{
+    {{"none", Outcome::none}, {"success", Outcome::success}, {"collision", Outcome::collision}, {"stray", Outcome::stray}}};
+constexpr base::NameTable<Contact, 4> kContactNames{
+    {{"none", Contact::none}, {"ground", Contact::ground}, {"obstacle", Contact::obstacle}, {"boundary", Contact::boundary}}};
+
+// The mode named `text`, else an error naming every word: "<what> must be none, ... or stray, got 'x'".
+template <class Mode, std::size_t N>
+Mode named(const base::NameTable<Mode, N>& names, std::string_view text, const char* what) {
+  if (const auto mode = base::mode_named(names, text)) return *mode;
+  throw std::runtime_error(std::string(what) + " must be " + base::joined_names(names, ", ", " or ") + ", got '" +
+                           std::string(text) + "'");
 }
 
-Outcome outcome_from_string(std::string_view text) {
-  for (Outcome o : {Outcome::none, Outcome::success, Outcome::collision, Outcome::stray})
-    if (text == to_string(o)) return o;
-  throw std::runtime_error("outcome must be none, success, collision or stray, got '" + std::string(text) + "'");
-}
+}  // namespace
 
-std::string_view to_string(Contact contact) {
-  switch (contact) {
-    case Contact::none: return "none";
-    case Contact::ground: return "ground";
-    case Contact::obstacle: return "obstacle";
-    case Contact::boundary: return "boundary";
-  }
-  return "none";
-}
+std::string_view to_string(Outcome outcome) { return base::name_of(kOutcomeNames, outcome); }
+Outcome outcome_from_string(std::string_view text) { return named(kOutcomeNames, text, "outcome"); }
 
-Contact contact_from_string(std::string_view text) {
-  for (Contact c : {Contact::none, Contact::ground, Contact::obstacle, Contact::boundary})
-    if (text == to_string(c)) return c;
-  throw std::runtime_error("contact must be none, ground, obstacle or boundary, got '" + std::string(text) + "'");
-}
+std::string_view to_string(Contact contact) { return base::name_of(kContactNames, contact); }
+Contact contact_from_string(std::string_view text) { return named(kContactNames, text, "contact"); }
 
 }  // namespace sdnav::envs

@@ -28,8 +28,6 @@ class SpatialGrid {
       for (int i = cell_start_[cy * nx_ + x0]; i < cell_start_[cy * nx_ + x1 + 1]; ++i) f(items_[i]);
   }
 
-  double max_footprint_radius() const { return max_footprint_; }
-
  private:
   void cell_range(double x, double y, double radius, int& x0, int& x1, int& y0, int& y1) const;
 

@@ -1,10 +1,10 @@
 #include "envs/trajectory.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
+#include "core/base/csv.h"
 #include "core/base/files.h"
 
 namespace sdnav::envs {
@@ -71,31 +71,27 @@ void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryR
 }
 
 std::vector<TrajectoryRow> read_trajectory_csv(const std::string& path) {
-  std::istringstream in(base::read_file_bytes(path));
-  std::string line;
-  if (!std::getline(in, line) || line + "\n" != trajectory_csv_header())
+  const std::vector<base::CsvLine> lines = base::csv_lines(base::read_file_bytes(path));
+  const std::vector<std::string> header = base::split_fields(trajectory_csv_header().substr(0, trajectory_csv_header().size() - 1));
+  if (lines.empty() || lines.front().number != 1 || lines.front().fields != header)
     throw std::runtime_error("trajectory.csv '" + path + "': header must be " + trajectory_csv_header());
   std::vector<TrajectoryRow> rows;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    const std::string where = "trajectory.csv '" + path + "' line " + std::to_string(number);
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string>& cells = lines[i].fields;
+    const std::string where = "trajectory.csv '" + path + "' line " + std::to_string(lines[i].number);
     if (static_cast<int>(cells.size()) != kColumns)
       throw std::runtime_error(where + ": must have " + std::to_string(kColumns) + " columns, got " +
                                std::to_string(cells.size()));
     std::vector<double> v(kColumns - 1);
     for (int c = 0; c < kColumns - 1; ++c) {
-      char* end = nullptr;
-      v[c] = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0')
-        throw std::runtime_error(where + " column " + std::to_string(c + 1) + ": not a number: '" + cells[c] + "'");
+      const std::optional<double> number = base::number_field(cells[c]);
+      if (!number) throw std::runtime_error(where + " column " + std::to_string(c + 1) + ": not a number: '" + cells[c] + "'");
+      v[c] = *number;
     }
     TrajectoryRow r;
     r.step = static_cast<int>(v[0]);
     r.uav = {{v[1], v[2], v[3]}, v[4], v[5], v[6]};
-    for (int i = 0; i < kRangeFinderCount; ++i) r.ranges[i] = v[7 + i];
+    for (int k = 0; k < kRangeFinderCount; ++k) r.ranges[k] = v[7 + k];
     r.reward = v[7 + kRangeFinderCount];
     r.event = outcome_from_string(cells.back());
     rows.push_back(r);

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/base/names.h"
 #include "envs/env_config.h"
 #include "envs/observation.h"
 
@@ -25,7 +26,7 @@ namespace sdnav::nets {
 
 enum class SpeedAction { change, target };
 // The words a config file and a model file use (agent.speed_action, the `speed_action` metadata).
-inline constexpr std::array<std::pair<std::string_view, SpeedAction>, 2> kSpeedActionNames{
+inline constexpr base::NameTable<SpeedAction, 2> kSpeedActionNames{
     {{"change", SpeedAction::change}, {"target", SpeedAction::target}}};
 
 class ActionMapping {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/base/random_streams.h"
 #include "core/loss.h"
 #include "core/no_grad.h"
 #include "core/ops.h"
@@ -10,11 +11,6 @@
 
 namespace sdnav::nets {
 namespace {
-
-// Seeds of the agent's streams, derived from one run seed so that no two streams coincide.
-constexpr uint64_t kInitStream = 0x9e3779b97f4a7c15ULL;
-constexpr uint64_t kExploreStream = 0xbf58476d1ce4e5b9ULL;
-constexpr uint64_t kSmoothingStream = 0x94d049bb133111ebULL;
 
 NetworkSpec actor_spec(const AgentConfig& c) {
   return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor) : mlp_actor_spec(c.actor_hidden);
@@ -34,19 +30,19 @@ core::Tensor critic_loss(const AgentConfig& c, const core::Tensor& q, const core
 
 Agent::Agent(AgentConfig config, uint64_t seed)
     : config_(std::move(config)),
-      init_rng_(seed ^ kInitStream),
-      explore_rng_(seed ^ kExploreStream),
-      smoothing_rng_(seed ^ kSmoothingStream),
+      init_rng_(base::stream_seed(seed, base::kInitStream)),
+      explore_rng_(base::stream_seed(seed, base::kExploreStream)),
+      smoothing_rng_(base::stream_seed(seed, base::kSmoothingStream)),
       ou_(envs::kActionSize, config_.ou),
       epsilon_(config_.epsilon_start) {
   config_.validate();
   actor_ = std::make_shared<Network>(actor_spec(config_), init_rng_);
-  actor_target_ = std::static_pointer_cast<Network>(actor_->clone());
+  actor_target_ = actor_->clone();
   actor_optimizer_ = std::make_unique<core::Adam>(actor_->parameters(), core::AdamOptions{.lr = float(config_.actor_lr)});
   const int n_critics = config_.twin_critics ? 2 : 1;
   for (int i = 0; i < n_critics; ++i) {
     critics_.push_back(std::make_shared<Network>(critic_spec(config_.critic_hidden), init_rng_));
-    critic_targets_.push_back(std::static_pointer_cast<Network>(critics_.back()->clone()));
+    critic_targets_.push_back(critics_.back()->clone());
     critic_optimizers_.push_back(
         std::make_unique<core::Adam>(critics_.back()->parameters(), core::AdamOptions{.lr = float(config_.critic_lr)}));
   }

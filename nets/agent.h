@@ -43,7 +43,6 @@ class Agent {
 
   const AgentConfig& config() const { return config_; }
   double epsilon() const { return epsilon_; }
-  int64_t update_count() const { return updates_; }
   const Network& actor() const { return *actor_; }
   // The Polyak average of the actor (τ per update): the frozen policy that flies better.
   const Network& actor_target() const { return *actor_target_; }

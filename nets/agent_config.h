@@ -14,23 +14,36 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/names.h"
+#include "core/base/setting_range.h"
+
 #include "nets/action_mapping.h"
 #include "nets/network.h"
 #include "nets/noise.h"
 
 namespace sdnav::nets {
 
+enum class Algorithm { sddpg, ddpg, td3 };  // SDDPG-NAV (the paper's), and the two baselines
 enum class CriticLoss { smooth_l1, mse };  // eq. (9) | eq. (6)
 enum class ExplorationNoise { ou, gaussian };
 
-// The words a config file uses for them (read and written only in agent_config.cpp).
-inline constexpr std::array<std::pair<std::string_view, CriticLoss>, 2> kCriticLossNames{
+// The words a config file, a model file and the command line use for them.
+inline constexpr base::NameTable<Algorithm, 3> kAlgorithmNames{
+    {{"sddpg", Algorithm::sddpg}, {"ddpg", Algorithm::ddpg}, {"td3", Algorithm::td3}}};
+inline constexpr base::NameTable<CriticLoss, 2> kCriticLossNames{
     {{"smooth_l1", CriticLoss::smooth_l1}, {"mse", CriticLoss::mse}}};
-inline constexpr std::array<std::pair<std::string_view, ExplorationNoise>, 2> kExplorationNoiseNames{
+inline constexpr base::NameTable<ExplorationNoise, 2> kExplorationNoiseNames{
     {{"ou", ExplorationNoise::ou}, {"gaussian", ExplorationNoise::gaussian}}};
 
+std::string_view to_string(Algorithm algorithm);
+// Every algorithm's word, in kAlgorithmNames' order: what --algo accepts.
+std::vector<std::string> algorithm_words();
+
+// The layer widths a config may ask for (agent.*_hidden); `sdnav bench update --hidden` too.
+inline constexpr base::SettingRange kLayerWidthRange = base::SettingRange::closed(1, 4096).whole_numbers();
+
 struct AgentConfig {
-  std::string algorithm = "sddpg";  // label written to files: sddpg | ddpg | td3
+  Algorithm algorithm = Algorithm::sddpg;  // written to files as its word
 
   // Networks (§III-B, Fig. 4). The global network's and the critic's hidden sizes are not in the
   // paper; 64-64 is the anchors' reference shape (docs/paper-notes.md).
@@ -76,8 +89,9 @@ struct AgentConfig {
   double target_noise = 0.0;  // std of the target policy smoothing noise; 0 = off
   double target_noise_clip = 0.5;
 
-  // The defaults of one algorithm: "sddpg" (Table II), "ddpg", "td3" (docs/paper-notes.md).
-  static AgentConfig defaults(const std::string& algorithm);
+  // The defaults of one algorithm: "sddpg" (Table II), "ddpg", "td3" (docs/paper-notes.md); another
+  // word throws naming the three.
+  static AgentConfig defaults(std::string_view algorithm);
   nlohmann::json to_json() const;
   // Keys absent from `j` keep `base`'s value; an unknown key or a bad value throws naming it.
   static AgentConfig from_json(const nlohmann::json& j, const AgentConfig& defaults);

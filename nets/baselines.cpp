@@ -3,14 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/base/angles.h"
-#include "core/base/number_text.h"
-#include "core/base/settings_reader.h"
+#include "core/base/json_file.h"
+#include "core/base/settings.h"
 
 namespace sdnav::nets {
 namespace {
@@ -20,60 +19,53 @@ constexpr double kDegree = kPi / 180.0;
 
 // ---- settings ---------------------------------------------------------------------------------
 
-// One list of (key, field) pairs serves reading and writing, so a setting is added in one place.
-template <class Flight, class F>
-void visit_flight(Flight& s, F&& f) {
-  f("cruise_below_ceiling", s.cruise_below_ceiling);
-  f("climb_speed", s.climb_speed);
-  f("cruise_speed", s.cruise_speed);
-  f("turn_angle_deg", s.turn_angle_deg);
-  f("turn_speed", s.turn_speed);
-  f("braking_margin", s.braking_margin);
-  f("descent_radius", s.descent_radius);
-  f("vertical_braking_margin", s.vertical_braking_margin);
+using base::SettingRange;
+
+constexpr SettingRange kPositive = SettingRange::above(0);
+constexpr SettingRange kAtLeastZero = SettingRange::at_least(0);
+constexpr SettingRange kPositiveMetres = kPositive.in_units("m");
+constexpr SettingRange kMetresAtLeastZero = kAtLeastZero.in_units("m");
+constexpr SettingRange kSpeedAtLeastZero = kAtLeastZero.in_units("m/step");
+constexpr SettingRange kMargin = SettingRange::left_open(0, 1);
+
+// Every setting once, with its range (core/base/settings.h); apf's one rule between settings is
+// in validate_apf().
+template <class Flight, class V>
+void visit_flight(Flight& s, V& v) {
+  v("cruise_below_ceiling", s.cruise_below_ceiling, kMetresAtLeastZero);
+  v("climb_speed", s.climb_speed, kSpeedAtLeastZero);
+  v("cruise_speed", s.cruise_speed, kPositive.in_units("m/step"));
+  v("turn_angle_deg", s.turn_angle_deg, SettingRange::left_open(0, 180));
+  v("turn_speed", s.turn_speed, kSpeedAtLeastZero);
+  v("braking_margin", s.braking_margin, kMargin);
+  v("descent_radius", s.descent_radius, kPositiveMetres);
+  v("vertical_braking_margin", s.vertical_braking_margin, kMargin);
 }
 
-template <class Apf, class F>
-void visit_apf(Apf& s, F&& f) {
-  visit_flight(s, f);
-  f("attraction_gain", s.attraction_gain);
-  f("influence_distance", s.influence_distance);
-  f("repulsion_gain", s.repulsion_gain);
-  f("tangential_gain", s.tangential_gain);
-  f("release_steps", s.release_steps);
-  f("goal_relief_distance", s.goal_relief_distance);
-  f("slow_distance", s.slow_distance);
-  f("stop_distance", s.stop_distance);
-  f("min_speed", s.min_speed);
+template <class Apf, class V>
+void visit_apf(Apf& s, V& v) {
+  visit_flight(s, v);
+  v("attraction_gain", s.attraction_gain, kPositive);
+  v("influence_distance", s.influence_distance, kPositiveMetres);
+  v("repulsion_gain", s.repulsion_gain, kAtLeastZero);
+  v("tangential_gain", s.tangential_gain, kAtLeastZero);
+  v("release_steps", s.release_steps, SettingRange::at_least(1));
+  v("goal_relief_distance", s.goal_relief_distance, kPositiveMetres);
+  v("slow_distance", s.slow_distance);
+  v("stop_distance", s.stop_distance, kMetresAtLeastZero);
+  v("min_speed", s.min_speed, kSpeedAtLeastZero);
 }
 
 void validate_flight(const FlightSettings& s, const std::string& section) {
-  auto key = [&](const char* name) { return section + "." + name; };
-  base::require_setting(s.cruise_below_ceiling >= 0, key("cruise_below_ceiling"), ">= 0 m", base::short_text(s.cruise_below_ceiling));
-  base::require_setting(s.climb_speed >= 0, key("climb_speed"), ">= 0 m/step", base::short_text(s.climb_speed));
-  base::require_setting(s.cruise_speed > 0, key("cruise_speed"), "> 0 m/step", base::short_text(s.cruise_speed));
-  base::require_setting(s.turn_angle_deg > 0 && s.turn_angle_deg <= 180, key("turn_angle_deg"), "in (0, 180]",
-                  base::short_text(s.turn_angle_deg));
-  base::require_setting(s.turn_speed >= 0, key("turn_speed"), ">= 0 m/step", base::short_text(s.turn_speed));
-  base::require_setting(s.braking_margin > 0 && s.braking_margin <= 1, key("braking_margin"), "in (0, 1]",
-                  base::short_text(s.braking_margin));
-  base::require_setting(s.descent_radius > 0, key("descent_radius"), "> 0 m", base::short_text(s.descent_radius));
-  base::require_setting(s.vertical_braking_margin > 0 && s.vertical_braking_margin <= 1, key("vertical_braking_margin"),
-                  "in (0, 1]", base::short_text(s.vertical_braking_margin));
+  base::SettingsRangeCheck ranges(section);
+  visit_flight(s, ranges);
 }
 
 void validate_apf(const ApfSettings& s) {
-  validate_flight(s, "apf");
-  base::require_setting(s.attraction_gain > 0, "apf.attraction_gain", "> 0", base::short_text(s.attraction_gain));
-  base::require_setting(s.influence_distance > 0, "apf.influence_distance", "> 0 m", base::short_text(s.influence_distance));
-  base::require_setting(s.repulsion_gain >= 0, "apf.repulsion_gain", ">= 0", base::short_text(s.repulsion_gain));
-  base::require_setting(s.tangential_gain >= 0, "apf.tangential_gain", ">= 0", base::short_text(s.tangential_gain));
-  base::require_setting(s.release_steps >= 1, "apf.release_steps", ">= 1", base::short_text(s.release_steps));
-  base::require_setting(s.goal_relief_distance > 0, "apf.goal_relief_distance", "> 0 m", base::short_text(s.goal_relief_distance));
-  base::require_setting(s.stop_distance >= 0, "apf.stop_distance", ">= 0 m", base::short_text(s.stop_distance));
+  base::SettingsRangeCheck ranges("apf");
+  visit_apf(s, ranges);
   base::require_setting(s.slow_distance > s.stop_distance, "apf.slow_distance", "> apf.stop_distance",
-                  base::short_text(s.slow_distance));
-  base::require_setting(s.min_speed >= 0, "apf.min_speed", ">= 0 m/step", base::short_text(s.min_speed));
+                        base::setting_value_text(s.slow_distance));
 }
 
 // ---- shared flight logic ------------------------------------------------------------------------
@@ -258,20 +250,21 @@ class ApfPolicy : public Policy {
 // ---- public -------------------------------------------------------------------------------------
 
 nlohmann::json BaselineSettings::to_json() const {
-  nlohmann::json a = nlohmann::json::object(), b = nlohmann::json::object();
-  visit_flight(straight, [&](const char* key, const auto& v) { a[key] = v; });
-  visit_apf(apf, [&](const char* key, const auto& v) { b[key] = v; });
-  return {{"straight", a}, {"apf", b}};
+  base::SettingsWriter a, b;
+  visit_flight(straight, a);
+  visit_apf(apf, b);
+  return {{"straight", a.take()}, {"apf", b.take()}};
 }
 
 BaselineSettings BaselineSettings::from_json(const nlohmann::json& j) {
   BaselineSettings s;
   base::SettingsReader top(j, "baselines");
-  base::SettingsReader straight(top.child("straight"), "straight");
-  visit_flight(s.straight, [&](const char* key, auto& v) { straight.read(key, v); });
+  // Each controller's keys are named by its own section ("apf.min_speed"), as validate() names them.
+  base::SettingsLoader straight(top.child("straight"), "straight");
+  visit_flight(s.straight, straight);
   straight.finish();
-  base::SettingsReader apf(top.child("apf"), "apf");
-  visit_apf(s.apf, [&](const char* key, auto& v) { apf.read(key, v); });
+  base::SettingsLoader apf(top.child("apf"), "apf");
+  visit_apf(s.apf, apf);
   apf.finish();
   top.finish();
   s.validate();
@@ -284,15 +277,8 @@ void BaselineSettings::validate() const {
 }
 
 BaselineSettings read_baseline_settings(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read baselines settings file " + path);
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  }
-  return BaselineSettings::from_json(j);
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("cannot read baselines settings file " + path);
+  return base::read_json_file_as(path, BaselineSettings::from_json);
 }
 
 std::unique_ptr<Policy> make_straight_policy(const StraightSettings& settings, const envs::EnvConfig& env) {

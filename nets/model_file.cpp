@@ -10,6 +10,7 @@
 
 #include "core/base/settings_reader.h"
 #include "core/isa.h"
+#include "core/state_dict.h"
 #include "envs/observation.h"
 
 #ifndef SDNAV_GIT_REVISION
@@ -28,17 +29,6 @@ std::string shape_text(const std::vector<int64_t>& shape) {
   std::string out = "[";
   for (size_t i = 0; i < shape.size(); ++i) out += (i ? ", " : "") + std::to_string(shape[i]);
   return out + "]";
-}
-
-// Biases are 1 x out in memory and [out] in the file, as PyTorch stores them.
-bool is_bias(const std::string& name) {
-  const std::string suffix = ".bias";
-  return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::vector<int64_t> file_shape(const std::string& name, const core::Matrix& value) {
-  if (is_bias(name) && value.rows() == 1) return {value.cols()};
-  return {value.rows(), value.cols()};
 }
 
 json json_entry(const core::TensorFile& file, const std::string& key) {
@@ -80,9 +70,7 @@ void check_format(const core::TensorFile& file) {
 NetworkSpec network_entry(const core::TensorFile& file) {
   const json j = json_entry(file, "network");
   try {
-    NetworkSpec spec = NetworkSpec::from_json(j);
-    spec.validate();
-    return spec;
+    return NetworkSpec::from_json(j);  // validated as it is read
   } catch (const FormatError&) {
     throw;
   } catch (const std::exception& e) {
@@ -132,24 +120,6 @@ void check_tensors_match(const core::TensorFile& file, const NetworkSpec& spec) 
   }
 }
 
-// Copies the (already checked) tensors into the network; re-checks each against the module so
-// that a change of Network's naming can never load values into the wrong place.
-void load_parameters(const core::TensorFile& file, Network& network) {
-  const auto parameters = network.named_parameters();
-  if (parameters.size() != file.tensors.size()) {
-    throw std::logic_error("Network has " + std::to_string(parameters.size()) + " parameters, its spec implies " +
-                           std::to_string(file.tensors.size()));
-  }
-  for (const auto& [name, tensor] : parameters) {
-    const core::TensorRecord* record = file.find(name);
-    if (record == nullptr || record->shape != file_shape(name, tensor.value())) {
-      throw std::logic_error("Network parameter '" + name + "' does not follow the documented naming");
-    }
-    core::Tensor handle = tensor;  // shares the parameter's storage
-    std::copy(record->data.begin(), record->data.end(), handle.mutable_value().data());  // row-major, as stored
-  }
-}
-
 SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
   if (!file.metadata.count("speed_action")) {
     // Before it was the policy's, a target speed was a world setting, env.speed_action.
@@ -157,8 +127,7 @@ SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
     return old != env.end() && *old == "target" ? SpeedAction::target : SpeedAction::change;
   }
   const std::string& word = file.meta("speed_action");
-  for (const auto& [name, value] : kSpeedActionNames)
-    if (word == name) return value;
+  if (const auto speed = base::mode_named(kSpeedActionNames, word)) return *speed;
   fail("metadata malformed: 'speed_action' must be change or target, got '" + word.substr(0, 40) + "'");
 }
 
@@ -234,16 +203,13 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"action_scale", info.action_scale.dump()},
       {"env", info.env.dump()},
       {"algorithm", info.algorithm},
-      {"speed_action", std::string(base::choice_name(kSpeedActionNames, info.speed_action))},
+      {"speed_action", std::string(base::name_of(kSpeedActionNames, info.speed_action))},
       {"seed", std::to_string(info.seed)},
       {"episodes", std::to_string(info.episodes)},
       {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
       {"isa_level", info.isa_level.empty() ? core::isa_level() : info.isa_level},
   };
-  for (const auto& [name, tensor] : network.named_parameters()) {
-    const core::Matrix& value = tensor.value();
-    file.tensors.push_back({name, file_shape(name, value), std::vector<float>(value.data(), value.data() + value.size())});
-  }
+  core::save_state_dict(network, file, "");
   return file;
 }
 
@@ -267,7 +233,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   } catch (const std::invalid_argument& e) {  // e.g. a block name the module tree cannot hold
     fail(std::string("metadata malformed: 'network': ") + e.what());
   }
-  load_parameters(file, *model.network);
+  core::load_state_dict(*model.network, file, "");  // the tensors are exactly its parameters (checked above)
   model.mapping = ActionMapping(model.info.speed_action, speed_scales(model.info.env));
   return model;
 }

@@ -2,8 +2,8 @@
 // safetensors file (docs/model-format.md). `sdnav act` / `sdnav eval` need nothing else, and
 // tools/read_model.py reads the same file with numpy alone.
 //
-// Tensor names are Network::named_parameters() ("sub_obstacle.0.weight"); weights are stored
-// [out, in], biases [out] (PyTorch's shapes, though core keeps biases 1 x out in memory).
+// Tensor names are Network::named_parameters() ("sub_obstacle.0.weight"), stored as checkpoints
+// store them (core/state_dict.h): weights [out, in], biases [out], PyTorch's shapes.
 #pragma once
 
 #include <cstdint>

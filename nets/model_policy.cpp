@@ -29,7 +29,7 @@ class ModelPolicy : public Policy {
             {"algorithm", model_.info.algorithm},
             {"seed", model_.info.seed},
             {"episodes", model_.info.episodes},
-            {"speed_action", base::choice_name(kSpeedActionNames, model_.info.speed_action)},
+            {"speed_action", base::name_of(kSpeedActionNames, model_.info.speed_action)},
             {"source_revision", model_.info.source_revision},
             {"isa_level", model_.info.isa_level.empty() ? "unknown" : model_.info.isa_level}};
   }
@@ -68,6 +68,13 @@ void act_rows(const LoadedModel& actor, const float* observations, int rows, flo
     for (int i = 0; i < envs::kActionSize; ++i) row[i] = a(r, i);
     actor.mapping.to_world(observations + r * envs::kObservationSize, row);  // also clamps to [-1, 1]
   }
+}
+
+void act_on_row(Policy& policy, const float* observation, float* action) {
+  envs::Observation o;
+  std::copy(observation, observation + envs::kObservationSize, o.begin());
+  const envs::Action a = policy.act(o);
+  std::copy(a.begin(), a.end(), action);
 }
 
 std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor) {

@@ -13,20 +13,7 @@
 namespace sdnav::nets {
 namespace {
 
-const char* const kActivations[] = {"relu", "tanh", "sigmoid", "identity"};
-
-bool is_activation(const std::string& name) {
-  for (const char* a : kActivations)
-    if (name == a) return true;
-  return false;
-}
-
-std::shared_ptr<core::UnaryModule> make_activation(const std::string& name) {
-  if (name == "relu") return std::make_shared<core::ReLU>();
-  if (name == "tanh") return std::make_shared<core::Tanh>();
-  if (name == "sigmoid") return std::make_shared<core::Sigmoid>();
-  return std::make_shared<core::Identity>();
-}
+bool is_activation(const std::string& name) { return base::mode_named(core::kActivationNames, name).has_value(); }
 
 // Linear, activation, Linear, activation, ... so parameter indices match nn.Sequential's.
 // The block's layers drawn from `rng`, or all zero without one.
@@ -35,9 +22,9 @@ std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rn
   const size_t layers = block.sizes.size() - 1;
   for (size_t i = 0; i < layers; ++i) {
     const int in = block.sizes[i], out = block.sizes[i + 1];
-    seq->push_back(rng ? std::make_shared<core::Linear>(in, out, *rng) : core::Linear::zeros(in, out));
-    const bool last = i + 1 == layers;
-    seq->push_back(make_activation(last ? block.output_activation : block.hidden_activation));
+    const std::string& activation = i + 1 == layers ? block.output_activation : block.hidden_activation;
+    seq->push_back(rng ? std::make_shared<core::Linear>(in, out, *rng) : core::Linear::zeros(in, out),
+                   *base::mode_named(core::kActivationNames, activation));
   }
   return seq;
 }
@@ -78,7 +65,7 @@ std::pair<int, int> columns(const envs::Block& b) { return {b.begin, b.end}; }
 
 }  // namespace
 
-std::string_view to_string(NetworkKind kind) { return base::choice_name(kNetworkKindNames, kind); }
+std::string_view to_string(NetworkKind kind) { return base::name_of(kNetworkKindNames, kind); }
 
 nlohmann::json NetworkSpec::to_json() const {
   nlohmann::json j;
@@ -177,15 +164,6 @@ std::shared_ptr<Network> Network::zeros(NetworkSpec spec) {
 
 Network::Network(NetworkSpec spec, Uninitialised) : spec_(std::move(spec)) { spec_.validate(); }
 
-std::shared_ptr<core::Module> Network::clone() const {
-  auto copy = std::shared_ptr<Network>(new Network(spec_, Uninitialised{}));
-  for (size_t i = 0; i < blocks_.size(); ++i) {
-    auto block = std::dynamic_pointer_cast<core::Sequential>(blocks_[i]->clone());
-    copy->blocks_.push_back(copy->register_module(spec_.blocks[i].name, block));
-  }
-  copy->train(is_training());
-  return copy;
-}
 
 core::Tensor Network::gather_inputs(const BlockSpec& block, const std::vector<core::Tensor>& inputs,
                                     const std::vector<core::Tensor>& outputs) const {
@@ -239,18 +217,14 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes) {
   const int global_in = 2 * sizes.branch_output + envs::kObservationSize;
   BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}},
                    mlp(global_in, sizes.global_hidden, envs::kActionSize)};
-  NetworkSpec spec{NetworkKind::sddpg_actor, {{"obs", envs::kObservationSize}}, {obstacle, target, global}, "global"};
-  spec.validate();
-  return spec;
+  return {NetworkKind::sddpg_actor, {{"obs", envs::kObservationSize}}, {obstacle, target, global}, "global"};
 }
 
 NetworkSpec mlp_actor_spec(const std::vector<int>& hidden) {
   std::vector<int> sizes{envs::kObservationSize};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(envs::kActionSize);
-  NetworkSpec spec{NetworkKind::mlp_actor, {{"obs", envs::kObservationSize}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
-  spec.validate();
-  return spec;
+  return {NetworkKind::mlp_actor, {{"obs", envs::kObservationSize}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
 }
 
 NetworkSpec critic_spec(const std::vector<int>& hidden) {
@@ -258,9 +232,7 @@ NetworkSpec critic_spec(const std::vector<int>& hidden) {
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(1);
   BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity"};
-  NetworkSpec spec{NetworkKind::critic, {{"obs", envs::kObservationSize}, {"action", envs::kActionSize}}, {q}, "q"};
-  spec.validate();
-  return spec;
+  return {NetworkKind::critic, {{"obs", envs::kObservationSize}, {"action", envs::kActionSize}}, {q}, "q"};
 }
 
 }  // namespace sdnav::nets

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/names.h"
 #include "core/base/rng.h"
 #include "core/module.h"
 #include "core/sequential.h"
@@ -41,7 +42,7 @@ struct BlockSpec {
 
 enum class NetworkKind { sddpg_actor, mlp_actor, critic };
 // The words a model file's "network.kind" uses (read and written only in network.cpp).
-inline constexpr std::array<std::pair<std::string_view, NetworkKind>, 3> kNetworkKindNames{
+inline constexpr base::NameTable<NetworkKind, 3> kNetworkKindNames{
     {{"sddpg_actor", NetworkKind::sddpg_actor}, {"mlp_actor", NetworkKind::mlp_actor}, {"critic", NetworkKind::critic}}};
 std::string_view to_string(NetworkKind kind);
 
@@ -60,7 +61,7 @@ struct NetworkSpec {
 
 // A NetworkSpec made into parameters. Parameter names follow PyTorch's nn.Sequential with the
 // activations interleaved: "<block>.0.weight", "<block>.0.bias", "<block>.2.weight", ...
-class Network : public core::Module {
+class Network : public core::Cloneable<Network> {
  public:
   Network(NetworkSpec spec, base::Rng& rng);
   // The spec's shape with every parameter zero, for a loader to fill (nets/model_file.h).
@@ -69,7 +70,7 @@ class Network : public core::Module {
   // One tensor per spec input, in spec order, each batch x width.
   core::Tensor forward(const std::vector<core::Tensor>& inputs);
   const NetworkSpec& spec() const { return spec_; }
-  std::shared_ptr<core::Module> clone() const override;
+  std::shared_ptr<core::Module> empty_like() const override { return zeros(spec_); }
 
  private:
   struct Uninitialised {};
@@ -90,7 +91,8 @@ struct SddpgActorSizes {
   std::vector<int> global_hidden{64, 64};
   bool target_branch_sees_internal = false;
 };
-// The specs below are laid out on envs/observation.h's blocks and action size.
+// The specs below are laid out on envs/observation.h's blocks and action size (Network validates
+// a spec when it is built from one).
 NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes);
 // DDPG's and TD3's actor: one MLP on the whole state, tanh output.
 NetworkSpec mlp_actor_spec(const std::vector<int>& hidden);

@@ -46,6 +46,11 @@ std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel a
 // clamped to [-1, 1]; one row is exactly what a model Policy's act() returns.
 void act_rows(const LoadedModel& actor, const float* observations, int rows, float* actions);
 
+// One observation row (kObservationSize floats) through policy.act() into its action row
+// (kActionSize floats): how a row of a batch becomes an action wherever a policy flies rows
+// (`sdnav act`, the Python module's controllers).
+void act_on_row(Policy& policy, const float* observation, float* action);
+
 // "straight" or "apf" with their settings from data/configs/baselines.json (or built-in defaults)
 // for the world `env` (the controllers need its scales to read the normalised observation).
 // Defined with the controllers (nets/baselines.h).

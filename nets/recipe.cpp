@@ -2,24 +2,18 @@
 
 #include <stdexcept>
 
-#include "core/base/settings_reader.h"
+#include "core/base/names.h"
 
 namespace sdnav::nets {
 
-std::string_view to_string(Recipe recipe) { return base::choice_name(kRecipeNames, recipe); }
+std::string_view to_string(Recipe recipe) { return base::name_of(kRecipeNames, recipe); }
 
-std::string recipe_choices() {
-  std::string out;
-  for (const auto& [name, recipe] : kRecipeNames) out += (out.empty() ? "" : " | ") + std::string(name);
-  return out;
-}
+std::string recipe_choices() { return base::joined_names(kRecipeNames, " | ", " | "); }
 
 Recipe recipe_from_string(std::string_view text) {
-  for (const auto& [name, recipe] : kRecipeNames)
-    if (text == name) return recipe;
-  std::string known;
-  for (const auto& [name, recipe] : kRecipeNames) known += (known.empty() ? "" : ", ") + std::string(name);
-  throw std::runtime_error("unknown recipe '" + std::string(text) + "' (known: " + known + ")");
+  if (const auto recipe = base::mode_named(kRecipeNames, text)) return *recipe;
+  throw std::runtime_error("unknown recipe '" + std::string(text) + "' (known: " +
+                           base::joined_names(kRecipeNames, ", ", ", ") + ")");
 }
 
 envs::EnvConfig recipe_world(Recipe recipe, std::string_view preset_name) {

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/base/names.h"
 #include "envs/env_config.h"
 #include "nets/agent_config.h"
 
@@ -23,7 +24,7 @@ namespace sdnav::nets {
 
 enum class Recipe { paper, sdnav1, sdnav2 };
 // The words of the config file's "recipe" and of --recipe.
-inline constexpr std::array<std::pair<std::string_view, Recipe>, 3> kRecipeNames{
+inline constexpr base::NameTable<Recipe, 3> kRecipeNames{
     {{"paper", Recipe::paper}, {"sdnav-1", Recipe::sdnav1}, {"sdnav-2", Recipe::sdnav2}}};
 
 inline constexpr Recipe kDefaultRecipe = Recipe::sdnav1;

@@ -1,11 +1,10 @@
 #include "nets/run_config.h"
 
 #include <filesystem>
-#include <tuple>
 
 #include "core/base/json_file.h"
 #include "core/base/number_text.h"
-#include "core/base/settings_reader.h"
+#include "core/base/settings.h"
 
 namespace sdnav::nets {
 
@@ -17,24 +16,54 @@ RunConfig RunConfig::defaults(const std::string& algorithm, Recipe recipe) {
   return c;
 }
 
+namespace {
+
+using base::SettingRange;
+
+template <class Config, class V>
+void visit_settings(Config& c, V& v) {
+  v("episodes", c.episodes, kEpisodesRange);
+  v("seed", c.seed, base::kSeedRange);
+  v("checkpoint_every", c.checkpoint_every, kCheckpointEveryRange);
+  v("keep_checkpoints", c.keep_checkpoints, SettingRange::at_least(1));
+  v("saved_actor", c.saved_actor, kSavedActorNames);
+  v("helper", c.helper, kTrainingHelperNames);
+  v("helper_episodes", c.helper_episodes, SettingRange::at_least(0));
+  v("helper_share", c.helper_share, SettingRange::closed(0, 1));
+}
+
+}  // namespace
+
+nlohmann::json TrainSettings::to_json() const {
+  base::SettingsWriter writer;
+  visit_settings(*this, writer);
+  return writer.take();
+}
+
+TrainSettings TrainSettings::from_json(const nlohmann::json& j, const TrainSettings& defaults) {
+  TrainSettings t = defaults;
+  base::SettingsLoader loader(j, "train");
+  visit_settings(t, loader);
+  loader.finish();
+  return t;  // validated with the whole config
+}
+
+void TrainSettings::validate() const {
+  base::SettingsRangeCheck ranges("train");
+  visit_settings(*this, ranges);
+}
+
 nlohmann::json RunConfig::to_json() const {
   return {{"recipe", std::string(to_string(recipe))},
           {"env_preset", env_preset},
           {"env", env.to_json()},
           {"agent", agent.to_json()},
-          {"train",
-           {{"episodes", train.episodes},
-            {"seed", train.seed},
-            {"checkpoint_every", train.checkpoint_every},
-            {"keep_checkpoints", train.keep_checkpoints},
-            {"saved_actor", base::choice_name(kSavedActorNames, train.saved_actor)},
-            {"helper", base::choice_name(kTrainingHelperNames, train.helper)},
-            {"helper_episodes", train.helper_episodes},
-            {"helper_share", train.helper_share}}}};
+          {"train", train.to_json()}};
 }
 
 RunConfig RunConfig::from_json(const nlohmann::json& j) {
   base::SettingsReader r(j, "config");
+  // The algorithm and the recipe choose the defaults of every absent key, so they are read first.
   std::string algorithm = "sddpg";
   const nlohmann::json& agent = r.child("agent");
   if (agent.is_object() && agent.contains("algorithm") && agent["algorithm"].is_string())
@@ -45,16 +74,7 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   r.read("env_preset", c.env_preset);
   c.env = envs::EnvConfig::from_json(r.child("env"), recipe_world(c.recipe, c.env_preset));
   c.agent = AgentConfig::from_json(agent, c.agent);
-  base::SettingsReader t(r.child("train"), "train");
-  t.read("episodes", c.train.episodes);
-  t.read("seed", c.train.seed);
-  t.read("checkpoint_every", c.train.checkpoint_every);
-  t.read("keep_checkpoints", c.train.keep_checkpoints);
-  t.read_choice("saved_actor", c.train.saved_actor, kSavedActorNames);
-  t.read_choice("helper", c.train.helper, kTrainingHelperNames);
-  t.read("helper_episodes", c.train.helper_episodes);
-  t.read("helper_share", c.train.helper_share);
-  t.finish();
+  c.train = TrainSettings::from_json(r.child("train"), c.train);
   r.finish();
   c.validate();
   return c;
@@ -78,19 +98,13 @@ RunConfig RunConfig::load(const std::string& path) {
 void RunConfig::validate() const {
   env.validate();
   agent.validate();
-  for (auto [key, range, value] : {std::tuple{"train.episodes", kEpisodesRange, train.episodes},
-                                   {"train.checkpoint_every", kCheckpointEveryRange, train.checkpoint_every}})
-    if (!range.contains(value)) throw std::runtime_error(range.violation("config key " + std::string(key), std::to_string(value)));
-  base::require_setting(train.helper_episodes >= 0, "train.helper_episodes", ">= 0", std::to_string(train.helper_episodes));
-  base::require_setting(train.helper_share >= 0 && train.helper_share <= 1, "train.helper_share", "in [0, 1]",
-                  std::to_string(train.helper_share));
-  base::require_setting(train.keep_checkpoints >= 1, "train.keep_checkpoints", ">= 1", std::to_string(train.keep_checkpoints));
+  train.validate();
   // Potential-based shaping leaves the optimal policy unchanged only with the agent's own discount.
   const bool shaped_by_potential = env.target_reward == envs::TargetReward::potential ||
                                    env.obstacle_reward == envs::ObstacleReward::potential;
   base::require_setting(!shaped_by_potential || env.shaping_gamma == agent.gamma, "env.shaping_gamma",
                         "equal to agent.gamma (" + base::short_text(agent.gamma) + ") when a reward term is potential-based",
-                        base::short_text(env.shaping_gamma));
+                        base::setting_value_text(env.shaping_gamma));
 }
 
 }  // namespace sdnav::nets

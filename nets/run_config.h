@@ -6,12 +6,13 @@
 // docs/configuration.md, and an unknown key or an out-of-range value is refused naming it.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 #include <nlohmann/json.hpp>
+
+#include "core/base/names.h"
+#include "core/base/setting_range.h"
 
 #include "envs/env_config.h"
 #include "nets/agent_config.h"
@@ -19,18 +20,18 @@
 
 namespace sdnav::nets {
 
-// The ranges validate() checks the loop's numbers with; `sdnav train` and `sdnav config` check their
-// --episodes and --checkpoint-every with the same ones (and --seed with envs::kSeedRange).
-inline constexpr envs::SettingRange kEpisodesRange = envs::SettingRange::above(0).whole_numbers();
-inline constexpr envs::SettingRange kCheckpointEveryRange =
-    envs::SettingRange::at_least(0).whole_numbers().noting("0 = only at the end");
+// The ranges of the loop's numbers that a flag also sets: `sdnav train` and `sdnav config` check
+// their --episodes and --checkpoint-every with them (and --seed with base::kSeedRange).
+inline constexpr base::SettingRange kEpisodesRange = base::SettingRange::above(0).whole_numbers();
+inline constexpr base::SettingRange kCheckpointEveryRange =
+    base::SettingRange::at_least(0).whole_numbers().noting("0 = only at the end");
 
 enum class SavedActor { target, online };
 enum class TrainingHelper { none, apf };
-// The words a config file uses for them (read and written only in run_config.cpp).
-inline constexpr std::array<std::pair<std::string_view, SavedActor>, 2> kSavedActorNames{
+// The words a config file uses for them.
+inline constexpr base::NameTable<SavedActor, 2> kSavedActorNames{
     {{"target", SavedActor::target}, {"online", SavedActor::online}}};
-inline constexpr std::array<std::pair<std::string_view, TrainingHelper>, 2> kTrainingHelperNames{
+inline constexpr base::NameTable<TrainingHelper, 2> kTrainingHelperNames{
     {{"none", TrainingHelper::none}, {"apf", TrainingHelper::apf}}};
 
 struct TrainSettings {
@@ -48,6 +49,11 @@ struct TrainSettings {
   TrainingHelper helper = TrainingHelper::none;
   int helper_episodes = 0;
   double helper_share = 1.0;
+
+  nlohmann::json to_json() const;
+  // Keys absent from `j` keep `defaults`' value; an unknown key or a bad value throws naming it.
+  static TrainSettings from_json(const nlohmann::json& j, const TrainSettings& defaults);
+  void validate() const;
 };
 
 struct RunConfig {

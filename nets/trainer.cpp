@@ -3,170 +3,79 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "core/base/files.h"
 #include "core/base/number_text.h"
+#include "core/base/random_streams.h"
 #include "core/base/rng.h"
-#include "core/base/settings_reader.h"
-#include "core/isa.h"
-#include "core/safetensors.h"
 #include "nets/model_file.h"
 
 namespace sdnav::nets {
 namespace {
 
-namespace fs = std::filesystem;
-
-constexpr uint64_t kReplayStream = 0xd6e8feb86659fd93ULL;
-constexpr uint64_t kHelperStream = 0x9e3779b97f4a7c15ULL;
-constexpr const char* kCheckpointFormat = "sdnav-checkpoint";
-constexpr const char* kCheckpointVersion = "1";
+constexpr size_t kProgressWindow = 100;  // episodes behind mean100 and success100
 
 double now_seconds() {
   using clock = std::chrono::steady_clock;
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
-std::string checkpoint_name(int episode) {
-  char name[64];
-  std::snprintf(name, sizeof name, "episode-%07d.ckpt", episode);
-  return name;
-}
-
-// The run's checkpoint files, oldest first (their names sort by episode).
-std::vector<fs::path> list_checkpoints(const std::string& dir) {
-  std::vector<fs::path> all;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
-  std::sort(all.begin(), all.end());
-  return all;
-}
-
-// A checkpoint of another instruction-set level is intact but must not be resumed from: the rest
-// of the run would follow that level's arithmetic and differ from an uninterrupted run. Unlike a
-// damaged checkpoint it is not skipped (an older one has the same level).
-class OtherLevelCheckpoint : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The checkpoint's record of episodes.csv: core's content checksum of the file's bytes.
-constexpr const char* kEpisodesDigestKey = "episodes_csv";
-std::string episodes_digest(std::string_view csv) {
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(core::fnv1a64(csv)));
-  return std::string(core::kChecksumPrefix) + hex;
-}
-
 }  // namespace
-
-std::string EpisodeRecord::csv_header() {
-  std::string header = "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss";
-  for (const auto& [name, term] : envs::kRewardTerms) {
-    header += ",return_";
-    header += name;
-  }
-  return header + ",wall_seconds";
-}
-
-std::string EpisodeRecord::csv_row() const {
-  std::ostringstream row;
-  char wall[32];
-  std::snprintf(wall, sizeof wall, "%.3f", wall_seconds);
-  row << episode << ',' << base::json_text(episode_return) << ',' << steps << ',' << envs::to_string(outcome) << ','
-      << base::json_text(final_distance) << ',' << base::json_text(epsilon) << ',' << base::json_text(critic_loss) << ','
-      << base::json_text(actor_loss);
-  for (const auto& [name, term] : envs::kRewardTerms) row << ',' << base::json_text(return_terms.*term);
-  row << ',' << wall;
-  return row.str();
-}
-
-EpisodeRecord EpisodeRecord::from_csv_row(const std::string& row) {
-  std::vector<std::string> f;
-  std::stringstream fields(row);
-  for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
-  constexpr size_t kFields = 9 + envs::kRewardTerms.size();
-  if (f.size() != kFields)
-    throw std::runtime_error("episodes.csv row has " + std::to_string(f.size()) + " fields, not " +
-                             std::to_string(kFields) + ": " + row);
-  EpisodeRecord r;
-  try {
-    r.episode = std::stoi(f[0]);
-    r.episode_return = std::stod(f[1]);
-    r.steps = std::stoi(f[2]);
-    r.outcome = envs::outcome_from_string(f[3]);
-    r.final_distance = std::stod(f[4]);
-    r.epsilon = std::stod(f[5]);
-    r.critic_loss = std::stod(f[6]);
-    r.actor_loss = std::stod(f[7]);
-    size_t i = 8;
-    for (const auto& [name, term] : envs::kRewardTerms) r.return_terms.*term = std::stod(f[i++]);
-    r.wall_seconds = std::stod(f[i]);
-  } catch (const std::logic_error&) {  // stoi/stod's invalid_argument and out_of_range
-    throw std::runtime_error("episodes.csv row is not a number where one belongs: " + row);
-  }
-  return r;
-}
 
 Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
     : config_(std::move(config)),
-      out_dir_(std::move(out_dir)),
-      env_(config_.env, config_.train.seed),
+      run_dir_(std::move(out_dir)),
+      env_(config_.env, base::stream_seed(config_.train.seed, base::kWorldStream)),
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
       mapping_(config_.agent.speed_action, config_.env),
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
-      replay_rng_(config_.train.seed ^ kReplayStream) {
+      replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)) {
   config_.validate();
   if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
-    helper_ = make_baseline_policy(std::string(base::choice_name(kTrainingHelperNames, config_.train.helper)), config_.env);
-  fs::create_directories(checkpoint_dir());
-  const std::string config_path = out_dir_ + "/config.json";
-  const std::string config_text = config_.to_json().dump(2) + "\n";
-  if (resume && fs::exists(config_path)) {
-    const RunConfig saved = RunConfig::load(config_path);
-    if (saved.to_json() != config_.to_json())
-      throw std::runtime_error("cannot resume " + out_dir_ + ": its config.json differs from this run's settings");
+    helper_ = make_baseline_policy(std::string(base::name_of(kTrainingHelperNames, config_.train.helper)), config_.env);
+  run_dir_.create();
+  if (resume) run_dir_.require_config(config_);
+  const auto resumed = resume ? run_dir_.resume([this](const core::TensorFile& file) { restore(file); }) : std::nullopt;
+  if (resumed) {
+    episodes_done_ = resumed->episodes;
+    // The progress line goes on from where the stopped run stood.
+    const size_t from = resumed->records.size() - std::min(resumed->records.size(), kProgressWindow);
+    recent_.assign(resumed->records.begin() + static_cast<std::ptrdiff_t>(from), resumed->records.end());
+  } else {
+    run_dir_.start_episodes();
   }
-  if (!(resume && restore_newest_checkpoint())) truncate_episodes_csv(0);
-  base::write_file_atomic(config_path, config_text);
-  // Which build computes this run: needed to replay it bit for bit (docs/regression.md).
-  const nlohmann::json build = {{"isa_level", core::isa_level()}, {"source_revision", source_revision()}};
-  base::write_file_atomic(out_dir_ + "/build.json", build.dump(2) + "\n");
+  run_dir_.write_config(config_);
+  run_dir_.write_build_info();
   process_start_ = now_seconds();
   process_start_episode_ = episodes_done_;
 }
 
 Trainer::~Trainer() = default;
 
-std::string Trainer::checkpoint_dir() const { return out_dir_ + "/checkpoints"; }
-
 bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
-  while (episodes_done_ < config_.train.episodes) {
+  const int episodes = config_.train.episodes, every = config_.train.checkpoint_every;
+  while (episodes_done_ < episodes) {
     const EpisodeRecord record = run_episode();
     check_parameters_finite();
     ++episodes_done_;
-    append_episode_row(record);
-    const int every = config_.train.checkpoint_every;
-    const bool periodic = every > 0 && episodes_done_ % every == 0 && episodes_done_ < config_.train.episodes;
-    if (periodic) write_checkpoint();
+    run_dir_.append_episode(record);
+    const bool periodic = every > 0 && episodes_done_ % every == 0 && episodes_done_ < episodes;
+    if (periodic) run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
     if (progress) progress(record, progress_after(record));
-    if (stop && episodes_done_ < config_.train.episodes && stop()) {
-      if (!periodic) write_checkpoint();
+    if (stop && episodes_done_ < episodes && stop()) {
+      if (!periodic) run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
       return false;
     }
   }
   const Network& saved = config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
-  save_model(out_dir_ + "/model.safetensors", saved,
-             model_info_for(config_.env, config_.agent.algorithm, config_.agent.speed_action, config_.train.seed,
-                            episodes_done_));
-  write_checkpoint();
+  save_model(run_dir_.model_path(), saved,
+             model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)), config_.agent.speed_action,
+                            config_.train.seed, episodes_done_));
+  run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
   return true;
 }
 
+// One episode of Algorithm 1: act (the actor with noise, or the helper), step the world, store
+// the transition, update from a minibatch once enough transitions are stored.
 EpisodeRecord Trainer::run_episode() {
   EpisodeRecord record;
   record.episode = episodes_done_ + 1;
@@ -219,87 +128,44 @@ EpisodeRecord Trainer::run_episode() {
 
 bool Trainer::helper_flies(int episode) const {
   if (!helper_ || episode > config_.train.helper_episodes) return false;
-  // A draw of its own per episode (not a stream), so resuming needs no extra state.
-  base::Rng draw(config_.train.seed ^ kHelperStream ^ (static_cast<uint64_t>(episode) << 20));
+  // A generator of its own per episode, so resuming needs no extra state.
+  base::Rng draw(base::item_seed(config_.train.seed, base::kHelperStream, static_cast<uint64_t>(episode)));
   const double share = config_.train.helper_share * (1.0 - double(episode - 1) / config_.train.helper_episodes);
   return draw.uniform() < share;
 }
 
 void Trainer::check_finite(double critic_loss, std::optional<float> actor_loss) const {
   const int episode = episodes_done_ + 1;
+  const std::string intact = "; the last checkpoint in " + run_dir_.checkpoint_dir() + " is intact";
   if (!std::isfinite(critic_loss))
     throw TrainingDiverged("training diverged in episode " + std::to_string(episode) + ": critic loss is " +
-                           base::json_text(critic_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
+                           base::json_text(critic_loss) + intact);
   if (actor_loss && !std::isfinite(*actor_loss))
     throw TrainingDiverged("training diverged in episode " + std::to_string(episode) + ": actor loss is " +
-                           base::json_text(*actor_loss) + "; the last checkpoint in " + checkpoint_dir() + " is intact");
+                           base::json_text(*actor_loss) + intact);
 }
 
 void Trainer::check_parameters_finite() const {
   for (const auto& [name, matrix] : agent_->all_parameters())
     if (!matrix->allFinite())
       throw TrainingDiverged("training diverged in episode " + std::to_string(episodes_done_ + 1) + ": tensor " +
-                             name + " holds NaN or Inf; the last checkpoint in " + checkpoint_dir() + " is intact");
+                             name + " holds NaN or Inf; the last checkpoint in " + run_dir_.checkpoint_dir() +
+                             " is intact");
 }
 
-void Trainer::write_checkpoint() {
+core::TensorFile Trainer::state() const {
   core::TensorFile file;
-  file.metadata["format"] = kCheckpointFormat;
-  file.metadata["format_version"] = kCheckpointVersion;
   file.metadata["config"] = config_.to_json().dump();
-  file.metadata["isa_level"] = core::isa_level();
-  file.metadata["episodes_done"] = std::to_string(episodes_done_);
   file.metadata["total_steps"] = std::to_string(total_steps_);
   file.metadata["wall_seconds"] = base::json_text(wall_offset_ + (now_seconds() - process_start_));
   file.metadata["env_rng"] = env_.rng_state();
   file.metadata["replay_rng"] = replay_rng_.state();
-  // What episodes.csv held when this state was saved: a resume refuses a file edited since.
-  file.metadata[kEpisodesDigestKey] = episodes_digest(base::read_file_bytes(out_dir_ + "/episodes.csv"));
   agent_->save_state(file, "agent.");
   replay_.save_state(file, "replay.");
-  core::write_safetensors_atomic(checkpoint_dir() + "/" + checkpoint_name(episodes_done_), file);
-
-  // Keep the newest few: each one holds the whole replay buffer.
-  const std::vector<fs::path> all = list_checkpoints(checkpoint_dir());
-  for (size_t i = 0; i + config_.train.keep_checkpoints < all.size(); ++i) fs::remove(all[i]);
+  return file;
 }
 
-// The newest checkpoint that restores, skipping damaged ones (and ones that episodes.csv no
-// longer matches) for older ones: an older state is re-run to the same bits. When checkpoints
-// exist but none restores, the resume stops with the newest one's reason instead of starting
-// afresh, which would cut episodes.csv: the folder is left as it was.
-bool Trainer::restore_newest_checkpoint() {
-  const std::vector<fs::path> all = list_checkpoints(checkpoint_dir());
-  std::vector<std::string> skipped;
-  for (auto it = all.rbegin(); it != all.rend(); ++it) {
-    try {
-      restore_checkpoint(it->string());
-      for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
-      return true;
-    } catch (const OtherLevelCheckpoint&) {
-      throw;
-    } catch (const std::exception& e) {
-      skipped.push_back(it->filename().string() + ": " + e.what());
-    }
-  }
-  if (!all.empty())
-    throw std::runtime_error("cannot resume " + out_dir_ + ": none of its " + std::to_string(all.size()) +
-                             " checkpoints restores (newest " + skipped.front() +
-                             "); nothing was changed — remove checkpoints/ to start the run afresh");
-  return false;
-}
-
-void Trainer::restore_checkpoint(const std::string& path) {
-  const core::TensorFile file = core::read_safetensors(path);
-  if (file.meta("format") != kCheckpointFormat || file.meta("format_version") != kCheckpointVersion)
-    throw std::runtime_error("not an sdnav checkpoint of version " + std::string(kCheckpointVersion));
-  // Checkpoints from before levels were recorded carry none and are taken as they are.
-  const auto level = file.metadata.find("isa_level");
-  if (level != file.metadata.end() && level->second != core::isa_level())
-    throw OtherLevelCheckpoint("cannot resume " + out_dir_ + ": " + fs::path(path).filename().string() +
-                               " was written at instruction-set level " + level->second +
-                               " and this build is " + core::isa_level() + ", so the rest of the run would not be bit-identical; resume "
-                               "with a build configured -DSDNAV_ISA=" + level->second);
+void Trainer::restore(const core::TensorFile& file) {
   if (nlohmann::json::parse(file.meta("config")) != config_.to_json())
     throw std::runtime_error("checkpoint was written with a different config");
   // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
@@ -307,51 +173,19 @@ void Trainer::restore_checkpoint(const std::string& path) {
   agent->load_state(file, "agent.");
   ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
   buffer.load_state(file, "replay.");
-  const int episodes = std::stoi(file.meta("episodes_done"));
-  const std::string kept = kept_episode_rows(episodes);  // throws for a file with fewer rows
-  // Checkpoints from before the digest was recorded carry none and are taken as they are.
-  const auto digest = file.metadata.find(kEpisodesDigestKey);
-  if (digest != file.metadata.end() && digest->second != episodes_digest(kept))
-    throw std::runtime_error("episodes.csv's first " + std::to_string(episodes) +
-                             " rows are not the ones it recorded (edited or replaced since)");
+  const int64_t total_steps = std::stoll(file.meta("total_steps"));
+  const double wall_seconds = std::stod(file.meta("wall_seconds"));
   env_.set_rng_state(file.meta("env_rng"));
   replay_rng_.set_state(file.meta("replay_rng"));
   agent_ = std::move(agent);
   replay_ = std::move(buffer);
-  episodes_done_ = episodes;
-  total_steps_ = std::stoll(file.meta("total_steps"));
-  wall_offset_ = std::stod(file.meta("wall_seconds"));
-  base::write_file_atomic(out_dir_ + "/episodes.csv", kept);
+  total_steps_ = total_steps;
+  wall_offset_ = wall_seconds;
 }
-
-void Trainer::append_episode_row(const EpisodeRecord& record) {
-  base::append_to_file(out_dir_ + "/episodes.csv", record.csv_row() + "\n");
-}
-
-// The header and the first `rows` episodes of episodes.csv; rows after a checkpoint are re-run
-// identically. The last 100 kept rows seed the progress line, so a resumed run's mean100 and
-// success100 go on from where the killed one stood.
-std::string Trainer::kept_episode_rows(int rows) {
-  const std::string path = out_dir_ + "/episodes.csv";
-  std::string kept = std::string(EpisodeRecord::csv_header()) + "\n";
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  recent_.clear();
-  for (int i = 0; i < rows; ++i) {
-    if (!std::getline(in, line) || in.eof())
-      throw std::runtime_error(path + " has fewer than the checkpoint's " + std::to_string(rows) + " complete rows");
-    kept += line + "\n";
-    if (rows - i <= 100) recent_.push_back(EpisodeRecord::from_csv_row(line));
-  }
-  return kept;
-}
-
-void Trainer::truncate_episodes_csv(int rows) { base::write_file_atomic(out_dir_ + "/episodes.csv", kept_episode_rows(rows)); }
 
 TrainProgress Trainer::progress_after(const EpisodeRecord& record) {
   recent_.push_back(record);
-  if (recent_.size() > 100) recent_.erase(recent_.begin());
+  if (recent_.size() > kProgressWindow) recent_.erase(recent_.begin());
   TrainProgress p;
   p.episodes_done = episodes_done_;
   p.episodes_total = config_.train.episodes;

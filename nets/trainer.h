@@ -1,10 +1,10 @@
-// The training loop of Algorithm 1 with its files: episodes.csv, config.json, checkpoints and the
-// final model, all in one run directory.
+// The training loop of Algorithm 1, into one run directory (nets/run_directory.h).
 //
-// Exactness is the design constraint: every random stream is seeded from the run seed and saved in
-// each checkpoint, checkpoints are taken at episode boundaries, and a resumed run first cuts
-// episodes.csv back to the checkpoint's episode, so a run killed at any moment and resumed writes
-// the same episodes.csv as one that never stopped (wall_seconds aside).
+// Exactness is the design constraint: every random stream is seeded from the run seed
+// (core/base/random_streams.h) and saved in each checkpoint, checkpoints are taken at episode
+// boundaries, and a resumed run first cuts episodes.csv back to the checkpoint's episode, so a run
+// killed at any moment and resumed writes the same episodes.csv as one that never stopped
+// (wall_seconds aside).
 #pragma once
 
 #include <functional>
@@ -19,25 +19,9 @@
 #include "nets/policy.h"
 #include "nets/replay_buffer.h"
 #include "nets/run_config.h"
+#include "nets/run_directory.h"
 
 namespace sdnav::nets {
-
-struct EpisodeRecord {
-  int episode = 0;  // 1-based
-  double episode_return = 0;
-  envs::RewardTerms return_terms;  // each reward term summed over the episode: what the return is made of
-  int steps = 0;
-  envs::Outcome outcome = envs::Outcome::none;
-  double final_distance = 0;
-  double epsilon = 0;      // the value used during this episode
-  double critic_loss = 0;  // mean over the episode's updates (0 before learning starts)
-  double actor_loss = 0;
-  double wall_seconds = 0;  // since the run first started, summed over resumes
-
-  static std::string csv_header();
-  std::string csv_row() const;
-  static EpisodeRecord from_csv_row(const std::string& row);  // throws naming a malformed row
-};
 
 struct TrainProgress {
   int episodes_done = 0;
@@ -78,17 +62,13 @@ class Trainer {
   bool helper_flies(int episode) const;  // train.helper: does the helper fly this episode?
   void check_finite(double critic_loss, std::optional<float> actor_loss) const;
   void check_parameters_finite() const;
-  void write_checkpoint();
-  bool restore_newest_checkpoint();
-  void restore_checkpoint(const std::string& path);
-  void append_episode_row(const EpisodeRecord& record);
-  std::string kept_episode_rows(int rows);
-  void truncate_episodes_csv(int rows);
+  // The checkpoint: every piece of state that continues the run exactly, and back.
+  core::TensorFile state() const;
+  void restore(const core::TensorFile& file);
   TrainProgress progress_after(const EpisodeRecord& record);
-  std::string checkpoint_dir() const;
 
   RunConfig config_;
-  std::string out_dir_;
+  RunDirectory run_dir_;
   envs::UavEnv env_;
   std::unique_ptr<Agent> agent_;
   ActionMapping mapping_;           // the actor's outputs -> the world's action

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/base/random_streams.h"
+
 namespace sdnav::base {
 
 namespace {
@@ -69,6 +71,12 @@ double Rng::normal() {
   spare_normal_ = radius * std::sin(angle);
   has_spare_normal_ = true;
   return radius * std::cos(angle);
+}
+
+uint64_t item_seed(uint64_t seed, RandomStream stream, uint64_t index) {
+  SplitMix64 mix(seed ^ (stream.key * 0x9E3779B97F4A7C15ULL) ^ (index * 0xBF58476D1CE4E5B9ULL));
+  mix.next();
+  return mix.next();
 }
 
 uint64_t Rng::uniform_int(uint64_t n) {

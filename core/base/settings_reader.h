@@ -23,6 +23,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/names.h"
+
 namespace sdnav::base {
 
 // A value outside its allowed range: "config key <key> must be <rule>, got <value>".
@@ -36,21 +38,8 @@ inline void require_setting(bool ok, std::string_view key, std::string_view rule
 
 // The words naming a setting's two or more allowed texts: "\"shaped\" or \"sparse\"".
 template <class Mode, std::size_t N>
-std::string choice_rule(const std::array<std::pair<std::string_view, Mode>, N>& names) {
-  std::string rule;
-  for (std::size_t i = 0; i < N; ++i) {
-    rule.append(i == 0 ? "" : i + 1 == N ? " or " : ", ");
-    rule.append("\"").append(names[i].first).append("\"");
-  }
-  return rule;
-}
-
-// The word of `mode` in its table of names, for writing a setting that read_choice reads.
-template <class Mode, std::size_t N>
-std::string_view choice_name(const std::array<std::pair<std::string_view, Mode>, N>& names, Mode mode) {
-  for (const auto& [name, m] : names)
-    if (m == mode) return name;
-  throw std::logic_error("a setting's value is missing from its table of names");
+std::string choice_rule(const NameTable<Mode, N>& names) {
+  return joined_names(names, ", ", " or ", "\"");
 }
 
 namespace settings_detail {
@@ -132,7 +121,7 @@ class SettingsReader {
 
   // A setting that is one of a few words, read into its enum: `names` lists every word with its value.
   template <class Mode, std::size_t N>
-  void read_choice(const std::string& key, Mode& value, const std::array<std::pair<std::string_view, Mode>, N>& names) {
+  void read_choice(const std::string& key, Mode& value, const NameTable<Mode, N>& names) {
     const nlohmann::json* v = find(key);
     if (!v) return;
     if (v->is_string())

@@ -110,7 +110,7 @@ TEST(Rng, UniformIntMatchesTheWorldsFormerRuleAwayFromTheRejectedBands) {
 TEST(Rng, SetStateRejectsMalformedText) {
   Rng rng(11);
   const std::string good = rng.state();
-  for (const std::string bad : {std::string(""), std::string("xoshiro256ss 1 2 3"), std::string("mt19937 1 2 3 4 0 0"),
+  for (const std::string& bad : {std::string(""), std::string("xoshiro256ss 1 2 3"), std::string("mt19937 1 2 3 4 0 0"),
                                 std::string("xoshiro256ss 1 2 3 4 2 0"), std::string("xoshiro256ss 0 0 0 0 0 0"),
                                 std::string("xoshiro256ss 1 2 3 4 0 0 extra"), std::string("xoshiro256ss 1 2 zz 4 0 0")}) {
     EXPECT_THROW(rng.set_state(bad), std::runtime_error) << bad;

@@ -16,7 +16,7 @@ namespace sdnav::core {
 namespace {
 
 // The anchors' sub-network shape with a nested module, to exercise dotted names.
-class TwoBranch : public Module {
+class TwoBranch : public Cloneable<TwoBranch> {
  public:
   explicit TwoBranch(base::Rng& rng) {
     scale_ = register_parameter("scale", Matrix::Ones(1, 3));
@@ -26,11 +26,9 @@ class TwoBranch : public Module {
     branch_->push_back(std::make_shared<Linear>(5, 3, rng));
   }
   Tensor forward(const Tensor& x) { return branch_->forward(x) * scale_; }
-  std::shared_ptr<Module> clone() const override {
+  std::shared_ptr<Module> empty_like() const override {
     base::Rng unused(0);
-    auto copy = std::make_shared<TwoBranch>(unused);
-    copy_parameters(*this, *copy);
-    return copy;
+    return std::make_shared<TwoBranch>(unused);
   }
 
  private:
@@ -63,17 +61,6 @@ TEST(Module, RejectsBadAndDuplicateNames) {
   seq.register_parameter("w", Matrix::Ones(1, 1));
   EXPECT_THROW(seq.register_parameter("w", Matrix::Ones(1, 1)), std::invalid_argument);
   EXPECT_THROW(seq.register_module("w", std::make_shared<ReLU>()), std::invalid_argument);
-}
-
-TEST(Module, TrainEvalIsRecursive) {
-  base::Rng rng(1);
-  TwoBranch net(rng);
-  EXPECT_TRUE(net.is_training());
-  net.eval();
-  EXPECT_FALSE(net.is_training());
-  for (const auto& [name, child] : net.named_children()) EXPECT_FALSE(child->is_training()) << name;
-  net.train();
-  EXPECT_TRUE(net.named_children()[0].second->is_training());
 }
 
 TEST(Module, ZeroGradZeroesEveryParameterGrad) {
@@ -158,22 +145,26 @@ TEST(Sequential, FusedForwardEqualsLayerByLayer) {
   Sequential seq;
   auto l0 = std::make_shared<Linear>(3, 6, rng);
   auto l1 = std::make_shared<Linear>(6, 2, rng);
-  seq.push_back(l0);
-  seq.push_back(std::make_shared<ReLU>());
-  seq.push_back(l1);
-  seq.push_back(std::make_shared<Tanh>());
+  auto l2 = std::make_shared<Linear>(2, 2, rng);
+  seq.push_back(l0, Activation::relu);     // fused
+  seq.push_back(l1, Activation::tanh);     // fused
+  seq.push_back(l2, Activation::sigmoid);  // two steps
   base::Rng data(6);
   Matrix x(4, 3);
   for (Index i = 0; i < x.size(); ++i) x.data()[i] = static_cast<float>(data.uniform(-2, 2));
   const Tensor input(x);
-  EXPECT_EQ(seq.forward(input).value(), tanh(l1->forward(relu(l0->forward(input)))).value());
-  EXPECT_EQ(seq.size(), 4u);
+  EXPECT_EQ(seq.forward(input).value(), sigmoid(l2->forward(tanh(l1->forward(relu(l0->forward(input)))))).value());
+  EXPECT_EQ(seq.size(), 6u);  // nn.Sequential's numbering: the activations are children too
+  EXPECT_EQ(seq.named_parameters()[2].first, "2.weight");
+  // A clone keeps the fusion and the values.
+  const std::shared_ptr<Sequential> copy = seq.clone();
+  EXPECT_EQ(copy->forward(input).value(), seq.forward(input).value());
 }
 
 TEST(Clone, IsADeepIndependentCopy) {
   base::Rng rng(7);
   TwoBranch net(rng);
-  auto copy = std::static_pointer_cast<TwoBranch>(net.clone());
+  const std::shared_ptr<TwoBranch> copy = net.clone();  // typed by Cloneable
   const Tensor x(Matrix::Constant(2, 4, 0.3f));
   EXPECT_EQ(copy->forward(x).value(), net.forward(x).value());
   auto original = net.parameters(), copied = copy->parameters();

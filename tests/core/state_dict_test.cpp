@@ -39,7 +39,20 @@ TEST(StateDict, ModuleEntriesAreThePrefixedParameterNames) {
   EXPECT_EQ(file.tensors[0].name, "net.0.weight");
   EXPECT_EQ(file.tensors[0].shape, (std::vector<int64_t>{4, 3}));
   EXPECT_EQ(file.tensors[1].name, "net.0.bias");
+  EXPECT_EQ(file.tensors[1].shape, (std::vector<int64_t>{4}));  // PyTorch's shape, as model files store it
   EXPECT_EQ(file.tensors[3].name, "net.2.bias");
+}
+
+// Checkpoints written before checkpoints and model files shared one shape held biases [1, out].
+TEST(StateDict, ABiasStoredAsOneRowStillLoads) {
+  TensorFile file;
+  const auto saved = small_mlp(1);
+  save_state_dict(*saved, file, "net.");
+  for (TensorRecord& t : file.tensors)
+    if (t.shape.size() == 1) t.shape = {1, t.shape[0]};
+  auto loaded = small_mlp(2);
+  load_state_dict(*loaded, file, "net.");
+  EXPECT_EQ(loaded->named_parameters()[1].second.value(), saved->named_parameters()[1].second.value());
 }
 
 TEST(StateDict, ModuleAndOptimiserRoundTrip) {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "envs/env_config.h"
-#include "envs/setting_range.h"
+#include "core/base/setting_range.h"
 #include "nets/run_config.h"
 #include "tests/tools/cli_run.h"
 #include "tools/eval/job_pool.h"
@@ -23,13 +23,13 @@ namespace fs = std::filesystem;
 using testing_cli::CliRun;
 using testing_cli::run_sdnav;
 
-const envs::SettingRange kWholeAtLeastOne = envs::SettingRange::at_least(1).whole_numbers();
-const envs::SettingRange kWholeAtLeastZero = envs::SettingRange::at_least(0).whole_numbers();
-const envs::SettingRange kWidth = envs::SettingRange::closed(1, 4096).whole_numbers();
+const base::SettingRange kWholeAtLeastOne = base::SettingRange::at_least(1).whole_numbers();
+const base::SettingRange kWholeAtLeastZero = base::SettingRange::at_least(0).whole_numbers();
+const base::SettingRange kWidth = base::SettingRange::closed(1, 4096).whole_numbers();
 
 struct NumericFlag {
   std::string flag;
-  envs::SettingRange range;
+  base::SettingRange range;
   std::vector<std::string> bad;  // values the range refuses
 };
 
@@ -51,7 +51,7 @@ std::vector<Command> commands() {
   const fs::path d = scratch();
   const std::vector<NumericFlag> run_config_flags = {
       {"--episodes", nets::kEpisodesRange, {"-3", "0", "2.5", "99999999999", "abc"}},
-      {"--seed", envs::kSeedRange, {"-1", "2.5", "18446744073709551616", "1e3"}},
+      {"--seed", base::kSeedRange, {"-1", "2.5", "18446744073709551616", "1e3"}},
       {"--checkpoint-every", nets::kCheckpointEveryRange, {"-5", "2.5", "99999999999"}}};
   return {
       {"train", {"train", "--algo", "sddpg", "--quiet", "--out", (d / "train").string()}, {d / "train"}, run_config_flags},
@@ -62,7 +62,7 @@ std::vector<Command> commands() {
        {d / "eval.json", d / "trajectories"},
        {{"--scenes", tools::kScenesRange, {"0", "-1", "2.5", "10001", "99999999999"}},
         {"--missions", tools::kMissionsRange, {"0", "-1", "2.5", "100001", "99999999999"}},
-        {"--seed", envs::kSeedRange, {"-1", "2.5", "18446744073709551616"}},
+        {"--seed", base::kSeedRange, {"-1", "2.5", "18446744073709551616"}},
         {"--trajectory-limit", tools::kTrajectoryLimitRange, {"-1", "0", "2.5", "99999999999"}},
         {"--density", envs::kDensityRange, {"-0.1", "7", "1e999", "nan", "abc"}},
         {"--area-factor", envs::kAreaFactorRange, {"0", "-1", "101", "1e999", "inf"}},
@@ -70,7 +70,7 @@ std::vector<Command> commands() {
       {"figures",
        {"figures", "--runs", (d / "runs").string(), "--out", (d / "figures").string()},
        {d / "figures"},
-       {{"--scale", envs::SettingRange::closed(0.5, 4), {"0", "-1", "0.4", "5", "1e999"}},
+       {{"--scale", base::SettingRange::closed(0.5, 4), {"0", "-1", "0.4", "5", "1e999"}},
         {"--smoothing", kWholeAtLeastOne, {"0", "-1", "2.5", "99999999999"}}}},
       {"reproduce",
        {"reproduce", "--budget", "tiny", "--quiet", "--out", (d / "reproduce").string()},
@@ -87,7 +87,7 @@ std::vector<Command> commands() {
        {"bench", "env", "--steps", "10"},
        {},
        {{"--steps", kWholeAtLeastOne, {"0", "-1", "2.5", "99999999999999999999"}},
-        {"--seed", envs::kSeedRange, {"-1", "2.5", "18446744073709551616"}}}},
+        {"--seed", base::kSeedRange, {"-1", "2.5", "18446744073709551616"}}}},
   };
 }
 

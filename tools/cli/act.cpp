@@ -8,19 +8,16 @@
 // line and column. See docs/model-format.md.
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/base/csv.h"
 #include "core/base/files.h"
-#include "core/no_grad.h"
-#include "core/safetensors.h"
 #include "core/tensor.h"
 #include "envs/observation.h"
 #include "nets/model_file.h"
@@ -49,23 +46,12 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) fields.push_back(trim(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();  // "a,b," has an empty last field
-  return fields;
-}
-
-// The whole field must be one finite number ("1e3" yes, "1e3x", "", "nan" no).
+// The whole field must be one finite number that is also a finite float ("1e3" yes, "1e3x", "",
+// "nan", "1e39" no).
 bool parse_number(const std::string& field, float& value) {
-  if (field.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(field.c_str(), &end);
-  if (end != field.c_str() + field.size() || errno == ERANGE || !std::isfinite(v)) return false;
-  value = static_cast<float>(v);
+  const std::optional<double> v = base::number_field(field);
+  if (!v || !std::isfinite(*v)) return false;
+  value = static_cast<float>(*v);
   return std::isfinite(value);
 }
 
@@ -87,32 +73,24 @@ bool is_header(const std::vector<std::string>& fields) {
 }
 
 core::Matrix read_states_csv(const std::string& path, int width) {
-  const std::string text = base::read_file_bytes(path);
   std::vector<float> values;
-  std::stringstream lines(text);
-  std::string line;
-  int line_number = 0;
-  while (std::getline(lines, line)) {
-    ++line_number;
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> fields = split_fields(line);
-    float v = 0.0f;
-    if (values.empty() && line_number == 1 && is_header(fields)) {
+  for (base::CsvLine& line : base::csv_lines(base::read_file_bytes(path))) {
+    for (std::string& field : line.fields) field = trim(field);
+    const std::vector<std::string>& fields = line.fields;
+    if (values.empty() && line.number == 1 && is_header(fields)) {
       if (static_cast<int>(fields.size()) != width)
         throw std::runtime_error(path + " line 1: a header of " + std::to_string(fields.size()) + " column names, expected " +
                                  std::to_string(width));
       continue;
     }
-    if (static_cast<int>(fields.size()) != width) {
-      throw std::runtime_error(path + " line " + std::to_string(line_number) + ": " +
-                               std::to_string(fields.size()) + " columns, expected " + std::to_string(width));
-    }
+    const std::string where = path + " line " + std::to_string(line.number);
+    if (static_cast<int>(fields.size()) != width)
+      throw std::runtime_error(where + ": " + std::to_string(fields.size()) + " columns, expected " + std::to_string(width));
     for (int c = 0; c < width; ++c) {
-      if (!parse_number(fields[c], v)) {
-        throw std::runtime_error(path + " line " + std::to_string(line_number) + " column " +
-                                 std::to_string(c + 1) + ": '" + fields[c].substr(0, 40) +
+      float v = 0.0f;
+      if (!parse_number(fields[c], v))
+        throw std::runtime_error(where + " column " + std::to_string(c + 1) + ": '" + fields[c].substr(0, 40) +
                                  "' is not a finite number");
-      }
       values.push_back(v);
     }
   }
@@ -122,23 +100,12 @@ core::Matrix read_states_csv(const std::string& path, int width) {
   return states;
 }
 
-// `act` is for actors on this build's observation: refuse anything else before reading states.
-void check_is_actor(const std::string& path, const nets::NetworkSpec& spec) {
-  const auto reject = [&](const std::string& why) { throw std::runtime_error(path + ": " + why); };
-  if (!spec.is_actor()) reject("network kind '" + std::string(nets::to_string(spec.kind)) + "' is not an actor");
-  if (spec.inputs.size() != 1 || spec.inputs[0].second != envs::kObservationSize) {
-    reject("the actor must take one input of " + std::to_string(envs::kObservationSize) + " columns");
-  }
-  if (spec.output_size() != envs::kActionSize) {
-    reject("the actor outputs " + std::to_string(spec.output_size()) + " values, expected " +
-           std::to_string(envs::kActionSize));
-  }
-  for (const nets::BlockSpec& b : spec.blocks) {
-    // tanh is what keeps every action in [-1, 1] without a silent clamp.
-    if (b.name == spec.output && b.output_activation != "tanh") {
-      reject("the actor's output activation is '" + b.output_activation + "', expected 'tanh'");
-    }
-  }
+// nets::load_actor_model refuses what eval refuses (a critic, other widths, other scales); act
+// also refuses an actor whose output is not tanh, so that no action it writes was clamped.
+void check_tanh_output(const std::string& path, const nets::NetworkSpec& spec) {
+  for (const nets::BlockSpec& b : spec.blocks)
+    if (b.name == spec.output && b.output_activation != "tanh")
+      throw std::runtime_error(path + ": the actor's output activation is '" + b.output_activation + "', expected 'tanh'");
 }
 
 std::string actions_csv(const core::Matrix& actions) {
@@ -160,11 +127,8 @@ std::string actions_csv(const core::Matrix& actions) {
 core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states) {
   core::Matrix actions(states.rows(), envs::kActionSize);
   for (core::Index r = 0; r < states.rows(); ++r) {
-    envs::Observation obs;
-    std::copy(states.row(r).data(), states.row(r).data() + envs::kObservationSize, obs.begin());
     policy.reset();
-    const envs::Action a = policy.act(obs);
-    for (int c = 0; c < envs::kActionSize; ++c) actions(r, c) = a[c];
+    nets::act_on_row(policy, states.row(r).data(), actions.row(r).data());
   }
   return actions;
 }
@@ -180,10 +144,9 @@ void run_act(const ActOptions& options) {
     base::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
     return;
   }
-  // What eval refuses, act refuses: a model trained with other observation or action scales
-  // would read these states as something else.
+  // A model trained with other observation or action scales would read these states as something else.
   const nets::LoadedModel model = nets::load_actor_model(options.model, &world);
-  check_is_actor(options.model, model.network->spec());
+  check_tanh_output(options.model, model.network->spec());
   const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
   // The world actions, as eval flies them: the actor's outputs through its action mapping.
   core::Matrix actions(states.rows(), envs::kActionSize);

@@ -1,5 +1,10 @@
-// sdnav bench: the parent of the speed benchmarks (update, env).
+// sdnav bench: the parent of the speed benchmarks (update, env), and their shared measurements.
 #include "tools/cli/bench.h"
+
+#include <cstdio>
+#include <ctime>
+
+#include "core/isa.h"
 
 namespace sdnav::cli {
 
@@ -8,6 +13,20 @@ void add_bench_commands(CLI::App& app) {
   bench->require_subcommand(1);
   add_bench_update(*bench);
   add_bench_env(*bench);
+}
+
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+void print_update_results(double checksum, const std::string& config, double cpu_us, double wall_us, int updates) {
+  std::printf("actor_parameter_sum %.17g\n", checksum);
+  std::printf("config %s isa=%s\n", config.c_str(), core::isa_level());
+  // Wall time last, as the anchors measure it; CPU time is the fairer number on a shared machine.
+  std::printf("cpu_us_per_update %.1f\n", cpu_us / updates);
+  std::printf("us_per_update %.1f\n", wall_us / updates);
 }
 
 }  // namespace sdnav::cli

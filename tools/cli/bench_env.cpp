@@ -3,24 +3,17 @@
 // rate, since how often resets happen depends on the policy; both rates are printed.
 // The last line is `steps_per_second <float>`.
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "core/base/random_streams.h"
 #include "envs/uav_env.h"
 #include "tools/cli/bench.h"
 #include "tools/cli/flags.h"
 
 namespace sdnav::cli {
 namespace {
-
-// CPU seconds of this thread: on a shared machine this shows what the wall clock loses to others.
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 struct EnvBenchOptions {
   std::string env = "ENV-I";
@@ -31,7 +24,7 @@ struct EnvBenchOptions {
 void run_bench_env(const EnvBenchOptions& o) {
   using Clock = std::chrono::steady_clock;
   envs::UavEnv env(envs::EnvConfig::preset(o.env), o.seed);
-  base::Rng actions(o.seed ^ 0x5eedULL);
+  base::Rng actions(base::stream_seed(o.seed, base::kBenchActionsStream));
   double reset_seconds = 0, checksum = 0;
   long episodes = 0;
   auto timed_reset = [&] {
@@ -68,8 +61,8 @@ void add_bench_env(CLI::App& bench) {
   cmd->add_option("--env", options->env, "Environment preset: ENV-I, ENV-II, ENV-III or ENV-IV")
       ->capture_default_str()
       ->check(env_preset_name());
-  add_number(*cmd, "--steps", options->steps, envs::SettingRange::at_least(1).whole_numbers(), "Number of steps to time");
-  add_number(*cmd, "--seed", options->seed, envs::kSeedRange,
+  add_number(*cmd, "--steps", options->steps, base::SettingRange::at_least(1).whole_numbers(), "Number of steps to time");
+  add_number(*cmd, "--seed", options->seed, base::kSeedRange,
              "Seed of the world and of the random actions");
   cmd->callback([options] { run_bench_env(*options); });
 }

@@ -149,7 +149,7 @@ void add_eval_command(CLI::App& app) {
                                        "random ones; --trajectories DIR then writes DIR/scene.json + trajectory.csv")
                            ->excludes(scenes)
                            ->excludes(missions);
-  add_number(*cmd, "--seed", a->protocol.seed, envs::kSeedRange, "evaluation seed");
+  add_number(*cmd, "--seed", a->protocol.seed, base::kSeedRange, "evaluation seed");
   cmd->add_option("--out", a->out, "result JSON (with --sweep: sweep JSON, CSV beside it)");
   CLI::Option* sweep = cmd->add_option("--sweep", a->sweep, "density | area | refresh: evaluate every policy at every --values point")
                            ->check(checked_by([](const std::string& s) { tools::sweep_kind_from_string(s); }));

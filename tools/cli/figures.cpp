@@ -10,8 +10,8 @@ namespace sdnav::cli {
 namespace {
 
 // Sizes for print go up to 4x; below 0.5 the text is unreadable.
-constexpr envs::SettingRange kScaleRange = envs::SettingRange::closed(0.5, 4);
-constexpr envs::SettingRange kSmoothingRange = envs::SettingRange::at_least(1).whole_numbers();
+constexpr base::SettingRange kScaleRange = base::SettingRange::closed(0.5, 4);
+constexpr base::SettingRange kSmoothingRange = base::SettingRange::at_least(1).whole_numbers();
 
 struct FiguresArgs {
   std::string runs;

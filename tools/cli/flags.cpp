@@ -8,7 +8,7 @@
 
 namespace sdnav::cli {
 
-void add_range_row(CLI::App& cmd, const std::string& flag, const envs::SettingRange& range, const std::string& absent) {
+void add_range_row(CLI::App& cmd, const std::string& flag, const base::SettingRange& range, const std::string& absent) {
   std::string table = cmd.get_footer();
   if (table.empty()) table = "Numeric flags and their ranges (a value outside its range: exit status 2, nothing done):";
   char row[256];

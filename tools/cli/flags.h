@@ -1,6 +1,6 @@
 // The command line's conventions, one place for every sdnav command:
 // - a numeric flag is either absent (std::optional: the default or the config's value stands) or a
-//   value within the range of the setting it sets (envs::SettingRange, the range the config's
+//   value within the range of the setting it sets (base::SettingRange, the range the config's
 //   validate() uses), checked while the command line is parsed, before any work starts;
 // - `sdnav <command> --help` ends with the table of the command's numeric flags and their ranges;
 // - a usage error (a bad flag value, flags that conflict, an unknown option) exits with status 2 and
@@ -19,7 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/base/number_text.h"
-#include "envs/setting_range.h"
+#include "core/base/setting_range.h"
 
 namespace sdnav::cli {
 
@@ -35,7 +35,7 @@ struct UsageError : std::runtime_error {
 // "" when `text` is a value of T within `range`, else "must be <range>, got <text>" (with the
 // largest value of T when the number is too big for it).
 template <class T>
-std::string number_problem(const std::string& text, const envs::SettingRange& range) {
+std::string number_problem(const std::string& text, const base::SettingRange& range) {
   const std::string refused = "must be " + range.text() + ", got " + text.substr(0, 40);
   const char* end = text.data() + text.size();
   double x = 0;
@@ -53,12 +53,12 @@ std::string number_problem(const std::string& text, const envs::SettingRange& ra
 }
 
 // Appends one row to the --help table of `cmd`'s numeric flags.
-void add_range_row(CLI::App& cmd, const std::string& flag, const envs::SettingRange& range, const std::string& absent);
+void add_range_row(CLI::App& cmd, const std::string& flag, const base::SettingRange& range, const std::string& absent);
 
 // A flag that overrides a setting: absent leaves `value` empty (the setting as the config has it);
 // given, it must lie in `range`. `setting` names what it overrides, for the --help table.
 template <class T>
-CLI::Option* add_number(CLI::App& cmd, const std::string& flag, std::optional<T>& value, const envs::SettingRange& range,
+CLI::Option* add_number(CLI::App& cmd, const std::string& flag, std::optional<T>& value, const base::SettingRange& range,
                         const std::string& description, const std::string& setting) {
   if (range.whole != std::is_integral_v<T>) throw std::logic_error(flag + ": the range and the type disagree on whole numbers");
   add_range_row(cmd, flag, range, "absent: " + setting);
@@ -68,7 +68,7 @@ CLI::Option* add_number(CLI::App& cmd, const std::string& flag, std::optional<T>
 
 // A flag with a default of its own (`value` as it is when the flag is added).
 template <class T>
-CLI::Option* add_number(CLI::App& cmd, const std::string& flag, T& value, const envs::SettingRange& range,
+CLI::Option* add_number(CLI::App& cmd, const std::string& flag, T& value, const base::SettingRange& range,
                         const std::string& description) {
   if (range.whole != std::is_integral_v<T>) throw std::logic_error(flag + ": the range and the type disagree on whole numbers");
   add_range_row(cmd, flag, range, "default " + (range.whole ? std::to_string(value) : base::short_text(value)));

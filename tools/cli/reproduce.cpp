@@ -6,7 +6,6 @@
 // --scheduler slurm submits the same jobs as dependent Slurm job arrays instead (tools/eval/slurm.h,
 // docs/cluster.md); the figures and the index are then drawn by a last job.
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <thread>
@@ -15,6 +14,7 @@
 #include "core/base/files.h"
 #include "nets/recipe.h"
 #include "nets/run_config.h"
+#include "nets/run_directory.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 #include "tools/eval/job_pool.h"
@@ -56,16 +56,11 @@ struct ReproduceArgs {
   bool no_wait = false;
 };
 
-int csv_rows(const fs::path& csv) {
-  std::ifstream in(csv);
-  int n = -1;  // the header
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) ++n;
-  return std::max(0, n);
-}
+// The episodes a run has recorded so far.
+int episodes_recorded(const fs::path& dir) { return nets::RunDirectory(dir.string()).episode_rows(); }
 
 bool training_finished(const fs::path& dir, int episodes) {
-  return fs::exists(dir / "model.safetensors") && csv_rows(dir / "episodes.csv") >= episodes;
+  return fs::exists(dir / "model.safetensors") && episodes_recorded(dir) >= episodes;
 }
 
 std::vector<tools::Job> training_jobs(const std::string& self, const fs::path& root, const Budget& b,
@@ -153,7 +148,7 @@ tools::WorkDone training_work(const fs::path& root, const Budget& b) {
     long done = 0;
     for (int seed = 0; seed < b.seeds; ++seed)
       for (const auto& algo : tools::kLearnedAlgorithms)
-        done += std::min(b.episodes, csv_rows(tools::run_dir(root, algo, seed) / "episodes.csv"));
+        done += std::min(b.episodes, episodes_recorded(tools::run_dir(root, algo, seed)));
     return static_cast<double>(done) / (static_cast<double>(b.seeds) * b.episodes * tools::kLearnedAlgorithms.size());
   };
 }

@@ -5,7 +5,9 @@
 namespace sdnav::cli {
 
 void RunConfigFlags::add_to(CLI::App& cmd) {
-  cmd.add_option("--algo", algorithm, "sddpg | ddpg | td3 (default: the config's, or sddpg)")->check(CLI::IsMember({"sddpg", "ddpg", "td3"}));
+  cmd.add_option("--algo", algorithm,
+                 base::joined_names(nets::kAlgorithmNames, " | ", " | ") + " (default: the config's, or sddpg)")
+      ->check(CLI::IsMember(nets::algorithm_words()));
   cmd.add_option("--recipe", recipe,
                  nets::recipe_choices() + " (default: the config's, or " + std::string(nets::to_string(nets::kDefaultRecipe)) +
                      "): whose defaults apply")
@@ -14,7 +16,7 @@ void RunConfigFlags::add_to(CLI::App& cmd) {
       ->check(env_preset_name());
   cmd.add_option("--config", config_path, "JSON config (default: the algorithm's built-in defaults, "
                                           "identical to data/configs/<algo>.json)");
-  add_number(cmd, "--seed", seed, envs::kSeedRange, "run seed", "the config's train.seed");
+  add_number(cmd, "--seed", seed, base::kSeedRange, "run seed", "the config's train.seed");
   add_number(cmd, "--episodes", episodes, nets::kEpisodesRange, "episodes to train", "the config's train.episodes");
   add_number(cmd, "--checkpoint-every", checkpoint_every, nets::kCheckpointEveryRange,
              "episodes between checkpoints (0: only at the end)", "the config's train.checkpoint_every");
@@ -24,8 +26,9 @@ nets::RunConfig RunConfigFlags::resolve() const {
   const nets::Recipe chosen = recipe ? nets::recipe_from_string(*recipe) : nets::kDefaultRecipe;
   nets::RunConfig c = config_path.empty() ? nets::RunConfig::defaults(algorithm.value_or("sddpg"), chosen)
                                           : nets::RunConfig::load(config_path);
-  if (algorithm && c.agent.algorithm != *algorithm)
-    throw UsageError("--algo " + *algorithm + " but " + config_path + " configures " + c.agent.algorithm);
+  if (algorithm && nets::to_string(c.agent.algorithm) != *algorithm)
+    throw UsageError("--algo " + *algorithm + " but " + config_path + " configures " +
+                     std::string(nets::to_string(c.agent.algorithm)));
   if (recipe && c.recipe != chosen)
     throw UsageError("--recipe " + *recipe + " but " + config_path + " is recipe " + std::string(nets::to_string(c.recipe)));
   if (env) {

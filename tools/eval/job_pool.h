@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "envs/setting_range.h"
+#include "core/base/setting_range.h"
 
 namespace sdnav::tools {
 
 // Processes at once (run_jobs checks `parallel` with it, `sdnav reproduce` its --jobs).
-inline constexpr envs::SettingRange kParallelJobsRange = envs::SettingRange::at_least(1).whole_numbers();
+inline constexpr base::SettingRange kParallelJobsRange = base::SettingRange::at_least(1).whole_numbers();
 
 struct Job {
   std::string label;              // shown when it fails

@@ -8,6 +8,7 @@
 
 #include "core/base/files.h"
 #include "core/base/json_file.h"
+#include "core/base/random_streams.h"
 #include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/scene_io.h"
@@ -16,15 +17,6 @@
 
 namespace sdnav::tools {
 namespace {
-
-// Seeds derived by hashing (seed, stream, index): independent streams for scenes and missions.
-std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  base::SplitMix64 mix(seed ^ (stream * 0x9E3779B97F4A7C15ULL) ^ (index * 0xBF58476D1CE4E5B9ULL));
-  mix.next();
-  return mix.next();
-}
-
-constexpr std::uint64_t kSceneStream = 1, kTaskStream = 2, kRefreshStream = 3;
 
 std::string mission_dir(const std::string& root, int scene, int mission) {
   char name[64];
@@ -78,7 +70,7 @@ envs::Outcome required_outcome(const std::string& text) {
 }  // namespace
 
 void EvalProtocol::validate() const {
-  const auto require = [](const envs::SettingRange& range, const char* name, int value) {
+  const auto require = [](const base::SettingRange& range, const char* name, int value) {
     if (!range.contains(value)) throw std::runtime_error(range.violation(name, std::to_string(value)));
   };
   require(kScenesRange, "eval scenes", scenes);
@@ -99,14 +91,14 @@ EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const 
   envs::EpisodeRecorder recorder;
   const int total = protocol.scenes * protocol.missions;
   for (int s = 0; s < protocol.scenes; ++s) {
-    base::Rng scene_rng(derive_seed(protocol.seed, kSceneStream, s));
+    base::Rng scene_rng(base::item_seed(protocol.seed, base::kSceneStream, s));
     const envs::Scene field = envs::generate_scene(env, scene_rng);
     for (int m = 0; m < protocol.missions; ++m) {
       const std::uint64_t id = static_cast<std::uint64_t>(s) * 1000003ULL + m;
-      base::Rng task_rng(derive_seed(protocol.seed, kTaskStream, id));
+      base::Rng task_rng(base::item_seed(protocol.seed, base::kTaskStream, id));
       const envs::Scene task = with_new_task(field, env, task_rng);
       // A dynamic scene's refreshes come from the env's RNG: seed it per mission too.
-      world.set_rng_state(base::Rng(derive_seed(protocol.seed, kRefreshStream, id)).state());
+      world.set_rng_state(base::Rng(base::item_seed(protocol.seed, base::kRefreshStream, id)).state());
       MissionRow row = fly(policy, world, task, recorder);
       row.scene = s;
       row.mission = m;

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/env_config.h"
-#include "envs/setting_range.h"
+#include "core/base/setting_range.h"
 #include "envs/uav_env.h"
 #include "nets/policy.h"
 #include "tools/eval/stats.h"
@@ -27,9 +27,9 @@ namespace sdnav::tools {
 
 // The ranges validate() checks the protocol's counts with (and `sdnav eval` its flags). The caps keep
 // the mission ids scene * 1000003 + mission distinct and the total count within an int.
-inline constexpr envs::SettingRange kScenesRange = envs::SettingRange::closed(1, 10000).whole_numbers();
-inline constexpr envs::SettingRange kMissionsRange = envs::SettingRange::closed(1, 100000).whole_numbers();
-inline constexpr envs::SettingRange kTrajectoryLimitRange = envs::SettingRange::at_least(1).whole_numbers();
+inline constexpr base::SettingRange kScenesRange = base::SettingRange::closed(1, 10000).whole_numbers();
+inline constexpr base::SettingRange kMissionsRange = base::SettingRange::closed(1, 100000).whole_numbers();
+inline constexpr base::SettingRange kTrajectoryLimitRange = base::SettingRange::at_least(1).whole_numbers();
 
 struct EvalProtocol {
   int scenes = 10;             // random obstacle fields

@@ -1,9 +1,9 @@
 // Paths of the reproduce layout and the loaders that read it back.
 #include "tools/eval/run_layout.h"
 
+#include "nets/run_directory.h"
+
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace sdnav::tools {
@@ -46,35 +46,6 @@ std::vector<std::string> ordered_series(const std::vector<std::string>& keys) {
 
 namespace {
 
-// The "return" column of an episodes.csv.
-std::vector<double> read_returns(const fs::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw std::runtime_error("cannot read " + csv.string());
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream h(line);
-    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
-  }
-  const auto it = std::find(header.begin(), header.end(), "return");
-  if (it == header.end()) throw std::runtime_error(csv.string() + ": no 'return' column in the header");
-  const auto column = static_cast<size_t>(it - header.begin());
-  std::vector<double> out;
-  for (int n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    std::stringstream row(line);
-    std::string cell;
-    for (size_t c = 0; c <= column && std::getline(row, cell, ','); ++c) {}
-    try {
-      out.push_back(std::stod(cell));
-    } catch (const std::exception&) {
-      throw std::runtime_error(csv.string() + ":" + std::to_string(n) + ": return '" + cell + "' is not a number");
-    }
-  }
-  return out;
-}
-
 std::vector<fs::path> sorted_entries(const fs::path& dir) {
   std::vector<fs::path> out;
   if (!fs::is_directory(dir)) return out;
@@ -89,7 +60,10 @@ std::map<std::string, std::vector<std::vector<double>>> load_training_curves(con
   std::map<std::string, std::vector<std::vector<double>>> out;
   for (const fs::path& algo : sorted_entries(root / "runs"))
     for (const fs::path& seed : sorted_entries(algo))
-      if (fs::exists(seed / "episodes.csv")) out[algo.filename().string()].push_back(read_returns(seed / "episodes.csv"));
+      if (fs::exists(seed / "episodes.csv")) {
+        std::vector<double>& returns = out[algo.filename().string()].emplace_back();
+        for (const nets::EpisodeRecord& r : nets::RunDirectory(seed.string()).episodes()) returns.push_back(r.episode_return);
+      }
   return out;
 }
 

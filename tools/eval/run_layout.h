@@ -12,12 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "nets/agent_config.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
 
 namespace sdnav::tools {
 
-inline const std::vector<std::string> kLearnedAlgorithms = {"sddpg", "ddpg", "td3"};
+inline const std::vector<std::string> kLearnedAlgorithms = nets::algorithm_words();
 inline const std::vector<std::string> kBaselines = {"straight", "apf"};
 inline const std::vector<std::string> kEnvironments = {"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
 inline const std::vector<SweepKind> kSweeps = {SweepKind::density, SweepKind::area, SweepKind::refresh};

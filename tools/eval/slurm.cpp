@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/base/csv.h"
 #include "core/base/files.h"
 
 namespace sdnav::tools {
@@ -155,13 +156,13 @@ struct Task {
 // Every task of every array submitted into this folder, from submitted.tsv and the task files.
 std::vector<Task> submitted_tasks(const fs::path& state) {
   std::vector<Task> tasks;
-  std::ifstream in(state / "submitted.tsv");
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream fields(line);
-    std::string phase, array_id, task_file;
-    if (!std::getline(fields, phase, '\t') || !std::getline(fields, array_id, '\t') || !std::getline(fields, task_file))
-      continue;
-    std::ifstream file(state / task_file);
+  const fs::path submitted = state / "submitted.tsv";
+  const std::string text = fs::exists(submitted) ? base::read_file_bytes(submitted.string()) : "";
+  for (const base::CsvLine& line : base::csv_lines(text, '\t')) {
+    if (line.fields.size() != 3) continue;
+    const std::string& phase = line.fields[0];
+    const std::string& array_id = line.fields[1];
+    std::ifstream file(state / line.fields[2]);
     int index = 0;
     for (std::string task; std::getline(file, task); ++index) {
       const std::vector<std::string> words = shell_words(task);
@@ -198,13 +199,8 @@ std::string read_word(const fs::path& p) {
 // job-completion log (`sacct --completion`, which knows jobs by their own id, not the array's).
 std::string sacct_state(const Task& t, const fs::path& status_dir) {
   const auto parse = [](const std::string& output, const std::string& id) -> std::string {
-    std::stringstream lines(output);
-    for (std::string line; std::getline(lines, line);) {
-      if (line.rfind(id + "|", 0) != 0) continue;
-      const size_t bar = line.find('|', id.size() + 1);
-      if (bar == std::string::npos) continue;
-      return line.substr(id.size() + 1, bar - id.size() - 1) + " (exit " + line.substr(bar + 1) + ")";
-    }
+    for (const base::CsvLine& line : base::csv_lines(output, '|'))
+      if (line.fields.size() == 3 && line.fields[0] == id) return line.fields[1] + " (exit " + line.fields[2] + ")";
     return "";
   };
   const std::string format = "--format=JobID,State,ExitCode";

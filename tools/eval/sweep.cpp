@@ -8,23 +8,24 @@
 
 #include "core/base/files.h"
 #include "core/base/json_file.h"
+#include "core/base/names.h"
 #include "core/base/number_text.h"
 
 namespace sdnav::tools {
 
-std::string_view to_string(SweepKind kind) {
-  switch (kind) {
-    case SweepKind::density: return "density";
-    case SweepKind::area: return "area";
-    case SweepKind::refresh: return "refresh";
-  }
-  return "?";
-}
+namespace {
+
+constexpr base::NameTable<SweepKind, 3> kSweepKindNames{
+    {{"density", SweepKind::density}, {"area", SweepKind::area}, {"refresh", SweepKind::refresh}}};
+
+}  // namespace
+
+std::string_view to_string(SweepKind kind) { return base::name_of(kSweepKindNames, kind); }
 
 SweepKind sweep_kind_from_string(std::string_view text) {
-  for (SweepKind k : {SweepKind::density, SweepKind::area, SweepKind::refresh})
-    if (text == to_string(k)) return k;
-  throw std::runtime_error("sweep must be density|area|refresh, got '" + std::string(text) + "'");
+  if (const auto kind = base::mode_named(kSweepKindNames, text)) return *kind;
+  throw std::runtime_error("sweep must be " + base::joined_names(kSweepKindNames, "|", "|") + ", got '" +
+                           std::string(text) + "'");
 }
 
 std::string sweep_axis_label(SweepKind kind) {

@@ -1,6 +1,7 @@
-// The allowed values of one numeric setting, stated once. A config's validate() checks a value
-// with it, and the command line checks the flag that overrides the setting with the same range,
-// refuses a bad value with the same words and lists the range in `sdnav <command> --help`.
+// The allowed values of one numeric setting, stated once where the config lists its settings
+// (core/base/settings.h). The config's validate() checks a value with it, and the command line
+// checks the flag that overrides the setting with the same range, refuses a bad value with the
+// same words and lists the range in `sdnav <command> --help` (tools/cli/flags.h).
 #pragma once
 
 #include <cmath>
@@ -10,15 +11,20 @@
 
 #include "core/base/number_text.h"
 
-namespace sdnav::envs {
+namespace sdnav::base {
 
 struct SettingRange {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_open = false, max_open = false;  // open: the bound itself is not allowed
   bool whole = false;                       // whole numbers only
+  std::string_view unit;                    // after the bounds: "m", "m/step", "per m"
   std::string_view note;                    // what a special value means, e.g. "0 = static"
+  std::string_view words;                   // the whole rule, when a bound has a name: "in [0, pi] rad"
 
+  // Any finite number: the default.
+  static constexpr SettingRange finite() { return {}; }
+  static constexpr SettingRange exactly(double v) { return bounded(v, false, v, false); }
   static constexpr SettingRange at_least(double lo) { return bounded(lo, false, kNone, false); }
   static constexpr SettingRange above(double lo) { return bounded(lo, true, kNone, false); }
   static constexpr SettingRange closed(double lo, double hi) { return bounded(lo, false, hi, false); }
@@ -28,9 +34,20 @@ struct SettingRange {
     r.whole = true;
     return r;
   }
+  constexpr SettingRange in_units(std::string_view what) const {
+    SettingRange r = *this;
+    r.unit = what;
+    return r;
+  }
   constexpr SettingRange noting(std::string_view what) const {
     SettingRange r = *this;
     r.note = what;
+    return r;
+  }
+  // The rule in words of its own, for a bound better read by its name than by its digits.
+  constexpr SettingRange spelled(std::string_view rule) const {
+    SettingRange r = *this;
+    r.words = rule;
     return r;
   }
 
@@ -39,13 +56,19 @@ struct SettingRange {
     return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
   }
 
-  // "in [0, 1]", "> 0", "a whole number >= 0 (0 = static)".
+  // "in [0, 1]", "> 0 m", "a whole number >= 0 (0 = static)", "12", "finite".
   std::string text() const {
+    if (!words.empty()) return std::string(words);
     std::string s = whole ? "a whole number " : "";
-    if (std::isfinite(max))
-      s += "in " + std::string(min_open ? "(" : "[") + base::short_text(min) + ", " + base::short_text(max) + (max_open ? ")" : "]");
+    if (min == max)
+      s += short_text(min);
+    else if (std::isfinite(max))
+      s += "in " + std::string(min_open ? "(" : "[") + short_text(min) + ", " + short_text(max) + (max_open ? ")" : "]");
+    else if (std::isfinite(min))
+      s += (min_open ? "> " : ">= ") + short_text(min);
     else
-      s += (min_open ? "> " : ">= ") + base::short_text(min);
+      s += "finite";
+    if (!unit.empty()) s += " " + std::string(unit);
     if (!note.empty()) s += " (" + std::string(note) + ")";
     return s;
   }
@@ -70,4 +93,4 @@ struct SettingRange {
 // Every seed (of a training run, an evaluation, a world) is an unsigned 64-bit number.
 inline constexpr SettingRange kSeedRange = SettingRange::at_least(0).whole_numbers();
 
-}  // namespace sdnav::envs
+}  // namespace sdnav::base

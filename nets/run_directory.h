@@ -1,0 +1,94 @@
+// One training run's folder and every file in it:
+//   config.json                        the effective RunConfig (a resume must match it)
+//   build.json                         the build computing the run (instruction-set level, revision)
+//   episodes.csv                       one EpisodeRecord per finished episode, appended as it ends
+//   checkpoints/episode-NNNNNNN.ckpt   the newest train.keep_checkpoints states (safetensors)
+//   model.safetensors                  the saved actor, written at the end
+// The trainer (nets/trainer.h) writes it; `sdnav reproduce` and `sdnav figures` read the same
+// files back through this type, so episodes.csv has one writer and one reader.
+//
+// A checkpoint records the episodes.csv it was written beside (core's content checksum of the
+// file), so a resume cuts episodes.csv back to exactly that text and the rest of the run is
+// computed again to the same bits.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/safetensors.h"
+#include "envs/outcome.h"
+#include "envs/reward.h"
+#include "nets/run_config.h"
+
+namespace sdnav::nets {
+
+struct EpisodeRecord {
+  int episode = 0;  // 1-based
+  double episode_return = 0;
+  envs::RewardTerms return_terms;  // each reward term summed over the episode: what the return is made of
+  int steps = 0;
+  envs::Outcome outcome = envs::Outcome::none;
+  double final_distance = 0;
+  double epsilon = 0;      // the value used during this episode
+  double critic_loss = 0;  // mean over the episode's updates (0 before learning starts)
+  double actor_loss = 0;
+  double wall_seconds = 0;  // since the run first started, summed over resumes
+
+  static std::string csv_header();
+  std::string csv_row() const;
+  // One row in csv_header()'s layout; throws naming a malformed row.
+  static EpisodeRecord from_csv_row(const std::string& row);
+};
+
+// Every row of an episodes.csv, its columns found by the header's names (files written before the
+// return_<term> columns existed read those terms as 0); throws naming the file and line of a bad row.
+std::vector<EpisodeRecord> read_episodes_csv(const std::string& path);
+
+class RunDirectory {
+ public:
+  explicit RunDirectory(std::string root);
+
+  void create() const;  // the folder and its checkpoints/, for a run to write
+  const std::string& root() const { return root_; }
+  std::string config_path() const { return root_ + "/config.json"; }
+  std::string episodes_path() const { return root_ + "/episodes.csv"; }
+  std::string model_path() const { return root_ + "/model.safetensors"; }
+  std::string checkpoint_dir() const { return root_ + "/checkpoints"; }
+
+  // config.json: with a resume, the run's settings must equal those it was started with.
+  void require_config(const RunConfig& config) const;
+  void write_config(const RunConfig& config) const;
+  // build.json: which build computes this run, needed to replay it bit for bit (docs/regression.md).
+  void write_build_info() const;
+
+  // episodes.csv.
+  void start_episodes() const;  // the header alone: a run from its first episode
+  void append_episode(const EpisodeRecord& record) const;
+  std::vector<EpisodeRecord> episodes() const { return read_episodes_csv(episodes_path()); }
+  // The rows after the header, without reading them (0 when there is no file): how far a run got.
+  int episode_rows() const;
+
+  // Writes the trainer's `state` as the checkpoint after `episodes` episodes, with the folder's own
+  // entries (format, level, episodes.csv's checksum), and deletes all but the newest `keep`.
+  void write_checkpoint(core::TensorFile state, int episodes, int keep) const;
+
+  struct Resumed {
+    int episodes = 0;                    // the checkpoint's episode
+    std::vector<EpisodeRecord> records;  // episodes.csv's rows up to it
+  };
+  // The newest checkpoint that `restore` (the trainer's state, all of it or an exception) takes and
+  // whose episodes.csv rows are still the file's: episodes.csv is cut back to them. Damaged
+  // checkpoints are skipped for older ones (each skip is reported on stderr); one of another
+  // instruction-set level stops the resume. Nothing when there is no checkpoint; when none
+  // restores, throws with the newest one's reason and leaves the folder as it was.
+  std::optional<Resumed> resume(const std::function<void(const core::TensorFile&)>& restore) const;
+
+ private:
+  std::string kept_episodes_text(int rows, std::vector<EpisodeRecord>& records) const;
+
+  std::string root_;
+};
+
+}  // namespace sdnav::nets

@@ -1,0 +1,118 @@
+// The run folder (nets/run_directory.h): episodes.csv written and read back by one type, older
+// layouts read by their header, checkpoints kept and pruned. The resume itself is exercised through
+// the trainer (trainer_test.cpp, train_kill_resume_test.cpp).
+#include "nets/run_directory.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "core/base/files.h"
+
+namespace sdnav::nets {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("sdnav_run_dir_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+EpisodeRecord record(int episode) {
+  EpisodeRecord r;
+  r.episode = episode;
+  r.episode_return = -12.5 * episode;
+  r.return_terms.step = -1.0 * episode;
+  r.steps = 10 + episode;
+  r.outcome = episode % 2 ? envs::Outcome::collision : envs::Outcome::success;
+  r.final_distance = 0.1;
+  r.epsilon = 0.7;
+  r.critic_loss = 0.30000000000000004;
+  r.wall_seconds = 1.25;
+  return r;
+}
+
+TEST(RunDirectory, EpisodesAreWrittenAndReadBackByOneType) {
+  const RunDirectory run(fresh_dir("episodes").string());
+  run.create();
+  EXPECT_EQ(run.episode_rows(), 0);
+  run.start_episodes();
+  for (int e = 1; e <= 3; ++e) run.append_episode(record(e));
+  EXPECT_EQ(run.episode_rows(), 3);
+  const std::vector<EpisodeRecord> back = run.episodes();
+  ASSERT_EQ(back.size(), 3u);
+  for (int e = 1; e <= 3; ++e) EXPECT_EQ(back[e - 1].csv_row(), record(e).csv_row()) << e;
+  EXPECT_EQ(back[1].return_terms.step, -2.0);
+}
+
+TEST(RunDirectory, AnOlderEpisodesCsvIsReadByItsHeader) {
+  const fs::path dir = fresh_dir("older");
+  fs::create_directories(dir);
+  base::write_file_atomic((dir / "episodes.csv").string(),
+                          "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds\n"
+                          "1,-5.5,10,stray,1,0.7,0,0,0.5\n");
+  const std::vector<EpisodeRecord> back = RunDirectory(dir.string()).episodes();
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].episode_return, -5.5);
+  EXPECT_EQ(back[0].outcome, envs::Outcome::stray);
+  EXPECT_EQ(back[0].return_terms.step, 0.0);  // a column it did not have yet
+}
+
+TEST(RunDirectory, ABadRowIsNamedByFileAndLine) {
+  const fs::path dir = fresh_dir("bad");
+  fs::create_directories(dir);
+  const std::string csv = (dir / "episodes.csv").string();
+  base::write_file_atomic(csv, EpisodeRecord::csv_header() + "\n" + record(1).csv_row() + "\n\n" + "2,abc" + "\n");
+  EXPECT_THAT([&] { RunDirectory(dir.string()).episodes(); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(csv + " line 4: episodes.csv row has 2 fields")));
+  base::write_file_atomic(csv, "episode,steps\n1,2\n");
+  EXPECT_THAT([&] { RunDirectory(dir.string()).episodes(); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("line 1: no 'return' column in the header")));
+  EXPECT_THAT([] { EpisodeRecord::from_csv_row("1,2,3"); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("fields, not")));
+}
+
+TEST(RunDirectory, KeepsTheNewestCheckpointsWithTheFoldersOwnEntries) {
+  const RunDirectory run(fresh_dir("checkpoints").string());
+  run.create();
+  run.start_episodes();
+  for (int e = 1; e <= 3; ++e) {
+    run.append_episode(record(e));
+    core::TensorFile state;
+    state.metadata["mine"] = std::to_string(e);
+    run.write_checkpoint(state, e, 2);
+  }
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(run.checkpoint_dir())) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"episode-0000002.ckpt", "episode-0000003.ckpt"}));
+  const core::TensorFile newest = core::read_safetensors(run.checkpoint_dir() + "/episode-0000003.ckpt");
+  EXPECT_EQ(newest.meta("mine"), "3");
+  EXPECT_EQ(newest.meta("format"), "sdnav-checkpoint");
+  EXPECT_EQ(newest.meta("episodes_done"), "3");
+  EXPECT_EQ(newest.meta("episodes_csv").rfind("fnv1a64:", 0), 0u);
+
+  // Resuming from it cuts nothing (the file is as the checkpoint recorded it) and hands back the rows.
+  int restored = 0;
+  const auto resumed = run.resume([&](const core::TensorFile& file) { restored = std::stoi(file.meta("mine")); });
+  ASSERT_TRUE(resumed);
+  EXPECT_EQ(restored, 3);
+  EXPECT_EQ(resumed->episodes, 3);
+  ASSERT_EQ(resumed->records.size(), 3u);
+  EXPECT_EQ(resumed->records[2].csv_row(), record(3).csv_row());
+}
+
+TEST(RunDirectory, ResumeWithoutCheckpointsIsAFreshStart) {
+  const RunDirectory run(fresh_dir("none").string());
+  run.create();
+  EXPECT_FALSE(run.resume([](const core::TensorFile&) { FAIL() << "nothing to restore"; }));
+}
+
+}  // namespace
+}  // namespace sdnav::nets
