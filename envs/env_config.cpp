@@ -32,8 +32,7 @@ constexpr SettingRange kAtLeastZero = SettingRange::at_least(0);
 
 // Every setting once, in the order of the file, with its range (core/base/settings.h). The rules
 // between settings follow in validate().
-template <class Config, class V>
-void visit_settings(Config& c, V& v) {
+const auto visit_settings = [](auto& c, auto& v) {
   v("area_side", c.area_side, kPositiveMetres);
   v("area_factor", c.area_factor, kAreaFactorRange);
   v("density", c.density, kDensityRange);
@@ -89,7 +88,7 @@ void visit_settings(Config& c, V& v) {
   v("overspeed_penalty_scale", c.overspeed_penalty_scale, kAtLeastZero.in_units("per m/step"));
   v("arrival_reward", c.arrival_reward, SettingRange::finite());
   v("collision_reward", c.collision_reward, SettingRange::finite());
-}
+};
 
 // A rule between settings, in the words of the range errors: "config key env.<key> must be <rule>, got <value>".
 void require(bool ok, std::string_view key, std::string_view rule, double value) {
@@ -120,19 +119,13 @@ EnvConfig EnvConfig::preset(std::string_view name) {
   return c;
 }
 
-nlohmann::json EnvConfig::to_json() const {
-  base::SettingsWriter writer;
-  visit_settings(*this, writer);
-  return writer.take();
-}
+nlohmann::json EnvConfig::to_json() const { return base::settings_to_json(*this, visit_settings); }
 
 EnvConfig EnvConfig::from_json(const nlohmann::json& j, EnvConfig defaults) {
   if (j.is_object() && j.contains("speed_action"))
     throw std::runtime_error("config key env.speed_action is now agent.speed_action: a target speed is the policy's "
                              "command, not the world's (docs/configuration.md)");
-  base::SettingsLoader loader(j, "env");
-  visit_settings(defaults, loader);
-  loader.finish();
+  base::load_settings(j, "env", defaults, visit_settings);
   defaults.validate();
   return defaults;
 }
@@ -140,8 +133,7 @@ EnvConfig EnvConfig::from_json(const nlohmann::json& j, EnvConfig defaults) {
 EnvConfig EnvConfig::from_json(const nlohmann::json& j) { return from_json(j, EnvConfig{}); }
 
 void EnvConfig::validate() const {
-  base::SettingsRangeCheck ranges("env");
-  visit_settings(*this, ranges);
+  base::check_setting_ranges("env", *this, visit_settings);
   // The rules between settings.
   require(grid_period > 0 && grid_period <= world_side(), "grid_period", "in (0, world side]", grid_period);
   const double footprint = std::max(cylinder_radius, box_half_size * (box_random_yaw ? std::sqrt(2.0) : 1.0));

@@ -50,8 +50,7 @@ constexpr SettingRange kFraction = SettingRange::closed(0, 1);
 
 // Every setting once, in the order of the file, with its range (core/base/settings.h); the rules
 // between settings follow in validate().
-template <class Config, class V>
-void visit_settings(Config& c, V& v) {
+const auto visit_settings = [](auto& c, auto& v) {
   v("algorithm", c.algorithm, kAlgorithmNames);
   v("decomposed_actor", c.decomposed_actor);
   v.section("sddpg_actor", [&](auto& s) {
@@ -91,7 +90,7 @@ void visit_settings(Config& c, V& v) {
   v("policy_delay", c.policy_delay, SettingRange::at_least(1));
   v("target_noise", c.target_noise, kAtLeastZero);
   v("target_noise_clip", c.target_noise_clip, kAtLeastZero);
-}
+};
 
 // A list of layer widths: one or more, each in kLayerWidthRange.
 void require_sizes(const std::vector<int>& sizes, const std::string& key) {
@@ -102,24 +101,17 @@ void require_sizes(const std::vector<int>& sizes, const std::string& key) {
 
 }  // namespace
 
-nlohmann::json AgentConfig::to_json() const {
-  base::SettingsWriter writer;
-  visit_settings(*this, writer);
-  return writer.take();
-}
+nlohmann::json AgentConfig::to_json() const { return base::settings_to_json(*this, visit_settings); }
 
 AgentConfig AgentConfig::from_json(const nlohmann::json& j, const AgentConfig& defaults) {
   AgentConfig c = defaults;
-  base::SettingsLoader loader(j, "agent");
-  visit_settings(c, loader);
-  loader.finish();
+  base::load_settings(j, "agent", c, visit_settings);
   c.validate();
   return c;
 }
 
 void AgentConfig::validate() const {
-  base::SettingsRangeCheck ranges("agent");
-  visit_settings(*this, ranges);
+  base::check_setting_ranges("agent", *this, visit_settings);
   // The rules between settings, and the lists of layer widths.
   require_sizes(sddpg_actor.obstacle_hidden, "sddpg_actor.obstacle_hidden");
   require_sizes(sddpg_actor.target_hidden, "sddpg_actor.target_hidden");

@@ -30,8 +30,7 @@ constexpr SettingRange kMargin = SettingRange::left_open(0, 1);
 
 // Every setting once, with its range (core/base/settings.h); apf's one rule between settings is
 // in validate_apf().
-template <class Flight, class V>
-void visit_flight(Flight& s, V& v) {
+const auto visit_flight = [](auto& s, auto& v) {
   v("cruise_below_ceiling", s.cruise_below_ceiling, kMetresAtLeastZero);
   v("climb_speed", s.climb_speed, kSpeedAtLeastZero);
   v("cruise_speed", s.cruise_speed, kPositive.in_units("m/step"));
@@ -40,10 +39,9 @@ void visit_flight(Flight& s, V& v) {
   v("braking_margin", s.braking_margin, kMargin);
   v("descent_radius", s.descent_radius, kPositiveMetres);
   v("vertical_braking_margin", s.vertical_braking_margin, kMargin);
-}
+};
 
-template <class Apf, class V>
-void visit_apf(Apf& s, V& v) {
+const auto visit_apf = [](auto& s, auto& v) {
   visit_flight(s, v);
   v("attraction_gain", s.attraction_gain, kPositive);
   v("influence_distance", s.influence_distance, kPositiveMetres);
@@ -54,16 +52,14 @@ void visit_apf(Apf& s, V& v) {
   v("slow_distance", s.slow_distance);
   v("stop_distance", s.stop_distance, kMetresAtLeastZero);
   v("min_speed", s.min_speed, kSpeedAtLeastZero);
-}
+};
 
 void validate_flight(const FlightSettings& s, const std::string& section) {
-  base::SettingsRangeCheck ranges(section);
-  visit_flight(s, ranges);
+  base::check_setting_ranges(section, s, visit_flight);
 }
 
 void validate_apf(const ApfSettings& s) {
-  base::SettingsRangeCheck ranges("apf");
-  visit_apf(s, ranges);
+  base::check_setting_ranges("apf", s, visit_apf);
   base::require_setting(s.slow_distance > s.stop_distance, "apf.slow_distance", "> apf.stop_distance",
                         base::setting_value_text(s.slow_distance));
 }
@@ -250,22 +246,15 @@ class ApfPolicy : public Policy {
 // ---- public -------------------------------------------------------------------------------------
 
 nlohmann::json BaselineSettings::to_json() const {
-  base::SettingsWriter a, b;
-  visit_flight(straight, a);
-  visit_apf(apf, b);
-  return {{"straight", a.take()}, {"apf", b.take()}};
+  return {{"straight", base::settings_to_json(straight, visit_flight)}, {"apf", base::settings_to_json(apf, visit_apf)}};
 }
 
 BaselineSettings BaselineSettings::from_json(const nlohmann::json& j) {
   BaselineSettings s;
   base::SettingsReader top(j, "baselines");
   // Each controller's keys are named by its own section ("apf.min_speed"), as validate() names them.
-  base::SettingsLoader straight(top.child("straight"), "straight");
-  visit_flight(s.straight, straight);
-  straight.finish();
-  base::SettingsLoader apf(top.child("apf"), "apf");
-  visit_apf(s.apf, apf);
-  apf.finish();
+  base::load_settings(top.child("straight"), "straight", s.straight, visit_flight);
+  base::load_settings(top.child("apf"), "apf", s.apf, visit_apf);
   top.finish();
   s.validate();
   return s;

@@ -20,8 +20,7 @@ namespace {
 
 using base::SettingRange;
 
-template <class Config, class V>
-void visit_settings(Config& c, V& v) {
+const auto visit_settings = [](auto& c, auto& v) {
   v("episodes", c.episodes, kEpisodesRange);
   v("seed", c.seed, base::kSeedRange);
   v("checkpoint_every", c.checkpoint_every, kCheckpointEveryRange);
@@ -30,28 +29,19 @@ void visit_settings(Config& c, V& v) {
   v("helper", c.helper, kTrainingHelperNames);
   v("helper_episodes", c.helper_episodes, SettingRange::at_least(0));
   v("helper_share", c.helper_share, SettingRange::closed(0, 1));
-}
+};
 
 }  // namespace
 
-nlohmann::json TrainSettings::to_json() const {
-  base::SettingsWriter writer;
-  visit_settings(*this, writer);
-  return writer.take();
-}
+nlohmann::json TrainSettings::to_json() const { return base::settings_to_json(*this, visit_settings); }
 
 TrainSettings TrainSettings::from_json(const nlohmann::json& j, const TrainSettings& defaults) {
   TrainSettings t = defaults;
-  base::SettingsLoader loader(j, "train");
-  visit_settings(t, loader);
-  loader.finish();
+  base::load_settings(j, "train", t, visit_settings);
   return t;  // validated with the whole config
 }
 
-void TrainSettings::validate() const {
-  base::SettingsRangeCheck ranges("train");
-  visit_settings(*this, ranges);
-}
+void TrainSettings::validate() const { base::check_setting_ranges("train", *this, visit_settings); }
 
 nlohmann::json RunConfig::to_json() const {
   return {{"recipe", std::string(to_string(recipe))},

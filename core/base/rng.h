@@ -5,7 +5,7 @@
 //   Rng         xoshiro256** seeded by splitmix64: the world's scenes, the agents' initialisers and
 //               noise, replay sampling. Its state is one line of text, so a checkpoint resumes it.
 //   SplitMix64  the splitmix64 sequence itself (Steele et al. 2014): derived seeds and the bootstrap
-//               of tools/eval/stats.h, whose published numbers are its draws.
+//               of tools/results/stats.h, whose published numbers are its draws.
 #pragma once
 
 #include <array>

@@ -22,6 +22,15 @@ struct SettingRange {
   std::string_view note;                    // what a special value means, e.g. "0 = static"
   std::string_view words;                   // the whole rule, when a bound has a name: "in [0, pi] rad"
 
+  // This range with one field changed; defined before the modifiers below use it, since clang
+  // cannot evaluate a member template in a constant expression before its definition.
+  template <class T>
+  constexpr SettingRange with(T SettingRange::*field, T value) const {
+    SettingRange r = *this;
+    r.*field = value;
+    return r;
+  }
+
   // Any finite number: the default.
   static constexpr SettingRange finite() { return {}; }
   static constexpr SettingRange exactly(double v) { return bounded(v, false, v, false); }
@@ -29,27 +38,11 @@ struct SettingRange {
   static constexpr SettingRange above(double lo) { return bounded(lo, true, kNone, false); }
   static constexpr SettingRange closed(double lo, double hi) { return bounded(lo, false, hi, false); }
   static constexpr SettingRange left_open(double lo, double hi) { return bounded(lo, true, hi, false); }  // (lo, hi]
-  constexpr SettingRange whole_numbers() const {
-    SettingRange r = *this;
-    r.whole = true;
-    return r;
-  }
-  constexpr SettingRange in_units(std::string_view what) const {
-    SettingRange r = *this;
-    r.unit = what;
-    return r;
-  }
-  constexpr SettingRange noting(std::string_view what) const {
-    SettingRange r = *this;
-    r.note = what;
-    return r;
-  }
+  constexpr SettingRange whole_numbers() const { return with(&SettingRange::whole, true); }
+  constexpr SettingRange in_units(std::string_view what) const { return with(&SettingRange::unit, what); }
+  constexpr SettingRange noting(std::string_view what) const { return with(&SettingRange::note, what); }
   // The rule in words of its own, for a bound better read by its name than by its digits.
-  constexpr SettingRange spelled(std::string_view rule) const {
-    SettingRange r = *this;
-    r.words = rule;
-    return r;
-  }
+  constexpr SettingRange spelled(std::string_view rule) const { return with(&SettingRange::words, rule); }
 
   bool contains(double v) const {
     if (!std::isfinite(v) || (whole && v != std::floor(v))) return false;

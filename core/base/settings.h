@@ -1,14 +1,14 @@
 // One list of a config's settings drives its JSON, its strict reading and its range checks.
 //
-// A config lists its settings once, in the order of its file, in a function template
-//   template <class Config, class V> void visit_settings(Config& c, V& v)
+// A config lists its settings once, in the order of its file, in a generic lambda
+//   const auto visit_settings = [](auto& c, auto& v) { ... };
 // that calls, for every key,
 //   v(key, field)             a flag, a word or a list: its type is the whole rule
 //   v(key, field, range)      a number (or a list of numbers) that must lie in `range`
 //   v(key, field, names)      one of a few words, held as an enum (a base::NameTable)
 //   v.section(key, body)      a nested object; body(v') visits its settings
-// The three visitors below make that list the config's to_json, from_json and the range half of
-// validate(), so a new setting is one line there (its rules between settings, if any, are written
+// The three visitors below (and the helpers at the end, which run them) make that list the config's
+// to_json, from_json and the range half of validate(), so a new setting is one line there (its rules between settings, if any, are written
 // out in validate() after the ranges). A flag that overrides a setting names the same range
 // (tools/cli/flags.h), so the config file, the command line and `--help` say the same words.
 //
@@ -135,5 +135,25 @@ class SettingsRangeCheck {
 
   std::string section_;
 };
+
+// The three uses of a config's list of settings `visit` (a generic lambda (config, visitor)).
+template <class Config, class Visit>
+nlohmann::json settings_to_json(const Config& config, Visit&& visit) {
+  SettingsWriter writer;
+  visit(config, writer);
+  return writer.take();
+}
+// Keys present in `object` override `config`'s fields; an unknown key or a wrong type throws.
+template <class Config, class Visit>
+void load_settings(const nlohmann::json& object, const std::string& section, Config& config, Visit&& visit) {
+  SettingsLoader loader(object, section);
+  visit(config, loader);
+  loader.finish();
+}
+template <class Config, class Visit>
+void check_setting_ranges(const std::string& section, const Config& config, Visit&& visit) {
+  SettingsRangeCheck check(section);
+  visit(config, check);
+}
 
 }  // namespace sdnav::base

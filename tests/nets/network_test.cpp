@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/no_grad.h"
 #include "core/ops.h"
 #include "envs/observation.h"
@@ -54,7 +56,7 @@ TEST(Network, SddpgForwardIsTheCompositionOfItsBlocks) {
   ASSERT_EQ(got.rows(), 5);
   ASSERT_EQ(got.cols(), envs::kActionSize);
   EXPECT_TRUE(got.value().isApprox(expected.value(), 1e-6f));
-  EXPECT_LE(got.value().cwiseAbs().maxCoeff(), 1.0f);
+  for (core::Index i = 0; i < got.value().size(); ++i) EXPECT_LE(std::abs(got.value().data()[i]), 1.0f);  // tanh
 }
 
 TEST(Network, TargetBranchCanSeeTheInternalState) {

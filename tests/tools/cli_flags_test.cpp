@@ -13,7 +13,7 @@
 #include "core/base/setting_range.h"
 #include "nets/run_config.h"
 #include "tests/tools/cli_run.h"
-#include "tools/eval/job_pool.h"
+#include "tools/scheduling/job_pool.h"
 #include "tools/eval/missions.h"
 
 namespace sdnav {

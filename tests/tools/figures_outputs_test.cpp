@@ -1,4 +1,4 @@
-// tools/eval/paper_outputs: every figure kind from a small fixture folder (real missions flown by
+// tools/reproduce/paper_outputs: every figure kind from a small fixture folder (real missions flown by
 // the baselines, filed under learned series names), pixel checks inside the images, and tables
 // that carry exactly the eval JSON's numbers.
 #include <gtest/gtest.h>
@@ -12,8 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "nets/policy.h"
-#include "tools/eval/paper_outputs.h"
-#include "tools/eval/run_layout.h"
+#include "tools/reproduce/paper_outputs.h"
+#include "tools/reproduce/layout.h"
 #include "tools/plot/palette.h"
 
 namespace sdnav::tools {
@@ -40,7 +40,7 @@ class FiguresFixture : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = fs::temp_directory_path() / ("sdnav_figures_test_" + std::to_string(::getpid()));
     fs::remove_all(root_);
-    for (const std::string& algo : {"sddpg", "td3"})
+    for (const std::string algo : {"sddpg", "td3"})
       for (int seed = 0; seed < 2; ++seed) {
         fs::create_directories(run_dir(root_, algo, seed));
         std::ofstream csv(run_dir(root_, algo, seed) / "episodes.csv");

@@ -35,7 +35,8 @@ std::string random_states_csv(base::Rng& rng, int rows) {
       const bool unit = speed_or_altitude || (c >= envs::kRanges.begin && c < envs::kRanges.end) || c == envs::kGoalDistance;
       const double v = unit ? rng.uniform(0.0, spread) : rng.uniform(-spread, spread);
       std::snprintf(number, sizeof number, "%.9g", v);
-      out += (c ? "," : "") + std::string(number);
+      if (c) out += ",";
+      out += number;
     }
     out += '\n';
   }

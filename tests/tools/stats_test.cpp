@@ -1,4 +1,4 @@
-#include "tools/eval/stats.h"
+#include "tools/results/stats.h"
 
 #include <gtest/gtest.h>
 

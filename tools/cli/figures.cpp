@@ -4,7 +4,7 @@
 
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
-#include "tools/eval/paper_outputs.h"
+#include "tools/reproduce/paper_outputs.h"
 
 namespace sdnav::cli {
 namespace {

@@ -3,7 +3,7 @@
 // write DIR/README.md. Re-running skips finished work: a finished training run (all its episodes
 // in episodes.csv and a model file) and an existing result file; an interrupted run resumes
 // (`sdnav train --resume`). Result files are written atomically, so one that exists is complete.
-// --scheduler slurm submits the same jobs as dependent Slurm job arrays instead (tools/eval/slurm.h,
+// --scheduler slurm submits the same jobs as dependent Slurm job arrays instead (tools/scheduling/slurm.h,
 // docs/cluster.md); the figures and the index are then drawn by a last job.
 #include <cstdio>
 #include <optional>
@@ -17,10 +17,10 @@
 #include "nets/run_directory.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
-#include "tools/eval/job_pool.h"
-#include "tools/eval/paper_outputs.h"
-#include "tools/eval/run_layout.h"
-#include "tools/eval/slurm.h"
+#include "tools/scheduling/job_pool.h"
+#include "tools/reproduce/paper_outputs.h"
+#include "tools/reproduce/layout.h"
+#include "tools/scheduling/slurm.h"
 
 namespace sdnav::cli {
 namespace {
@@ -197,7 +197,7 @@ void draw(const Budget& b, const std::string& recipe, const fs::path& root, cons
 }
 
 // The output folder exists and takes files (on a cluster it must also be shared with the nodes:
-// a task that cannot write it fails with that message, see tools/eval/slurm.cpp).
+// a task that cannot write it fails with that message, see tools/scheduling/slurm.cpp).
 void require_writable(const fs::path& root) {
   std::error_code ec;
   fs::create_directories(root / "logs", ec);

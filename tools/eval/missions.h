@@ -21,7 +21,7 @@
 #include "core/base/setting_range.h"
 #include "envs/uav_env.h"
 #include "nets/policy.h"
-#include "tools/eval/stats.h"
+#include "tools/results/stats.h"
 
 namespace sdnav::tools {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <utility>
 
 namespace sdnav::tools::plot {
 namespace {
@@ -11,16 +13,18 @@ cv::Scalar from_rgb_hex(std::uint32_t rgb) {
   return cv::Scalar(rgb & 0xFF, (rgb >> 8) & 0xFF, (rgb >> 16) & 0xFF);
 }
 
-// Tableau-10 colours without its red and green (those mark start and goal).
-const std::vector<SeriesStyle>& known_styles() {
-  static const std::vector<SeriesStyle> styles = {
-      {"sddpg", "SDDPG-NAV", from_rgb_hex(0x1F77B4)},  // blue
-      {"ddpg", "DDPG", from_rgb_hex(0xFF7F0E)},        // orange
-      {"td3", "TD3", from_rgb_hex(0x9467BD)},          // purple
-      {"straight", "Straight", from_rgb_hex(0x8C564B)},  // brown
-      {"apf", "APF", from_rgb_hex(0x17BECF)},          // cyan
-  };
-  return styles;
+// Tableau-10 colours without its red and green (those mark start and goal), per known series.
+std::optional<cv::Scalar> known_color(std::string_view key) {
+  static const std::array<std::pair<std::string_view, std::uint32_t>, 5> colors{{
+      {"sddpg", 0x1F77B4},     // blue
+      {"ddpg", 0xFF7F0E},      // orange
+      {"td3", 0x9467BD},       // purple
+      {"straight", 0x8C564B},  // brown
+      {"apf", 0x17BECF},       // cyan
+  }};
+  for (const auto& [k, rgb] : colors)
+    if (k == key) return from_rgb_hex(rgb);
+  return std::nullopt;
 }
 
 constexpr std::array<std::uint32_t, 4> kFallbackRgb = {0xE377C2, 0xBCBD22, 0x7F7F7F, 0x393B79};
@@ -37,31 +41,10 @@ std::uint64_t fnv1a(std::string_view s) {
 }  // namespace
 
 SeriesStyle series_style(std::string_view key) {
-  for (const auto& s : known_styles()) {
-    if (s.key == key) return s;
-  }
-  const auto index = static_cast<std::size_t>(fnv1a(key) % kFallbackRgb.size());
-  return {std::string(key), std::string(key), from_rgb_hex(kFallbackRgb[index])};
-}
-
-const std::vector<std::string>& known_series_keys() {
-  static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k;
-    for (const auto& s : known_styles()) k.push_back(s.key);
-    return k;
-  }();
-  return keys;
-}
-
-std::vector<std::string> canonical_order(const std::vector<std::string>& keys) {
-  std::vector<std::string> out;
-  for (const auto& known : known_series_keys()) {
-    if (std::find(keys.begin(), keys.end(), known) != keys.end()) out.push_back(known);
-  }
-  for (const auto& k : keys) {
-    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
-  }
-  return out;
+  const std::optional<cv::Scalar> known = known_color(key);
+  const cv::Scalar color =
+      known ? *known : from_rgb_hex(kFallbackRgb[static_cast<std::size_t>(fnv1a(key) % kFallbackRgb.size())]);
+  return {std::string(key), display_name(key), color};
 }
 
 cv::Scalar obstacle_color(double height, double ceiling) {

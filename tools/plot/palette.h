@@ -1,7 +1,6 @@
-// One colour and one display name per series key, the same in every figure.
+// One colour per series key (tools/results/series.h), the same in every figure.
 //
-// Keys are the algorithm names used on the command line ("sddpg", "ddpg", "td3", "straight",
-// "apf"). Red and green are reserved for the start and goal markers of the scene views, so no
+// Red and green are reserved for the start and goal markers of the scene views, so no
 // series uses them. An unknown key gets a fallback colour chosen by a portable hash of the key,
 // so it too keeps its colour from figure to figure.
 #pragma once
@@ -11,22 +10,18 @@
 #include <string_view>
 #include <vector>
 
+#include "tools/results/series.h"
+
 namespace sdnav::tools::plot {
 
 struct SeriesStyle {
   std::string key;
-  std::string display_name;
-  cv::Scalar color;  // BGR, as OpenCV draws
+  std::string display_name;  // tools::display_name(key)
+  cv::Scalar color;          // BGR, as OpenCV draws
 };
 
 // The style of a series key; unknown keys get a fallback colour and their key as name.
 SeriesStyle series_style(std::string_view key);
-
-// The known keys in their canonical order (legend order across figures).
-const std::vector<std::string>& known_series_keys();
-
-// Orders keys canonically: known keys first in palette order, then the others as given.
-std::vector<std::string> canonical_order(const std::vector<std::string>& keys);
 
 // Fixed colours of the scene views.
 inline const cv::Scalar kStartColor{40, 40, 220};   // red

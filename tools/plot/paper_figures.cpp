@@ -9,32 +9,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct MetricInfo {
-  const char* title;
-  const char* axis;
-  const char* row;
-  Better better;
-};
-
-const MetricInfo kMetrics[4] = {
-    {"(a) Success rate", "Success rate (%)", "Success rate", Better::kHigher},
-    {"(b) Collision rate", "Collision rate (%)", "Collision rate", Better::kLower},
-    {"(c) Stray rate", "Stray rate (%)", "Stray rate", Better::kLower},
-    {"(d) Path length", "Path length (m)", "Path length (m)", Better::kLower},
-};
-
-const Proportion& rate(const MetricPoint& p, int metric) {
-  return metric == 0 ? p.success : metric == 1 ? p.collision : p.stray;
-}
-
 // Value and interval of a metric in display units (rates in %).
 struct Shown {
   double value, lo, hi;
 };
 
 Shown shown(const MetricPoint& p, int metric) {
-  if (metric < 3) {
-    const Proportion& r = rate(p, metric);
+  if (metric < kPathLengthMetric) {
+    const Proportion& r = p.rate(metric);
     return {100 * r.rate, 100 * r.ci.lo, 100 * r.ci.hi};
   }
   // No value, no interval: a band or error bar without its line or bar would mislead.
@@ -44,19 +26,10 @@ Shown shown(const MetricPoint& p, int metric) {
   return {p.path_length, kNaN, kNaN};
 }
 
-void require_points(const std::vector<AlgorithmMetrics>& algorithms, std::size_t n, const char* what) {
-  for (const auto& a : algorithms) {
-    if (a.points.size() != n) {
-      throw std::runtime_error(std::string(what) + ": algorithm '" + a.key + "' needs " + std::to_string(n) +
-                               " metric points, got " + std::to_string(a.points.size()));
-    }
-  }
-}
-
 AxisSpec metric_axis(int metric) {
   AxisSpec axis;
-  axis.label = kMetrics[metric].axis;
-  if (metric < 3) {
+  axis.label = std::string(kMetrics[metric].axis);
+  if (metric < kPathLengthMetric) {
     axis.min = 0.0;
     axis.max = 100.0;
   }
@@ -70,9 +43,9 @@ PanelGrid metric_bars(const std::string& title, const std::vector<std::string>& 
   require_points(algorithms, categories.size(), "metric_bars");
   PanelGrid grid;
   grid.title = title;
-  for (int m = 0; m < 4; ++m) {
+  for (int m = 0; m < static_cast<int>(kMetrics.size()); ++m) {
     BarChart chart;
-    chart.axes.title = kMetrics[m].title;
+    chart.axes.title = std::string(kMetrics[m].title);
     chart.axes.x_categories = categories;
     chart.axes.y = metric_axis(m);
     for (const auto& a : algorithms) {
@@ -95,9 +68,9 @@ PanelGrid metric_lines(const std::string& title, const std::string& x_label, con
   require_points(algorithms, x.size(), "metric_lines");
   PanelGrid grid;
   grid.title = title;
-  for (int m = 0; m < 4; ++m) {
+  for (int m = 0; m < static_cast<int>(kMetrics.size()); ++m) {
     LineChart chart;
-    chart.axes.title = kMetrics[m].title;
+    chart.axes.title = std::string(kMetrics[m].title);
     chart.axes.x.label = x_label;
     chart.axes.y = metric_axis(m);
     for (const auto& a : algorithms) {
@@ -116,31 +89,6 @@ PanelGrid metric_lines(const std::string& title, const std::string& x_label, con
     grid.panels.push_back(chart);
   }
   return grid;
-}
-
-ComparisonTable metric_table(const std::string& block_header, const std::vector<std::string>& block_labels,
-                             const std::vector<AlgorithmMetrics>& algorithms) {
-  require_points(algorithms, block_labels.size(), "metric_table");
-  ComparisonTable table;
-  table.block_header = block_header;
-  for (const auto& a : algorithms) table.algorithms.push_back(a.key);
-  for (std::size_t b = 0; b < block_labels.size(); ++b) {
-    TableBlock block{block_labels[b], {}};
-    for (int m = 0; m < 4; ++m) {
-      MetricRow row{kMetrics[m].row, m < 3 ? CellFormat::kPercent : CellFormat::kPlain, kMetrics[m].better, {}};
-      for (const auto& a : algorithms) {
-        const MetricPoint& p = a.points[b];
-        if (m < 3) {
-          row.cells.push_back({rate(p, m).rate, rate(p, m).ci});
-        } else {
-          row.cells.push_back({p.path_length, p.path_length_ci});
-        }
-      }
-      block.metrics.push_back(row);
-    }
-    table.blocks.push_back(block);
-  }
-  return table;
 }
 
 LineChart convergence_chart(const std::string& title, const std::vector<SeedCurves>& algorithms,

@@ -1,5 +1,5 @@
 // Jobs of the sdnav binary as Slurm job arrays, for `sdnav reproduce --scheduler slurm`
-// (docs/cluster.md). The same jobs the local pool runs (tools/eval/job_pool.h), submitted with
+// (docs/cluster.md). The same jobs the local pool runs (tools/scheduling/job_pool.h), submitted with
 // sbatch: one array per phase, each depending (afterok) on the phases before it, every task a line
 // of a task file in DIR/slurm/ run by a small bash script written there. Everything a task needs is
 // on its command line and in DIR, so a filesystem shared by the submit host and the nodes is the
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/eval/job_pool.h"
+#include "tools/scheduling/job_pool.h"
 
 namespace sdnav::tools {
 

@@ -11,16 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "tools/eval/stats.h"
+#include "tools/results/metrics.h"
 
-namespace sdnav::tools::plot {
+namespace sdnav::tools::tables {
 
 enum class CellFormat {
   kPercent,  // value and interval are fractions in [0, 1], printed as percentages
   kPlain,    // printed as they are (path length in m)
 };
-
-enum class Better { kHigher, kLower, kNone };
 
 struct TableCell {
   double value = std::numeric_limits<double>::quiet_NaN();  // NaN: no value ("n/a")
@@ -42,7 +40,7 @@ struct TableBlock {
 struct ComparisonTable {
   std::string block_header = "Environment";  // "Refresh interval" for Table IV
   std::string metric_header = "Performance";
-  std::vector<std::string> algorithms;       // palette keys; headers use display names
+  std::vector<std::string> algorithms;       // series keys; headers use their display names
   std::vector<TableBlock> blocks;
   int percent_decimals = 1;
   int plain_decimals = 1;
@@ -60,4 +58,10 @@ std::string markdown_metric_columns(const ComparisonTable& table);  // Table IV 
 std::string csv_metric_rows(const ComparisonTable& table);
 std::string csv_metric_columns(const ComparisonTable& table);
 
-}  // namespace sdnav::tools::plot
+// Tables III and IV from the metric points the figures draw: four metric rows per block (success,
+// collision, stray with their Wilson intervals; path length with its interval if given), one
+// column per algorithm; best values bold.
+ComparisonTable metric_table(const std::string& block_header, const std::vector<std::string>& block_labels,
+                             const std::vector<AlgorithmMetrics>& algorithms);
+
+}  // namespace sdnav::tools::tables

@@ -15,6 +15,7 @@
 #include "nets/agent_config.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
+#include "tools/results/series.h"
 
 namespace sdnav::tools {
 
@@ -28,11 +29,6 @@ std::filesystem::path run_dir(const std::filesystem::path& root, const std::stri
 std::filesystem::path eval_path(const std::filesystem::path& root, const std::string& env, const std::string& name);
 std::filesystem::path trajectory_dir(const std::filesystem::path& root, const std::string& env, const std::string& name);
 std::filesystem::path sweep_path(const std::filesystem::path& root, SweepKind kind, const std::string& name);
-
-// Series (palette key) of a run or baseline name: "sddpg_seed3" -> "sddpg".
-std::string series_of(const std::string& name);
-// Orders series keys as the figures show them: sddpg, ddpg, td3, straight, apf, then others.
-std::vector<std::string> ordered_series(const std::vector<std::string>& keys);
 
 // Every seed's episode returns per algorithm, from runs/<algo>/seed_*/episodes.csv (rows in file order).
 std::map<std::string, std::vector<std::vector<double>>> load_training_curves(const std::filesystem::path& root);

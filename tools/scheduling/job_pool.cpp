@@ -1,8 +1,10 @@
 // fork/exec job pool with a progress line.
-#include "tools/eval/job_pool.h"
+#include "tools/scheduling/job_pool.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,7 +14,7 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
-#include <thread>
+#include <vector>
 
 namespace sdnav::tools {
 namespace {
@@ -27,7 +29,10 @@ pid_t spawn(const Job& job) {
   for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed for job " + job.label);
+  if (pid < 0) {
+    ::close(fd);
+    throw std::runtime_error("fork failed for job " + job.label);
+  }
   if (pid == 0) {  // child: only async-signal-safe calls until exec
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
@@ -37,6 +42,15 @@ pid_t spawn(const Job& job) {
   ::close(fd);
   return pid;
 }
+
+// A descriptor that becomes readable when the child ends, so the pool sleeps until then instead of
+// polling; -1 where the kernel has no pidfd_open (before Linux 5.3).
+int exit_notice(pid_t pid) { return static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)); }
+
+struct Running {
+  size_t job;
+  int notice;  // exit_notice(pid)
+};
 
 // The last line a failed job wrote (its error line), so the pool's one-line report says why; a
 // job whose log stayed empty could not even write that (a full or read-only disk).
@@ -84,7 +98,7 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
   if (!kParallelJobsRange.contains(parallel))
     throw std::runtime_error(kParallelJobsRange.violation("parallel jobs", std::to_string(parallel)));
   PoolReport report;
-  std::map<pid_t, size_t> running;
+  std::map<pid_t, Running> running;
   size_t next = 0;
   const auto start = Clock::now();
   auto last_print = start - std::chrono::seconds(10);
@@ -94,25 +108,32 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
   while (next < jobs.size() || !running.empty()) {
     if (stop && !report.stopped_by && (report.stopped_by = stop())) {
       next = jobs.size();  // start nothing more
-      for (const auto& [pid, index] : running) ::kill(pid, report.stopped_by);
+      for (const auto& [pid, r] : running) ::kill(pid, report.stopped_by);
     }
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
-      running[spawn(jobs[next])] = next;
+      const pid_t pid = spawn(jobs[next]);
+      running[pid] = {next, exit_notice(pid)};
       ++next;
     }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid > 0 && running.count(pid)) {
-      const Job& job = jobs[running.at(pid)];
-      running.erase(pid);
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      if (::waitpid(it->first, &status, WNOHANG) != it->first) {
+        ++it;
+        continue;
+      }
+      const Job& job = jobs[it->second.job];
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       if (code == 0)
         ++report.succeeded;
       else
         report.failed.push_back(job.label + " (exit " + std::to_string(code) + ", log " + job.log.string() +
                                 "): " + last_log_line(job.log));
-      continue;
+      if (it->second.notice >= 0) ::close(it->second.notice);
+      it = running.erase(it);
+      reaped = true;
     }
+    if (reaped) continue;  // a free slot: start the next job at once
     const auto now = Clock::now();
     if (show_progress && now - last_print > std::chrono::seconds(1)) {
       const int done = report.succeeded + static_cast<int>(report.failed.size());
@@ -120,7 +141,15 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
                      std::chrono::duration<double>(now - start).count(), parallel, fraction());
       last_print = now;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // Sleep until a child ends, a stop signal interrupts the wait, or a second has passed (the
+    // progress line, and a signal that came just before the wait began).
+    std::vector<pollfd> notices;
+    bool blind = false;  // a child without an exit notice: wake often enough to see it end
+    for (const auto& [pid, r] : running) {
+      notices.push_back({r.notice, POLLIN, 0});
+      blind = blind || r.notice < 0;
+    }
+    ::poll(notices.data(), notices.size(), blind ? 50 : 1000);
   }
   if (show_progress && report.stopped_by) {
     std::fprintf(stderr, "\n");

@@ -1,5 +1,5 @@
 // The paper's figures and tables from a reproduce folder.
-#include "tools/eval/paper_outputs.h"
+#include "tools/reproduce/paper_outputs.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,15 +9,15 @@
 #include "core/base/files.h"
 #include "core/base/number_text.h"
 #include "envs/scene_io.h"
-#include "tools/eval/run_layout.h"
+#include "tools/reproduce/layout.h"
 #include "tools/plot/palette.h"
 
 namespace sdnav::tools {
 
 namespace fs = std::filesystem;
 
-plot::MetricPoint metric_point(const EvalSummary& s) {
-  plot::MetricPoint p;
+MetricPoint metric_point(const EvalSummary& s) {
+  MetricPoint p;
   p.success = s.success;
   p.collision = s.collision;
   p.stray = s.stray;
@@ -95,7 +95,7 @@ IndexEntry fig5(const fs::path& root, const fs::path& out, const OutputOptions& 
   std::vector<plot::SeedCurves> algos;
   std::vector<std::string> keys;
   for (const auto& [k, runs] : curves) keys.push_back(k);
-  for (const auto& k : ordered_series(keys)) {
+  for (const auto& k : canonical_order(keys)) {
     std::vector<std::vector<double>> runs;
     for (const auto& r : curves.at(k))
       if (!r.empty()) runs.push_back(r);
@@ -140,7 +140,7 @@ IndexEntry fig11(const fs::path& root, const fs::path& out, const OutputOptions&
   const auto flights = load_flights(root, "ENV-IV", false);
   if (flights.empty()) return skipped(caption, "no ENV-IV trajectories");
   const Flight& f = flights.front();
-  plot::PanelGrid g{"Fig. 11: dynamic scene (" + plot::series_style(f.series).display_name + ")", 2, 2, {}, true};
+  plot::PanelGrid g{"Fig. 11: dynamic scene (" + display_name(f.series) + ")", 2, 2, {}, true};
   const size_t last = f.rows.size() - 1;
   for (int k = 0; k < 4; ++k) {
     const size_t row = static_cast<size_t>(std::lround(k * static_cast<double>(last) / 3.0));
@@ -159,16 +159,16 @@ IndexEntry fig11(const fs::path& root, const fs::path& out, const OutputOptions&
 }
 
 // One pooled point per series and block; only series present in every block.
-std::vector<plot::AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks) {
+std::vector<AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks) {
   std::vector<std::string> keys;
   for (const auto& [k, _] : blocks.front()) {
     bool everywhere = true;
     for (const auto& b : blocks) everywhere = everywhere && b.count(k);
     if (everywhere) keys.push_back(k);
   }
-  std::vector<plot::AlgorithmMetrics> out;
-  for (const auto& k : ordered_series(keys)) {
-    plot::AlgorithmMetrics a{k, {}};
+  std::vector<AlgorithmMetrics> out;
+  for (const auto& k : canonical_order(keys)) {
+    AlgorithmMetrics a{k, {}};
     for (const auto& b : blocks) a.points.push_back(metric_point(pooled_summary(b.at(k))));
     out.push_back(std::move(a));
   }
@@ -198,8 +198,8 @@ std::vector<IndexEntry> table3(const fs::path& root, const fs::path& out) {
     if (!r.empty()) labels.push_back(env), blocks.push_back(std::move(r));
   }
   if (blocks.empty()) return {skipped(caption, "no eval/ENV-*/*.json")};
-  const plot::ComparisonTable t = plot::metric_table("Environment", labels, metrics_over(blocks));
-  write_table(out, "table3", plot::markdown_metric_rows(t), plot::csv_metric_rows(t));
+  const tables::ComparisonTable t = tables::metric_table("Environment", labels, metrics_over(blocks));
+  write_table(out, "table3", tables::markdown_metric_rows(t), tables::csv_metric_rows(t));
   return {{caption + " (Markdown)", "tables/table3.md", ""}, {caption + " (CSV)", "tables/table3.csv", ""}};
 }
 
@@ -239,8 +239,8 @@ std::vector<IndexEntry> table4(const fs::path& root, const fs::path& out) {
   if (blocks.empty()) return {skipped(caption, "no sweeps/refresh/*.json")};
   std::vector<std::string> labels;
   for (double x : xs) labels.push_back(base::short_text(x));
-  const plot::ComparisonTable t = plot::metric_table("Refresh interval", labels, metrics_over(blocks));
-  write_table(out, "table4", plot::markdown_metric_columns(t), plot::csv_metric_columns(t));
+  const tables::ComparisonTable t = tables::metric_table("Refresh interval", labels, metrics_over(blocks));
+  write_table(out, "table4", tables::markdown_metric_columns(t), tables::csv_metric_columns(t));
   return {{caption + " (Markdown)", "tables/table4.md", ""}, {caption + " (CSV)", "tables/table4.csv", ""}};
 }
 
@@ -263,7 +263,7 @@ std::string seed_table_markdown(const fs::path& root) {
       std::vector<double> rates;
       for (const auto& r : results.at(algo)) rates.push_back(r.summary.success.rate);
       const SeedSummary s = summarize_seeds(rates);
-      md += "| " + env + " | " + plot::series_style(algo).display_name + " | " + std::to_string(s.n) + " | " +
+      md += "| " + env + " | " + display_name(algo) + " | " + std::to_string(s.n) + " | " +
             fmt("%.1f +/- %.1f", 100 * s.mean, 100 * s.std) + " | " + fmt("%.1f", 100 * s.iqm) + " | " +
             fmt("[%.1f, %.1f]", 100 * s.iqm_ci.lo, 100 * s.iqm_ci.hi) + " |\n";
     }

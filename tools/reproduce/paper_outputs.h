@@ -1,4 +1,4 @@
-// Every figure and table of the paper from a reproduce folder (tools/eval/run_layout.h), plus the
+// Every figure and table of the paper from a reproduce folder (tools/reproduce/layout.h), plus the
 // index DIR/README.md that links them. A figure whose inputs are missing is skipped and listed as
 // such in the index, so a partial folder still draws what it can.
 //   fig5_convergence.png   Fig. 5  episode reward vs episode, mean +/- std over seeds
@@ -22,6 +22,8 @@
 #include "tools/plot/figure.h"
 #include "tools/plot/paper_figures.h"
 #include "tools/plot/scene.h"
+#include "tools/results/metrics.h"
+#include "tools/tables/tables.h"
 
 namespace sdnav::tools {
 
@@ -44,7 +46,7 @@ std::vector<IndexEntry> write_paper_outputs(const std::filesystem::path& root, c
 void write_index(const std::filesystem::path& out, const std::vector<IndexEntry>& entries, const std::string& preamble);
 
 // --- the conversions, exposed for tests ---
-plot::MetricPoint metric_point(const EvalSummary& summary);
+MetricPoint metric_point(const EvalSummary& summary);
 plot::SceneView scene_view(const envs::Scene& scene, size_t obstacle_set = 0);
 plot::PathView path_view(const std::string& series, const std::vector<envs::TrajectoryRow>& rows, size_t up_to_row);
 // The seed table (mean +/- std, IQM [bootstrap 95 %]) of success rates per env and algorithm.

@@ -1,5 +1,5 @@
 // sbatch / squeue / sacct driven from C++: task files, submission, waiting, failure reports.
-#include "tools/eval/slurm.h"
+#include "tools/scheduling/slurm.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -359,15 +359,15 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
     bool failed_here = false;
     for (const Task& t : tracked) {
       if (t.phase != p.name || read_word(status_dir / (t.id() + ".exit")) == "0") continue;
-      const std::string state = sacct_state(t, status_dir);
-      if (state.rfind("COMPLETED", 0) == 0) continue;
+      const std::string task_state = sacct_state(t, status_dir);
+      if (task_state.rfind("COMPLETED", 0) == 0) continue;
       const bool started = fs::exists(status_dir / (t.id() + ".started"));
       if (!started && earlier_failed) {
         ++report.not_run;
         continue;
       }
       failed_here = true;
-      std::string what = t.label + ": job " + t.id() + " " + state;
+      std::string what = t.label + ": job " + t.id() + " " + task_state;
       what += started ? ", log " + t.log.string()
                       : " before its task started (is " + root.string() + " on a filesystem every node can write?), "
                         "log " + (root / "logs" / "slurm" / ("sdnav-" + t.phase + "_" + t.array_id + "_" +

@@ -1,13 +1,13 @@
-#include "tools/plot/tables.h"
+#include "tools/tables/tables.h"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "core/base/number_text.h"
-#include "tools/plot/palette.h"
+#include "tools/results/series.h"
 
-namespace sdnav::tools::plot {
+namespace sdnav::tools::tables {
 namespace {
 
 std::string fixed(double v, int decimals) {
@@ -25,8 +25,6 @@ std::string csv_field(const std::string& s) {
   }
   return out + "\"";
 }
-
-std::string display_name(const std::string& key) { return series_style(key).display_name; }
 
 int decimals_of(const ComparisonTable& t, CellFormat f) {
   return f == CellFormat::kPercent ? t.percent_decimals : t.plain_decimals;
@@ -197,4 +195,26 @@ std::string csv_metric_columns(const ComparisonTable& t) {
   return out;
 }
 
-}  // namespace sdnav::tools::plot
+ComparisonTable metric_table(const std::string& block_header, const std::vector<std::string>& block_labels,
+                             const std::vector<AlgorithmMetrics>& algorithms) {
+  require_points(algorithms, block_labels.size(), "metric_table");
+  ComparisonTable table;
+  table.block_header = block_header;
+  for (const auto& a : algorithms) table.algorithms.push_back(a.key);
+  for (std::size_t b = 0; b < block_labels.size(); ++b) {
+    TableBlock block{block_labels[b], {}};
+    for (int m = 0; m < static_cast<int>(kMetrics.size()); ++m) {
+      const bool rate = m < kPathLengthMetric;
+      MetricRow row{std::string(kMetrics[m].row), rate ? CellFormat::kPercent : CellFormat::kPlain, kMetrics[m].better, {}};
+      for (const auto& a : algorithms) {
+        const MetricPoint& p = a.points[b];
+        row.cells.push_back(rate ? TableCell{p.rate(m).rate, p.rate(m).ci} : TableCell{p.path_length, p.path_length_ci});
+      }
+      block.metrics.push_back(row);
+    }
+    table.blocks.push_back(block);
+  }
+  return table;
+}
+
+}  // namespace sdnav::tools::tables

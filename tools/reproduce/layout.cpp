@@ -1,5 +1,5 @@
 // Paths of the reproduce layout and the loaders that read it back.
-#include "tools/eval/run_layout.h"
+#include "tools/reproduce/layout.h"
 
 #include "nets/run_directory.h"
 
@@ -26,22 +26,6 @@ fs::path trajectory_dir(const fs::path& root, const std::string& env, const std:
 
 fs::path sweep_path(const fs::path& root, SweepKind kind, const std::string& name) {
   return root / "sweeps" / std::string(to_string(kind)) / (name + ".json");
-}
-
-std::string series_of(const std::string& name) {
-  const auto at = name.rfind("_seed");
-  return at == std::string::npos ? name : name.substr(0, at);
-}
-
-std::vector<std::string> ordered_series(const std::vector<std::string>& keys) {
-  std::vector<std::string> order = kLearnedAlgorithms;
-  order.insert(order.end(), kBaselines.begin(), kBaselines.end());
-  std::vector<std::string> out;
-  for (const auto& k : order)
-    if (std::find(keys.begin(), keys.end(), k) != keys.end()) out.push_back(k);
-  for (const auto& k : keys)
-    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
-  return out;
 }
 
 namespace {
