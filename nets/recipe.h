@@ -26,7 +26,7 @@ enum class Recipe { paper, sdnav1, sdnav2 };
 inline constexpr std::array<std::pair<std::string_view, Recipe>, 3> kRecipeNames{
     {{"paper", Recipe::paper}, {"sdnav-1", Recipe::sdnav1}, {"sdnav-2", Recipe::sdnav2}}};
 
-inline constexpr Recipe kDefaultRecipe = Recipe::sdnav1;
+inline constexpr Recipe kDefaultRecipe = Recipe::sdnav2;
 
 std::string_view to_string(Recipe recipe);
 Recipe recipe_from_string(std::string_view text);  // throws naming the known recipes

@@ -9,6 +9,8 @@ for a learning claim (docs/results.md). Re-running skips seeds already trained a
 --eval-seed (777 by default: a tuning seed, never the protocol's 1000) unless told otherwise.
 --eval-density 0.4,0.8 flies every model in its training world at each density (0.8 is ENV-II's),
 so a candidate is judged in the dense world too; the default is the training world alone.
+--against DIR pairs the seeds with another seed set's (same seeds, same evaluation) and prints
+the mean paired difference of success and on how many seeds this set is higher.
 """
 import argparse
 import concurrent.futures as cf
@@ -86,6 +88,19 @@ def summarise(seed, d, results):
     return {'seed': seed, 'worlds': worlds, 'train_success_last200': train_success}
 
 
+def paired_difference(rows, other_dir, world):
+    """Mean success difference to another seed set on the seeds both have, and seeds higher."""
+    with open(os.path.join(other_dir, 'summary.json')) as f:
+        other = {r['seed']: r['worlds'].get(world) for r in json.load(f)}
+    pairs = [(r['worlds'][k]['success'], other[r['seed']]['success']) for r in rows
+             for k in r['worlds'] if world_name(k) == world and other.get(r['seed'])]
+    if not pairs:
+        return f'no seed in common in the {world}'
+    diffs = [x - y for x, y in pairs]
+    return (f"paired Δ {100*statistics.mean(diffs):+.1f} points over {len(pairs)} seeds, "
+            f"higher on {sum(d > 0 for d in diffs)}/{len(pairs)}")
+
+
 def world_name(density):
     return 'training world' if density is None else f'density {density:g}'
 
@@ -103,6 +118,7 @@ def main():
     p.add_argument('--eval-scenes', type=int, default=4)
     p.add_argument('--eval-missions', type=int, default=50)
     p.add_argument('--eval-seed', type=int, default=777)
+    p.add_argument('--against', help='another seed set folder to compare with, seed by seed')
     p.add_argument('--eval-density', default='',
                    help='comma-separated densities to fly every model at (default: the training world only)')
     a = p.parse_args()
@@ -148,6 +164,8 @@ def main():
               f"max {100*max(s):.1f}; collision {100*statistics.mean(c):.1f}, stray {100*statistics.mean(st):.1f}{path}")
         print(f"  row: {', '.join(f'{100*x:g}' for x in s)} | {100*statistics.mean(s):.1f} ± {100*sd:.1f} | "
               f"{100*statistics.mean(c):.0f} / {100*statistics.mean(st):.0f}")
+        if a.against:
+            print(f"  against {a.against}: {paired_difference(rows, a.against, world_name(density))}")
 
 
 if __name__ == '__main__':

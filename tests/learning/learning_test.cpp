@@ -26,6 +26,7 @@
 #include <memory>
 
 #include "envs/uav_env.h"
+#include "nets/action_mapping.h"
 #include "nets/policy.h"
 #include "nets/trainer.h"
 
@@ -70,7 +71,9 @@ std::pair<double, double> train_and_evaluate(const RunConfig& config, const std:
   const fs::path dir = fs::path(testing::TempDir()) / ("sdnav_learning_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   const Agent untrained(config.agent, config.train.seed);
-  const double before = greedy_success_rate([&](const envs::Observation& o) { return untrained.act(o); }, config.env);
+  const ActionMapping mapping(config.agent.speed_action, config.env);  // what the trainer sends the world
+  const double before =
+      greedy_success_rate([&](const envs::Observation& o) { return mapping.to_world(o, untrained.act(o)); }, config.env);
   Trainer(config, dir.string(), false).run();
   const std::unique_ptr<Policy> trained = load_model_policy((dir / "model.safetensors").string());
   const double after = greedy_success_rate([&](const envs::Observation& o) { return trained->act(o); }, config.env);

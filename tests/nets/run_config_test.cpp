@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace sdnav::nets {
 namespace {
@@ -19,7 +21,7 @@ std::string message_of(const nlohmann::json& j) {
 
 // data/configs/<algo>.json is what `sdnav train` uses without --config; they must not drift apart.
 TEST(RunConfig, ShippedConfigFilesEqualTheBuiltInDefaults) {
-  for (const Recipe recipe : {Recipe::sdnav1, Recipe::paper}) {
+  for (const Recipe recipe : {kDefaultRecipe, Recipe::paper}) {
     const std::string folder = recipe == kDefaultRecipe ? "/data/configs/" : "/data/configs/paper/";
     const std::string flag = recipe == kDefaultRecipe ? "" : " --recipe paper";
     for (const char* algo : {"sddpg", "ddpg", "td3"}) {
@@ -48,6 +50,29 @@ TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
   EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2)");
 }
 
+// sdnav-2 departs from the paper in the reward and in what the actor's speed output commands,
+// never in the world: its models fly in the presets as they are.
+TEST(RunConfig, Sdnav2ChangesOnlyTheRewardAndTheActorsSpeedCommand) {
+  for (const auto preset : envs::kEnvPresets) {
+    const nlohmann::json paper = envs::EnvConfig::preset(preset).to_json();
+    const nlohmann::json sdnav2 = recipe_world(Recipe::sdnav2, preset).to_json();
+    std::vector<std::string> moved;
+    for (const auto& [key, value] : paper.items())
+      if (sdnav2.at(key) != value) moved.push_back(key);
+    EXPECT_EQ(moved, (std::vector<std::string>{"approach_gain_limit", "obstacle_penalty_scale", "step_reward"})) << preset;
+  }
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    const AgentConfig paper = recipe_agent(Recipe::paper, algo), sdnav2 = recipe_agent(Recipe::sdnav2, algo);
+    EXPECT_EQ(sdnav2.speed_action, SpeedAction::target) << algo;
+    EXPECT_EQ(sdnav2.epsilon_min, 0.05) << algo;
+    // The three ingredients the paper claims for SDDPG-NAV stay its own.
+    EXPECT_EQ(sdnav2.decomposed_actor, paper.decomposed_actor) << algo;
+    EXPECT_EQ(sdnav2.critic_loss, paper.critic_loss) << algo;
+    EXPECT_EQ(sdnav2.decay_epsilon, paper.decay_epsilon) << algo;
+    EXPECT_EQ(sdnav2.noise, paper.noise) << algo;
+  }
+}
+
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
   EXPECT_EQ(message_of({{"train", {{"seed", -1}}}}), "config key train.seed must be a whole number >= 0, got -1");
   EXPECT_EQ(message_of({{"agent", {{"batch_size", 12.5}}}}), "config key agent.batch_size must be a whole number, got 12.5");
@@ -60,8 +85,8 @@ TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
   EXPECT_EQ(message_of(nlohmann::json::parse(R"({"train": {"seed": 3}, "agent": {"batch_size": 64}})")), "");
 }
 
-TEST(RunConfig, TableTwoValuesAreTheSddpgDefaults) {
-  const RunConfig c = RunConfig::defaults("sddpg");
+TEST(RunConfig, TableTwoValuesAreTheSddpgDefaultsOfThePaperRecipe) {
+  const RunConfig c = RunConfig::defaults("sddpg", Recipe::paper);
   EXPECT_EQ(c.agent.actor_lr, 4e-4);
   EXPECT_EQ(c.agent.critic_lr, 4e-3);
   EXPECT_EQ(c.agent.gamma, 0.99);

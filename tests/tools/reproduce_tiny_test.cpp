@@ -73,7 +73,7 @@ TEST(ReproduceRecipe, TrainsUnderTheNamedRecipeAndRefusesToMixRecipesInOneFolder
     EXPECT_NE(read(dir / "runs" / algo / "seed_1/config.json").find("\"recipe\": \"paper\""), std::string::npos) << algo;
   EXPECT_NE(read(dir / "README.md").find("recipe: paper"), std::string::npos);
   const auto trained = fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv");
-  const std::string other = std::string(SDNAV_BINARY) + " reproduce --budget tiny --recipe sdnav-1 --quiet --out " +
+  const std::string other = std::string(SDNAV_BINARY) + " reproduce --budget tiny --recipe sdnav-2 --quiet --out " +
                             dir.string() + " > " + log + " 2>&1";
   const int status = std::system(other.c_str());
   ASSERT_TRUE(WIFEXITED(status));

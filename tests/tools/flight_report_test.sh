@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# tools/flight_report.py on a real evaluation: straight (no learning) in the dense ENV-II fails
+# often; the report must account for every failed mission, classify each collision by what it hit,
+# and refuse a missing result file in one line.
+#   flight_report_test.sh SDNAV PYTHON FLIGHT_REPORT WORK
+set -euo pipefail
+sdnav=$1 python=$2 report=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+"$sdnav" eval --policy straight --env ENV-II --scenes 1 --missions 20 --seed 5 --quiet \
+  --out "$work/r.json" --trajectories "$work/r" > /dev/null
+"$python" "$report" "$work/r.json" "$work/r" > "$work/report.txt"
+expected=$("$python" -c "import json,sys; s=json.load(open(sys.argv[1]))['summary']; print(s['collision']['count'] + s['stray']['count'])" "$work/r.json")
+[ "$expected" -gt 0 ] || { echo "straight did not fail in ENV-II: the test needs failures"; exit 1; }
+grep -q "^$expected failed missions with trajectories of 20:" "$work/report.txt" \
+  || { echo "report does not count $expected failures:"; cat "$work/report.txt"; exit 1; }
+lines=$(grep -c "^scene " "$work/report.txt")
+[ "$lines" -eq "$expected" ] || { echo "$lines mission lines for $expected failures"; exit 1; }
+# straight never strays: every failure is a collision with what it hit and whether it was seen.
+if grep "^scene " "$work/report.txt" | grep -vqE "collision (ground|obstacle|boundary) (seen|unseen)"; then
+  echo "unclassified failure:"; cat "$work/report.txt"; exit 1
+fi
+if "$python" "$report" "$work/missing.json" "$work/r" 2> "$work/err.txt"; then echo "missing file accepted"; exit 1; fi
+grep -q "^flight_report.py: error: " "$work/err.txt" || { cat "$work/err.txt"; exit 1; }
+[ "$(wc -l < "$work/err.txt")" -eq 1 ] || { echo "error is not one line"; exit 1; }
+echo "flight_report: $expected failures accounted for"
