@@ -4,7 +4,7 @@
 // The budget is 1000 episodes (about a minute on one core here, half the paper's 2000). ε's floor
 // is raised from the paper's 0.001 to 0.05 for SDDPG-NAV: with the paper's floor ε is gone after
 // 350 episodes, and the last goals it misses, those next to the boundary wall, need the
-// exploration (docs/results.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
+// exploration (docs/results-history.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
 // 89 % and 91 % with 0.05).
 //
 // Each test asks whether one of seeds 3, 4, 5 learns, trying them in turn. One fixed seed was not
