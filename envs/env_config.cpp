@@ -8,6 +8,7 @@
 
 #include "core/base/number_text.h"
 #include "core/base/settings_reader.h"
+#include "envs/scene_generator.h"
 
 namespace sdnav::envs {
 namespace {
@@ -164,6 +165,8 @@ void EnvConfig::validate() const {
   require_in(kRefreshIntervalRange, "refresh_interval", refresh_interval);
   require(grid_period > 0 && grid_period <= world_side(), "grid_period", "in (0, world side]",
           grid_period);
+  require(grid_cells(world_side(), world_side(), grid_period) <= kMaxGridCells, "grid_period",
+          "coarse enough for at most " + base::short_text(kMaxGridCells) + " grid cells in a " + base::short_text(world_side()) + " m world", grid_period);
   require(cylinder_radius > 0, "cylinder_radius", "> 0 m", cylinder_radius);
   require(box_half_size > 0, "box_half_size", "> 0 m", box_half_size);
   const double footprint = std::max(cylinder_radius, box_half_size * (box_random_yaw ? std::sqrt(2.0) : 1.0));
@@ -222,6 +225,8 @@ void EnvConfig::validate() const {
   for (auto [name, v] : {std::pair{"stray_penalty", stray_penalty}, {"step_reward", step_reward},
                          {"arrival_reward", arrival_reward}, {"collision_reward", collision_reward}})
     require(std::isfinite(v), name, "finite", v);
+  require(episode_obstacle_bound(*this) <= kMaxEpisodeObstacles, "refresh_interval", "0 or rare enough for at most " +
+          base::short_text(kMaxEpisodeObstacles) + " obstacles in an episode of max_steps " + std::to_string(max_steps), refresh_interval);
 }
 
 }  // namespace sdnav::envs

@@ -20,9 +20,13 @@ Observation encode(const ObservationFields& f, const ObservationScales& s) {
   o[kAltitude] = static_cast<float>(f.altitude / s.ceiling);
   for (int i = 0; i < kRangeFinderCount; ++i) o[kFirstRange + i] = static_cast<float>(f.ranges[i] / s.max_range);
   o[kGoalDistance] = static_cast<float>(f.goal_distance / s.target_distance_scale);
-  o[kGoalDz] = static_cast<float>(std::clamp(f.goal_dz / s.ceiling, -1.0, 1.0));
+  o[kGoalDz] = static_cast<float>(f.goal_dz / s.ceiling);
   o[kGoalBearing] = static_cast<float>(f.goal_bearing / kPi);
   o[kGoalElevation] = static_cast<float>(f.goal_elevation / (kPi / 2));
+  // After the cast, so that no entry can round past its bound either (float(x) of an x in
+  // [-1, 1] stays in [-1, 1]: an entry already inside is left as it was).
+  for (int i = 0; i < kObservationSize; ++i)
+    o[i] = std::clamp(o[i], kObservationBounds.low[i], kObservationBounds.high[i]);
   return o;
 }
 

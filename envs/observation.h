@@ -17,13 +17,16 @@
 //                   kGoalElevation elevation angle of the goal atan2(dz, d_horizontal) / (π/2)  in [-1, 1]
 // encode() is the only place that normalises these entries and decode() the only place that reads
 // them back in metres and radians, so the world and the controllers cannot disagree on an offset
-// or a scale.
+// or a scale. encode() clamps every entry into kObservationBounds (closed intervals, the Python
+// module's observation_space): a collision's last position may lie a rounding error past the
+// ground (altitude -1e-17), and a Gymnasium user checks every observation against its space.
 //
 // Action (3 floats in [-1, 1], clamped by the world): [speed change, heading change, climb-rate
 // change], scaled by EnvConfig::max_speed_change, max_heading_change, max_climb_rate_change.
 #pragma once
 
 #include <array>
+#include <limits>
 
 namespace sdnav::envs {
 
@@ -60,6 +63,29 @@ static_assert(kRanges.size() == kRangeFinderCount);
 using Observation = std::array<float, kObservationSize>;
 using Action = std::array<float, kActionSize>;
 
+// The closed interval [low[i], high[i]] of every entry, as documented above (high = +infinity
+// for the goal distance, which is not clipped).
+struct ObservationBounds {
+  Observation low, high;
+};
+inline constexpr ObservationBounds kObservationBounds = [] {
+  ObservationBounds b{};
+  auto bound = [&](int entry, float low, float high) {
+    b.low[entry] = low;
+    b.high[entry] = high;
+  };
+  bound(kSpeed, 0, 1);
+  bound(kHeading, -1, 1);
+  bound(kClimbRate, -1, 1);
+  bound(kAltitude, 0, 1);
+  for (int i = 0; i < kRangeFinderCount; ++i) bound(kFirstRange + i, 0, 1);
+  bound(kGoalDistance, 0, std::numeric_limits<float>::infinity());
+  bound(kGoalDz, -1, 1);
+  bound(kGoalBearing, -1, 1);
+  bound(kGoalElevation, -1, 1);
+  return b;
+}();
+
 // The world's settings that give the normalised entries their meaning (EnvConfig has them:
 // observation_scales() in envs/env_config.h).
 struct ObservationScales {
@@ -83,9 +109,9 @@ struct ObservationFields {
   double goal_elevation = 0;  // rad, atan2(goal_dz, goal_distance)
 };
 
-// The normalised observation (Δz clipped to [-1, 1], as documented above).
+// The normalised observation, every entry clamped into kObservationBounds.
 Observation encode(const ObservationFields& fields, const ObservationScales& scales);
-// The inverse of encode, up to float rounding (and Δz's clipping).
+// The inverse of encode, up to float rounding (and the clamping).
 ObservationFields decode(const Observation& observation, const ObservationScales& scales);
 
 // Indices of the action components.

@@ -9,12 +9,15 @@
 // horizontally.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/base/rng.h"
 #include "envs/env_config.h"
 #include "envs/geometry.h"
 #include "envs/scene.h"
+#include "envs/scene_io.h"
 #include "envs/spatial_grid.h"
 
 namespace sdnav::envs {
@@ -25,6 +28,20 @@ struct ObstacleGrid {
   int cell_count() const { return cells_x * cells_y; }
 };
 ObstacleGrid obstacle_grid(const EnvConfig& config);
+
+// The most obstacles one episode may hold in all its sets: a dynamic world keeps every set it
+// draws (for scene.json and figures), so refresh_interval 1 in a large world would otherwise grow
+// without bound with max_steps. As many as a scene file may hold, so every episode the world makes
+// can be saved and replayed. EnvConfig::validate refuses settings beyond it.
+inline constexpr double kMaxEpisodeObstacles = static_cast<double>(kSceneObstacleLimit);
+// What the settings may ask for in one episode: round(density * cells) per set, times the first
+// set and one per refresh within max_steps. Inline, so that EnvConfig::validate needs no more of
+// envs/ than its header.
+inline double episode_obstacle_bound(const EnvConfig& config) {
+  const double per_axis = std::max(1.0, std::floor(config.world_side() / config.grid_period + 1e-9));  // as obstacle_grid()
+  const double sets = 1.0 + (config.refresh_interval > 0 ? std::floor(double(config.max_steps) / config.refresh_interval) : 0.0);
+  return std::round(config.density * per_axis * per_axis) * sets;
+}
 
 // A point an obstacle's footprint must stay `clearance` away from (horizontally).
 struct KeepOut {

@@ -2,10 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "core/base/number_text.h"
 
 namespace sdnav::envs {
 
 void SpatialGrid::build(const std::vector<Obstacle>& obstacles, double size_x, double size_y, double cell) {
+  const double cells = grid_cells(size_x, size_y, cell);
+  if (!(cells <= kMaxGridCells))
+    throw std::runtime_error("an obstacle grid of " + base::short_text(cell) + " m cells over " + base::short_text(size_x) +
+                             " x " + base::short_text(size_y) + " m would have " + base::short_text(cells) +
+                             " cells, more than the " + base::short_text(kMaxGridCells) + " it may have");
   cell_ = cell;
   inv_cell_ = 1.0 / cell;
   nx_ = std::max(1, static_cast<int>(std::ceil(size_x * inv_cell_)));

@@ -3,15 +3,36 @@
 // the world's size (a step costs the same at x_a = 8 as at x_a = 1).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "envs/geometry.h"
 
 namespace sdnav::envs {
 
+// The most cells a grid may have. A grid keeps one offset per cell, and the scene generator one
+// draw slot per cell of its own grid (never finer than this one), so this bounds what a tiny
+// grid_period or a huge world may make the world allocate: 500,000 cells are 2 MB of offsets and,
+// at density 1, as many obstacles as a scene file may hold (kSceneObstacleLimit), against 10,000
+// cells in the largest preset-made world (x_a = 100). EnvConfig::validate refuses settings beyond it.
+inline constexpr double kMaxGridCells = 500000;
+
+// The cells of a grid of side `cell` over size_x x size_y, as build() makes them; a double, since
+// settings may ask for astronomically many (or infinitely many: a zero or NaN cell gives +inf).
+// Inline, so that EnvConfig::validate needs no more of envs/ than its header.
+inline double grid_cells(double size_x, double size_y, double cell) {
+  if (!(cell > 0)) return std::numeric_limits<double>::infinity();
+  const double inv_cell = 1.0 / cell;  // as build() computes nx_ and ny_
+  return std::max(1.0, std::ceil(size_x * inv_cell)) * std::max(1.0, std::ceil(size_y * inv_cell));
+}
+
 class SpatialGrid {
  public:
   // cell: the cell side in metres; obstacles' centres must lie inside [0, size_x] x [0, size_y].
+  // Throws when the grid would have more than kMaxGridCells cells (a replayed scene's own world
+  // size with the config's grid_period, say).
   void build(const std::vector<Obstacle>& obstacles, double size_x, double size_y, double cell);
 
   // Appends to `out` the index of every obstacle whose footprint may come within `radius` of the

@@ -29,6 +29,7 @@ ResetResult UavEnv::reset(uint64_t seed) {
 }
 
 ResetResult UavEnv::reset() {
+  done_ = true;  // a reset that throws (no valid task in the settings) leaves no episode to step
   config_ = base_config_;
   scene_ = generate_scene(config_, rng_);
   replaying_ = false;
@@ -36,6 +37,7 @@ ResetResult UavEnv::reset() {
 }
 
 ResetResult UavEnv::reset(const Scene& scene) {
+  done_ = true;  // a reset that throws (a scene this world cannot hold) leaves no episode to step
   if (scene.obstacle_sets.empty() || scene.obstacle_sets.front().from_step != 0)
     throw std::runtime_error("scene must have an obstacle set with from_step 0");
   if (!(scene.size_x > 0 && scene.size_y > 0 && scene.ceiling > 0 && scene.max_range > 0))

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 #include "envs/env_config.h"
 
@@ -64,6 +66,46 @@ TEST(Observation, DecodeInvertsEncodeUpToFloatRounding) {
   EXPECT_TRUE(near(back.goal_dz, f.goal_dz));
   EXPECT_TRUE(near(back.goal_bearing, f.goal_bearing));
   EXPECT_TRUE(near(back.goal_elevation, f.goal_elevation));
+}
+
+TEST(Observation, BoundsAreTheDocumentedRanges) {
+  const auto& b = kObservationBounds;
+  for (int i : {kSpeed, kAltitude}) EXPECT_EQ(std::pair(b.low[i], b.high[i]), std::pair(0.0f, 1.0f)) << i;
+  for (int i : {kHeading, kClimbRate, kGoalDz, kGoalBearing, kGoalElevation})
+    EXPECT_EQ(std::pair(b.low[i], b.high[i]), std::pair(-1.0f, 1.0f)) << i;
+  for (int i = kRanges.begin; i < kRanges.end; ++i) EXPECT_EQ(std::pair(b.low[i], b.high[i]), std::pair(0.0f, 1.0f)) << i;
+  EXPECT_EQ(b.low[kGoalDistance], 0.0f);
+  EXPECT_EQ(b.high[kGoalDistance], std::numeric_limits<float>::infinity());
+}
+
+// A ground collision stops the UAV a rounding error below z = 0; its observation is still in bounds.
+TEST(Observation, EveryEntryIsClampedIntoItsBounds) {
+  const ObservationScales scales = EnvConfig{}.observation_scales();
+  ObservationFields f = some_fields();
+  f.altitude = -1e-17;
+  EXPECT_EQ(encode(f, scales)[kAltitude], 0.0f);
+  f.speed = scales.max_speed * (1 + 1e-9);
+  f.climb_rate = -scales.max_climb_rate * 2;
+  f.ranges[3] = scales.max_range * 1.5;
+  f.goal_distance = -1e-12;
+  const Observation o = encode(f, scales);
+  EXPECT_EQ(o[kSpeed], 1.0f);
+  EXPECT_EQ(o[kClimbRate], -1.0f);
+  EXPECT_EQ(o[kFirstRange + 3], 1.0f);
+  EXPECT_EQ(o[kGoalDistance], 0.0f);
+  // Far goals stay unclipped: the horizontal distance has no upper bound.
+  f.goal_distance = 50 * scales.target_distance_scale;
+  EXPECT_EQ(encode(f, scales)[kGoalDistance], 50.0f);
+}
+
+// The clamp changes nothing inside the bounds: an entry is the bare quotient's float.
+TEST(Observation, EntriesInsideTheirBoundsAreTheBareQuotients) {
+  const ObservationScales scales = EnvConfig{}.observation_scales();
+  for (double altitude : {0.0, 1e-300, 75.0, scales.ceiling}) {
+    ObservationFields f = some_fields();
+    f.altitude = altitude;
+    EXPECT_EQ(encode(f, scales)[kAltitude], static_cast<float>(altitude / scales.ceiling)) << altitude;
+  }
 }
 
 TEST(Observation, VerticalOffsetIsClippedToTheUnitRange) {

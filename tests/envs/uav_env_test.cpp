@@ -155,6 +155,7 @@ TEST(UavEnv, GroundCollisionStopsAtZeroAltitude) {
   r = env.step({0, 0, -1});  // ω -4: z 3 -> -1, contact at 0
   EXPECT_EQ(r.info.outcome, Outcome::collision);
   EXPECT_NEAR(r.info.uav.position.z, 0.0, 1e-12);
+  EXPECT_GE(r.observation[kAltitude], 0.0f);  // the contact point may lie a rounding error below 0
 }
 
 TEST(UavEnv, LeavingTheWorldCollidesAtTheBoundary) {
@@ -284,33 +285,28 @@ TEST(UavEnv, TargetObservationIsNormalisedAsDocumented) {
   EXPECT_NEAR(r.info.distance_to_goal, std::sqrt(500.0 * 500.0 + 900.0), 1e-9);
 }
 
-// Random flights: every observation component stays in its documented range.
+// Random flights: every observation component stays in its documented range, the last one of
+// each episode (a collision's, say) included.
 TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
   UavEnv env(EnvConfig::preset("ENV-II"), 5);
   base::Rng actions(9);
-  for (int episode = 0; episode < 200; ++episode) {
+  int ground_collisions = 0;
+  for (int episode = 0; episode < 300; ++episode) {
+    std::vector<Observation> seen{env.reset().observation};
     StepResult r;
-    r.observation = env.reset().observation;
     do {
-      const Observation& o = r.observation;
-      const int in_unit[] = {kSpeed, kAltitude};
-      const int signed_unit[] = {kHeading, kClimbRate, kGoalDz, kGoalBearing, kGoalElevation};
-      for (int i : in_unit) {
-        ASSERT_GE(o[i], 0.0f) << i;
-        ASSERT_LE(o[i], 1.0f) << i;
-      }
-      for (int i : signed_unit) {
-        ASSERT_GE(o[i], -1.0f) << i;
-        ASSERT_LE(o[i], 1.0f) << i;
-      }
-      for (int i = kRanges.begin; i < kRanges.end; ++i) {
-        ASSERT_GE(o[i], 0.0f);
-        ASSERT_LE(o[i], 1.0f);
-      }
-      ASSERT_GE(o[kGoalDistance], 0.0f);
-      r = env.step({float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1))});
+      // Climb changes biased downwards, so that many flights end on the ground.
+      r = env.step({float(actions.uniform(-1, 1)), float(actions.uniform(-1, 1)), float(actions.uniform(-1, 0.5))});
+      seen.push_back(r.observation);
     } while (!r.terminated && !r.truncated);
+    ground_collisions += r.info.contact == Contact::ground;
+    for (const Observation& o : seen)
+      for (int i = 0; i < kObservationSize; ++i) {
+        ASSERT_GE(o[i], kObservationBounds.low[i]) << "entry " << i << ", episode " << episode;
+        ASSERT_LE(o[i], kObservationBounds.high[i]) << "entry " << i << ", episode " << episode;
+      }
   }
+  EXPECT_GT(ground_collisions, 10);  // the case that once left the altitude at -1e-17
 }
 
 std::vector<Observation> fly(UavEnv& env, uint64_t seed, int episodes) {
