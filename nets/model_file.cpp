@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
+#include <map>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -65,6 +67,28 @@ Int integer_entry(const core::TensorFile& file, const std::string& key) {
     fail("metadata malformed: '" + key + "' must be a non-negative integer, got '" + text.substr(0, 40) + "'");
   }
   return value;
+}
+
+std::string metadata_checksum(const std::map<std::string, std::string>& metadata) {
+  std::string covered;
+  for (const auto& [key, value] : metadata) {  // a std::map: in byte order of the keys
+    if (key == kMetadataChecksumKey || key == core::kChecksumKey) continue;
+    covered.append(key).push_back('\0');
+    covered.append(value).push_back('\0');
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(core::fnv1a64(covered)));
+  return std::string(core::kChecksumPrefix) + hex;
+}
+
+// Last of the model rules, so that a file breaking a named rule gets that rule's message.
+void verify_metadata_checksum(const core::TensorFile& file) {
+  const auto it = file.metadata.find(std::string(kMetadataChecksumKey));
+  if (it == file.metadata.end()) return;  // written before the metadata had a checksum
+  const std::string actual = metadata_checksum(file.metadata);
+  if (it->second != actual)
+    fail("metadata checksum mismatch: " + std::string(kMetadataChecksumKey) + " says '" + it->second.substr(0, 40) +
+         "', the metadata hashes to " + actual + " (an entry was edited)");
 }
 
 void check_format(const core::TensorFile& file) {
@@ -240,6 +264,7 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
       {"isa_level", info.isa_level.empty() ? core::isa_level() : info.isa_level},
   };
+  file.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(file.metadata);
   for (const auto& [name, tensor] : network.named_parameters()) {
     const core::Matrix& value = tensor.value();
     file.tensors.push_back({name, file_shape(name, value), std::vector<float>(value.data(), value.data() + value.size())});
@@ -269,6 +294,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   }
   load_parameters(file, *model.network);
   model.mapping = ActionMapping(model.info.speed_action, speed_scales(model.info.env));
+  verify_metadata_checksum(file);
   return model;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,12 @@ namespace sdnav::nets {
 
 inline constexpr const char* kModelFormat = "sdnav-model";
 inline constexpr int kModelFormatVersion = 1;
+// The metadata key of the checksum over the other metadata entries (the container's data_checksum
+// covers only the tensors): "fnv1a64:<16 hex digits>" of every entry but the two checksums, in key
+// order, each as key, NUL, value, NUL. Written by every save, verified when present, so a file of
+// an older build (without it) still loads; an edit that every other rule accepts (a network
+// reading other observation columns, say) is then still refused.
+inline constexpr std::string_view kMetadataChecksumKey = "metadata_checksum";
 
 // How the network was made: the metadata besides the network and the observation layout.
 struct ModelInfo {

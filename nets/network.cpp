@@ -13,6 +13,10 @@
 namespace sdnav::nets {
 namespace {
 
+// The widest layer or input a spec may describe (a model file's tensors are checked against the
+// spec before anything of this size is allocated: nets/model_file.cpp).
+constexpr int kMaxWidth = 1 << 16;
+
 const char* const kActivations[] = {"relu", "tanh", "sigmoid", "identity"};
 
 bool is_activation(const std::string& name) {
@@ -44,33 +48,48 @@ std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rn
 
 void fail(const std::string& what) { throw std::runtime_error("network spec: " + what); }
 
+// The spec is read with the strict settings reader (core/base/settings_reader.h): a width or a
+// column written 2^32 + 8, 12.5 or "8" is refused, never wrapped, truncated or converted, and a key
+// that nothing reads is an error. Its messages name the entry: network.blocks[0].inputs[1].end.
 template <class T>
-T required(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) fail(where + " has no \"" + key + "\"");
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    fail(where + "." + key + " has the wrong type: " + j.at(key).dump());
-  }
-  return T{};
+T required(base::SettingsReader& r, const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key)) fail(where + " has no \"" + key + "\"");
+  T value{};
+  r.read(key, value);
+  return value;
+}
+
+// A column of an input slice: absent (-1, all columns) or a whole number >= 0.
+int column(base::SettingsReader& r, const nlohmann::json& j, const char* key, const std::string& where) {
+  int value = -1;
+  if (!j.contains(key)) return value;
+  r.read(key, value);
+  if (value < 0) fail(where + "." + key + " must be >= 0, got " + std::to_string(value));
+  return value;
 }
 
 InputRef input_from_json(const nlohmann::json& j, const std::string& where) {
+  base::SettingsReader r(j, where);
   InputRef ref;
-  ref.from = required<std::string>(j, "from", where);
-  if (j.contains("begin")) ref.begin = required<int>(j, "begin", where);
-  if (j.contains("end")) ref.end = required<int>(j, "end", where);
+  ref.from = required<std::string>(r, j, "from", where);
+  ref.begin = column(r, j, "begin", where);
+  ref.end = column(r, j, "end", where);
+  r.finish();
   return ref;
 }
 
 BlockSpec block_from_json(const nlohmann::json& j, const std::string& where) {
+  base::SettingsReader r(j, where);
   BlockSpec block;
-  block.name = required<std::string>(j, "name", where);
-  for (const auto& in : required<nlohmann::json>(j, "inputs", where))
-    block.inputs.push_back(input_from_json(in, where + ".inputs"));
-  block.sizes = required<std::vector<int>>(j, "sizes", where);
-  block.hidden_activation = required<std::string>(j, "hidden_activation", where);
-  block.output_activation = required<std::string>(j, "output_activation", where);
+  block.name = required<std::string>(r, j, "name", where);
+  const nlohmann::json& inputs = r.child("inputs");
+  if (!inputs.is_array()) fail(where + ".inputs must be a list, got " + inputs.dump());
+  for (size_t i = 0; i < inputs.size(); ++i)
+    block.inputs.push_back(input_from_json(inputs[i], where + ".inputs[" + std::to_string(i) + "]"));
+  block.sizes = required<std::vector<int>>(r, j, "sizes", where);
+  block.hidden_activation = required<std::string>(r, j, "hidden_activation", where);
+  block.output_activation = required<std::string>(r, j, "output_activation", where);
+  r.finish();
   return block;
 }
 
@@ -106,19 +125,33 @@ nlohmann::json NetworkSpec::to_json() const {
 
 NetworkSpec NetworkSpec::from_json(const nlohmann::json& j) {
   NetworkSpec spec;
-  const std::string kind = required<std::string>(j, "kind", "network");
-  const auto named = std::find_if(kNetworkKindNames.begin(), kNetworkKindNames.end(),
-                                  [&](const auto& entry) { return entry.first == kind; });
-  if (named == kNetworkKindNames.end()) fail("unknown kind \"" + kind + "\"");
-  spec.kind = named->second;
-  spec.output = required<std::string>(j, "output", "network");
-  for (const auto& in : required<nlohmann::json>(j, "inputs", "network")) {
-    if (!in.is_array() || in.size() != 2 || !in[0].is_string() || !in[1].is_number_integer())
-      fail("network.inputs entries must be [name, width], got " + in.dump());
-    spec.inputs.emplace_back(in[0].get<std::string>(), in[1].get<int>());
+  try {
+    base::SettingsReader r(j, "network");
+    if (!j.contains("kind")) fail("network has no \"kind\"");
+    r.read_choice("kind", spec.kind, kNetworkKindNames);
+    spec.output = required<std::string>(r, j, "output", "network");
+    const nlohmann::json& inputs = r.child("inputs");
+    if (!inputs.is_array()) fail("network.inputs must be a list of [name, width], got " + inputs.dump());
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const nlohmann::json& in = inputs[i];
+      if (!in.is_array() || in.size() != 2) fail("network.inputs entries must be [name, width], got " + in.dump());
+      // As an object, so that the width is read as strictly as every other number.
+      const nlohmann::json named = {{"name", in[0]}, {"width", in[1]}};
+      base::SettingsReader entry(named, "network.inputs[" + std::to_string(i) + "]");
+      auto& [name, width] = spec.inputs.emplace_back();
+      entry.read("name", name);
+      entry.read("width", width);
+    }
+    const nlohmann::json& blocks = r.child("blocks");
+    if (!blocks.is_array()) fail("network.blocks must be a list, got " + blocks.dump());
+    for (size_t i = 0; i < blocks.size(); ++i)
+      spec.blocks.push_back(block_from_json(blocks[i], "network.blocks[" + std::to_string(i) + "]"));
+    r.finish();
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (what.rfind("network spec: ", 0) == 0) throw;
+    fail(what);  // the settings reader's message, as one of the spec's own
   }
-  for (const auto& b : required<nlohmann::json>(j, "blocks", "network"))
-    spec.blocks.push_back(block_from_json(b, "network.blocks"));
   spec.validate();
   return spec;
 }
@@ -126,7 +159,7 @@ NetworkSpec NetworkSpec::from_json(const nlohmann::json& j) {
 void NetworkSpec::validate() const {
   std::map<std::string, int> widths;  // every name a block may read, with its width
   for (const auto& [name, width] : inputs) {
-    if (width <= 0) fail("input \"" + name + "\" has width " + std::to_string(width));
+    if (width <= 0 || width > kMaxWidth) fail("input \"" + name + "\" has width " + std::to_string(width));
     if (!widths.emplace(name, width).second) fail("duplicate input name \"" + name + "\"");
   }
   if (blocks.empty()) fail("no blocks");
@@ -134,7 +167,7 @@ void NetworkSpec::validate() const {
     if (widths.count(b.name)) fail("duplicate name \"" + b.name + "\"");
     if (b.sizes.size() < 2) fail("block \"" + b.name + "\" needs at least an input and an output size");
     for (int s : b.sizes)
-      if (s <= 0 || s > 1 << 16) fail("block \"" + b.name + "\" has layer size " + std::to_string(s));
+      if (s <= 0 || s > kMaxWidth) fail("block \"" + b.name + "\" has layer size " + std::to_string(s));
     if (!is_activation(b.hidden_activation)) fail("unknown activation \"" + b.hidden_activation + "\"");
     if (!is_activation(b.output_activation)) fail("unknown activation \"" + b.output_activation + "\"");
     int width = 0;

@@ -19,6 +19,7 @@ import numpy as np
 
 MAX_HEADER_BYTES = 100_000_000
 CHECKSUM_KEY = "data_checksum"
+METADATA_CHECKSUM_KEY = "metadata_checksum"
 CHECKSUM_PREFIX = "fnv1a64:"
 ACTION_NAMES = ["speed_change", "heading_change", "climb_rate_change"]
 
@@ -92,6 +93,13 @@ def read_safetensors(path):
         if metadata[CHECKSUM_KEY] != actual:
             raise ModelFileError("checksum mismatch: metadata says %s, data buffer hashes to %s"
                                  % (metadata[CHECKSUM_KEY], actual))
+    if METADATA_CHECKSUM_KEY in metadata:  # docs/model-format.md: every other entry, in key order
+        covered = b"".join(k.encode() + b"\0" + v.encode() + b"\0" for k, v in sorted(metadata.items())
+                           if k not in (CHECKSUM_KEY, METADATA_CHECKSUM_KEY))
+        actual = CHECKSUM_PREFIX + "%016x" % fnv1a64(covered)
+        if metadata[METADATA_CHECKSUM_KEY] != actual:
+            raise ModelFileError("metadata checksum mismatch: metadata_checksum says %s, the metadata hashes to %s"
+                                 % (metadata[METADATA_CHECKSUM_KEY], actual))
     return metadata, tensors, table
 
 

@@ -128,6 +128,7 @@ TEST_F(ModelFileTest, RecordsTheBuildLevelAndReadsFilesWithoutOne) {
   EXPECT_EQ(file.meta("isa_level"), core::isa_level());
   EXPECT_EQ(model_from_tensor_file(file).info.isa_level, core::isa_level());
   file.metadata.erase("isa_level");
+  file.metadata.erase(std::string(kMetadataChecksumKey));  // a file of that time had neither
   EXPECT_EQ(model_from_tensor_file(file).info.isa_level, "");
 }
 
@@ -310,14 +311,69 @@ TEST_F(ModelFileTest, AFileOfAnOlderBuildWithAWorldSideTargetSpeedReadsAsATarget
   info.env["speed_action"] = "target";  // before the speed action was the policy's
   core::TensorFile file = model_to_tensor_file(actor_, info);
   file.metadata.erase("speed_action");
+  file.metadata.erase(std::string(kMetadataChecksumKey));  // a file of that time had neither
   EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::target);
   info.env["speed_action"] = "change";
   file = model_to_tensor_file(actor_, info);
   file.metadata.erase("speed_action");
+  file.metadata.erase(std::string(kMetadataChecksumKey));
   EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::change);
   file.metadata["speed_action"] = "fast";
   EXPECT_THAT([&] { model_from_tensor_file(file); },
               ThrowsMessage<core::FormatError>(HasSubstr("'speed_action' must be change or target, got 'fast'")));
+}
+
+// The network description is covered by a checksum of its own: an edit that every rule accepts
+// (the obstacle branch reading columns [5, 17) instead of the range finders' [4, 16)) is refused.
+TEST_F(ModelFileRules, AnEditedNetworkThatPassesEveryRuleIsRefusedByTheMetadataChecksum) {
+  nlohmann::json spec = actor_.spec().to_json();
+  ASSERT_EQ(spec["blocks"][0]["inputs"][0]["begin"], 4);
+  spec["blocks"][0]["inputs"][0]["begin"] = 5;
+  spec["blocks"][0]["inputs"][0]["end"] = 17;
+  file_.metadata["network"] = spec.dump();
+  expect_rejected("metadata checksum mismatch: metadata_checksum says 'fnv1a64:");
+  file_.metadata.erase(std::string(kMetadataChecksumKey));  // as a file of an older build: loads
+  EXPECT_EQ(model_from_tensor_file(file_).network->spec().blocks[0].inputs[0].begin, 5);
+}
+
+TEST_F(ModelFileRules, EveryOtherEntryIsCoveredToo) {
+  const core::TensorFile saved = file_;
+  for (const char* key : {"env", "action_scale", "algorithm", "seed", "source_revision", "speed_action"}) {
+    file_ = saved;
+    file_.metadata[key] = key == std::string("seed") ? "8" : key == std::string("speed_action") ? "target"
+                          : key == std::string("env") || key == std::string("action_scale") ? "{}" : "edited";
+    expect_rejected("metadata checksum mismatch");
+  }
+  file_ = saved;
+  file_.metadata["added_by_a_tool"] = "x";
+  expect_rejected("metadata checksum mismatch");
+  file_ = saved;
+  EXPECT_NO_THROW(model_from_tensor_file(file_));
+}
+
+// A width or column written past int's range, as a fraction or as text is refused by name, never
+// wrapped (2^32 + 8 once read as 8) or truncated (12.5 once read as 12).
+TEST_F(ModelFileRules, NetworkNumbersAreReadStrictly) {
+  const nlohmann::json good = actor_.spec().to_json();
+  auto rejected_with = [&](auto edit, const std::string& message) {
+    nlohmann::json spec = good;
+    edit(spec);
+    file_.metadata["network"] = spec.dump();
+    expect_rejected("metadata malformed: 'network': network spec: " + message);
+  };
+  rejected_with([](nlohmann::json& j) { j["blocks"][0]["inputs"][0]["begin"] = (1ull << 32) + 4; },
+                "config key network.blocks[0].inputs[0].begin must be a whole number in [-2147483648, 2147483647], "
+                "got 4294967300");
+  rejected_with([](nlohmann::json& j) { j["blocks"][0]["sizes"][1] = 12.5; },
+                "config key network.blocks[0].sizes must be a list of whole numbers, got [12,12.5,16,3]");
+  rejected_with([](nlohmann::json& j) { j["inputs"][0][1] = "20"; },
+                "config key network.inputs[0].width must be a whole number, got \"20\"");
+  rejected_with([](nlohmann::json& j) { j["blocks"][1]["inputs"][0]["end"] = -1; },
+                "network.blocks[1].inputs[0].end must be >= 0, got -1");
+  rejected_with([](nlohmann::json& j) { j["blocks"][2]["dropout"] = 0.5; }, "unknown config key network.blocks[2].dropout");
+  rejected_with([](nlohmann::json& j) { j["kind"] = "transformer"; },
+                "config key network.kind must be \"sddpg_actor\", \"mlp_actor\" or \"critic\", got \"transformer\"");
+  rejected_with([](nlohmann::json& j) { j["inputs"][0][1] = 1 << 20; }, "input \"obs\" has width 1048576");
 }
 
 // data/models/ ships trained actors: they must stay loadable by this build (layout, format).
