@@ -3,9 +3,22 @@
 file(GLOB SDNAV_TOOLS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER SDNAV_TOOLS_SOURCES EXCLUDE REGEX "/cli/main\\.cpp$|/python/")
+
+# The drawing layer of tools/plot/ (canvas, axes, palette, charts, maps, flight views) on OpenCV's
+# core and imgproc alone, so that the Python module can draw a flight (render()) without CLI11,
+# the PNG codecs or the evaluation code. What needs those stays in sdnav_tools: figure.cpp (PNG
+# files), paper_figures.cpp and tables.cpp (evaluation statistics).
+set(SDNAV_PLOT_SOURCES ${SDNAV_TOOLS_SOURCES})
+list(FILTER SDNAV_PLOT_SOURCES INCLUDE REGEX "/plot/")
+list(FILTER SDNAV_PLOT_SOURCES EXCLUDE REGEX "/plot/(figure|paper_figures|tables)\\.cpp$")
+list(REMOVE_ITEM SDNAV_TOOLS_SOURCES ${SDNAV_PLOT_SOURCES})
+add_library(sdnav_plot STATIC ${SDNAV_PLOT_SOURCES})
+target_include_directories(sdnav_plot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sdnav_plot PUBLIC sdnav_envs opencv_core opencv_imgproc)
+
 add_library(sdnav_tools STATIC ${SDNAV_TOOLS_SOURCES})
 target_include_directories(sdnav_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sdnav_tools PUBLIC sdnav_nets sdnav_envs sdnav_core
+target_link_libraries(sdnav_tools PUBLIC sdnav_plot sdnav_nets sdnav_envs sdnav_core
                       opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 
 add_executable(sdnav cli/main.cpp)

@@ -26,29 +26,6 @@ plot::MetricPoint metric_point(const EvalSummary& s) {
   return p;
 }
 
-plot::SceneView scene_view(const envs::Scene& scene, size_t obstacle_set) {
-  plot::SceneView v;
-  v.size_x = scene.size_x;
-  v.size_y = scene.size_y;
-  v.ceiling = scene.ceiling;
-  v.start = plot::Point3{scene.start.x, scene.start.y, scene.start.z};
-  v.goal = plot::Point3{scene.goal.x, scene.goal.y, scene.goal.z};
-  for (const envs::Obstacle& o : scene.obstacle_sets.at(obstacle_set).obstacles)
-    v.obstacles.push_back({o.shape == envs::Shape::box ? plot::ObstacleShape::kBox : plot::ObstacleShape::kCircle, o.x,
-                           o.y, o.size, o.height, o.yaw});
-  return v;
-}
-
-plot::PathView path_view(const std::string& series, const std::vector<envs::TrajectoryRow>& rows, size_t up_to_row) {
-  plot::PathView p;
-  p.series = series;
-  const size_t end = std::min(up_to_row + 1, rows.size());
-  for (size_t i = 0; i < end; ++i) p.points.push_back({rows[i].uav.position.x, rows[i].uav.position.y, rows[i].uav.position.z});
-  const bool finished = end == rows.size() && !rows.empty() && rows.back().event != envs::Outcome::none;
-  p.outcome = finished ? std::string(envs::to_string(rows.back().event)) : "";
-  return p;
-}
-
 namespace {
 
 struct Flight {
@@ -145,12 +122,9 @@ IndexEntry fig11(const fs::path& root, const fs::path& out, const OutputOptions&
   for (int k = 0; k < 4; ++k) {
     const size_t row = static_cast<size_t>(std::lround(k * static_cast<double>(last) / 3.0));
     const int step = f.rows[row].step;
-    size_t set = 0;
-    for (size_t i = 0; i < f.scene.obstacle_sets.size(); ++i)
-      if (f.scene.obstacle_sets[i].from_step <= step) set = i;
     plot::TopView v;
     v.title = "t = " + std::to_string(step) + " steps";
-    v.scene = scene_view(f.scene, set);
+    v.scene = scene_view(f.scene, plot::set_in_force(f.scene, step));
     v.paths.push_back(path_view(f.series, f.rows, row));
     g.panels.push_back(v);
   }

@@ -20,6 +20,7 @@
 #include "envs/trajectory.h"
 #include "tools/eval/missions.h"
 #include "tools/plot/figure.h"
+#include "tools/plot/flight_view.h"
 #include "tools/plot/paper_figures.h"
 #include "tools/plot/scene.h"
 
@@ -45,8 +46,8 @@ void write_index(const std::filesystem::path& out, const std::vector<IndexEntry>
 
 // --- the conversions, exposed for tests ---
 plot::MetricPoint metric_point(const EvalSummary& summary);
-plot::SceneView scene_view(const envs::Scene& scene, size_t obstacle_set = 0);
-plot::PathView path_view(const std::string& series, const std::vector<envs::TrajectoryRow>& rows, size_t up_to_row);
+using plot::path_view;   // tools/plot/flight_view.h
+using plot::scene_view;
 // The seed table (mean +/- std, IQM [bootstrap 95 %]) of success rates per env and algorithm.
 std::string seed_table_markdown(const std::filesystem::path& root);
 
