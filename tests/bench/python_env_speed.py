@@ -6,11 +6,12 @@ optionally with a policy in the loop. A benchmark, not a test: docs/python.md qu
     PYTHONPATH=build/tools/python /usr/bin/python3 tests/bench/python_env_speed.py --steps 64000
 
 Rates count world steps (a VectorEnv(64) call is 64). CPU rates use this process's CPU time, which
-on a shared machine shows what the wall clock loses to other work; with threads > 1 the CPU time
-adds up over the threads, so compare wall rates there. Median of --repeats runs.
+on a shared machine shows what the wall clock loses to other work; with two Python threads the
+CPU time adds up over both, so compare wall rates there. Median of --repeats runs.
 """
 import argparse
 import statistics
+import threading
 import time
 
 import numpy as np
@@ -42,8 +43,8 @@ def single_env_loop(preset, steps, policy_name=None):
     return run
 
 
-def vector_env_loop(preset, n, threads, steps, policy_name=None):
-    vec = sdnav.VectorEnv(n, preset, threads=threads)
+def vector_env_loop(preset, n, steps, policy_name=None):
+    vec = sdnav.VectorEnv(n, preset)
     calls = max(1, steps // n)
     actions = np.random.default_rng(0).uniform(-1, 1, (calls, n, sdnav.ACTION_SIZE)).astype(np.float32)
     policy = make_policy(policy_name, vec)
@@ -55,6 +56,22 @@ def vector_env_loop(preset, n, threads, steps, policy_name=None):
             if policy is not None:
                 policy.reset(terminated | truncated)
         return calls * n
+    return run
+
+
+def two_threads_loop(preset, n, steps):
+    """Two VectorEnv(n / 2), each stepped by its own Python thread: the GIL is released while the
+    worlds step, so this is what a second core can add."""
+    halves = [vector_env_loop(preset, n // 2, steps // 2) for _ in range(2)]
+
+    def run():
+        done = []
+        threads = [threading.Thread(target=lambda half=half: done.append(half())) for half in halves]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        return sum(done)
     return run
 
 
@@ -71,19 +88,21 @@ def main():
     parser.add_argument("--preset", default="ENV-I")
     parser.add_argument("--steps", type=int, default=64000, help="world steps per measurement")
     parser.add_argument("--n", type=int, default=64, help="worlds of the VectorEnv")
-    parser.add_argument("--threads", default="1,2", help="VectorEnv thread counts to measure")
+    parser.add_argument("--two-threads", action="store_true",
+                        help="also measure two VectorEnv(n / 2) stepped from two Python threads")
     parser.add_argument("--policy", action="append", default=[],
                         help="also measure with this policy acting (apf, straight or a model file); repeatable")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
 
-    cases = [("UavEnv, Python loop", None, single_env_loop(args.preset, args.steps))]
-    for threads in (int(t) for t in args.threads.split(",")):
-        cases.append((f"VectorEnv({args.n}), threads={threads}", None,
-                      vector_env_loop(args.preset, args.n, threads, args.steps)))
+    cases = [("UavEnv, Python loop", None, single_env_loop(args.preset, args.steps)),
+             (f"VectorEnv({args.n})", None, vector_env_loop(args.preset, args.n, args.steps))]
+    if args.two_threads:
+        cases.append((f"2 x VectorEnv({args.n // 2}), 2 Python threads", None,
+                      two_threads_loop(args.preset, args.n, args.steps)))
     for name in args.policy:
         cases.append(("UavEnv, Python loop", name, single_env_loop(args.preset, args.steps, name)))
-        cases.append((f"VectorEnv({args.n}), threads=1", name, vector_env_loop(args.preset, args.n, 1, args.steps, name)))
+        cases.append((f"VectorEnv({args.n})", name, vector_env_loop(args.preset, args.n, args.steps, name)))
 
     print(f"| {args.preset}, {args.steps} world steps | actions | steps/s (wall) | steps/s (CPU) |")
     print("|---|---|---:|---:|")

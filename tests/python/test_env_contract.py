@@ -81,9 +81,9 @@ class Scenes(unittest.TestCase):
             path = os.path.join(tmp, "scene.json")
             with open(path, "w") as f:
                 json.dump({"world": {"size_x": 100}}, f)
-            with self.assertRaisesRegex(RuntimeError, r"scene.json '.*scene.json': world lacks \"size_y\""):
+            with self.assertRaisesRegex(ValueError, r"scene.json '.*scene.json': world lacks \"size_y\""):
                 sdnav.UavEnv().reset(options={"scene": path})
-            with self.assertRaisesRegex(RuntimeError, "missing.json"):
+            with self.assertRaisesRegex(FileNotFoundError, "No such file or directory: '.*missing.json'"):
                 sdnav.UavEnv().reset(options={"scene": os.path.join(tmp, "missing.json")})
         with self.assertRaisesRegex(ValueError, "unknown option"):
             sdnav.UavEnv().reset(options={"scenery": "x"})
@@ -112,28 +112,42 @@ class Configs(unittest.TestCase):
             (dict(densty=0.5), "unknown config key env.densty"),
             (dict(density=1.5), "config key env.density must be in \\[0, 1\\], got 1.5"),
             (dict(max_steps="many"), "config key env.max_steps must be a whole number, got \"many\""),
-            (dict(config="/nonexistent/run.json"), "/nonexistent/run.json"),
         ]
         for kwargs, message in cases:
-            with self.subTest(kwargs=kwargs), self.assertRaisesRegex(RuntimeError, message):
+            with self.subTest(kwargs=kwargs), self.assertRaisesRegex(ValueError, message):
                 sdnav.UavEnv(**kwargs)
+        with self.assertRaisesRegex(FileNotFoundError, "No such file or directory: '/nonexistent/run.json'"):
+            sdnav.UavEnv(config="/nonexistent/run.json")
         with self.assertRaisesRegex(TypeError, "not a number"):
             sdnav.UavEnv(density=object())
 
 
+# A TEST DOUBLE of Gymnasium, not Gymnasium: the few names of its documented API that sdnav uses
+# (Env, register, make, registry, spaces.Box, vector.VectorEnv, vector.AutoresetMode), so that the
+# code path taken when Gymnasium is importable runs here, where it is not installed.
 FAKE_GYMNASIUM = textwrap.dedent('''
     """A stand-in with the parts of Gymnasium's API that sdnav uses, to test the code path."""
     import importlib
     registry = {}
     class Env:
         def reset(self, *, seed=None, options=None):
-            self.seeded_with = seed
+            raise AssertionError("sdnav seeds np_random itself; Env.reset is not called")
     def register(id, entry_point, kwargs=None, **rest):
         registry[id] = (entry_point, kwargs or {}, rest)
     def make(id, **kwargs):
         entry_point, defaults, _ = registry[id]
         module, name = entry_point.split(":")
         return getattr(importlib.import_module(module), name)(**{**defaults, **kwargs})
+''')
+FAKE_VECTOR = textwrap.dedent('''
+    """The parts of gymnasium.vector that sdnav uses (1.1 and later: AutoresetMode)."""
+    from enum import Enum
+    class AutoresetMode(Enum):
+        NEXT_STEP = "NextStep"
+        SAME_STEP = "SameStep"
+        DISABLED = "Disabled"
+    class VectorEnv:
+        metadata = {}
 ''')
 FAKE_SPACES = textwrap.dedent('''
     import numpy as np
@@ -147,26 +161,29 @@ class GymnasiumOrNumpy(unittest.TestCase):
     def test_without_gymnasium_only_numpy_is_needed(self):
         from sdnav._gym import gymnasium
         self.assertIsNone(gymnasium, "these tests expect no Gymnasium installed")
-        self.assertEqual(sdnav.UavEnv.__mro__[1:], (object,))
+        self.assertEqual(sdnav.UavEnv.__mro__[-1], object)
+        self.assertFalse(any(c.__module__.startswith("gymnasium") for c in sdnav.UavEnv.__mro__))
         self.assertIs(type(sdnav.UavEnv().observation_space), sdnav.Box)
         self.assertEqual(len(sdnav.env_ids()), len(sdnav.PRESETS))
 
     def test_with_gymnasium_the_env_is_a_registered_gymnasium_env(self):
         with tempfile.TemporaryDirectory() as tmp:
-            os.makedirs(os.path.join(tmp, "gymnasium", "spaces"))
-            with open(os.path.join(tmp, "gymnasium", "__init__.py"), "w") as f:
-                f.write(FAKE_GYMNASIUM)
-            with open(os.path.join(tmp, "gymnasium", "spaces", "__init__.py"), "w") as f:
-                f.write(FAKE_SPACES)
+            for package, text in (("", FAKE_GYMNASIUM), ("spaces", FAKE_SPACES), ("vector", FAKE_VECTOR)):
+                os.makedirs(os.path.join(tmp, "gymnasium", package), exist_ok=True)
+                with open(os.path.join(tmp, "gymnasium", package, "__init__.py"), "w") as f:
+                    f.write(text)
             probe = textwrap.dedent('''
                 import gymnasium, sdnav
                 print(sorted(gymnasium.registry))
-                env = gymnasium.make("sdnav/ENV-II-v0", max_steps=40)
+                env = gymnasium.make("sdnav/ENV-II-v0", max_steps=40, render_mode=None)
                 assert isinstance(env, gymnasium.Env) and isinstance(env, sdnav.UavEnv)
                 assert type(env.observation_space) is gymnasium.spaces.Box
                 assert env.config["density"] == 0.8 and env.config["max_steps"] == 40
                 obs, info = env.reset(seed=4)
-                assert env.seeded_with == 4  # gymnasium.Env.reset saw the seed (its np_random)
+                assert env.np_random_seed == 4 and env.unwrapped is env and env.render() is None
+                vec = sdnav.VectorEnv(2)
+                assert isinstance(vec, gymnasium.vector.VectorEnv)
+                assert vec.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.SAME_STEP
                 sdnav.register_envs()        # a second registration is a no-op
                 print("ok")
             ''')

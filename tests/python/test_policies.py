@@ -55,18 +55,19 @@ class ModelFiles(unittest.TestCase):
 
     def test_loader_checks_arrive_with_the_cpp_message(self):
         model = MODELS[0]
-        with self.assertRaisesRegex(RuntimeError, "target_distance_scale.*would mean something else here"):
+        with self.assertRaisesRegex(ValueError, "target_distance_scale.*would mean something else here"):
             sdnav.load_policy(model, sdnav.UavEnv("ENV-I", target_distance_scale=900.0))
         sdnav.load_policy(model, sdnav.UavEnv("ENV-II"))  # density is not a scale of the observation
         cases = [
             (os.path.join(CORPUS, "valid_model_critic_tiny"), "holds a critic, not an actor"),
             (os.path.join(CORPUS, "bad_checksum"), "checksum mismatch"),
             (os.path.join(CORPUS, "bad_not_json"), "bad_not_json"),
-            ("/nonexistent/model.safetensors", "/nonexistent/model.safetensors"),
         ]
         for path, message in cases:
-            with self.subTest(path=os.path.basename(path)), self.assertRaisesRegex(RuntimeError, message):
+            with self.subTest(path=os.path.basename(path)), self.assertRaisesRegex(ValueError, message):
                 sdnav.load_policy(path)
+        with self.assertRaisesRegex(FileNotFoundError, "No such file or directory: '/nonexistent/model.safetensors'"):
+            sdnav.load_policy("/nonexistent/model.safetensors")
 
     def test_bad_observations(self):
         policy = sdnav.load_policy(MODELS[0])
@@ -111,7 +112,7 @@ class Baselines(unittest.TestCase):
     def test_names_and_errors(self):
         env = sdnav.UavEnv()
         self.assertEqual(sdnav.baseline_policy("straight", env).series, "straight")
-        with self.assertRaisesRegex(RuntimeError, r"unknown policy 'pid' \(known: straight, apf\)"):
+        with self.assertRaisesRegex(ValueError, r"unknown policy 'pid' \(known: straight, apf\)"):
             sdnav.baseline_policy("pid", env)
         with self.assertRaisesRegex(ValueError, "needs the env"):
             sdnav.baseline_policy("apf", None)

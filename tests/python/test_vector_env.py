@@ -1,5 +1,5 @@
-"""sdnav.VectorEnv equals n single sdnav.UavEnv worlds with the documented autoreset, for any
-thread count; arrays have the promised shapes and dtypes; bad actions are refused."""
+"""sdnav.VectorEnv equals n single sdnav.UavEnv worlds with the documented autoreset; arrays have
+the promised shapes and dtypes; bad actions are refused."""
 import unittest
 
 import numpy as np
@@ -37,8 +37,8 @@ def single_env_rollout(n, preset, seed, steps, **overrides):
     return history
 
 
-def vector_rollout(n, preset, seed, steps, threads, **overrides):
-    vec = sdnav.VectorEnv(n, preset, threads=threads, **overrides)
+def vector_rollout(n, preset, seed, steps, **overrides):
+    vec = sdnav.VectorEnv(n, preset, **overrides)
     obs, _ = vec.reset(seed=seed)
     history = [obs]
     for t in range(steps):
@@ -52,14 +52,14 @@ class EqualsSingleEnvs(unittest.TestCase):
         for preset in ("ENV-I", "ENV-IV"):
             with self.subTest(preset=preset):
                 single = single_env_rollout(n, preset, 30, steps)
-                vector = vector_rollout(n, preset, 30, steps, threads=1)
+                vector = vector_rollout(n, preset, 30, steps)
                 np.testing.assert_array_equal(vector[0], single[0])
                 episodes_ended = 0
                 for t in range(1, steps + 1):
                     obs, rewards, terminated, truncated, info = vector[t]
                     rows = single[t]
                     np.testing.assert_array_equal(obs, np.stack([r["obs"] for r in rows]))
-                    np.testing.assert_array_equal(info["final_observation"], np.stack([r["final"] for r in rows]))
+                    np.testing.assert_array_equal(info["final_obs"], np.stack([r["final"] for r in rows]))
                     np.testing.assert_array_equal(rewards, [r["reward"] for r in rows])
                     np.testing.assert_array_equal(terminated, [r["terminated"] for r in rows])
                     np.testing.assert_array_equal(truncated, [r["truncated"] for r in rows])
@@ -71,15 +71,6 @@ class EqualsSingleEnvs(unittest.TestCase):
                         np.testing.assert_array_equal(info["reward_terms"][key], [r["terms"][k] for r in rows])
                     episodes_ended += int(np.sum(terminated | truncated))
                 self.assertGreaterEqual(episodes_ended, n)
-
-    def test_threads_change_nothing(self):
-        one = vector_rollout(7, "ENV-IV", 3, 200, threads=1)
-        three = vector_rollout(7, "ENV-IV", 3, 200, threads=3)
-        np.testing.assert_array_equal(one[0], three[0])
-        for a, b in zip(one[1:], three[1:]):
-            for x, y in zip(a[:4], b[:4]):
-                np.testing.assert_array_equal(x, y)
-            np.testing.assert_array_equal(a[4]["final_observation"], b[4]["final_observation"])
 
     def test_unseeded_first_reset_is_seed_i_and_seed_lists_are_per_world(self):
         vec = sdnav.VectorEnv(3)
@@ -93,7 +84,7 @@ class EqualsSingleEnvs(unittest.TestCase):
 class ArraysAndErrors(unittest.TestCase):
     def test_shapes_and_dtypes(self):
         n = 4
-        vec = sdnav.VectorEnv(n, "ENV-I", threads=2)
+        vec = sdnav.VectorEnv(n, "ENV-I")
         self.assertEqual(vec.observation_space.shape, (n, sdnav.OBSERVATION_SIZE))
         self.assertEqual(vec.action_space.shape, (n, sdnav.ACTION_SIZE))
         self.assertEqual(vec.single_observation_space, sdnav.UavEnv().observation_space)
@@ -118,13 +109,13 @@ class ArraysAndErrors(unittest.TestCase):
         bad[2, 1] = np.nan
         with self.assertRaisesRegex(ValueError, r"actions\[2, 1\] is nan"):
             vec.step(bad)
-        with self.assertRaisesRegex(ValueError, "n >= 1"):
+        with self.assertRaisesRegex(ValueError, r"n \(the number of worlds\) must be in \[1, "):
             sdnav.VectorEnv(0)
-        with self.assertRaisesRegex(ValueError, "threads >= 1"):
-            sdnav.VectorEnv(2, threads=0)
+        with self.assertRaisesRegex(TypeError, "threads is gone .* step several VectorEnvs from several Python threads"):
+            sdnav.VectorEnv(2, threads=2)
         with self.assertRaisesRegex(ValueError, "one seed per world"):
             vec.reset(seed=[1, 2])
-        with self.assertRaisesRegex(RuntimeError, "unknown config key env.speed"):
+        with self.assertRaisesRegex(ValueError, "unknown config key env.speed"):
             sdnav.VectorEnv(2, speed=3)
         with self.assertRaisesRegex(RuntimeError, "call reset first"):
             sdnav.VectorEnv(2).step(np.zeros((2, sdnav.ACTION_SIZE), np.float32))

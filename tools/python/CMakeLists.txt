@@ -16,12 +16,14 @@ endif()
 message(STATUS "sdnav Python module: for ${Python_EXECUTABLE} (Python ${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
 # A shared module links the static layers, which must therefore be position-independent code.
-set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# sdnav_plot (tools/plot's drawing on OpenCV core and imgproc) draws UavEnv.render(); the rest of
+# tools/ (CLI11, PNG codecs, evaluation) stays out of the module.
+set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/sdnav)
 file(GLOB SDNAV_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(sdnav_python MODULE ${SDNAV_PYTHON_BINDINGS})
-target_link_libraries(sdnav_python PRIVATE sdnav_nets)
+target_link_libraries(sdnav_python PRIVATE sdnav_nets sdnav_plot)
 set_target_properties(sdnav_python PROPERTIES OUTPUT_NAME _sdnav LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
 file(GLOB SDNAV_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdnav/*.py)

@@ -1,8 +1,11 @@
 // What the parts of the `sdnav._sdnav` extension share: how a world's settings cross from Python
-// (as EnvConfig JSON text), how numpy arrays are checked, and the one registration function of
-// each part (world.cpp, vector_world.cpp, policies.cpp). docs/python.md is the user's view.
+// (as EnvConfig JSON text), how numpy arrays are checked, how a call gives up the GIL and takes
+// its object's lock, and the one registration function of each part (world.cpp,
+// vector_world.cpp, policies.cpp). docs/python.md is the user's view.
 #pragma once
 
+#include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include <pybind11/numpy.h>
@@ -20,9 +23,37 @@ namespace py = pybind11;
 // array-like (lists, float64) is converted once.
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
+// Every Python-visible object (World, VectorWorld, Policy) has one mutex, and every call that
+// touches the object's C++ state runs `work` through this: the GIL is released first, then the
+// mutex taken. So no thread ever waits for an object's mutex while holding the GIL, and two
+// threads cannot deadlock (one holding the mutex and waiting for the GIL, the other the reverse);
+// Python threads calling one object are serialised, and calls on different objects run at once.
+// `work` must not touch Python objects (numpy buffers allocated before the call are fine).
+template <class Work>
+auto locked_without_gil(std::mutex& mutex, Work&& work) {
+  py::gil_scoped_release release;
+  std::lock_guard<std::mutex> lock(mutex);
+  return work();
+}
+
+// Runs `work`, turning the C++ settings and file-content refusals (std::runtime_error: a config
+// key's rule, a malformed scene or model file) into ValueError with the same one-line message, as
+// Python users expect of a bad argument value. Python exceptions pass through unchanged.
+template <class Work>
+auto as_value_error(Work&& work) {
+  try {
+    return work();
+  } catch (const py::builtin_exception&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw py::value_error(e.what());
+  }
+}
+
 // The settings of a Python constructor's world: the preset, or the world of a run config file
 // (data/configs/*.json, as `sdnav config` prints it) when config_path is non-empty, then the
-// EnvConfig fields of `overrides_json` (a JSON object). Validated; errors name the key or file.
+// EnvConfig fields of `overrides_json` (a JSON object). Validated; errors (ValueError) name the
+// key or file.
 envs::EnvConfig resolve_world(const std::string& preset, const std::string& config_path,
                               const std::string& overrides_json);
 envs::EnvConfig config_from_json_text(const std::string& text);
@@ -30,6 +61,8 @@ envs::EnvConfig config_from_json_text(const std::string& text);
 // Throws py::value_error unless `array` has exactly the given shape (rows < 0: one row without
 // the batch dimension, shape (columns,)) and only finite values; `what` names the array.
 void check_rows(const FloatArray& array, py::ssize_t rows, py::ssize_t columns, const char* what);
+// "(2, 3, 20)": an array's shape as Python prints it, for messages.
+std::string shape_text(const py::array& array);
 
 // A new float32 numpy array of the given shape, to be filled in place by C++.
 py::array_t<float> new_float_array(std::initializer_list<py::ssize_t> shape);

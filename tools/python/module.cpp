@@ -1,7 +1,7 @@
 // sdnav._sdnav: the extension's entry point. The constants the Python package builds its spaces
 // from come from envs/observation.h and envs/env_config.h, so Python never repeats a size.
+#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -9,30 +9,41 @@
 #include "envs/uav_env.h"
 #include "nets/run_config.h"
 #include "tools/python/bindings.h"
+#include "tools/python/render.h"
 
 namespace sdnav::python {
 
 envs::EnvConfig config_from_json_text(const std::string& text) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw py::value_error(std::string("world settings are not valid JSON: ") + e.what());
-  }
-  return envs::EnvConfig::from_json(j);
+  return as_value_error([&] {
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw py::value_error(std::string("world settings are not valid JSON: ") + e.what());
+    }
+    return envs::EnvConfig::from_json(j);
+  });
 }
 
 envs::EnvConfig resolve_world(const std::string& preset, const std::string& config_path,
                               const std::string& overrides_json) {
-  const envs::EnvConfig base =
-      config_path.empty() ? envs::EnvConfig::preset(preset) : nets::RunConfig::load(config_path).env;
-  nlohmann::json overrides;
-  try {
-    overrides = nlohmann::json::parse(overrides_json);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw py::value_error(std::string("world overrides are not valid JSON: ") + e.what());
-  }
-  return envs::EnvConfig::from_json(overrides, base);
+  return as_value_error([&] {
+    const envs::EnvConfig base =
+        config_path.empty() ? envs::EnvConfig::preset(preset) : nets::RunConfig::load(config_path).env;
+    nlohmann::json overrides;
+    try {
+      overrides = nlohmann::json::parse(overrides_json);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw py::value_error(std::string("world overrides are not valid JSON: ") + e.what());
+    }
+    return envs::EnvConfig::from_json(overrides, base);
+  });
+}
+
+std::string shape_text(const py::array& array) {
+  std::string text = "(";
+  for (py::ssize_t d = 0; d < array.ndim(); ++d) text += (d ? ", " : "") + std::to_string(array.shape(d));
+  return text + (array.ndim() == 1 ? ",)" : ")");
 }
 
 void check_rows(const FloatArray& array, py::ssize_t rows, py::ssize_t columns, const char* what) {
@@ -40,9 +51,7 @@ void check_rows(const FloatArray& array, py::ssize_t rows, py::ssize_t columns, 
   const bool shape_ok = one_row ? array.ndim() == 1 && array.shape(0) == columns
                                 : array.ndim() == 2 && array.shape(0) == rows && array.shape(1) == columns;
   if (!shape_ok) {
-    std::string got = "(";
-    for (py::ssize_t d = 0; d < array.ndim(); ++d) got += (d ? ", " : "") + std::to_string(array.shape(d));
-    got += array.ndim() == 1 ? ",)" : ")";
+    const std::string got = shape_text(array);
     const std::string expected = one_row ? "(" + std::to_string(columns) + ",)"
                                          : "(" + std::to_string(rows) + ", " + std::to_string(columns) + ")";
     throw py::value_error(std::string(what) + " must have shape " + expected + ", got " + got);
@@ -64,26 +73,12 @@ py::array_t<float> new_float_array(std::initializer_list<py::ssize_t> shape) {
 
 namespace {
 
-// Box bounds of each observation component, as envs/observation.h documents them.
+// The observation's Box: envs::kObservationBounds, the bounds envs::encode clamps to.
 py::tuple observation_bounds() {
-  constexpr float inf = std::numeric_limits<float>::infinity();
   py::array_t<float> low = new_float_array({envs::kObservationSize});
   py::array_t<float> high = new_float_array({envs::kObservationSize});
-  float* lo = low.mutable_data();
-  float* hi = high.mutable_data();
-  auto bound = [&](int entry, float low_value, float high_value) {
-    lo[entry] = low_value;
-    hi[entry] = high_value;
-  };
-  bound(envs::kSpeed, 0, 1);
-  bound(envs::kHeading, -1, 1);
-  bound(envs::kClimbRate, -1, 1);
-  bound(envs::kAltitude, 0, 1);
-  for (int i = 0; i < envs::kRangeFinderCount; ++i) bound(envs::kFirstRange + i, 0, 1);
-  bound(envs::kGoalDistance, 0, inf);  // not clipped
-  bound(envs::kGoalDz, -1, 1);
-  bound(envs::kGoalBearing, -1, 1);
-  bound(envs::kGoalElevation, -1, 1);
+  std::copy(envs::kObservationBounds.low.begin(), envs::kObservationBounds.low.end(), low.mutable_data());
+  std::copy(envs::kObservationBounds.high.begin(), envs::kObservationBounds.high.end(), high.mutable_data());
   return py::make_tuple(low, high);
 }
 
@@ -109,6 +104,8 @@ PYBIND11_MODULE(_sdnav, m) {
   for (envs::Outcome o : {envs::Outcome::none, envs::Outcome::success, envs::Outcome::collision, envs::Outcome::stray})
     outcomes.append(std::string(envs::to_string(o)));
   m.attr("OUTCOMES") = py::tuple(outcomes);  // VectorEnv's outcome codes index this tuple
+  m.attr("RENDER_HEIGHT") = kRenderHeight;
+  m.attr("RENDER_WIDTH") = kRenderWidth;
 
   m.def("observation_bounds", &observation_bounds, "(low, high) float32 arrays of the observation's Box");
   m.def(

@@ -1,8 +1,11 @@
 // sdnav._sdnav.Policy: a model file's actor or a baseline controller, called on a batch of
 // observations (one row per UAV). A model is one batched forward pass; a controller keeps state
 // between steps, so the policy holds one controller per row, and reset(rows) restarts them.
-// The GIL is released while acting.
+// Every call runs under the policy's own lock with the GIL released (bindings.h,
+// locked_without_gil): the controllers a call resizes are the ones it then uses, whatever other
+// threads call the same policy.
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,67 +21,77 @@ constexpr int kAct = envs::kActionSize;
 
 class BatchPolicy {
  public:
-  BatchPolicy() = default;
-  BatchPolicy(BatchPolicy&&) = default;
-  BatchPolicy(const BatchPolicy&) = delete;  // the controllers are unique
-  // A model file, checked against `world_json`'s scales unless it is empty (as `sdnav eval` checks).
-  static BatchPolicy from_model(const std::string& path, const std::string& world_json) {
-    BatchPolicy p;
+  // Made on the heap (pybind's std::unique_ptr holder): the mutex neither moves nor copies.
+  // A model file, checked against `world_json`'s scales unless it is empty (as `sdnav eval` checks);
+  // a damaged file, a critic or other scales are a bad argument: ValueError.
+  static std::unique_ptr<BatchPolicy> from_model(const std::string& path, const std::string& world_json) {
+    auto p = std::make_unique<BatchPolicy>();
     std::optional<envs::EnvConfig> world;
     if (!world_json.empty()) world = config_from_json_text(world_json);
-    p.model_ = nets::load_actor_model(path, world ? &*world : nullptr);
-    const auto policy = nets::make_model_policy(path, *p.model_);  // what `sdnav eval` records of it
-    p.describe_ = policy->describe();
-    p.series_ = policy->series();
+    as_value_error([&] {
+      py::gil_scoped_release release;  // reading and checking a file touches no Python object
+      p->model_ = nets::load_actor_model(path, world ? &*world : nullptr);
+      return 0;
+    });
+    const auto policy = nets::make_model_policy(path, *p->model_);  // what `sdnav eval` records of it
+    p->describe_ = policy->describe();
+    p->series_ = policy->series();
     return p;
   }
 
-  static BatchPolicy baseline(const std::string& name, const std::string& world_json) {
-    BatchPolicy p;
-    p.world_ = config_from_json_text(world_json);
-    p.baseline_ = name;
-    auto probe = nets::make_baseline_policy(name, p.world_);  // throws naming an unknown name
-    p.describe_ = probe->describe();
-    p.series_ = probe->series();
+  static std::unique_ptr<BatchPolicy> baseline(const std::string& name, const std::string& world_json) {
+    auto p = std::make_unique<BatchPolicy>();
+    p->world_ = config_from_json_text(world_json);
+    p->baseline_ = name;
+    auto probe = as_value_error([&] { return nets::make_baseline_policy(name, p->world_); });  // names an unknown name
+    p->describe_ = probe->describe();
+    p->series_ = probe->series();
     return p;
   }
 
   // observations (n, kObs) -> actions (n, kAct); (kObs,) -> (kAct,).
   py::array_t<float> call(const FloatArray& observations) {
-    const bool one_row = observations.ndim() == 1;
-    const py::ssize_t rows = one_row ? 1 : (observations.ndim() == 2 ? observations.shape(0) : 0);
+    const py::ssize_t ndim = observations.ndim();
+    if (ndim != 1 && ndim != 2)
+      throw py::value_error("observations must be one observation of shape (" + std::to_string(kObs) +
+                            ",) or a batch of shape (n, " + std::to_string(kObs) + "), got shape " +
+                            shape_text(observations));
+    const bool one_row = ndim == 1;
+    const py::ssize_t rows = one_row ? 1 : observations.shape(0);
     check_rows(observations, one_row ? -1 : rows, kObs, "observations");
     if (rows == 0) throw py::value_error("observations must hold at least one row");
     py::array_t<float> actions = one_row ? new_float_array({kAct}) : new_float_array({rows, kAct});
     const float* in = observations.data();
     float* out = actions.mutable_data();
-    if (!model_) resize_controllers(static_cast<size_t>(rows));
-    py::gil_scoped_release release;
-    if (model_) {
-      nets::act_rows(*model_, in, static_cast<int>(rows), out);
-    } else {
+    locked_without_gil(mutex_, [&] {
+      if (model_) {
+        nets::act_rows(*model_, in, static_cast<int>(rows), out);
+        return 0;
+      }
+      resize_controllers(static_cast<size_t>(rows));
       for (py::ssize_t r = 0; r < rows; ++r) {
         envs::Observation o;
         std::copy(in + r * kObs, in + (r + 1) * kObs, o.begin());
         const envs::Action a = controllers_[r]->act(o);
         std::copy(a.begin(), a.end(), out + r * kAct);
       }
-    }
+      return 0;
+    });
     return actions;
   }
 
   // Restarts the controllers of the given rows (all when empty), as at the start of a mission.
   void reset(const std::vector<py::ssize_t>& rows) {
-    if (rows.empty()) {
-      for (auto& c : controllers_) c->reset();
-      return;
-    }
-    for (py::ssize_t r : rows) {
-      if (r < 0 || r >= static_cast<py::ssize_t>(controllers_.size()))
-        throw py::index_error("policy reset: row " + std::to_string(r) + " is not one of the " +
-                              std::to_string(controllers_.size()) + " rows of the last call");
-      controllers_[r]->reset();
-    }
+    locked_without_gil(mutex_, [&] {
+      for (py::ssize_t r : rows)
+        if (r < 0 || r >= static_cast<py::ssize_t>(controllers_.size()))
+          throw py::index_error("policy reset: row " + std::to_string(r) + " is not one of the " +
+                                std::to_string(controllers_.size()) + " rows of the last call");
+      if (rows.empty())
+        for (auto& c : controllers_) c->reset();
+      for (py::ssize_t r : rows) controllers_[r]->reset();
+      return 0;
+    });
   }
 
   bool stateful() const { return !model_; }
@@ -96,6 +109,7 @@ class BatchPolicy {
     }
   }
 
+  std::mutex mutex_;  // guards the controllers (a model's forward pass is serialised too)
   std::optional<nets::LoadedModel> model_;
   std::string baseline_;
   envs::EnvConfig world_;

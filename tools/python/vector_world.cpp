@@ -1,13 +1,14 @@
 // sdnav._sdnav.VectorWorld: n independent envs::UavEnv stepped by one call, arrays in and out,
-// with same-step autoreset (docs/python.md, "VectorEnv"). Each world owns its RNG, so a world's
-// episodes do not depend on which thread steps it or on the other worlds: threads > 1 gives the
-// same numbers as threads = 1. The GIL is released while the worlds step.
+// with Gymnasium's same-step autoreset (docs/python.md, "VectorEnv"). Each world owns its RNG, so
+// a world's episodes do not depend on the other worlds. Every call runs under the object's own
+// lock with the GIL released (bindings.h, locked_without_gil), so Python threads may share one
+// VectorWorld, and several VectorWorlds step in parallel from several Python threads (the one
+// way to use more cores: a thread option stepping one call's worlds on several threads was
+// slower, docs/python.md "Speed").
 #include <algorithm>
 #include <array>
-#include <exception>
-#include <optional>
+#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "envs/uav_env.h"
@@ -18,6 +19,7 @@ namespace {
 
 constexpr int kObs = envs::kObservationSize;
 constexpr int kAct = envs::kActionSize;
+constexpr size_t kTerms = envs::kRewardTerms.size();
 
 // Where one call's results go: numpy buffers, written in place by the worlds.
 struct StepOutputs {
@@ -26,23 +28,38 @@ struct StepOutputs {
   double* rewards = nullptr;
   bool* terminated = nullptr;
   bool* truncated = nullptr;
+  bool* done = nullptr;                 // terminated or truncated: the world was reset in this step
   int8_t* outcomes = nullptr;           // index into OUTCOMES
-  std::array<double*, envs::kRewardTerms.size()> reward_terms{};  // in envs::kRewardTerms' order
+  std::array<double*, kTerms> reward_terms{};  // in envs::kRewardTerms' order
   double* distances = nullptr;
   int32_t* steps = nullptr;             // the episode's steps at this step (before an autoreset)
   double* episode_returns = nullptr;    // the episode's return including this step
 };
 
+// The info dicts' keys, made once: a step builds two dicts of them, 64 world steps' work or less.
+struct InfoKeys {
+  py::str outcome{"outcome"}, reward_terms{"reward_terms"}, distance{"distance_to_goal"}, step{"step"},
+      episode_return{"episode_return"}, final_obs{"final_obs"}, final_obs_mask{"_final_obs"},
+      final_info{"final_info"}, final_info_mask{"_final_info"};
+  std::array<py::str, 5> masks{py::str("_outcome"), py::str("_reward_terms"), py::str("_distance_to_goal"),
+                               py::str("_step"), py::str("_episode_return")};
+  std::array<py::str, kTerms> terms = [] {
+    std::array<py::str, kTerms> names;
+    for (size_t k = 0; k < kTerms; ++k) names[k] = py::str(std::string(envs::kRewardTerms[k].first));
+    return names;
+  }();
+};
+
 class VectorWorld {
  public:
-  VectorWorld(int n, const std::string& config_json, int threads) : threads_(threads) {
+  VectorWorld(int n, const std::string& config_json) {
     if (n < 1) throw py::value_error("VectorEnv needs n >= 1 worlds, got " + std::to_string(n));
-    if (threads < 1) throw py::value_error("VectorEnv needs threads >= 1, got " + std::to_string(threads));
     const envs::EnvConfig config = config_from_json_text(config_json);
     worlds_.reserve(n);
     // World i starts the RNG stream of seed i, so a first reset() without a seed is reset(seed=i).
     for (int i = 0; i < n; ++i) worlds_.emplace_back(config, static_cast<uint64_t>(i));
     returns_.assign(n, 0.0);
+    config_json_ = config.to_json().dump();
   }
 
   int size() const { return static_cast<int>(worlds_.size()); }
@@ -57,17 +74,17 @@ class VectorWorld {
     py::array_t<double> distances(n);
     float* o = obs.mutable_data();
     double* d = distances.mutable_data();
-    {
-      py::gil_scoped_release release;
-      run_parallel([&](int i) {
+    locked_without_gil(mutex_, [&] {
+      for (int i = 0; i < n; ++i) {
         const envs::ResetResult r = seeds.empty() ? worlds_[i].reset() : worlds_[i].reset(seeds[i]);
         std::copy(r.observation.begin(), r.observation.end(), o + i * kObs);
         d[i] = r.info.distance_to_goal;
         returns_[i] = 0.0;
-      });
-    }
+      }
+      return 0;
+    });
     py::dict info;
-    info["distance_to_goal"] = distances;
+    info[keys_.distance] = distances;
     return py::make_tuple(obs, info);
   }
 
@@ -76,36 +93,46 @@ class VectorWorld {
     check_rows(actions, n, kAct, "actions");
     py::array_t<float> obs = new_float_array({n, kObs}), final_obs = new_float_array({n, kObs});
     py::array_t<double> rewards(n), distances(n), returns(n);
-    py::array_t<bool> terminated(n), truncated(n);
+    py::array_t<bool> terminated(n), truncated(n), done(n);
     py::array_t<int8_t> outcomes(n);
     py::array_t<int32_t> steps(n);
-    std::vector<py::array_t<double>> terms;
+    std::vector<py::array_t<double>> terms;  // not a std::array: a default py::array_t is an allocated empty array
+    terms.reserve(kTerms);
     StepOutputs out{obs.mutable_data(), final_obs.mutable_data(), rewards.mutable_data(),
-                    terminated.mutable_data(), truncated.mutable_data(), outcomes.mutable_data(),
-                    {}, distances.mutable_data(), steps.mutable_data(), returns.mutable_data()};
-    for (size_t k = 0; k < envs::kRewardTerms.size(); ++k) {
+                    terminated.mutable_data(), truncated.mutable_data(), done.mutable_data(),
+                    outcomes.mutable_data(), {}, distances.mutable_data(), steps.mutable_data(),
+                    returns.mutable_data()};
+    for (size_t k = 0; k < kTerms; ++k) {
       terms.emplace_back(n);
       out.reward_terms[k] = terms.back().mutable_data();
     }
     const float* a = actions.data();
-    {
-      py::gil_scoped_release release;
-      run_parallel([&](int i) { step_world(i, a + i * kAct, out); });
-    }
+    locked_without_gil(mutex_, [&] {
+      for (int i = 0; i < n; ++i) step_world(i, a + i * kAct, out);
+      return 0;
+    });
     py::dict reward_terms;
-    for (size_t k = 0; k < envs::kRewardTerms.size(); ++k)
-      reward_terms[py::str(std::string(envs::kRewardTerms[k].first))] = terms[k];
-    py::dict info;
-    info["outcome"] = outcomes;
-    info["reward_terms"] = reward_terms;
-    info["distance_to_goal"] = distances;
-    info["step"] = steps;
-    info["episode_return"] = returns;
-    info["final_observation"] = final_obs;
+    for (size_t k = 0; k < kTerms; ++k) reward_terms[keys_.terms[k]] = terms[k];
+    // Every row describes this step, before any autoreset. Gymnasium 1.x's same-step keys say the
+    // same for the rows that ended: final_obs (every row filled: the s' of a replay buffer) and
+    // final_info (the same arrays), each with its mask "_<key>" = done.
+    py::dict info, final_info;
+    const std::array<std::pair<const py::str&, py::handle>, 5> entries{
+        {{keys_.outcome, outcomes}, {keys_.reward_terms, reward_terms}, {keys_.distance, distances},
+         {keys_.step, steps}, {keys_.episode_return, returns}}};
+    for (size_t k = 0; k < entries.size(); ++k) {
+      info[entries[k].first] = entries[k].second;
+      final_info[entries[k].first] = entries[k].second;
+      final_info[keys_.masks[k]] = done;
+    }
+    info[keys_.final_obs] = final_obs;
+    info[keys_.final_obs_mask] = done;
+    info[keys_.final_info] = final_info;
+    info[keys_.final_info_mask] = done;
     return py::make_tuple(obs, rewards, terminated, truncated, info);
   }
 
-  std::string config_json() const { return worlds_.front().config().to_json().dump(); }
+  std::string config_json() const { return config_json_; }
 
  private:
   void step_world(int i, const float* action, const StepOutputs& out) {
@@ -117,8 +144,9 @@ class VectorWorld {
     out.rewards[i] = r.reward;
     out.terminated[i] = r.terminated;
     out.truncated[i] = r.truncated;
+    out.done[i] = r.terminated || r.truncated;
     out.outcomes[i] = static_cast<int8_t>(r.info.outcome);
-    for (size_t k = 0; k < envs::kRewardTerms.size(); ++k) out.reward_terms[k][i] = r.info.reward.*envs::kRewardTerms[k].second;
+    for (size_t k = 0; k < kTerms; ++k) out.reward_terms[k][i] = r.info.reward.*envs::kRewardTerms[k].second;
     out.distances[i] = r.info.distance_to_goal;
     out.steps[i] = r.info.step;
     out.episode_returns[i] = returns_[i];
@@ -131,39 +159,18 @@ class VectorWorld {
     }
   }
 
-  // Calls f(i) for every world, in contiguous chunks on up to threads_ threads (the caller's
-  // thread takes the first chunk). The first exception by world index is rethrown after all ran.
-  template <class F>
-  void run_parallel(F&& f) {
-    const int n = size();
-    const int chunks = std::min(threads_, n);
-    std::vector<std::exception_ptr> errors(chunks);
-    auto run_chunk = [&](int c) {
-      const int begin = n * c / chunks, end = n * (c + 1) / chunks;
-      try {
-        for (int i = begin; i < end; ++i) f(i);
-      } catch (...) {
-        errors[c] = std::current_exception();
-      }
-    };
-    std::vector<std::thread> helpers;
-    for (int c = 1; c < chunks; ++c) helpers.emplace_back(run_chunk, c);
-    run_chunk(0);
-    for (std::thread& t : helpers) t.join();
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
-
+  std::mutex mutex_;  // guards the worlds and their returns
   std::vector<envs::UavEnv> worlds_;
   std::vector<double> returns_;
-  int threads_;
+  std::string config_json_;  // the worlds' settings, which never change
+  InfoKeys keys_;            // Python objects: made and freed with the GIL held (construction, deallocation)
 };
 
 }  // namespace
 
 void bind_vector_world(py::module_& m) {
   py::class_<VectorWorld>(m, "VectorWorld", "n UAV worlds stepped together; sdnav.VectorEnv wraps it")
-      .def(py::init<int, const std::string&, int>(), py::arg("n"), py::arg("config_json"), py::arg("threads"))
+      .def(py::init<int, const std::string&>(), py::arg("n"), py::arg("config_json"))
       .def("__len__", &VectorWorld::size)
       .def("reset", &VectorWorld::reset, py::arg("seeds"))
       .def("step", &VectorWorld::step, py::arg("actions"))

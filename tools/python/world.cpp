@@ -1,12 +1,16 @@
 // sdnav._sdnav.World: one envs::UavEnv behind the Gymnasium-shaped calls of sdnav.UavEnv
-// (tools/python/sdnav/env.py). The GIL is released while the world steps.
+// (tools/python/sdnav/env.py). Every call runs under the world's own lock with the GIL released
+// (bindings.h, locked_without_gil), so Python threads may share one world.
+#include <mutex>
 #include <optional>
 #include <string>
 
 #include "core/base/rng.h"
 #include "envs/scene_io.h"
+#include "envs/trajectory.h"
 #include "envs/uav_env.h"
 #include "tools/python/bindings.h"
+#include "tools/python/render.h"
 
 namespace sdnav::python {
 namespace {
@@ -49,16 +53,22 @@ class World {
   // A new scene and task (from `seed`, or the world's RNG stream), or the saved task of
   // `scene_path`; with both, the seed starts the stream that draws refreshes beyond the saved sets.
   py::tuple reset(std::optional<uint64_t> seed, const std::string& scene_path) {
-    envs::ResetResult r;
-    if (scene_path.empty()) {
-      py::gil_scoped_release release;
-      r = seed ? env_.reset(*seed) : env_.reset();
-    } else {
-      const envs::Scene scene = envs::read_scene_json(scene_path);
-      if (seed) env_.set_rng_state(base::Rng(*seed).state());
-      py::gil_scoped_release release;
-      r = env_.reset(scene);
-    }
+    const envs::ResetResult r = locked_without_gil(mutex_, [&] {
+      flight_.reset();  // a reset that throws leaves no episode to draw or save (nor to step: UavEnv)
+      envs::ResetResult result;
+      if (scene_path.empty()) {
+        result = seed ? env_.reset(*seed) : env_.reset();
+      } else {
+        // A malformed scene file, or one this world cannot hold, is a bad argument: ValueError.
+        result = as_value_error([&] {
+          const envs::Scene scene = envs::read_scene_json(scene_path);
+          if (seed) env_.set_rng_state(base::Rng(*seed).state());
+          return env_.reset(scene);
+        });
+      }
+      flight_.emplace().start(result);
+      return result;
+    });
     return py::make_tuple(to_array(r.observation), info_dict(r.info));
   }
 
@@ -66,19 +76,49 @@ class World {
     check_rows(action, -1, envs::kActionSize, "action");
     envs::Action a;
     std::copy(action.data(), action.data() + envs::kActionSize, a.begin());
-    envs::StepResult r;
-    {
-      py::gil_scoped_release release;
-      r = env_.step(a);
-    }
+    const envs::StepResult r = locked_without_gil(mutex_, [&] {
+      envs::StepResult result = env_.step(a);  // throws on a finished episode: RuntimeError
+      flight_->record(result);                 // UavEnv refused to step without an episode
+      return result;
+    });
     return py::make_tuple(to_array(r.observation), r.reward, r.terminated, r.truncated, info_dict(r.info));
   }
 
-  void save_scene(const std::string& path) const { envs::write_scene_json(path, env_.scene()); }
-  std::string config_json() const { return env_.config().to_json().dump(); }
+  void save_scene(const std::string& path) {
+    locked_without_gil(mutex_, [&] {
+      require_episode("save_scene");
+      envs::write_scene_json(path, env_.scene());
+      return 0;
+    });
+  }
+
+  // The top view of the current flight, RGB.
+  py::array_t<uint8_t> render() {
+    py::array_t<uint8_t> image(std::vector<py::ssize_t>{kRenderHeight, kRenderWidth, 3});
+    uint8_t* pixels = image.mutable_data();
+    locked_without_gil(mutex_, [&] {
+      require_episode("render");
+      draw_flight_rgb(env_.scene(), flight_->rows(), pixels);
+      return 0;
+    });
+    return image;
+  }
+
+  std::string config_json() {
+    return locked_without_gil(mutex_, [&] { return env_.config().to_json().dump(); });
+  }
 
  private:
+  void require_episode(const char* call) const {
+    if (!flight_)
+      throw std::runtime_error(std::string(call) + " before any reset: there is no episode yet (call reset first)");
+  }
+
+  std::mutex mutex_;  // guards everything below
   envs::UavEnv env_;
+  // The rows of the current episode since its reset, for render(); empty before the first
+  // successful reset.
+  std::optional<envs::EpisodeRecorder> flight_;
 };
 
 }  // namespace
@@ -89,6 +129,7 @@ void bind_world(py::module_& m) {
       .def("reset", &World::reset, py::arg("seed"), py::arg("scene_path"))
       .def("step", &World::step, py::arg("action"))
       .def("save_scene", &World::save_scene, py::arg("path"))
+      .def("render", &World::render, "The top view of the current flight: (RENDER_HEIGHT, RENDER_WIDTH, 3) uint8, RGB")
       .def("config_json", &World::config_json, "The settings of the current episode (a replayed scene's world)");
 }
 

@@ -6,11 +6,14 @@
     apf = sdnav.baseline_policy("apf", env)
 
 Sizes come from the C++ build: OBSERVATION_SIZE, ACTION_SIZE, RANGE_FINDER_COUNT and
-OBSERVATION_BLOCKS (the [begin, end) columns of s_u, s_o, s_g), PRESETS, OUTCOMES.
-C++ errors arrive as Python exceptions carrying the C++ message.
+OBSERVATION_BLOCKS (the [begin, end) columns of s_u, s_o, s_g), PRESETS, OUTCOMES, and the
+render() frame's RENDER_HEIGHT x RENDER_WIDTH. C++ errors arrive as Python exceptions carrying the
+C++ message: ValueError for a bad setting or file content, RuntimeError for a call out of order.
+Every object may be shared by Python threads (docs/python.md, "Threads").
 """
+from ._gym import AutoresetMode
 from ._sdnav import (ACTION_SIZE, OBSERVATION_BLOCKS, OBSERVATION_SIZE, OUTCOMES, PRESETS,
-                     RANGE_FINDER_COUNT)
+                     RANGE_FINDER_COUNT, RENDER_HEIGHT, RENDER_WIDTH)
 from .env import UavEnv
 from .policies import Policy, baseline_policy, load_policy
 from .registration import env_ids, register_envs
@@ -20,4 +23,4 @@ from .vector import VectorEnv
 register_envs()
 
 __all__ = ["ACTION_SIZE", "OBSERVATION_BLOCKS", "OBSERVATION_SIZE", "OUTCOMES", "PRESETS", "RANGE_FINDER_COUNT",
-           "Box", "Policy", "UavEnv", "VectorEnv", "baseline_policy", "env_ids", "load_policy", "register_envs"]
+           "RENDER_HEIGHT", "RENDER_WIDTH", "AutoresetMode", "Box", "Policy", "UavEnv", "VectorEnv", "baseline_policy", "env_ids", "load_policy", "register_envs"]

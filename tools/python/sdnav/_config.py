@@ -1,16 +1,26 @@
 """How a Python constructor names its world: a preset, or a run config file, plus EnvConfig fields
-as keyword overrides. The C++ side (EnvConfig::from_json) validates and names a bad key."""
+as keyword overrides. The C++ side (EnvConfig::from_json) validates and names a bad key; a value
+JSON cannot carry (NaN, an object) is refused here with the same wording."""
 import json
-import os
+import math
+
+import numpy as np
 
 from . import _sdnav
+from ._arguments import existing_file
 
 
-def _plain(value):
-    """numpy scalars and arrays as the JSON numbers and lists they hold."""
-    if hasattr(value, "tolist"):
-        return value.tolist()
-    raise TypeError(f"world override {value!r} is not a number, boolean, string or list")
+def _plain(key, value):
+    """value as the JSON number, boolean, string or list it stands for (numpy scalars and arrays too)."""
+    if isinstance(value, (np.generic, np.ndarray)):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [_plain(key, v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ValueError(f"config key env.{key} must be a finite number, got {value}")
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    raise TypeError(f"world override {key}={value!r} is not a number, boolean, string or list")
 
 
 def world_config_json(preset=None, config=None, overrides=None):
@@ -18,6 +28,9 @@ def world_config_json(preset=None, config=None, overrides=None):
     `config` (data/configs/*.json, `sdnav config`), with the EnvConfig fields of `overrides`."""
     if preset is not None and config is not None:
         raise ValueError("give a preset or a config file, not both (a config file names its own preset)")
+    if preset is not None and not isinstance(preset, str):
+        raise TypeError(f"preset must be a name such as 'ENV-I' (a str), got {preset!r}")
     preset = "ENV-I" if preset is None and config is None else preset
-    return _sdnav.resolve_world(preset or "", os.fspath(config) if config is not None else "",
-                                json.dumps(overrides or {}, default=_plain))
+    overrides = {key: _plain(key, value) for key, value in (overrides or {}).items()}
+    return _sdnav.resolve_world(preset or "", existing_file(config) if config is not None else "",
+                                json.dumps(overrides))

@@ -3,20 +3,22 @@
 A gymnasium.Env when Gymnasium is importable (and registered as sdnav/ENV-I-v0 ... ENV-IV-v0),
 else a plain class with the same methods and attributes: only numpy is needed."""
 import json
-import os
 
 import numpy as np
 
 from . import _sdnav
+from ._arguments import existing_file, existing_folder_of, seed as checked_seed
 from ._config import world_config_json
 from ._gym import gymnasium
+from ._seeded import SeededRandom
 from .spaces import Box
 
 _EnvBase = gymnasium.Env if gymnasium is not None else object
 
 
 def observation_space():
-    """The Box of one observation: bounds per component as envs/observation.h documents them."""
+    """The Box of one observation: bounds per component as envs/observation.h documents them (the
+    world clamps every entry into them)."""
     low, high = _sdnav.observation_bounds()
     return Box(low, high, shape=(_sdnav.OBSERVATION_SIZE,), dtype=np.float32)
 
@@ -26,8 +28,8 @@ def action_space():
     return Box(-1.0, 1.0, shape=(_sdnav.ACTION_SIZE,), dtype=np.float32)
 
 
-class UavEnv(_EnvBase):
-    """UavEnv(preset="ENV-I", **overrides) or UavEnv(config="run.json", **overrides).
+class UavEnv(SeededRandom, _EnvBase):
+    """UavEnv(preset="ENV-I", render_mode=None, **overrides) or UavEnv(config="run.json", ...).
 
     overrides are EnvConfig fields (docs/configuration.md), e.g. UavEnv("ENV-II", max_steps=500).
     reset(seed) draws a new scene and task; reset() without a seed continues the world's random
@@ -36,13 +38,20 @@ class UavEnv(_EnvBase):
     info carries "outcome" (none|success|collision|stray), "contact" (what a collision hit:
     none|ground|obstacle|boundary), "reward_terms" (target, obstacle, step, terminal, ground, overspeed; they
     sum to the reward), distance_to_goal, step, position, heading, speed, climb, ranges (m) and
-    refreshed.
+    refreshed. render_mode "rgb_array": render() returns the top view of the flight so far.
+    Calls may come from several Python threads: each runs under the world's lock.
     """
 
-    metadata = {"render_modes": []}
+    # A step has no duration in this world (speeds are m/step): 10 frames a second play a
+    # 300-step episode in half a minute, for video recorders that ask.
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
     render_mode = None
+    spec = None  # gymnasium.make sets it
 
-    def __init__(self, preset=None, config=None, **overrides):
+    def __init__(self, preset=None, config=None, render_mode=None, **overrides):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        self.render_mode = render_mode
         self._config_json = world_config_json(preset, config, overrides)
         self._world = _sdnav.World(self._config_json)
         self.observation_space = observation_space()
@@ -59,24 +68,38 @@ class UavEnv(_EnvBase):
         ceiling and range finders."""
         return json.loads(self._world.config_json())
 
-    def reset(self, seed=None, options=None):
-        if gymnasium is not None:
-            super().reset(seed=seed)
+    @property
+    def unwrapped(self):
+        return self
+
+    def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            seed = checked_seed(seed)
+        if options is not None and not isinstance(options, dict):
+            raise TypeError(f"UavEnv.reset: options must be a dict, got {type(options).__name__}")
         options = dict(options or {})
         scene = options.pop("scene", None)
         if options:
             raise ValueError(f"UavEnv.reset: unknown option(s) {sorted(options)} (known: scene)")
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
-            raise ValueError(f"UavEnv.reset: seed must be a non-negative integer, got {seed!r}")
-        return self._world.reset(None if seed is None else int(seed),
-                                 "" if scene is None else os.fspath(scene))
+        scene_path = existing_file(scene) if scene is not None else ""
+        if seed is not None:
+            self._seed_np_random(seed)
+        return self._world.reset(seed, scene_path)
 
     def step(self, action):
         return self._world.step(action)
 
+    def render(self):
+        """render_mode "rgb_array": the top view of the current flight (obstacles in force, the path
+        flown since the reset, start, goal, the UAV or how the flight ended) as an
+        (RENDER_HEIGHT, RENDER_WIDTH, 3) uint8 RGB array. render_mode None: None."""
+        if self.render_mode is None:
+            return None
+        return self._world.render()
+
     def save_scene(self, path):
         """Writes the current episode's scene.json (every obstacle set so far), atomically."""
-        self._world.save_scene(os.fspath(path))
+        self._world.save_scene(existing_folder_of(path))
 
     def close(self):
-        pass
+        """Nothing to release (no window, no file is kept open); the world is freed with the env."""

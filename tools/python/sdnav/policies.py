@@ -4,13 +4,16 @@ controller (sdnav.baseline_policy). Call one on an (n, OBSERVATION_SIZE) float32
 
 A model is stateless (one batched forward pass). A controller keeps state between steps, one per
 row: call policy.reset(rows) when those rows' episodes end (policy.reset() restarts all), and a
-call with another number of rows starts fresh controllers."""
+call with another number of rows starts fresh controllers. Calls may come from several Python
+threads: each runs under the policy's lock."""
 import json
-import os
 
 import numpy as np
 
 from . import _sdnav
+from ._arguments import existing_file
+from .env import UavEnv
+from .vector import VectorEnv
 
 
 class Policy:
@@ -50,19 +53,29 @@ class Policy:
         return f"sdnav.Policy({self.series})"
 
 
-def _world_json(env):
-    return env._config_json if env is not None else ""
+def _world_json(env, caller):
+    """The world settings of env: a UavEnv or VectorEnv, or a Gymnasium wrapper around one."""
+    if env is None:
+        return ""
+    world = getattr(env, "unwrapped", env)
+    if not isinstance(world, (UavEnv, VectorEnv)):
+        raise TypeError(f"{caller}: env must be an sdnav.UavEnv or sdnav.VectorEnv (or a Gymnasium wrapper of one), "
+                        f"got {type(env).__name__}")
+    return world._config_json
 
 
 def load_policy(path, env=None):
     """The actor of a model file (docs/model-format.md), loaded and checked by the C++ loader.
     With env (a UavEnv or VectorEnv), a model trained with other observation or action scales is
     refused as `sdnav eval` refuses it."""
-    return Policy(_sdnav.Policy.from_model(os.fspath(path), _world_json(env)))
+    world = _world_json(env, "load_policy")
+    return Policy(_sdnav.Policy.from_model(existing_file(path), world))
 
 
 def baseline_policy(name, env):
     """"straight" or "apf" (nets/baselines.h) with the tuned settings, for env's world scales."""
     if env is None:
         raise ValueError("baseline_policy needs the env it flies in (the controllers read its scales)")
-    return Policy(_sdnav.Policy.baseline(name, _world_json(env)))
+    if not isinstance(name, str):
+        raise TypeError(f"baseline_policy: name must be a str such as 'apf', got {name!r}")
+    return Policy(_sdnav.Policy.baseline(name, _world_json(env, "baseline_policy")))

@@ -28,9 +28,15 @@ else:
             return [seed]
 
         def contains(self, x):
-            x = np.asarray(x)
-            return (x.shape == self.shape and np.can_cast(x.dtype, self.dtype)
-                    and bool(np.all(x >= self.low)) and bool(np.all(x <= self.high)))
+            """As gymnasium.spaces.Box.contains: what is not an array (a list) is converted to the
+            space's dtype first; then dtype, shape and bounds must fit."""
+            if not isinstance(x, np.ndarray):
+                try:
+                    x = np.asarray(x, dtype=self.dtype)
+                except (ValueError, TypeError):
+                    return False
+            return bool(np.can_cast(x.dtype, self.dtype) and x.shape == self.shape
+                        and np.all(x >= self.low) and np.all(x <= self.high))
 
         __contains__ = contains
 
