@@ -28,7 +28,12 @@ class ErrorTypes(unittest.TestCase):
                           sdnav.VectorEnv, 4.9)
         self.assert_error(TypeError, "got '3' of type str", sdnav.VectorEnv, "3")
         self.assert_error(TypeError, "got True of type bool", sdnav.VectorEnv, True)
-        self.assert_error(ValueError, r"must be in \[1, 2147483647\], got 0", sdnav.VectorEnv, 0)
+        self.assert_error(ValueError, r"must be in \[1, 65536\], got 0", sdnav.VectorEnv, 0)
+        self.assert_error(ValueError, r"must be in \[1, 65536\], got 10000000", sdnav.VectorEnv, 10 ** 7)
+        # Each world keeps its scene: n times the obstacles an episode may hold is bounded too.
+        self.assert_error(ValueError, r"VectorEnv: 1000 worlds of up to 70000 obstacles an episode would hold 7e\+07, "
+                                      r"more than the 8e\+06 a VectorEnv may", sdnav.VectorEnv, 1000, "ENV-IV",
+                          area_factor=100, density=1.0)
         self.assertEqual(sdnav.VectorEnv(np.int64(2)).num_envs, 2)  # numpy integers are whole numbers
 
     def test_seeds(self):

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/number_text.h"
+#include "envs/scene_generator.h"
 #include "envs/uav_env.h"
 #include "tools/python/bindings.h"
 
@@ -20,6 +22,12 @@ namespace {
 constexpr int kObs = envs::kObservationSize;
 constexpr int kAct = envs::kActionSize;
 constexpr size_t kTerms = envs::kRewardTerms.size();
+
+// Each world keeps its own scene, so n multiplies what the settings may make one world allocate
+// (envs::episode_obstacle_bound, itself within envs::kMaxEpisodeObstacles). At most 65,536 worlds
+// (5 KB each in ENV-I) and 8,000,000 obstacles over all their episodes (about 400 MB).
+constexpr int kMaxWorlds = 1 << 16;
+constexpr double kMaxObstaclesOfAllWorlds = 16 * envs::kMaxEpisodeObstacles;
 
 // Where one call's results go: numpy buffers, written in place by the worlds.
 struct StepOutputs {
@@ -53,8 +61,16 @@ struct InfoKeys {
 class VectorWorld {
  public:
   VectorWorld(int n, const std::string& config_json) {
-    if (n < 1) throw py::value_error("VectorEnv needs n >= 1 worlds, got " + std::to_string(n));
+    if (n < 1 || n > kMaxWorlds)
+      throw py::value_error("VectorEnv: n (the number of worlds) must be in [1, " + std::to_string(kMaxWorlds) +
+                            "], got " + std::to_string(n));
     const envs::EnvConfig config = config_from_json_text(config_json);
+    const double obstacles = n * envs::episode_obstacle_bound(config);
+    if (obstacles > kMaxObstaclesOfAllWorlds)
+      throw py::value_error("VectorEnv: " + std::to_string(n) + " worlds of up to " +
+                            base::short_text(envs::episode_obstacle_bound(config)) + " obstacles an episode would hold " +
+                            base::short_text(obstacles) + ", more than the " + base::short_text(kMaxObstaclesOfAllWorlds) +
+                            " a VectorEnv may (use fewer worlds, or a smaller or sparser world)");
     worlds_.reserve(n);
     // World i starts the RNG stream of seed i, so a first reset() without a seed is reset(seed=i).
     for (int i = 0; i < n; ++i) worlds_.emplace_back(config, static_cast<uint64_t>(i));
@@ -169,6 +185,7 @@ class VectorWorld {
 }  // namespace
 
 void bind_vector_world(py::module_& m) {
+  m.attr("VECTOR_ENV_MAX_WORLDS") = kMaxWorlds;
   py::class_<VectorWorld>(m, "VectorWorld", "n UAV worlds stepped together; sdnav.VectorEnv wraps it")
       .def(py::init<int, const std::string&>(), py::arg("n"), py::arg("config_json"))
       .def("__len__", &VectorWorld::size)

@@ -28,9 +28,6 @@ from ._seeded import SeededRandom
 from .env import action_space, observation_space
 from .spaces import Box
 
-_INT_LIMIT = 2 ** 31  # the number of worlds is a C++ int
-
-
 class VectorEnv(SeededRandom, VectorEnvBase):
     """VectorEnv(n, preset="ENV-I", **overrides) or VectorEnv(n, config=path, **overrides)."""
 
@@ -40,7 +37,7 @@ class VectorEnv(SeededRandom, VectorEnvBase):
     closed = False
 
     def __init__(self, n, preset=None, config=None, **overrides):
-        n = whole_number(n, "VectorEnv: n (the number of worlds)", 1, _INT_LIMIT)
+        n = whole_number(n, "VectorEnv: n (the number of worlds)", 1, _sdnav.VECTOR_ENV_MAX_WORLDS + 1)
         if "threads" in overrides:  # not a world setting: say where it went
             raise TypeError("VectorEnv: threads is gone (spreading one call's worlds over threads was slower than one "
                             "thread); step several VectorEnvs from several Python threads (docs/python.md, Threads)")
