@@ -166,32 +166,49 @@ class GymnasiumOrNumpy(unittest.TestCase):
         self.assertIs(type(sdnav.UavEnv().observation_space), sdnav.Box)
         self.assertEqual(len(sdnav.env_ids()), len(sdnav.PRESETS))
 
-    def test_with_gymnasium_the_env_is_a_registered_gymnasium_env(self):
+    def run_with_stand_in(self, vector_text, probe):
+        """The stdout of `probe` run where `import gymnasium` finds the test double."""
         with tempfile.TemporaryDirectory() as tmp:
-            for package, text in (("", FAKE_GYMNASIUM), ("spaces", FAKE_SPACES), ("vector", FAKE_VECTOR)):
+            for package, text in (("", FAKE_GYMNASIUM), ("spaces", FAKE_SPACES), ("vector", vector_text)):
                 os.makedirs(os.path.join(tmp, "gymnasium", package), exist_ok=True)
                 with open(os.path.join(tmp, "gymnasium", package, "__init__.py"), "w") as f:
                     f.write(text)
-            probe = textwrap.dedent('''
-                import gymnasium, sdnav
-                print(sorted(gymnasium.registry))
-                env = gymnasium.make("sdnav/ENV-II-v0", max_steps=40, render_mode=None)
-                assert isinstance(env, gymnasium.Env) and isinstance(env, sdnav.UavEnv)
-                assert type(env.observation_space) is gymnasium.spaces.Box
-                assert env.config["density"] == 0.8 and env.config["max_steps"] == 40
-                obs, info = env.reset(seed=4)
-                assert env.np_random_seed == 4 and env.unwrapped is env and env.render() is None
-                vec = sdnav.VectorEnv(2)
-                assert isinstance(vec, gymnasium.vector.VectorEnv)
-                assert vec.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.SAME_STEP
-                sdnav.register_envs()        # a second registration is a no-op
-                print("ok")
-            ''')
             environment = dict(os.environ, PYTHONPATH=tmp + os.pathsep + os.environ.get("PYTHONPATH", ""))
-            out = subprocess.run([sys.executable, "-c", probe], env=environment, capture_output=True, text=True)
+            out = subprocess.run([sys.executable, "-c", textwrap.dedent(probe)], env=environment, capture_output=True,
+                                 text=True)
             self.assertEqual(out.returncode, 0, out.stderr)
-            ids = [f"sdnav/{p}-v0" for p in sdnav.PRESETS]
-            self.assertEqual(out.stdout.splitlines(), [str(sorted(ids)), "ok"])
+            return out.stdout.splitlines()
+
+    def test_with_gymnasium_1_0_the_vector_env_stays_a_plain_class(self):
+        # 1.0 has no AutoresetMode, and its vector wrappers assume next-step autoreset.
+        lines = self.run_with_stand_in("class VectorEnv:\n    metadata = {}\n", '''
+            import gymnasium, sdnav
+            vec = sdnav.VectorEnv(2)
+            assert not isinstance(vec, gymnasium.vector.VectorEnv)
+            assert vec.metadata["autoreset_mode"] is sdnav.AutoresetMode.SAME_STEP
+            assert isinstance(sdnav.UavEnv(), gymnasium.Env)
+            print("ok")
+        ''')
+        self.assertEqual(lines, ["ok"])
+
+    def test_with_gymnasium_the_env_is_a_registered_gymnasium_env(self):
+        probe = textwrap.dedent('''
+            import gymnasium, sdnav
+            print(sorted(gymnasium.registry))
+            env = gymnasium.make("sdnav/ENV-II-v0", max_steps=40, render_mode=None)
+            assert isinstance(env, gymnasium.Env) and isinstance(env, sdnav.UavEnv)
+            assert type(env.observation_space) is gymnasium.spaces.Box
+            assert env.config["density"] == 0.8 and env.config["max_steps"] == 40
+            obs, info = env.reset(seed=4)
+            assert env.np_random_seed == 4 and env.unwrapped is env and env.render() is None
+            vec = sdnav.VectorEnv(2)
+            assert isinstance(vec, gymnasium.vector.VectorEnv)
+            assert vec.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.SAME_STEP
+            sdnav.register_envs()        # a second registration is a no-op
+            print("ok")
+        ''')
+        ids = [f"sdnav/{p}-v0" for p in sdnav.PRESETS]
+        self.assertEqual(self.run_with_stand_in(FAKE_VECTOR, probe), [str(sorted(ids)), "ok"])
 
 
 if __name__ == "__main__":
