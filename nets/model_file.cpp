@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
-#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <utility>
