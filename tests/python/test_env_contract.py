@@ -97,6 +97,18 @@ class Configs(unittest.TestCase):
                          (50, "sparse", 0.5))
         self.assertEqual(env.config["area_factor"], 8.0)
 
+    def test_a_preset_is_the_world_the_cli_flies_under_its_recipe(self):
+        for recipe in (None, "paper", "sdnav-1", "sdnav-2"):
+            with self.subTest(recipe=recipe):
+                flags = ["--recipe", recipe] if recipe else []
+                printed = subprocess.run([support.SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-III", *flags],
+                                         check=True, capture_output=True, text=True).stdout
+                self.assertEqual(sdnav.UavEnv("ENV-III", recipe=recipe).config, json.loads(printed)["env"])
+                self.assertEqual(sdnav.VectorEnv(2, "ENV-III", recipe=recipe).config, json.loads(printed)["env"])
+        # the recipes differ in the reward only, and the default is not the paper's
+        self.assertEqual(sdnav.UavEnv(recipe="paper").config["obstacle_penalty_scale"], 50.0)
+        self.assertEqual(sdnav.UavEnv().config["obstacle_penalty_scale"], 0.0)
+
     def test_run_config_file(self):
         config = os.path.join(support.SOURCE_DIR, "data", "configs", "td3.json")
         with open(config) as f:
@@ -105,6 +117,8 @@ class Configs(unittest.TestCase):
         self.assertEqual(sdnav.UavEnv(config=config, max_steps=9).config["max_steps"], 9)
         with self.assertRaisesRegex(ValueError, "not both"):
             sdnav.UavEnv("ENV-I", config=config)
+        with self.assertRaisesRegex(ValueError, "a recipe or a config file, not both"):
+            sdnav.UavEnv(config=config, recipe="paper")
 
     def test_cpp_errors_keep_their_message(self):
         cases = [

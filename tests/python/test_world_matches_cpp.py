@@ -28,7 +28,7 @@ def fixture_episodes(preset, seed, episodes):
 
 
 def python_episodes(preset, seed, episodes):
-    env = sdnav.UavEnv(preset)
+    env = sdnav.UavEnv(preset, recipe="paper")  # episode_fixture flies the bare preset: the paper's reward
     rows = []
     for e in range(episodes):
         obs, info = env.reset(seed=seed) if e == 0 else env.reset()

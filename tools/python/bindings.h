@@ -50,11 +50,11 @@ auto as_value_error(Work&& work) {
   }
 }
 
-// The settings of a Python constructor's world: the preset, or the world of a run config file
-// (data/configs/*.json, as `sdnav config` prints it) when config_path is non-empty, then the
-// EnvConfig fields of `overrides_json` (a JSON object). Validated; errors (ValueError) name the
-// key or file.
-envs::EnvConfig resolve_world(const std::string& preset, const std::string& config_path,
+// The world of a Python constructor: the preset under `recipe` (its reward settings; "" is the
+// default recipe, as `sdnav eval --env` flies), or the world of a run config file (data/configs/*.json,
+// as `sdnav config` prints it) when config_path is non-empty, then the EnvConfig fields of
+// `overrides_json` (a JSON object). Validated; errors (ValueError) name the key, file or recipe.
+envs::EnvConfig resolve_world(const std::string& preset, const std::string& recipe, const std::string& config_path,
                               const std::string& overrides_json);
 envs::EnvConfig config_from_json_text(const std::string& text);
 

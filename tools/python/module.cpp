@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/uav_env.h"
+#include "nets/recipe.h"
 #include "nets/run_config.h"
 #include "tools/python/bindings.h"
 #include "tools/python/render.h"
@@ -25,11 +26,14 @@ envs::EnvConfig config_from_json_text(const std::string& text) {
   });
 }
 
-envs::EnvConfig resolve_world(const std::string& preset, const std::string& config_path,
+envs::EnvConfig resolve_world(const std::string& preset, const std::string& recipe, const std::string& config_path,
                               const std::string& overrides_json) {
   return as_value_error([&] {
+    // A preset is the world `sdnav train --env`, `sdnav eval --env` and `sdnav config` give it: the
+    // preset with its recipe's reward (the default recipe unless one is named).
+    const nets::Recipe r = recipe.empty() ? nets::kDefaultRecipe : nets::recipe_from_string(recipe);
     const envs::EnvConfig base =
-        config_path.empty() ? envs::EnvConfig::preset(preset) : nets::RunConfig::load(config_path).env;
+        config_path.empty() ? nets::recipe_world(r, preset) : nets::RunConfig::load(config_path).env;
     nlohmann::json overrides;
     try {
       overrides = nlohmann::json::parse(overrides_json);
@@ -110,11 +114,13 @@ PYBIND11_MODULE(_sdnav, m) {
   m.def("observation_bounds", &observation_bounds, "(low, high) float32 arrays of the observation's Box");
   m.def(
       "resolve_world",
-      [](const std::string& preset, const std::string& config_path, const std::string& overrides_json) {
-        return resolve_world(preset, config_path, overrides_json).to_json().dump();
+      [](const std::string& preset, const std::string& recipe, const std::string& config_path,
+         const std::string& overrides_json) {
+        return resolve_world(preset, recipe, config_path, overrides_json).to_json().dump();
       },
-      py::arg("preset"), py::arg("config_path"), py::arg("overrides_json"),
-      "The EnvConfig JSON of a preset or run config file with overrides applied; errors name the key");
+      py::arg("preset"), py::arg("recipe"), py::arg("config_path"), py::arg("overrides_json"),
+      "The EnvConfig JSON of a preset under a recipe (\"\": the default) or of a run config file, with "
+      "overrides applied; errors name the key");
 
   bind_world(m);
   bind_vector_world(m);

@@ -23,14 +23,19 @@ def _plain(key, value):
     raise TypeError(f"world override {key}={value!r} is not a number, boolean, string or list")
 
 
-def world_config_json(preset=None, config=None, overrides=None):
-    """The EnvConfig JSON text of preset (default "ENV-I") or of the world of run config file
+def world_config_json(preset=None, config=None, overrides=None, recipe=None):
+    """The EnvConfig JSON text of preset (default "ENV-I") under recipe (paper | sdnav-1 | sdnav-2;
+    None: the default recipe, the world `sdnav eval --env` flies) or of the world of run config file
     `config` (data/configs/*.json, `sdnav config`), with the EnvConfig fields of `overrides`."""
     if preset is not None and config is not None:
         raise ValueError("give a preset or a config file, not both (a config file names its own preset)")
+    if recipe is not None and config is not None:
+        raise ValueError("give a recipe or a config file, not both (a config file holds its recipe's settings)")
     if preset is not None and not isinstance(preset, str):
         raise TypeError(f"preset must be a name such as 'ENV-I' (a str), got {preset!r}")
+    if recipe is not None and not isinstance(recipe, str):
+        raise TypeError(f"recipe must be a name such as 'paper' (a str), got {recipe!r}")
     preset = "ENV-I" if preset is None and config is None else preset
     overrides = {key: _plain(key, value) for key, value in (overrides or {}).items()}
-    return _sdnav.resolve_world(preset or "", existing_file(config) if config is not None else "",
+    return _sdnav.resolve_world(preset or "", recipe or "", existing_file(config) if config is not None else "",
                                 json.dumps(overrides))

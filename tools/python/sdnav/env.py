@@ -29,9 +29,11 @@ def action_space():
 
 
 class UavEnv(SeededRandom, _EnvBase):
-    """UavEnv(preset="ENV-I", render_mode=None, **overrides) or UavEnv(config="run.json", ...).
+    """UavEnv(preset="ENV-I", render_mode=None, recipe=None, **overrides) or UavEnv(config="run.json", ...).
 
-    overrides are EnvConfig fields (docs/configuration.md), e.g. UavEnv("ENV-II", max_steps=500).
+    A preset's reward is its recipe's (recipe="paper" | "sdnav-1" | "sdnav-2"; None: the default, the
+    world `sdnav eval --env` flies). overrides are EnvConfig fields (docs/configuration.md), e.g.
+    UavEnv("ENV-II", max_steps=500).
     reset(seed) draws a new scene and task; reset() without a seed continues the world's random
     stream (seeded 0 at construction, so an unseeded run is reproducible too);
     reset(options={"scene": path}) replays a scene.json written by save_scene or `sdnav eval`.
@@ -48,11 +50,11 @@ class UavEnv(SeededRandom, _EnvBase):
     render_mode = None
     spec = None  # gymnasium.make sets it
 
-    def __init__(self, preset=None, config=None, render_mode=None, **overrides):
+    def __init__(self, preset=None, config=None, render_mode=None, recipe=None, **overrides):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.render_mode = render_mode
-        self._config_json = world_config_json(preset, config, overrides)
+        self._config_json = world_config_json(preset, config, overrides, recipe)
         self._world = _sdnav.World(self._config_json)
         self.observation_space = observation_space()
         self.action_space = action_space()

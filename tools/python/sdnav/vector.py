@@ -29,19 +29,20 @@ from .env import action_space, observation_space
 from .spaces import Box
 
 class VectorEnv(SeededRandom, VectorEnvBase):
-    """VectorEnv(n, preset="ENV-I", **overrides) or VectorEnv(n, config=path, **overrides)."""
+    """VectorEnv(n, preset="ENV-I", recipe=None, **overrides) or VectorEnv(n, config=path, **overrides):
+    the worlds of UavEnv with the same arguments."""
 
     metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
     render_mode = None
     spec = None
     closed = False
 
-    def __init__(self, n, preset=None, config=None, **overrides):
+    def __init__(self, n, preset=None, config=None, recipe=None, **overrides):
         n = whole_number(n, "VectorEnv: n (the number of worlds)", 1, _sdnav.VECTOR_ENV_MAX_WORLDS + 1)
         if "threads" in overrides:  # not a world setting: say where it went
             raise TypeError("VectorEnv: threads is gone (spreading one call's worlds over threads was slower than one "
                             "thread); step several VectorEnvs from several Python threads (docs/python.md, Threads)")
-        self._config_json = world_config_json(preset, config, overrides)
+        self._config_json = world_config_json(preset, config, overrides, recipe)
         self._world = _sdnav.VectorWorld(n, self._config_json)
         self.num_envs = n
         self.single_observation_space = observation_space()
