@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/files.h"
@@ -63,16 +65,19 @@ class FullDisk : public ::testing::Test {
     fs::create_directories(work_);
     disk_ = std::make_unique<Tmpfs>(work_ / "disk");
     if (!disk_->mount(8192)) GTEST_SKIP() << "mount -t tmpfs is not allowed here";
-    std::ofstream(config_) << R"({"env": {"max_steps": 40},
-      "agent": {"sddpg_actor": {"global_hidden": [16, 16]}, "critic_hidden": [16, 16], "batch_size": 16, "learning_starts": 16},
-      "train": {"episodes": 6, "seed": 5, "checkpoint_every": 2, "keep_checkpoints": 1}})";
+    for (const auto& [path, keep] : {std::pair{config_, 1}, std::pair{keep_all_config_, 2}})
+      std::ofstream(path) << R"({"env": {"max_steps": 40},
+        "agent": {"sddpg_actor": {"global_hidden": [16, 16]}, "critic_hidden": [16, 16], "batch_size": 16, "learning_starts": 16},
+        "train": {"episodes": 6, "seed": 5, "checkpoint_every": 3, "keep_checkpoints": )"
+                          << keep << "}}";
   }
   void TearDown() override {
     disk_.reset();
     fs::remove_all(work_);
   }
-  CliRun train(const fs::path& out, bool resume = false) const {
-    std::vector<std::string> args = {"train", "--config", config_.string(), "--out", out.string(), "--quiet"};
+  CliRun train(const fs::path& out, bool resume = false, bool keep_all = false) const {
+    std::vector<std::string> args = {"train", "--config", (keep_all ? keep_all_config_ : config_).string(),
+                                     "--out", out.string(), "--quiet"};
     if (resume) args.push_back("--resume");
     return run_sdnav(args);
   }
@@ -84,17 +89,27 @@ class FullDisk : public ::testing::Test {
   }
 
   const fs::path work_ = fs::temp_directory_path() / ("sdnav_full_disk_" + std::to_string(::getpid()));
-  const fs::path config_ = work_ / "tiny.json";
+  const fs::path config_ = work_ / "tiny.json";                    // keeps the newest checkpoint
+  const fs::path keep_all_config_ = work_ / "tiny_keep_all.json";  // the same run, keeping both
   std::unique_ptr<Tmpfs> disk_;
 };
 
 TEST_F(FullDisk, TrainingStopsNamingTheFileAndResumesExactlyOnceSpaceIsFreed) {
-  ASSERT_EQ(train(work_ / "uncut").status, 0);
-  const std::string uncut = nets::testing_support::episodes_without_wall_seconds(work_ / "uncut" / "episodes.csv");
+  const fs::path uncut_run = work_ / "uncut";
+  ASSERT_EQ(train(uncut_run, /*resume=*/false, /*keep_all=*/true).status, 0);
+  const std::string uncut = nets::testing_support::episodes_without_wall_seconds(uncut_run / "episodes.csv");
   const fs::path run = disk_->path() / "run";
-  // Room for the run's small files and one checkpoint, not for writing the next beside it.
-  const auto checkpoint = fs::file_size(work_ / "uncut" / "checkpoints" / "episode-0000006.ckpt");
-  disk_->remount("size=" + std::to_string((checkpoint * 3 / 2 + 64 * 1024) / 1024) + "k");
+  // A checkpoint is written beside the one before it, then that one is deleted. Sized for the
+  // small files (each in 4 KiB pages, 8 KiB to spare), the checkpoint after episode 6 and half the
+  // one after episode 3, the disk takes the first checkpoint and not the second beside it.
+  const auto kib_pages = [](std::uintmax_t bytes) { return (bytes + 4095) / 4096 * 4; };
+  std::uintmax_t small_kib = 8;
+  for (const char* name : {"build.json", "config.json", "episodes.csv"}) small_kib += kib_pages(fs::file_size(uncut_run / name));
+  const auto c = [&](int episode) {
+    return fs::file_size(uncut_run / "checkpoints" / ("episode-000000" + std::to_string(episode) + ".ckpt"));
+  };
+  ASSERT_GT(c(3) / 2, 2 * 8 * 1024u) << "half a checkpoint must be more than the spare room";
+  disk_->remount("size=" + std::to_string(small_kib + (c(6) + c(3) / 2) / 1024) + "k");
   const CliRun full = train(run);
   expect_one_line_naming(full, "No space left on device", run.string());
   // The newest checkpoint on the disk is whole, and episodes.csv holds whole rows only.
