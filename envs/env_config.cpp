@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/base/number_text.h"
 #include "core/base/settings.h"
+#include "envs/scene_generator.h"
 
 namespace sdnav::envs {
 namespace {
@@ -136,6 +138,10 @@ void EnvConfig::validate() const {
   base::check_setting_ranges("env", *this, visit_settings);
   // The rules between settings.
   require(grid_period > 0 && grid_period <= world_side(), "grid_period", "in (0, world side]", grid_period);
+  require(grid_cells(world_side(), world_side(), grid_period) <= kMaxGridCells, "grid_period",
+          "coarse enough for at most " + base::short_text(kMaxGridCells) + " grid cells in a " +
+              base::short_text(world_side()) + " m world",
+          grid_period);
   const double footprint = std::max(cylinder_radius, box_half_size * (box_random_yaw ? std::sqrt(2.0) : 1.0));
   require(min_spacing <= grid_period, "min_spacing", "<= grid_period", min_spacing);
   require(2 * footprint < min_spacing, "min_spacing", "> two obstacle footprint radii", min_spacing);
@@ -157,6 +163,10 @@ void EnvConfig::validate() const {
   require(stray_distance > arrival_radius, "stray_distance", "> arrival_radius", stray_distance);
   require(approach_exponent >= 0 && approach_exponent * max_speed * 2 < 700, "approach_exponent",
           ">= 0 and keep exp(approach_exponent * 2 max_speed) finite", approach_exponent);
+  require(episode_obstacle_bound(*this) <= kMaxEpisodeObstacles, "refresh_interval",
+          "0 or rare enough for at most " + base::short_text(kMaxEpisodeObstacles) +
+              " obstacles in an episode of max_steps " + std::to_string(max_steps),
+          refresh_interval);
 }
 
 }  // namespace sdnav::envs

@@ -4,7 +4,7 @@
 // The budget is 1000 episodes (about a minute on one core here, half the paper's 2000). ε's floor
 // is raised from the paper's 0.001 to 0.05 for SDDPG-NAV: with the paper's floor ε is gone after
 // 350 episodes, and the last goals it misses, those next to the boundary wall, need the
-// exploration (docs/results.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
+// exploration (docs/results-history.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
 // 89 % and 91 % with 0.05).
 //
 // Each test asks whether one of seeds 3, 4, 5 learns, trying them in turn. One fixed seed was not
@@ -26,6 +26,7 @@
 #include <memory>
 
 #include "envs/uav_env.h"
+#include "nets/action_mapping.h"
 #include "nets/policy.h"
 #include "nets/trainer.h"
 
@@ -70,7 +71,9 @@ std::pair<double, double> train_and_evaluate(const RunConfig& config, const std:
   const fs::path dir = fs::path(testing::TempDir()) / ("sdnav_learning_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   const Agent untrained(config.agent, config.train.seed);
-  const double before = greedy_success_rate([&](const envs::Observation& o) { return untrained.act(o); }, config.env);
+  const ActionMapping mapping(config.agent.speed_action, config.env);  // what the trainer sends the world
+  const double before =
+      greedy_success_rate([&](const envs::Observation& o) { return mapping.to_world(o, untrained.act(o)); }, config.env);
   Trainer(config, dir.string(), false).run();
   const std::unique_ptr<Policy> trained = load_model_policy((dir / "model.safetensors").string());
   const double after = greedy_success_rate([&](const envs::Observation& o) { return trained->act(o); }, config.env);
