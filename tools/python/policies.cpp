@@ -69,12 +69,7 @@ class BatchPolicy {
         return 0;
       }
       resize_controllers(static_cast<size_t>(rows));
-      for (py::ssize_t r = 0; r < rows; ++r) {
-        envs::Observation o;
-        std::copy(in + r * kObs, in + (r + 1) * kObs, o.begin());
-        const envs::Action a = controllers_[r]->act(o);
-        std::copy(a.begin(), a.end(), out + r * kAct);
-      }
+      for (py::ssize_t r = 0; r < rows; ++r) nets::act_on_row(*controllers_[r], in + r * kObs, out + r * kAct);
       return 0;
     });
     return actions;
