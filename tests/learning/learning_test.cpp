@@ -1,16 +1,15 @@
 // Evidence that the agents learn: train in an obstacle-free world (x_d = 0), then fly 50 missions
 // the training never saw with the saved model (the deterministic policy) and count arrivals.
 //
-// The budget is 1000 episodes (about a minute on one core here, half the paper's 2000). ε's floor
-// is raised from the paper's 0.001 to 0.05 for SDDPG-NAV: with the paper's floor ε is gone after
-// 350 episodes, and the last goals it misses, those next to the boundary wall, need the
-// exploration (docs/results-history.md, "Learning evidence": seeds 2 and 3 reach 75 % and 83 % with 0.001,
-// 89 % and 91 % with 0.05).
+// The budget is 1000 episodes (about a minute on one core here, half the paper's 2000), with the
+// default recipe's settings for SDDPG-NAV (sdnav-2, whose ε floor 0.05 the last goals near the
+// boundary wall need: docs/results-history.md, "Learning evidence") and sdnav-1's for DDPG and TD3
+// (below).
 //
 // Each test asks whether one of seeds 3, 4, 5 learns, trying them in turn. One fixed seed was not
 // enough: a run is chaotic in its bits, so another instruction-set level or compiler draws another
 // run from the same seed, and every algorithm has seeds that collapse in this world. Measured on
-// seeds 3-7 (1000 episodes, 50 other missions): SDDPG-NAV 80 / 62 / 80 / 82 / 78 % at x86-64-v4
+// seeds 3-7 under sdnav-1 (1000 episodes, 50 other missions): SDDPG-NAV 80 / 62 / 80 / 82 / 78 % at x86-64-v4
 // and 78 / 0 / 0 / 70 / 92 % at x86-64-v3 (seeds 4 and 5 learn, then fly into the ground or the
 // ceiling from episode 600 on); TD3 76 / 96 / 84 / 16 / 0 % at v4 and 0 / 86 / 80 / 92 / 40 % at v3
 // (its seed 3, the old one-seed test, hovers to the step limit at v3). So the claim a test can
@@ -28,6 +27,7 @@
 #include "envs/uav_env.h"
 #include "nets/action_mapping.h"
 #include "nets/policy.h"
+#include "nets/recipe.h"
 #include "nets/trainer.h"
 
 namespace sdnav::nets {
@@ -38,8 +38,8 @@ namespace fs = std::filesystem;
 constexpr int kEvaluationMissions = 50;
 constexpr uint64_t kEvaluationSeedBase = 1'000'000;  // training episodes never draw these tasks
 
-RunConfig empty_world(const std::string& algorithm, uint64_t seed) {
-  RunConfig c = RunConfig::defaults(algorithm);
+RunConfig empty_world(const std::string& algorithm, uint64_t seed, Recipe recipe = kDefaultRecipe) {
+  RunConfig c = RunConfig::defaults(algorithm, recipe);
   c.env.density = 0.0;
   c.train.episodes = 1000;
   c.train.seed = seed;
@@ -94,26 +94,25 @@ bool some_seed_learns(const std::function<RunConfig(uint64_t)>& config_for, cons
   return false;
 }
 
-// On these missions, seed 3 reaches 94 % at x86-64-v4, 90 % at x86-64-v3, 96 % portable.
+// On these missions, seed 3 reaches 100 % at x86-64-v4 under sdnav-2 (under sdnav-1: 94 % at v4,
+// 90 % at x86-64-v3, 96 % portable).
 TEST(Learning, SddpgNavArrivesInAnEmptyWorld) {
-  auto config = [](uint64_t seed) {
-    RunConfig c = empty_world("sddpg", seed);
-    c.agent.epsilon_min = 0.05;
-    return c;
-  };
-  EXPECT_TRUE(some_seed_learns(config, "sddpg", 0.6));
+  EXPECT_TRUE(some_seed_learns([](uint64_t seed) { return empty_world("sddpg", seed); }, "sddpg", 0.6));
 }
 
 // DDPG and TD3 with their own papers' ingredients and the same budget; the issue asks them to
-// show learning, not to match SDDPG-NAV. Seed 3 on these missions: DDPG 100 % (v4), 76 % (v3),
-// 56 % (portable; its seed 4 collapses there, 2 %); TD3 72 % (v4), 0 % (v3, where seed 4 reaches
-// 94 %), 100 % (portable).
+// show learning, not to match SDDPG-NAV. They are trained under sdnav-1 here (the paper's reward,
+// eq. (1)'s Δv action): under sdnav-2 both hover in this empty world (0 % on seeds 3, 4, 5 each at
+// x86-64-v4; TD3 seed 3: 70 % strays, the rest into the boundary wall; DDPG seed 3 learns with Δv, 0 % with
+// the target speed), while in ENV-I, the task, sdnav-2 is their better recipe (docs/results.md).
+// Seed 3 on these missions under sdnav-1: DDPG 100 % (v4), 76 % (v3), 56 % (portable; its seed 4
+// collapses there, 2 %); TD3 72 % (v4), 0 % (v3, where seed 4 reaches 94 %), 100 % (portable).
 TEST(Learning, DdpgLearnsInAnEmptyWorld) {
-  EXPECT_TRUE(some_seed_learns([](uint64_t seed) { return empty_world("ddpg", seed); }, "ddpg", 0.4));
+  EXPECT_TRUE(some_seed_learns([](uint64_t seed) { return empty_world("ddpg", seed, Recipe::sdnav1); }, "ddpg", 0.4));
 }
 
 TEST(Learning, Td3LearnsInAnEmptyWorld) {
-  EXPECT_TRUE(some_seed_learns([](uint64_t seed) { return empty_world("td3", seed); }, "td3", 0.5));
+  EXPECT_TRUE(some_seed_learns([](uint64_t seed) { return empty_world("td3", seed, Recipe::sdnav1); }, "td3", 0.5));
 }
 
 }  // namespace
