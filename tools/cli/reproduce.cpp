@@ -36,9 +36,9 @@ struct Budget {
 
 Budget budget_named(const std::string& name) {
   if (name == "tiny") return {"tiny", 2, 3, 0, 1, 2, {0.2, 0.8}, {1, 2}, {10, 50}};
-  // Measured: a TD3 run of 200 ENV-I episodes takes 27 s (1.3k env steps/s, episodes grow to the
-  // 300-step limit), later episodes ~0.23 s; 400 episodes x 6 runs on 2 cores ~ 4 min, evaluation ~1 min.
-  if (name == "quick") return {"quick", 2, 400, 50, 5, 20, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
+  // 1000 episodes: where sdnav-2's SDDPG-NAV has learned ENV-I (docs/results.md; at 400 it flies
+  // about two thirds, level with straight). 6 runs on 2 cores take a few minutes (docs/evaluation.md).
+  if (name == "quick") return {"quick", 2, 1000, 100, 5, 20, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
   if (name == "paper")
     return {"paper", 10, 2000, 100, 10, 100, tools::default_sweep_values(tools::SweepKind::density),
             tools::default_sweep_values(tools::SweepKind::area), tools::default_sweep_values(tools::SweepKind::refresh)};
@@ -289,7 +289,7 @@ void run(const ReproduceArgs& a) {
 void add_reproduce_command(CLI::App& app) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Train, evaluate, sweep and draw everything into one folder with an index");
-  cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (~10 min on 2 cores) | paper (2000 episodes x 10 seeds)")
+  cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (2 x 1000 episodes, ~6 min on 2 cores) | paper (2000 episodes x 10 seeds)")
       ->check(CLI::IsMember({"tiny", "quick", "paper"}));
   cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
   cmd->add_option("--recipe", a->recipe,
