@@ -68,7 +68,7 @@ class Tensor {
   // Drops this handle's grad (leaf or not); the next accumulation starts from zero again.
   void reset_grad();
 
-  // Engine internals (ops.cpp, optimisers): the shared node.
+  // Engine internals (the ops_*.cpp files, optimisers): the shared node.
   const std::shared_ptr<detail::TensorImpl>& impl() const { return impl_; }
   static Tensor from_impl(std::shared_ptr<detail::TensorImpl> impl);
 

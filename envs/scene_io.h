@@ -1,5 +1,5 @@
 // scene.json: the world, the range finders, the task and the obstacle sets of one episode, exactly
-// as issue 3 specifies, plus "start_heading_rad" (optional when read; 0 if absent) so that a saved
+// as docs/evaluation.md lists it, plus "start_heading_rad" (optional when read; 0 if absent) so that a saved
 // task replays exactly. Numbers are written with round-trip precision.
 //   {"world": {"size_x", "size_y", "ceiling"},
 //    "range_finder": {"count", "max_range", "angles_rad": [...]},

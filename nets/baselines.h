@@ -1,4 +1,4 @@
-// Two non-learning controllers that see exactly what the agents see (issue 7), so that the
+// Two non-learning controllers that see exactly what the agents see, so that the
 // difficulty of the world is visible beside the learned policies:
 //
 //   straight  climb to the cruise altitude, turn toward the goal, fly at cruise speed, brake to a

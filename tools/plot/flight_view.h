@@ -1,5 +1,5 @@
 // The world's scenes and flights as the plain views the map figures draw (tools/plot/scene.h):
-// the one conversion from envs/ types, shared by the paper's figures (tools/eval/paper_outputs.cpp)
+// the one conversion from envs/ types, shared by the paper's figures (tools/reproduce/paper_outputs.cpp)
 // and the Python module's render() (tools/python/render.cpp).
 #pragma once
 
