@@ -15,7 +15,15 @@ option(SDNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 
 # Bit-for-bit determinism: no fast-math, no FMA contraction that differs between
 # scalar and vector code paths chosen by the compiler.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-ffp-contract=off)
+# The warnings every target is built with (they change no generated code). SDNAV_WERROR makes them
+# errors; CI does not set it yet: GCC 12 at x86-64-v4 still warns inside Eigen's and libstdc++'s
+# headers (docs/architecture.md, "what stays twice, and why").
+add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
+option(SDNAV_WERROR "Treat compiler warnings as errors" OFF)
+if(SDNAV_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # The instruction-set level fixes the arithmetic of a build: Eigen's kernels (vector width, FMA)
 # follow it, so two machines of one level compute the same bits and two levels do not

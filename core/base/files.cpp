@@ -63,8 +63,8 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
   error = injected("rename", path);
   if (error || ::rename(tmp.c_str(), path.c_str()) != 0) throw fail("replace", error ? error : errno);
   // Make the rename itself durable; best effort, as some file systems refuse fsync on folders.
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::filesystem::path dir = parent.empty() ? std::filesystem::path(".") : parent;
   if (const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dfd >= 0) {
     ::fsync(dfd);
     ::close(dfd);

@@ -22,6 +22,10 @@ set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets sdnav_plot PRO
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/sdnav)
 file(GLOB SDNAV_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Without pybind11's -flto: it would apply to these few binding files only (the static layers are
+# built without it), which gains nothing and makes lto-wrapper warn about serial compilation.
+# Defining the variable is what tells pybind11_add_module to leave link-time optimisation alone.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(sdnav_python MODULE ${SDNAV_PYTHON_BINDINGS})
 target_link_libraries(sdnav_python PRIVATE sdnav_nets sdnav_plot)
 set_target_properties(sdnav_python PROPERTIES OUTPUT_NAME _sdnav LIBRARY_OUTPUT_DIRECTORY ${package_dir})
