@@ -142,7 +142,9 @@ TEST(SafetensorsRules, HeaderLengthPastEndOfFile) {
 }
 
 TEST(SafetensorsRules, HeaderNotStartingWithBrace) {
-  expect_rejected(file_bytes(" " + one_tensor_header(), floats({1, 2})), "first byte is 0x20");
+  std::string spaced = " ";  // appended, not " " + header: GCC 12's false -Wrestrict
+  spaced += one_tensor_header();
+  expect_rejected(file_bytes(spaced, floats({1, 2})), "first byte is 0x20");
   expect_rejected(file_bytes("[1,2]"), "header is not JSON starting with '{'");
   expect_rejected(file_bytes(""), "header is empty");
 }

@@ -115,7 +115,8 @@ std::string actions_csv(const core::Matrix& actions) {
     for (core::Index c = 0; c < actions.cols(); ++c) {
       // %.9g: enough digits that the float read back is the float written.
       std::snprintf(number, sizeof number, "%.9g", actions(r, c));
-      out += (c ? "," : "") + std::string(number);
+      if (c) out += ',';
+      out += number;
     }
     out += '\n';
   }
