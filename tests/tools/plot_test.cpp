@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "tests/tools/metric_fixtures.h"
 #include "tools/plot/figure.h"
 #include "tools/plot/palette.h"
 #include "tools/plot/paper_figures.h"
@@ -429,15 +430,8 @@ TEST(Figure, PngIsWrittenAtomicallyAndReadsBack) {
 
 // ---- the paper's metric figures ---------------------------------------------
 
-MetricPoint point(int success, int collision, int stray, double path) {
-  const int n = success + collision + stray;
-  return {proportion(success, n), proportion(collision, n), proportion(stray, n), path, std::nullopt};
-}
-
-std::vector<AlgorithmMetrics> two_algorithms() {
-  return {{"sddpg", {point(936, 58, 6, 1176.11), point(893, 90, 17, 2387.69)}},
-          {"ddpg", {point(358, 360, 282, 1217.89), point(0, 900, 100, NAN)}}};
-}
+using testing_metrics::point;
+using testing_metrics::two_algorithms;
 
 TEST(PaperFigures, BarsAndLinesShowRatesInPercent) {
   const PanelGrid bars = metric_bars("Fig. 7", {"ENV-II", "ENV-III"}, two_algorithms());

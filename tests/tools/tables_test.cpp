@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tests/tools/metric_fixtures.h"
+
 namespace sdnav::tools::tables {
 namespace {
 
@@ -86,15 +88,8 @@ TEST(Tables, RejectsARowWithTheWrongCellCount) {
   EXPECT_THROW(csv_metric_rows(t), std::runtime_error);
 }
 
-MetricPoint point(int success, int collision, int stray, double path) {
-  const int n = success + collision + stray;
-  return {proportion(success, n), proportion(collision, n), proportion(stray, n), path, std::nullopt};
-}
-
-std::vector<AlgorithmMetrics> two_algorithms() {
-  return {{"sddpg", {point(936, 58, 6, 1176.11), point(893, 90, 17, 2387.69)}},
-          {"ddpg", {point(358, 360, 282, 1217.89), point(0, 900, 100, NAN)}}};
-}
+using testing_metrics::point;
+using testing_metrics::two_algorithms;
 
 TEST(Tables, MetricTableCarriesTheEvaluationNumbers) {
   const ComparisonTable t = metric_table("Environment", {"ENV-II", "ENV-III"}, two_algorithms());
