@@ -30,12 +30,6 @@ std::string episodes_digest(std::string_view csv) {
   return std::string(core::kChecksumPrefix) + hex;
 }
 
-std::string checkpoint_name(int episode) {
-  char name[64];
-  std::snprintf(name, sizeof name, "episode-%07d.ckpt", episode);
-  return name;
-}
-
 // The run's checkpoint files, oldest first (their names sort by episode).
 std::vector<fs::path> list_checkpoints(const std::string& dir) {
   std::vector<fs::path> all;
@@ -117,6 +111,12 @@ const EpisodeColumns& current_columns() {
 }
 
 }  // namespace
+
+std::string RunDirectory::checkpoint_path(int episodes) const {
+  char name[64];
+  std::snprintf(name, sizeof name, "/episode-%07d.ckpt", episodes);
+  return checkpoint_dir() + name;
+}
 
 std::string EpisodeRecord::csv_header() {
   std::string header = "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss";
@@ -202,7 +202,7 @@ void RunDirectory::write_checkpoint(core::TensorFile state, int episodes, int ke
   state.metadata["episodes_done"] = std::to_string(episodes);
   // What episodes.csv held when this state was saved: a resume refuses a file edited since.
   state.metadata[kEpisodesDigestKey] = episodes_digest(base::read_file_bytes(episodes_path()));
-  core::write_safetensors_atomic(checkpoint_dir() + "/" + checkpoint_name(episodes), state);
+  core::write_safetensors_atomic(checkpoint_path(episodes), state);
 
   // Keep the newest few: each one holds the whole replay buffer.
   const std::vector<fs::path> all = list_checkpoints(checkpoint_dir());

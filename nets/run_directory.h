@@ -56,6 +56,7 @@ class RunDirectory {
   std::string episodes_path() const { return root_ + "/episodes.csv"; }
   std::string model_path() const { return root_ + "/model.safetensors"; }
   std::string checkpoint_dir() const { return root_ + "/checkpoints"; }
+  std::string checkpoint_path(int episodes) const;  // the checkpoint after `episodes` episodes
 
   // config.json: with a resume, the run's settings must equal those it was started with.
   void require_config(const RunConfig& config) const;

@@ -20,6 +20,7 @@
 
 #include "core/safetensors.h"
 #include "nets/run_config.h"
+#include "nets/run_directory.h"
 #include "nets/trainer.h"
 #include "tests/nets/episodes_csv.h"
 
@@ -185,9 +186,8 @@ TEST(TrainKillResume, SignalledRunsCheckpointExitConventionallyAndResumeExactly)
   ASSERT_NE(at, std::string::npos) << term;
   const int stopped_after = std::stoi(term.substr(at + std::string("sdnav: stopped by SIGTERM after episode ").size()));
   EXPECT_EQ(complete_rows(csv), stopped_after);  // the episode under way was finished, not cut
-  char name[64];
-  std::snprintf(name, sizeof name, "episode-%07d.ckpt", stopped_after);
-  EXPECT_TRUE(fs::exists(cut / "checkpoints" / name)) << name;
+  const std::string checkpoint = RunDirectory(cut.string()).checkpoint_path(stopped_after);
+  EXPECT_TRUE(fs::exists(checkpoint)) << checkpoint;
   EXPECT_FALSE(fs::exists(cut / "model.safetensors"));
 
   ASSERT_EQ(signal_after_rows(start_train(config, cut, true, dir / "int.log"), csv, stopped_after + 4, SIGINT), 130)

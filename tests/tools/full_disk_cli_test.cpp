@@ -15,6 +15,7 @@
 
 #include "core/base/files.h"
 #include "core/safetensors.h"
+#include "nets/run_directory.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/tools/cli_run.h"
 #include "tools/eval/missions.h"
@@ -105,9 +106,7 @@ TEST_F(FullDisk, TrainingStopsNamingTheFileAndResumesExactlyOnceSpaceIsFreed) {
   const auto kib_pages = [](std::uintmax_t bytes) { return (bytes + 4095) / 4096 * 4; };
   std::uintmax_t small_kib = 8;
   for (const char* name : {"build.json", "config.json", "episodes.csv"}) small_kib += kib_pages(fs::file_size(uncut_run / name));
-  const auto c = [&](int episode) {
-    return fs::file_size(uncut_run / "checkpoints" / ("episode-000000" + std::to_string(episode) + ".ckpt"));
-  };
+  const auto c = [&](int episode) { return fs::file_size(nets::RunDirectory(uncut_run.string()).checkpoint_path(episode)); };
   ASSERT_GT(c(3) / 2, 2 * 8 * 1024u) << "half a checkpoint must be more than the spare room";
   disk_->remount("size=" + std::to_string(small_kib + (c(6) + c(3) / 2) / 1024) + "k");
   const CliRun full = train(run);

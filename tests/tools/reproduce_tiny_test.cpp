@@ -17,6 +17,8 @@
 #include <regex>
 #include <sstream>
 
+#include "nets/run_directory.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -125,9 +127,8 @@ TEST(ReproduceInterrupt, SigintStopsTrainingChildrenWithCheckpointsAndExits130) 
     const std::string child_log = read(dir / "out/logs" / ("train_" + algo + "_seed0.log"));
     if (child_log.find("stopped by SIGINT after episode") == std::string::npos) continue;
     ++stopped;
-    char name[64];
-    std::snprintf(name, sizeof name, "episode-%07d.ckpt", csv_rows(run_dir / "episodes.csv"));
-    EXPECT_TRUE(fs::exists(run_dir / "checkpoints" / name)) << algo << ": " << name;
+    const std::string checkpoint = sdnav::nets::RunDirectory(run_dir.string()).checkpoint_path(csv_rows(run_dir / "episodes.csv"));
+    EXPECT_TRUE(fs::exists(checkpoint)) << algo << ": " << checkpoint;
   }
   EXPECT_EQ(stopped, 2) << "both running training children stop with a checkpoint";
   fs::remove_all(dir);
