@@ -17,13 +17,14 @@ option(SDNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 # scalar and vector code paths chosen by the compiler.
 add_compile_options(-ffp-contract=off)
 # The warnings every target is built with (they change no generated code). SDNAV_WERROR makes them
-# errors; CI does not set it yet: GCC 12 at x86-64-v4 still warns inside Eigen's and libstdc++'s
-# headers (docs/architecture.md, "what stays twice, and why").
-add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
+# errors; `tools/setup.sh test`, and so CI, sets it, so a new warning fails CI.
+# tests/fuzz passes the same list to its clang compiles.
 option(SDNAV_WERROR "Treat compiler warnings as errors" OFF)
+set(SDNAV_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
 if(SDNAV_WERROR)
-  add_compile_options(-Werror)
+  list(APPEND SDNAV_WARNING_FLAGS -Werror)
 endif()
+add_compile_options(${SDNAV_WARNING_FLAGS})
 
 # The instruction-set level fixes the arithmetic of a build: Eigen's kernels (vector width, FMA)
 # follow it, so two machines of one level compute the same bits and two levels do not

@@ -8,6 +8,8 @@
 // derivative at kinks the way PyTorch does (relu'(0) = 0, abs'(0) = 0, clamp' = 1 on [lo, hi]).
 #pragma once
 
+#include "core/eigen.h"  // before ceres/jet.h, which includes Eigen too (core/eigen.h says why)
+
 #include <ceres/jet.h>
 
 #include <cmath>

@@ -18,10 +18,10 @@ namespace {
 // other constructor of the program (priority 101) and is compiled for plain x86-64 itself, so
 // such a CPU gets one line instead.
 __attribute__((constructor(101), target("arch=x86-64"))) void refuse_a_cpu_below_the_build_level() {
-  const char* level = SDNAV_ISA_LEVEL;
   __builtin_cpu_init();
   bool runs = true;
 #if !defined(__clang__)  // clang 14 knows no level names; what it builds here (the fuzzers) is portable
+  const char* level = SDNAV_ISA_LEVEL;
   if (std::strcmp(level, "x86-64-v2") == 0) runs = __builtin_cpu_supports("x86-64-v2");
   if (std::strcmp(level, "x86-64-v3") == 0) runs = __builtin_cpu_supports("x86-64-v3");
   if (std::strcmp(level, "x86-64-v4") == 0) runs = __builtin_cpu_supports("x86-64-v4");

@@ -4,13 +4,7 @@
 #include <span>
 #include <stdexcept>
 
-// GCC 12 at x86-64-v4 finds '__Y may be used uninitialized' inside Eigen 3.4's AVX-512 GEMM
-// packing (ptranspose of a PacketBlock in avx512fintrin.h), a false positive in system headers
-// that this file's GEMMs instantiate; silenced for Eigen's text only, not for the code below.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "core/elementwise.h"
-#pragma GCC diagnostic pop
 #include "core/runtime.h"
 #include "core/ops.h"
 

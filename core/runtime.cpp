@@ -2,7 +2,7 @@
 
 #include <malloc.h>
 
-#include <Eigen/Core>
+#include "core/eigen.h"
 
 namespace sdnav::core {
 namespace {

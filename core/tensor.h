@@ -3,7 +3,7 @@
 // Copies of a Tensor share everything, like torch::Tensor. Ops live in core/ops.h.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.h"
 #include <functional>
 #include <memory>
 #include <string>

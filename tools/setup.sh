@@ -36,10 +36,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# The tests build with -Werror, so CI fails on a new compiler warning; the main job does not, so a
+# newer compiler's new warning cannot stop a user's run.
+werror=OFF
+[ "$mode" = test ] && werror=ON
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSDNAV_WERROR=$werror
 else
-  cmake -S "$root" -B "$build" > /dev/null  # cheap; regenerates a tree whose Makefiles were lost
+  # cheap; regenerates a tree whose Makefiles were lost
+  cmake -S "$root" -B "$build" -DSDNAV_WERROR=$werror > /dev/null
 fi
 cmake --build "$build" -j "$(nproc)"
 

@@ -52,17 +52,20 @@ struct SettingRange {
   // "in [0, 1]", "> 0 m", "a whole number >= 0 (0 = static)", "12", "finite".
   std::string text() const {
     if (!words.empty()) return std::string(words);
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "literal" + std::string here.
     std::string s = whole ? "a whole number " : "";
-    if (min == max)
+    if (min == max) {
       s += short_text(min);
-    else if (std::isfinite(max))
-      s += "in " + std::string(min_open ? "(" : "[") + short_text(min) + ", " + short_text(max) + (max_open ? ")" : "]");
-    else if (std::isfinite(min))
-      s += (min_open ? "> " : ">= ") + short_text(min);
-    else
+    } else if (std::isfinite(max)) {
+      s.append("in ").append(min_open ? "(" : "[").append(short_text(min));
+      s.append(", ").append(short_text(max)).append(max_open ? ")" : "]");
+    } else if (std::isfinite(min)) {
+      s.append(min_open ? "> " : ">= ").append(short_text(min));
+    } else {
       s += "finite";
-    if (!unit.empty()) s += " " + std::string(unit);
-    if (!note.empty()) s += " (" + std::string(note) + ")";
+    }
+    if (!unit.empty()) s.append(" ").append(unit);
+    if (!note.empty()) s.append(" (").append(note).append(")");
     return s;
   }
 

@@ -48,7 +48,8 @@ function(sdnav_add_fuzzer name)
     COMMAND ${SDNAV_CLANGXX} -std=c++20 -g -O1 -fno-omit-frame-pointer -DEIGEN_DONT_PARALLELIZE
             "-DSDNAV_ISA_LEVEL=\"portable\""  # built without -march: core/isa.cpp
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            ${include_flags} ${F_SOURCES} -o ${binary}
+            ${SDNAV_WARNING_FLAGS} ${include_flags}  # the main build's warnings: clang's fail CI too
+            ${F_SOURCES} -o ${binary}
     DEPENDS ${F_SOURCES} ${all_headers}
     COMMENT "Building libFuzzer target ${name} with ${SDNAV_CLANGXX}"
     VERBATIM)
