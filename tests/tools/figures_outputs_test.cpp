@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "envs/scene_io.h"
+#include "envs/trajectory.h"
 #include "nets/policy.h"
 #include "tools/reproduce/paper_outputs.h"
 #include "tools/reproduce/layout.h"
@@ -55,6 +59,18 @@ class FiguresFixture : public ::testing::Test {
         fs::create_directories(eval_path(root_, env_name, name).parent_path());
         write_eval_json(eval_path(root_, env_name, name).string(), r);
       }
+    }
+    // Fig. 11's task, flown by every mission as sdnav reproduce does.
+    envs::EnvConfig dynamic = envs::EnvConfig::preset("ENV-I");
+    dynamic.refresh_interval = kDynamicFlightRefresh;
+    for (const auto& [controller, name] :
+         std::vector<std::pair<std::string, std::string>>{{"apf", "sddpg_seed0"}, {"straight", "td3_seed0"}}) {
+      auto policy = nets::make_baseline_policy(controller, dynamic);
+      EvalProtocol p;
+      p.scenes = 1;
+      p.missions = kDynamicFlightMissions;
+      p.trajectories_dir = trajectory_dir(root_, kDynamicFlights, name).string();
+      run_missions(*policy, dynamic, p);
     }
     auto apf = nets::make_baseline_policy("apf", envs::EnvConfig::preset("ENV-I"));
     EvalProtocol p;
@@ -129,9 +145,42 @@ TEST_F(FiguresFixture, FigureSizesAndSeriesColoursInsideThePlots) {
   const cv::Mat fig8 = image("figures/fig8_environments.png");
   ASSERT_EQ(fig8.size(), cv::Size(1280, 1030));
   EXPECT_GT(colour_pixels(fig8, "apf", {60, 40, 1180, 940}), 40);
+  // Fig. 11: a row of four moments per algorithm that flew the dynamic task.
   const cv::Mat fig11 = image("figures/fig11_dynamic.png");
-  ASSERT_EQ(fig11.size(), cv::Size(1280, 1030));
-  EXPECT_GT(colour_pixels(fig11, "sddpg", {60, 40, 1180, 940}), 20);
+  ASSERT_EQ(fig11.size(), cv::Size(2560, 1030));
+  EXPECT_GT(colour_pixels(fig11, "sddpg", {60, 40, 2440, 450}), 20);
+  EXPECT_GT(colour_pixels(fig11, "td3", {60, 500, 2440, 450}), 20);
+  EXPECT_EQ(colour_pixels(fig11, "td3", {60, 40, 2440, 450}), 0);
+}
+
+// The obstacle sets one recorded flight of the dynamic task met (1 + the refreshes before it ended).
+size_t dynamic_sets_met(const fs::path& root, const std::string& name, int mission) {
+  char folder[64];
+  std::snprintf(folder, sizeof folder, "scene_00/mission_%03d", mission);
+  const fs::path dir = trajectory_dir(root, kDynamicFlights, name) / folder;
+  const envs::Scene scene = envs::read_scene_json((dir / "scene.json").string());
+  const auto rows = envs::read_trajectory_csv((dir / "trajectory.csv").string());
+  size_t sets = 0;
+  for (const auto& set : scene.obstacle_sets) sets += set.from_step <= rows.back().step ? 1 : 0;
+  return sets;
+}
+
+TEST_F(FiguresFixture, Fig11FliesTheFirstTaskInWhichSddpgMetThreeObstacleSets) {
+  const auto entry = std::find_if(entries_.begin(), entries_.end(),
+                                  [](const IndexEntry& e) { return e.file == "figures/fig11_dynamic.png"; });
+  ASSERT_NE(entry, entries_.end());
+  const size_t at = entry->note.find("mission ");
+  ASSERT_NE(at, std::string::npos) << entry->note;
+  const int chosen = std::stoi(entry->note.substr(at + 8));
+  std::vector<size_t> sets;
+  for (int m = 0; m < kDynamicFlightMissions; ++m) sets.push_back(dynamic_sets_met(root_, "sddpg_seed0", m));
+  ASSERT_GT(*std::max_element(sets.begin(), sets.end()), 1u) << "no fixture flight lasted past a refresh";
+  int expected = 0;
+  for (int m = 0; m < kDynamicFlightMissions; ++m) {
+    if (sets[m] > sets[expected]) expected = m;
+    if (sets[expected] >= 3) break;
+  }
+  EXPECT_EQ(chosen, expected) << entry->note;
 }
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& path) {

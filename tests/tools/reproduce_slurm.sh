@@ -78,12 +78,15 @@ ok "local tiny reproduction: $(($(date +%s) - start)) s"
 
 # --- submit, cancel the evaluation array mid-run, re-run ------------------------------------------
 out=$work/slurm
+# The tiny budget's evaluations: 6 models and 2 baselines, each in 4 worlds and 3 sweeps, and the
+# 3 seed-0 models on Fig. 11's dynamic task.
+evals=$(((6 + 2) * (4 + 3) + 3))
 start=$(date +%s)
 "$sdnav" reproduce --budget tiny --out "$out" --scheduler slurm --no-wait >"$work/submit.out" 2>&1 ||
   fail "--no-wait submission: $(cat "$work/submit.out")"
 grep -q "^submitted train [0-9]* (6 tasks)" "$work/submit.out" || fail "no training array: $(cat "$work/submit.out")"
-eval_array=$(sed -n 's/^submitted evaluate \([0-9]*\) (56 tasks)$/\1/p' "$work/submit.out")
-[ -n "$eval_array" ] || fail "no evaluation array of 56 tasks: $(cat "$work/submit.out")"
+eval_array=$(sed -n "s/^submitted evaluate \([0-9]*\) (${evals} tasks)\$/\1/p" "$work/submit.out")
+[ -n "$eval_array" ] || fail "no evaluation array of $evals tasks: $(cat "$work/submit.out")"
 grep -q "^submitted figures [0-9]* (1 task)" "$work/submit.out" || fail "no figures job: $(cat "$work/submit.out")"
 for i in $(seq 1 1200); do  # until a few evaluations are done, then cancel the rest of the array
   [ "$(find "$out/slurm/tasks" -name "${eval_array}_*.exit" | wc -l)" -ge 4 ] && break
@@ -101,16 +104,16 @@ ok "evaluation array $eval_array cancelled mid-run ($cancelled task(s) CANCELLED
   fail "re-run after scancel: $(tail -n 3 "$work/rerun.err")"
 ! grep -q "^submitted train" "$work/rerun.out" || fail "the re-run submitted training again: $(cat "$work/rerun.out")"
 resubmitted=$(sed -n 's/^submitted evaluate [0-9]* (\([0-9]*\) tasks*)$/\1/p' "$work/rerun.out")
-[ -n "$resubmitted" ] && [ "$resubmitted" -lt 56 ] || fail "the re-run did not submit only the missing evaluations: $(cat "$work/rerun.out")"
+[ -n "$resubmitted" ] && [ "$resubmitted" -lt "$evals" ] || fail "the re-run did not submit only the missing evaluations: $(cat "$work/rerun.out")"
 grep -q "^train " "$work/rerun.err" && fail "progress of a training phase that had nothing to do"
 grep -q "evaluate   done" "$work/rerun.err" || fail "no progress line: $(cat "$work/rerun.err")"
 grep -qF "$out/README.md" "$work/rerun.out" || fail "the re-run did not print the index: $(cat "$work/rerun.out")"
 ok "re-run submitted $resubmitted missing evaluation(s) and no training; slurm total $(($(date +%s) - start)) s"
 
 [ "$(sacct_count sdnav-train COMPLETED)" -eq 6 ] || fail "sacct: $(sacct_count sdnav-train COMPLETED) training tasks COMPLETED, not 6"
-[ "$(sacct_count sdnav-evaluate COMPLETED)" -eq 56 ] || fail "sacct: $(sacct_count sdnav-evaluate COMPLETED) evaluations COMPLETED, not 56"
+[ "$(sacct_count sdnav-evaluate COMPLETED)" -eq "$evals" ] || fail "sacct: $(sacct_count sdnav-evaluate COMPLETED) evaluations COMPLETED, not $evals"
 [ "$(sacct_count sdnav-figures COMPLETED)" -eq 1 ] || fail "sacct: the figures job did not complete"
-ok "sacct: 6 training, 56 evaluation and 1 figures jobs COMPLETED"
+ok "sacct: 6 training, $evals evaluation and 1 figures jobs COMPLETED"
 diff -r "$work/local/tables" "$out/tables" >"$work/tables.diff" || fail "tables differ from the local run's: $(head -n 20 "$work/tables.diff")"
 [ "$(ls "$out/tables" | wc -l)" -ge 5 ] || fail "too few tables: $(ls "$out/tables")"
 for f in "$work/local"/figures/*.png; do [ -s "$out/figures/$(basename "$f")" ] || fail "figure $(basename "$f") missing"; done

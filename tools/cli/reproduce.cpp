@@ -83,6 +83,7 @@ struct Evaluee {
   std::string name;                 // sddpg_seed0, straight, ...
   std::vector<std::string> source;  // --model FILE or --policy NAME
   bool keeps_trajectories;          // seed 0 and the baselines draw the map figures
+  bool flies_dynamic_task;          // the learned seed-0 models also fly Fig. 11's task
 };
 
 std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
@@ -90,8 +91,8 @@ std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
   for (int seed = 0; seed < b.seeds; ++seed)
     for (const auto& algo : tools::kLearnedAlgorithms)
       out.push_back({tools::run_name(algo, seed), {"--model", (tools::run_dir(root, algo, seed) / "model.safetensors").string()},
-                     seed == 0});
-  for (const auto& p : tools::kBaselines) out.push_back({p, {"--policy", p}, true});
+                     seed == 0, seed == 0});
+  for (const auto& p : tools::kBaselines) out.push_back({p, {"--policy", p}, true, false});
   return out;
 }
 
@@ -126,6 +127,19 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
           argv.push_back(a);
       }
       jobs.push_back({"eval " + e.name + " " + env, argv, root / "logs" / ("eval_" + e.name + "_" + env + ".log")});
+    }
+    if (e.flies_dynamic_task) {
+      const fs::path out = tools::eval_path(root, tools::kDynamicFlights, e.name);
+      if (!fs::exists(out)) {
+        const std::string missions = std::to_string(tools::kDynamicFlightMissions);
+        std::vector<std::string> argv = {self, "eval", "--env", "ENV-I", "--refresh-interval",
+                                         std::to_string(tools::kDynamicFlightRefresh), "--scenes", "1", "--missions", missions,
+                                         "--seed", "1000", "--trajectories",
+                                         tools::trajectory_dir(root, tools::kDynamicFlights, e.name).string(),
+                                         "--out", out.string(), "--quiet"};
+        argv.insert(argv.end(), e.source.begin(), e.source.end());
+        jobs.push_back({"eval " + e.name + " dynamic", argv, root / "logs" / ("eval_" + e.name + "_dynamic.log")});
+      }
     }
     for (tools::SweepKind k : tools::kSweeps) {
       const fs::path out = tools::sweep_path(root, k, e.name);

@@ -2,6 +2,8 @@
 //   runs/<algo>/seed_<k>/            a training run (episodes.csv, model.safetensors, ...)
 //   eval/<ENV>/<name>.json           sdnav eval result; name = <algo>_seed<k> or a baseline (straight, apf)
 //   trajectories/<ENV>/<name>/scene_SS/mission_MMM/{scene.json,trajectory.csv}
+//   trajectories/dynamic/<name>/...  Fig. 11's flights: seed-0 models in ENV-I with x_f = 20
+//   eval/dynamic/<name>.json          their eval result (the numbers are Table IV's business)
 //   sweeps/<kind>/<name>.json|.csv   sdnav eval --sweep for one policy
 // Learned algorithms pool the missions of all their seeds in one MetricPoint (the seed spread is
 // reported separately, as mean +/- std and IQM with bootstrap intervals).
@@ -23,6 +25,13 @@ inline const std::vector<std::string> kLearnedAlgorithms = nets::algorithm_words
 inline const std::vector<std::string> kBaselines = {"straight", "apf"};
 inline const std::vector<std::string> kEnvironments = {"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
 inline const std::vector<SweepKind> kSweeps = {SweepKind::density, SweepKind::area, SweepKind::refresh};
+
+// Fig. 11 of the paper: the three algorithms fly one task in ENV-I whose obstacles are re-drawn every
+// x_f = 20 steps ("In the test, x_d = 0.4, x_a = 1, and x_f = 20"). The flights are filed as a world
+// of their own, "dynamic", in eval/ and trajectories/; the figure picks one of the first few missions.
+inline const std::string kDynamicFlights = "dynamic";
+inline constexpr int kDynamicFlightRefresh = 20;
+inline constexpr int kDynamicFlightMissions = 10;
 
 std::string run_name(const std::string& algorithm, int seed);  // "sddpg_seed0"
 std::filesystem::path run_dir(const std::filesystem::path& root, const std::string& algorithm, int seed);

@@ -34,9 +34,11 @@ struct Flight {
   std::vector<envs::TrajectoryRow> rows;
 };
 
-// The first mission of the first scene, as every policy flew the same task there.
-std::optional<Flight> load_flight(const fs::path& root, const std::string& env, const std::string& name) {
-  const fs::path dir = trajectory_dir(root, env, name) / "scene_00" / "mission_000";
+// One mission of the first scene (the first, unless asked), as every policy flew the same task there.
+std::optional<Flight> load_flight(const fs::path& root, const std::string& env, const std::string& name, int mission = 0) {
+  char folder[32];
+  std::snprintf(folder, sizeof folder, "mission_%03d", mission);
+  const fs::path dir = trajectory_dir(root, env, name) / "scene_00" / folder;
   if (!fs::exists(dir / "scene.json") || !fs::exists(dir / "trajectory.csv")) return std::nullopt;
   return Flight{series_of(name), envs::read_scene_json((dir / "scene.json").string()),
                 envs::read_trajectory_csv((dir / "trajectory.csv").string())};
@@ -112,24 +114,60 @@ IndexEntry fig8(const fs::path& root, const fs::path& out, const OutputOptions& 
   return {caption, "figures/fig8_environments.png", "scene 0, mission 0 of each world's evaluation"};
 }
 
+// The obstacle sets a flight met: the first, and one per refresh before it ended.
+size_t sets_met(const Flight& f) { return f.rows.empty() ? 1 : plot::set_in_force(f.scene, f.rows.back().step) + 1; }
+
+// Fig. 11's task: of the recorded missions, the first in which the first learned algorithm's flight
+// met three obstacle sets (two refreshes, as the paper's panels show), else the one where it met the
+// most. Chosen by one flight, so the others are not picked for how they fared.
+struct DynamicTask {
+  int mission = -1;
+  size_t sets = 0;
+  std::string chosen_by;  // the series whose flight chose the mission
+};
+
+DynamicTask dynamic_task(const fs::path& root) {
+  DynamicTask t;
+  for (const auto& name : flight_names(true)) {
+    for (int m = 0; m < kDynamicFlightMissions && t.sets < 3; ++m) {
+      const auto f = load_flight(root, kDynamicFlights, name, m);
+      if (!f) break;
+      if (sets_met(*f) > t.sets) t = {m, sets_met(*f), f->series};
+    }
+    if (t.mission >= 0) break;
+  }
+  return t;
+}
+
 IndexEntry fig11(const fs::path& root, const fs::path& out, const OutputOptions& o) {
-  const std::string caption = "Fig. 11: a flight in a dynamic scene (ENV-IV), four moments";
-  const auto flights = load_flights(root, "ENV-IV", false);
-  if (flights.empty()) return skipped(caption, "no ENV-IV trajectories");
-  const Flight& f = flights.front();
-  plot::PanelGrid g{"Fig. 11: dynamic scene (" + display_name(f.series) + ")", 2, 2, {}, true};
-  const size_t last = f.rows.size() - 1;
-  for (int k = 0; k < 4; ++k) {
-    const size_t row = static_cast<size_t>(std::lround(k * static_cast<double>(last) / 3.0));
-    const int step = f.rows[row].step;
-    plot::TopView v;
-    v.title = "t = " + std::to_string(step) + " steps";
-    v.scene = scene_view(f.scene, plot::set_in_force(f.scene, step));
-    v.paths.push_back(path_view(f.series, f.rows, row));
-    g.panels.push_back(v);
+  const std::string caption = "Fig. 11: one task in a dynamic scene, four moments per algorithm";
+  const DynamicTask task = dynamic_task(root);
+  if (task.mission < 0) return skipped(caption, "no trajectories/" + kDynamicFlights + "/*");
+  std::vector<Flight> flights;
+  for (const auto& name : flight_names(true))
+    if (auto f = load_flight(root, kDynamicFlights, name, task.mission)) flights.push_back(std::move(*f));
+  const std::string xf = std::to_string(kDynamicFlightRefresh);
+  plot::PanelGrid g{"Fig. 11: obstacles re-drawn every " + xf + " steps (ENV-I, x_f = " + xf + ")",
+                    static_cast<int>(flights.size()), 4, {}, true};
+  for (const Flight& f : flights) {
+    const size_t last = f.rows.empty() ? 0 : f.rows.size() - 1;
+    for (int k = 0; k < 4; ++k) {
+      const size_t row = static_cast<size_t>(std::lround(k * static_cast<double>(last) / 3.0));
+      const int step = f.rows.empty() ? 0 : f.rows[row].step;
+      plot::TopView v;
+      v.title = display_name(f.series) + ", t = " + std::to_string(step) + " steps";
+      v.scene = scene_view(f.scene, plot::set_in_force(f.scene, step));
+      v.paths.push_back(path_view(f.series, f.rows, row));
+      g.panels.push_back(v);
+    }
   }
   plot::save_png(g, out / "figures/fig11_dynamic.png", o.render);
-  return {caption, "figures/fig11_dynamic.png", "obstacles in force at each moment; path flown so far"};
+  const std::string why = task.sets >= 3 ? "the first in which " + display_name(task.chosen_by) + " met 3 obstacle sets"
+                                         : "the one in which " + display_name(task.chosen_by) + " met the most obstacle sets (" +
+                                               std::to_string(task.sets) + ")";
+  return {caption, "figures/fig11_dynamic.png",
+          "seed-0 models, scene 0 mission " + std::to_string(task.mission) + " of " + std::to_string(kDynamicFlightMissions) +
+              " (" + why + "); each row its own flight, so its own re-drawn obstacles, shown as in force at each moment"};
 }
 
 // One pooled point per series and block; only series present in every block.
