@@ -5,8 +5,9 @@
 // inlined into a caller, GCC reports "'__Y' may be used uninitialized" there, about 100 times per file
 // on x86-64-v4 (GCC bug 105593, fixed in GCC 13). The value is undefined on purpose and never read.
 // The warning is silenced for the intrinsics' and Eigen's own lines only, so a maybe-uninitialized
-// value in sdnav's code still warns. This must be the first inclusion of <immintrin.h> in a
-// translation unit, hence the include here, at the top of core/tensor.h.
+// value in sdnav's code still warns. The pragma covers only the first inclusion of <immintrin.h>
+// in a translation unit, so sdnav includes Eigen only through here, and core/elementwise.h does so
+// before ceres/jet.h (which includes Eigen itself).
 #pragma once
 
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13

@@ -8,8 +8,9 @@
 //   v(key, field, names)      one of a few words, held as an enum (a base::NameTable)
 //   v.section(key, body)      a nested object; body(v') visits its settings
 // The three visitors below (and the helpers at the end, which run them) make that list the config's
-// to_json, from_json and the range half of validate(), so a new setting is one line there (its rules between settings, if any, are written
-// out in validate() after the ranges). A flag that overrides a setting names the same range
+// to_json, from_json and the range half of validate(), so a new setting is one line there (its
+// rules between settings, if any, are written out in validate() after the ranges). A flag that
+// overrides a setting names the same range
 // (tools/cli/flags.h), so the config file, the command line and `--help` say the same words.
 //
 // A value out of range is refused as "config key <section>.<key> must be <range>, got <value>",

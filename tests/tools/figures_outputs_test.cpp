@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -155,9 +154,7 @@ TEST_F(FiguresFixture, FigureSizesAndSeriesColoursInsideThePlots) {
 
 // The obstacle sets one recorded flight of the dynamic task met (1 + the refreshes before it ended).
 size_t dynamic_sets_met(const fs::path& root, const std::string& name, int mission) {
-  char folder[64];
-  std::snprintf(folder, sizeof folder, "scene_00/mission_%03d", mission);
-  const fs::path dir = trajectory_dir(root, kDynamicFlights, name) / folder;
+  const fs::path dir = mission_dir(trajectory_dir(root, kDynamicFlights, name).string(), 0, mission);
   const envs::Scene scene = envs::read_scene_json((dir / "scene.json").string());
   const auto rows = envs::read_trajectory_csv((dir / "trajectory.csv").string());
   size_t sets = 0;

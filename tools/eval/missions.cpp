@@ -16,13 +16,14 @@
 #include "envs/trajectory.h"
 
 namespace sdnav::tools {
-namespace {
 
-std::string mission_dir(const std::string& root, int scene, int mission) {
+std::string mission_dir(const std::string& trajectories_dir, int scene, int mission) {
   char name[64];
   std::snprintf(name, sizeof name, "scene_%02d/mission_%03d", scene, mission);
-  return (std::filesystem::path(root) / name).string();
+  return (std::filesystem::path(trajectories_dir) / name).string();
 }
+
+namespace {
 
 // A new start and goal in the obstacle field of `field` (a static scene: one obstacle set).
 envs::Scene with_new_task(const envs::Scene& field, const envs::EnvConfig& env, base::Rng& rng) {

@@ -41,6 +41,9 @@ struct EvalProtocol {
   void validate() const;       // throws naming a count out of its range
 };
 
+// One mission's folder under a trajectories_dir: DIR/scene_SS/mission_MMM.
+std::string mission_dir(const std::string& trajectories_dir, int scene, int mission);
+
 struct MissionRow {
   int scene = 0;
   int mission = 0;

@@ -36,9 +36,7 @@ struct Flight {
 
 // One mission of the first scene (the first, unless asked), as every policy flew the same task there.
 std::optional<Flight> load_flight(const fs::path& root, const std::string& env, const std::string& name, int mission = 0) {
-  char folder[32];
-  std::snprintf(folder, sizeof folder, "mission_%03d", mission);
-  const fs::path dir = trajectory_dir(root, env, name) / "scene_00" / folder;
+  const fs::path dir = mission_dir(trajectory_dir(root, env, name).string(), 0, mission);
   if (!fs::exists(dir / "scene.json") || !fs::exists(dir / "trajectory.csv")) return std::nullopt;
   return Flight{series_of(name), envs::read_scene_json((dir / "scene.json").string()),
                 envs::read_trajectory_csv((dir / "trajectory.csv").string())};
