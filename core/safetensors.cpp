@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/files.h"
+#include "core/base/json_file.h"
 
 namespace sdnav::core {
 
@@ -31,6 +32,10 @@ constexpr uint64_t kF32Bytes = 4;
 // Root object -> tensor entry -> shape array: nothing legitimate nests deeper, and refusing
 // deeper input early keeps a hostile header from costing stack or time.
 constexpr int kMaxHeaderDepth = 3;
+// Values (numbers, strings, lists, objects) of a header: a tensor's entry holds 8, so this admits
+// a quarter of a million tensors (a model has a few dozen) while bounding what a hostile header of
+// tiny values may make the parser allocate (~50 bytes a value).
+constexpr size_t kMaxHeaderValues = 2'000'000;
 
 [[noreturn]] void fail(const std::string& message) { throw FormatError(message); }
 
@@ -90,8 +95,8 @@ size_t first_invalid_utf8(std::string_view s) {
   return std::string_view::npos;
 }
 
-// nlohmann keeps one of two equal keys silently; the callback sees every key, so it refuses the
-// second one (and over-deep nesting) while the document is being built.
+// The project's strict reader (core/base/json_file.h): one pass, linear in the header's size,
+// refusing a name twice and over-deep nesting, with the container's own words for both.
 json parse_header_json(std::string_view header) {
   if (header.empty() || header.front() != '{') {
     fail(header.empty() ? std::string("header is not JSON starting with '{': header is empty")
@@ -101,38 +106,15 @@ json parse_header_json(std::string_view header) {
   if (const size_t bad = first_invalid_utf8(header); bad != std::string_view::npos) {
     fail("header is not valid UTF-8: bad byte at header offset " + std::to_string(bad));
   }
-  std::vector<std::set<std::string>> keys_per_object;
-  int depth = 0;
-  const auto check = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (++depth > kMaxHeaderDepth) {
-          fail("header nests deeper than " + std::to_string(kMaxHeaderDepth) + " levels");
-        }
-        if (event == json::parse_event_t::object_start) keys_per_object.emplace_back();
-        break;
-      case json::parse_event_t::object_end:
-        keys_per_object.pop_back();
-        --depth;
-        break;
-      case json::parse_event_t::array_end:
-        --depth;
-        break;
-      case json::parse_event_t::key: {
-        const auto& key = parsed.get_ref<const std::string&>();
-        if (!keys_per_object.back().insert(key).second) fail("duplicate name " + named(key) + " in header");
-        break;
-      }
-      case json::parse_event_t::value:
-        break;
-    }
-    return true;
-  };
   try {
-    return json::parse(header.begin(), header.end(), check);
-  } catch (const json::exception& e) {
-    fail(std::string("header is not valid JSON: ") + e.what());
+    return base::parse_json_strict(header, {.max_bytes = kMaxHeaderBytes, .max_depth = kMaxHeaderDepth,
+                                            .max_values = kMaxHeaderValues});
+  } catch (const base::JsonError& e) {
+    switch (e.rule()) {
+      case base::JsonError::Rule::duplicate_key: fail("duplicate name " + named(e.key()) + " in header");
+      case base::JsonError::Rule::too_deep: fail("header nests deeper than " + std::to_string(kMaxHeaderDepth) + " levels");
+      default: fail(std::string("header is not valid JSON: ") + e.what());
+    }
   }
 }
 

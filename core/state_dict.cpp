@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/state_reader.h"
+
 namespace sdnav::core {
 namespace {
 
@@ -55,7 +57,7 @@ void save_state_dict(const Optimizer& optimizer, TensorFile& file, const std::st
 
 void load_state_dict(Optimizer& optimizer, const TensorFile& file, const std::string& prefix) {
   OptimizerState s = optimizer.state();  // the right number and shapes of slots
-  s.step = std::stoll(file.meta(prefix + "step"));
+  StateReader(file, prefix).read("step", s.step);
   for (size_t i = 0; i < s.slots.size(); ++i)
     read_matrix(file, prefix + "slot." + std::to_string(i), {matrix_shape(s.slots[i])}, s.slots[i]);
   optimizer.load_state(s);

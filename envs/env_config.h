@@ -122,9 +122,11 @@ struct EnvConfig {
   static EnvConfig from_json(const nlohmann::json& j);
   // Throws naming the field and value of an impossible setting.
   void validate() const;
-  // The scales that give the observation's entries their meaning in this world.
+  // The scales that give the observation's entries their meaning in this world, and the goal
+  // distance's bound (envs/observation.h: the episode ends past stray_distance).
   ObservationScales observation_scales() const {
-    return {max_speed, max_climb_rate, ceiling, range_finder_max_range, target_distance_scale};
+    return {max_speed, max_climb_rate, ceiling, range_finder_max_range, target_distance_scale,
+            stray_distance + max_speed};
   }
 };
 

@@ -12,6 +12,25 @@ constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 
+ObservationBounds observation_bounds(const ObservationScales& s) {
+  ObservationBounds b{};
+  auto bound = [&](int entry, float low, float high) {
+    b.low[entry] = low;
+    b.high[entry] = high;
+  };
+  bound(kSpeed, 0, 1);
+  bound(kHeading, -1, 1);
+  bound(kClimbRate, -1, 1);
+  bound(kAltitude, 0, 1);
+  for (int i = 0; i < kRangeFinderCount; ++i) bound(kFirstRange + i, 0, 1);
+  // The same division and cast as the entry's, so a distance up to the bound keeps its float.
+  bound(kGoalDistance, 0, static_cast<float>(s.max_goal_distance / s.target_distance_scale));
+  bound(kGoalDz, -1, 1);
+  bound(kGoalBearing, -1, 1);
+  bound(kGoalElevation, -1, 1);
+  return b;
+}
+
 Observation encode(const ObservationFields& f, const ObservationScales& s) {
   Observation o{};
   o[kSpeed] = static_cast<float>(f.speed / s.max_speed);
@@ -25,8 +44,8 @@ Observation encode(const ObservationFields& f, const ObservationScales& s) {
   o[kGoalElevation] = static_cast<float>(f.goal_elevation / (kPi / 2));
   // After the cast, so that no entry can round past its bound either (float(x) of an x in
   // [-1, 1] stays in [-1, 1]: an entry already inside is left as it was).
-  for (int i = 0; i < kObservationSize; ++i)
-    o[i] = std::clamp(o[i], kObservationBounds.low[i], kObservationBounds.high[i]);
+  const ObservationBounds bounds = observation_bounds(s);
+  for (int i = 0; i < kObservationSize; ++i) o[i] = std::clamp(o[i], bounds.low[i], bounds.high[i]);
   return o;
 }
 

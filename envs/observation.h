@@ -11,22 +11,26 @@
 //   s_o  kRanges    kFirstRange+i  range finder i: distance to the first hit / max_range  in [0, 1]
 //                   (horizontal rays at the UAV's altitude, angles relative to the heading,
 //                    see EnvConfig::range_finder_angles; 1 = nothing within range)
-//   s_g  kTarget    kGoalDistance  horizontal distance to the goal / target_distance_scale  (>= 0, not clipped)
+//   s_g  kTarget    kGoalDistance  horizontal distance to the goal / target_distance_scale
+//                                  in [0, max_goal_distance / target_distance_scale]
 //                   kGoalDz        vertical offset (goal z - z) / ceiling                    in [-1, 1]
 //                   kGoalBearing   bearing of the goal relative to the heading / π          in (-1, 1]
 //                   kGoalElevation elevation angle of the goal atan2(dz, d_horizontal) / (π/2)  in [-1, 1]
 // encode() is the only place that normalises these entries and decode() the only place that reads
 // them back in metres and radians, so the world and the controllers cannot disagree on an offset
-// or a scale. encode() clamps every entry into kObservationBounds (closed intervals, the Python
+// or a scale. encode() clamps every entry into observation_bounds() (closed intervals, the Python
 // module's observation_space): a collision's last position may lie a rounding error past the
 // ground (altitude -1e-17), and a Gymnasium user checks every observation against its space.
+// The goal distance is bounded because an episode ends once the UAV is farther than
+// stray_distance from the goal: an observation before that shows at most stray_distance, the one
+// of the step that strays at most one step (max_speed) more. Only a start farther than that from
+// its goal (a task that strays at its first step) is clamped.
 //
 // Action (3 floats in [-1, 1], clamped by the world): [speed change, heading change, climb-rate
 // change], scaled by EnvConfig::max_speed_change, max_heading_change, max_climb_rate_change.
 #pragma once
 
 #include <array>
-#include <limits>
 
 namespace sdnav::envs {
 
@@ -63,29 +67,6 @@ static_assert(kRanges.size() == kRangeFinderCount);
 using Observation = std::array<float, kObservationSize>;
 using Action = std::array<float, kActionSize>;
 
-// The closed interval [low[i], high[i]] of every entry, as documented above (high = +infinity
-// for the goal distance, which is not clipped).
-struct ObservationBounds {
-  Observation low, high;
-};
-inline constexpr ObservationBounds kObservationBounds = [] {
-  ObservationBounds b{};
-  auto bound = [&](int entry, float low, float high) {
-    b.low[entry] = low;
-    b.high[entry] = high;
-  };
-  bound(kSpeed, 0, 1);
-  bound(kHeading, -1, 1);
-  bound(kClimbRate, -1, 1);
-  bound(kAltitude, 0, 1);
-  for (int i = 0; i < kRangeFinderCount; ++i) bound(kFirstRange + i, 0, 1);
-  bound(kGoalDistance, 0, std::numeric_limits<float>::infinity());
-  bound(kGoalDz, -1, 1);
-  bound(kGoalBearing, -1, 1);
-  bound(kGoalElevation, -1, 1);
-  return b;
-}();
-
 // The world's settings that give the normalised entries their meaning (EnvConfig has them:
 // observation_scales() in envs/env_config.h).
 struct ObservationScales {
@@ -94,7 +75,14 @@ struct ObservationScales {
   double ceiling = 0;                // m: altitude and Δz
   double max_range = 0;              // m, of the range finders
   double target_distance_scale = 0;  // m
+  double max_goal_distance = 0;      // m: the farthest horizontal goal distance observed (see above)
 };
+
+// The closed interval [low[i], high[i]] of every entry, as documented above.
+struct ObservationBounds {
+  Observation low, high;
+};
+ObservationBounds observation_bounds(const ObservationScales& scales);
 
 // What the UAV observes, in the world's units.
 struct ObservationFields {
@@ -109,7 +97,7 @@ struct ObservationFields {
   double goal_elevation = 0;  // rad, atan2(goal_dz, goal_distance)
 };
 
-// The normalised observation, every entry clamped into kObservationBounds.
+// The normalised observation, every entry clamped into observation_bounds(scales).
 Observation encode(const ObservationFields& fields, const ObservationScales& scales);
 // The inverse of encode, up to float rounding (and the clamping).
 ObservationFields decode(const Observation& observation, const ObservationScales& scales);

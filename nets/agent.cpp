@@ -8,6 +8,7 @@
 #include "core/no_grad.h"
 #include "core/ops.h"
 #include "core/state_dict.h"
+#include "core/state_reader.h"
 
 namespace sdnav::nets {
 namespace {
@@ -175,9 +176,10 @@ void Agent::load_state(const core::TensorFile& file, const std::string& prefix) 
   }
   explore_rng_.set_state(file.meta(prefix + "explore_rng"));
   smoothing_rng_.set_state(file.meta(prefix + "smoothing_rng"));
-  ou_.set_value(nlohmann::json::parse(file.meta(prefix + "ou")).get<std::vector<double>>());
-  epsilon_ = nlohmann::json::parse(file.meta(prefix + "epsilon")).get<double>();
-  updates_ = std::stoll(file.meta(prefix + "updates"));
+  const core::StateReader state(file, prefix);
+  ou_.set_value(state.get<std::vector<double>>("ou"));
+  state.read("epsilon", epsilon_);
+  state.read("updates", updates_);
 }
 
 }  // namespace sdnav::nets

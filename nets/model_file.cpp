@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/files.h"
+#include "core/base/json_file.h"
 #include "core/base/settings_reader.h"
 #include "core/isa.h"
 #include "core/state_dict.h"
@@ -36,9 +38,9 @@ std::string shape_text(const std::vector<int64_t>& shape) {
 json json_entry(const core::TensorFile& file, const std::string& key) {
   const std::string& text = file.meta(key);
   try {
-    return json::parse(text);
-  } catch (const json::exception&) {
-    fail("metadata malformed: '" + key + "' is not JSON: " + text.substr(0, 80));
+    return base::parse_json_strict(text);
+  } catch (const base::JsonError& e) {
+    fail("metadata malformed: '" + key + "' is not JSON (" + e.what() + "): " + text.substr(0, 80));
   }
 }
 
@@ -59,22 +61,13 @@ Int integer_entry(const core::TensorFile& file, const std::string& key) {
   return value;
 }
 
-std::string metadata_checksum(const std::map<std::string, std::string>& metadata) {
-  std::string covered;
-  for (const auto& [key, value] : metadata) {  // a std::map: in byte order of the keys
-    if (key == kMetadataChecksumKey || key == core::kChecksumKey) continue;
-    covered.append(key).push_back('\0');
-    covered.append(value).push_back('\0');
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(core::fnv1a64(covered)));
-  return std::string(core::kChecksumPrefix) + hex;
-}
-
 // Last of the model rules, so that a file breaking a named rule gets that rule's message.
 void verify_metadata_checksum(const core::TensorFile& file) {
   const auto it = file.metadata.find(std::string(kMetadataChecksumKey));
-  if (it == file.metadata.end()) return;  // written before the metadata had a checksum
+  if (it == file.metadata.end())
+    fail("missing metadata key '" + std::string(kMetadataChecksumKey) + "': every " + kModelFormat +
+         " file carries it, so this one was edited or written before it was required "
+         "(tools/add_metadata_checksum.py adds it to such a file, docs/model-format.md)");
   const std::string actual = metadata_checksum(file.metadata);
   if (it->second != actual)
     fail("metadata checksum mismatch: " + std::string(kMetadataChecksumKey) + " says '" + it->second.substr(0, 40) +
@@ -172,6 +165,18 @@ envs::EnvConfig speed_scales(const json& env) {
 
 }  // namespace
 
+std::string metadata_checksum(const std::map<std::string, std::string>& metadata) {
+  std::string covered;
+  for (const auto& [key, value] : metadata) {  // a std::map: in byte order of the keys
+    if (key == kMetadataChecksumKey || key == core::kChecksumKey) continue;
+    covered.append(key).push_back('\0');
+    covered.append(value).push_back('\0');
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(core::fnv1a64(covered)));
+  return std::string(core::kChecksumPrefix) + hex;
+}
+
 nlohmann::json action_scale_json(const envs::EnvConfig& env) {
   return {{"speed_change", env.max_speed_change},
           {"heading_change", env.max_heading_change},
@@ -268,10 +273,11 @@ void save_model(const std::string& path, const Network& network, const ModelInfo
   core::write_safetensors_atomic(path, model_to_tensor_file(network, info));
 }
 
-LoadedModel load_model(const std::string& path) {
-  const core::TensorFile file = core::read_safetensors(path);
+LoadedModel load_model(const std::string& path) { return load_model_bytes(base::read_file_bytes(path), path); }
+
+LoadedModel load_model_bytes(std::string_view bytes, const std::string& path) {
   try {
-    return model_from_tensor_file(file);
+    return model_from_tensor_file(core::parse_safetensors(bytes));
   } catch (const FormatError& e) {
     throw FormatError(path + ": " + e.what());
   }

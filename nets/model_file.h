@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -24,10 +25,12 @@ inline constexpr const char* kModelFormat = "sdnav-model";
 inline constexpr int kModelFormatVersion = 1;
 // The metadata key of the checksum over the other metadata entries (the container's data_checksum
 // covers only the tensors): "fnv1a64:<16 hex digits>" of every entry but the two checksums, in key
-// order, each as key, NUL, value, NUL. Written by every save, verified when present, so a file of
-// an older build (without it) still loads; an edit that every other rule accepts (a network
-// reading other observation columns, say) is then still refused.
+// order, each as key, NUL, value, NUL. Written by every save and required by every load: an edit
+// that every other rule accepts (a network reading other observation columns, say) is refused,
+// and so is a file that says it is an sdnav model but lost the key.
 inline constexpr std::string_view kMetadataChecksumKey = "metadata_checksum";
+// The value of that key for `metadata` (its own entry and data_checksum are not covered).
+std::string metadata_checksum(const std::map<std::string, std::string>& metadata);
 
 // How the network was made: the metadata besides the network and the observation layout.
 struct ModelInfo {
@@ -78,5 +81,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file);
 // Atomic write (temporary file, fsync, rename). Errors name the path.
 void save_model(const std::string& path, const Network& network, const ModelInfo& info);
 LoadedModel load_model(const std::string& path);
+// The model of a file's bytes (read earlier, or kept in memory); errors name `path`.
+LoadedModel load_model_bytes(std::string_view bytes, const std::string& path);
 
 }  // namespace sdnav::nets

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/base/files.h"
 #include "core/base/settings_reader.h"
 #include "core/no_grad.h"
 #include "nets/model_file.h"
@@ -42,7 +43,11 @@ class ModelPolicy : public Policy {
 }  // namespace
 
 LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* world) {
-  LoadedModel model = load_model(path);
+  return load_actor_model_bytes(base::read_file_bytes(path), path, world);
+}
+
+LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& path, const envs::EnvConfig* world) {
+  LoadedModel model = load_model_bytes(bytes, path);
   if (world) {
     const std::string mismatch = observation_scale_mismatch(model.info, *world);
     if (!mismatch.empty())

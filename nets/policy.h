@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -39,6 +40,9 @@ std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::E
 // the path when it is a critic, has another input or output width, or (when `world` is given)
 // was trained with other observation or action scales.
 LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* world);
+// The same from the file's bytes (errors name `path`): the Python module keeps a model's bytes
+// so that a policy can be pickled.
+LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& path, const envs::EnvConfig* world);
 // The Policy of an actor load_actor_model returned (it shares the network).
 std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor);
 // The world actions for `rows` observations (row-major rows x kObservationSize) into `actions`

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/state_reader.h"
+
 namespace sdnav::nets {
 
 ReplayBuffer::ReplayBuffer(int64_t capacity, int observation_size, int action_size)
@@ -98,14 +100,15 @@ void ReplayBuffer::save_state(core::TensorFile& file, const std::string& prefix)
 }
 
 void ReplayBuffer::load_state(const core::TensorFile& file, const std::string& prefix) {
+  const core::StateReader state(file, prefix);
   Contents c;
-  c.size = std::stoll(file.meta(prefix + "size"));
-  c.cursor = std::stoll(file.meta(prefix + "cursor"));
-  c.observations = file.at(prefix + "observations").data;
-  c.actions = file.at(prefix + "actions").data;
-  c.rewards = file.at(prefix + "rewards").data;
-  c.next_observations = file.at(prefix + "next_observations").data;
-  c.terminated = file.at(prefix + "terminated").data;
+  state.read("size", c.size);
+  state.read("cursor", c.cursor);
+  c.observations = state.tensor("observations").data;
+  c.actions = state.tensor("actions").data;
+  c.rewards = state.tensor("rewards").data;
+  c.next_observations = state.tensor("next_observations").data;
+  c.terminated = state.tensor("terminated").data;
   restore(c);
 }
 

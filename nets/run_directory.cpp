@@ -12,6 +12,7 @@
 #include "core/base/files.h"
 #include "core/base/number_text.h"
 #include "core/isa.h"
+#include "core/state_reader.h"
 #include "nets/model_file.h"
 
 namespace sdnav::nets {
@@ -247,7 +248,7 @@ std::optional<RunDirectory::Resumed> RunDirectory::resume(const std::function<vo
                                    "configured -DSDNAV_ISA=" + level->second);
       restore(file);
       Resumed resumed;
-      resumed.episodes = std::stoi(file.meta("episodes_done"));
+      core::StateReader(file).read("episodes_done", resumed.episodes);
       const std::string kept = kept_episodes_text(resumed.episodes, resumed.records);  // throws for a file with fewer rows
       // Checkpoints from before the digest was recorded carry none and are taken as they are.
       const auto digest = file.metadata.find(kEpisodesDigestKey);

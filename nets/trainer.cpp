@@ -7,6 +7,7 @@
 #include "core/base/number_text.h"
 #include "core/base/random_streams.h"
 #include "core/base/rng.h"
+#include "core/state_reader.h"
 #include "nets/model_file.h"
 
 namespace sdnav::nets {
@@ -166,15 +167,16 @@ core::TensorFile Trainer::state() const {
 }
 
 void Trainer::restore(const core::TensorFile& file) {
-  if (nlohmann::json::parse(file.meta("config")) != config_.to_json())
+  const core::StateReader state(file);
+  if (state.json("config") != config_.to_json())
     throw std::runtime_error("checkpoint was written with a different config");
   // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
   auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
   agent->load_state(file, "agent.");
   ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
   buffer.load_state(file, "replay.");
-  const int64_t total_steps = std::stoll(file.meta("total_steps"));
-  const double wall_seconds = std::stod(file.meta("wall_seconds"));
+  const auto total_steps = state.get<int64_t>("total_steps");
+  const auto wall_seconds = state.get<double>("wall_seconds");
   env_.set_rng_state(file.meta("env_rng"));
   replay_rng_.set_state(file.meta("replay_rng"));
   agent_ = std::move(agent);

@@ -206,6 +206,8 @@ def main(argv=None):
         if args.input:
             if metadata.get("format") != "sdnav-model":
                 raise ModelFileError("metadata 'format' is %r, expected 'sdnav-model'" % metadata.get("format"))
+            if METADATA_CHECKSUM_KEY not in metadata:  # as the C++ loader: every sdnav model carries it
+                raise ModelFileError("missing metadata key %r" % METADATA_CHECKSUM_KEY)
             network = json.loads(metadata["network"])
             if len(network["inputs"]) != 1:
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")

@@ -21,6 +21,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy
+  python3-cloudpickle python3-typing-extensions  # the vendored Gymnasium of .ci/run (tests/python)
   python3-dev pybind11-dev python3-pybind11  # the sdnav Python module (docs/python.md)
   clang libclang-rt-14-dev
   slurm-wlm munge  # tools/slurm/local_cluster.sh: the one-node cluster of the `slurm` test

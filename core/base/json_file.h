@@ -1,7 +1,10 @@
-// JSON documents read strictly, for every JSON file the project reads (scene files, configs,
-// evaluation and sweep results). nlohmann alone keeps the last of two equal keys without a word,
-// nests as deep as the stack allows, and reads a file of any size into memory; here each of those
-// is an error naming the problem, so an edited or damaged file is refused instead of half-read.
+// JSON documents read strictly, for every JSON text the project reads: scene files, configs,
+// evaluation and sweep results, model-file headers and metadata, checkpoint entries. nlohmann
+// alone keeps the last of two equal keys without a word, nests as deep as the stack allows, and
+// reads a file of any size into memory; here each of those is an error naming the problem, so an
+// edited or damaged file is refused instead of half-read. The document is built in one pass over
+// the text, in time linear in its size (nlohmann's parse callback, by contrast, walks the parent
+// container at every closing brace: quadratic in an object of many entries).
 #pragma once
 
 #include <cstddef>
@@ -20,9 +23,25 @@ struct JsonLimits {
   std::size_t max_values = 8'000'000;               // the largest scene file a world makes holds ~4 M
 };
 
-// Throws std::runtime_error with the reason alone ("key \"goal\" appears twice in one object",
-// "nests deeper than 16 levels", "holds more than N values", nlohmann's parse message), for the
-// caller to prefix with the file.
+// Why a text was refused, for callers that word some rules their own way (a safetensors header
+// calls a duplicate key a "duplicate name").
+class JsonError : public std::runtime_error {
+ public:
+  enum class Rule { syntax, duplicate_key, too_deep, too_many_values, too_large };
+  JsonError(Rule rule, const std::string& message, std::string key = "")
+      : std::runtime_error(message), rule_(rule), key_(std::move(key)) {}
+  Rule rule() const { return rule_; }
+  // The key that appears twice (Rule::duplicate_key), as written in the text.
+  const std::string& key() const { return key_; }
+
+ private:
+  Rule rule_;
+  std::string key_;
+};
+
+// Throws JsonError with the reason alone ("key \"goal\" appears twice in one object", "nests
+// deeper than 16 levels", "holds more than N values", nlohmann's syntax message), for the caller
+// to prefix with the file.
 nlohmann::json parse_json_strict(std::string_view text, const JsonLimits& limits = {});
 
 // The file at `path`, parsed strictly: "'<path>' is not valid JSON: <reason>" on any failure,

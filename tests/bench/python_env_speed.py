@@ -63,16 +63,32 @@ def two_threads_loop(preset, n, steps):
     """Two VectorEnv(n / 2), each stepped by its own Python thread: the GIL is released while the
     worlds step, so this is what a second core can add."""
     halves = [vector_env_loop(preset, n // 2, steps // 2) for _ in range(2)]
+    return lambda: in_threads(halves)
 
-    def run():
-        done = []
-        threads = [threading.Thread(target=lambda half=half: done.append(half())) for half in halves]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        return sum(done)
-    return run
+
+def in_threads(runs):
+    """Runs each of `runs` in a Python thread of its own, all at once; the world steps of all."""
+    done = []
+    threads = [threading.Thread(target=lambda run=run: done.append(run())) for run in runs]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return sum(done)
+
+
+def thread_scaling(preset, steps, repeats, sizes):
+    """Two independent loops in two Python threads against the same two loops one after the other
+    in one thread: the wall-clock ratio of their rates (2.0 on two free cores, 1.0 no gain)."""
+    print("| loop (each thread its own env) | one thread: steps/s (wall) | two threads: steps/s (wall) | ratio |")
+    print("|---|---:|---:|---:|")
+    cases = [("UavEnv, Python loop", lambda: single_env_loop(preset, steps))]
+    cases += [(f"VectorEnv({n})", lambda n=n: vector_env_loop(preset, n, steps)) for n in sizes]
+    for label, make in cases:
+        runs = [make(), make()]
+        serial = statistics.median(timed(lambda: runs[0]() + runs[1]())[0] for _ in range(repeats))
+        parallel = statistics.median(timed(lambda: in_threads(runs))[0] for _ in range(repeats))
+        print(f"| {label} | {serial:,.0f} | {parallel:,.0f} | {parallel / serial:.2f} |", flush=True)
 
 
 def make_policy(name, env):
@@ -93,7 +109,13 @@ def main():
     parser.add_argument("--policy", action="append", default=[],
                         help="also measure with this policy acting (apf, straight or a model file); repeatable")
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--thread-scaling", type=int, nargs="*", metavar="N",
+                        help="instead: two loops in two Python threads against one thread, for UavEnv and "
+                             "VectorEnv(N) of each N given (docs/python.md, Threads)")
     args = parser.parse_args()
+    if args.thread_scaling is not None:
+        thread_scaling(args.preset, args.steps, args.repeats, args.thread_scaling)
+        return
 
     cases = [("UavEnv, Python loop", None, single_env_loop(args.preset, args.steps)),
              (f"VectorEnv({args.n})", None, vector_env_loop(args.preset, args.n, args.steps))]

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <ctime>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -217,6 +218,29 @@ TEST(SafetensorsRules, DuplicateMetadataKeysAndFields) {
   expect_rejected(file_bytes(one_tensor_header(R"({"k":"v","k":"u"})"), floats({1, 2})), "duplicate name 'k'");
   expect_rejected(file_bytes(R"({"w":{"dtype":"F32","dtype":"F32","shape":[2],"data_offsets":[0,8]},"__metadata__":{}})", floats({1, 2})),
                   "duplicate name 'dtype'");
+}
+
+// A header of 80,000 one-float tensors is 5 MB of JSON, well inside the 100 MB limit; its parse
+// took 72 s with nlohmann's parse callback (quadratic in the entries). It is read in well under a
+// second of CPU time now (a generous ceiling: the read takes about 0.2 s).
+TEST(Safetensors, AFiveMegabyteHeaderOfEightyThousandTensorsIsReadInWellUnderASecond) {
+  TensorFile f;
+  for (int i = 0; i < 80000; ++i) f.tensors.push_back({"layer." + std::to_string(i) + ".weight", {1}, {float(i)}});
+  const std::string bytes = serialize_safetensors(f);
+  ASSERT_GT(bytes.size() - 8 - 4 * 80000, 5'000'000u);
+  const std::clock_t start = std::clock();  // CPU time: what other work on the machine takes does not count
+  const TensorFile back = parse_safetensors(bytes);
+  const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+  ASSERT_EQ(back.tensors.size(), 80000u);
+  EXPECT_EQ(back.tensors.back().data[0], 79999.0f);
+  EXPECT_LT(seconds, 1.0);
+}
+
+TEST(SafetensorsRules, HeadersOfTooManyValuesAreRefused) {
+  std::string shape = "[";
+  for (int i = 0; i < 2'100'000; ++i) shape += i ? ",1" : "1";
+  expect_rejected(file_bytes(R"({"__metadata__":{},"w":{"dtype":"F32","shape":)" + shape + R"(],"data_offsets":[0,4]}})"),
+                  "header is not valid JSON: holds more than 2000000 values");
 }
 
 TEST(SafetensorsRules, MetadataMissing) {

@@ -69,13 +69,16 @@ TEST(Observation, DecodeInvertsEncodeUpToFloatRounding) {
 }
 
 TEST(Observation, BoundsAreTheDocumentedRanges) {
-  const auto& b = kObservationBounds;
+  const EnvConfig c;
+  const ObservationBounds b = observation_bounds(c.observation_scales());
   for (int i : {kSpeed, kAltitude}) EXPECT_EQ(std::pair(b.low[i], b.high[i]), std::pair(0.0f, 1.0f)) << i;
   for (int i : {kHeading, kClimbRate, kGoalDz, kGoalBearing, kGoalElevation})
     EXPECT_EQ(std::pair(b.low[i], b.high[i]), std::pair(-1.0f, 1.0f)) << i;
   for (int i = kRanges.begin; i < kRanges.end; ++i) EXPECT_EQ(std::pair(b.low[i], b.high[i]), std::pair(0.0f, 1.0f)) << i;
   EXPECT_EQ(b.low[kGoalDistance], 0.0f);
-  EXPECT_EQ(b.high[kGoalDistance], std::numeric_limits<float>::infinity());
+  // An episode ends past stray_distance: no observation shows more than one step beyond it.
+  EXPECT_EQ(b.high[kGoalDistance], static_cast<float>((c.stray_distance + c.max_speed) / c.target_distance_scale));
+  EXPECT_TRUE(std::isfinite(b.high[kGoalDistance]));
 }
 
 // A ground collision stops the UAV a rounding error below z = 0; its observation is still in bounds.
@@ -93,9 +96,15 @@ TEST(Observation, EveryEntryIsClampedIntoItsBounds) {
   EXPECT_EQ(o[kClimbRate], -1.0f);
   EXPECT_EQ(o[kFirstRange + 3], 1.0f);
   EXPECT_EQ(o[kGoalDistance], 0.0f);
-  // Far goals stay unclipped: the horizontal distance has no upper bound.
-  f.goal_distance = 50 * scales.target_distance_scale;
-  EXPECT_EQ(encode(f, scales)[kGoalDistance], 50.0f);
+  // A goal up to the bound keeps its bare quotient; a start farther than that (a task that
+  // strays at its first step) shows the bound.
+  f.goal_distance = scales.max_goal_distance;
+  const float bound = static_cast<float>(scales.max_goal_distance / scales.target_distance_scale);
+  EXPECT_EQ(encode(f, scales)[kGoalDistance], bound);
+  f.goal_distance = 50 * scales.max_goal_distance;
+  EXPECT_EQ(encode(f, scales)[kGoalDistance], bound);
+  f.goal_distance = 0.5 * scales.max_goal_distance;
+  EXPECT_EQ(encode(f, scales)[kGoalDistance], static_cast<float>(f.goal_distance / scales.target_distance_scale));
 }
 
 // The clamp changes nothing inside the bounds: an entry is the bare quotient's float.

@@ -284,10 +284,31 @@ TEST(UavEnv, TargetObservationIsNormalisedAsDocumented) {
   EXPECT_NEAR(r.info.distance_to_goal, std::sqrt(500.0 * 500.0 + 900.0), 1e-9);
 }
 
+// The goal distance's bound is one no flight reaches: flying straight away from the goal at full
+// speed until the episode strays, every observation shows its true distance, the last one too.
+TEST(UavEnv, NoFlightReachesTheGoalDistanceBound) {
+  EnvConfig c = cruising(EnvConfig{}.max_speed);
+  c.stray_distance = 620;
+  UavEnv env(c);
+  env.reset(hand_made(env.config(), {}, {1000, 1000, 50}, {1500, 1000, 50}, kPi));  // heading away
+  const float bound = observation_bounds(c.observation_scales()).high[kGoalDistance];
+  StepResult r;
+  double horizontal = 0;
+  do {
+    r = env.step(kCoast);
+    horizontal = std::hypot(env.scene().goal.x - env.uav().position.x, env.scene().goal.y - env.uav().position.y);
+    EXPECT_EQ(r.observation[kGoalDistance], static_cast<float>(horizontal / c.target_distance_scale));
+    EXPECT_LE(r.observation[kGoalDistance], bound);
+  } while (!r.terminated && !r.truncated);
+  EXPECT_EQ(r.info.outcome, Outcome::stray);
+  EXPECT_GT(horizontal, c.stray_distance);  // the stray step itself was observed unclamped
+}
+
 // Random flights: every observation component stays in its documented range, the last one of
 // each episode (a collision's, say) included.
 TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
   UavEnv env(EnvConfig::preset("ENV-II"), 5);
+  const ObservationBounds bounds = observation_bounds(env.config().observation_scales());
   base::Rng actions(9);
   int ground_collisions = 0;
   for (int episode = 0; episode < 300; ++episode) {
@@ -301,8 +322,8 @@ TEST(UavEnv, ObservationsStayInTheirRangesOnRandomFlights) {
     ground_collisions += r.info.contact == Contact::ground;
     for (const Observation& o : seen)
       for (int i = 0; i < kObservationSize; ++i) {
-        ASSERT_GE(o[i], kObservationBounds.low[i]) << "entry " << i << ", episode " << episode;
-        ASSERT_LE(o[i], kObservationBounds.high[i]) << "entry " << i << ", episode " << episode;
+        ASSERT_GE(o[i], bounds.low[i]) << "entry " << i << ", episode " << episode;
+        ASSERT_LE(o[i], bounds.high[i]) << "entry " << i << ", episode " << episode;
       }
   }
   EXPECT_GT(ground_collisions, 10);  // the case that once left the altitude at -1e-17

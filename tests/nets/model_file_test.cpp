@@ -122,13 +122,19 @@ TEST_F(ModelFileTest, EmptySourceRevisionBecomesTheBuildRevision) {
   EXPECT_FALSE(source_revision().empty());
 }
 
+// The metadata checksum over the file as it would have been written without `key`.
+void drop_entry(core::TensorFile& file, const std::string& key) {
+  file.metadata.erase(key);
+  file.metadata.erase(std::string(kMetadataChecksumKey));
+  file.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(file.metadata);
+}
+
 // The level that trained a model is kept for provenance; files from before it was recorded load.
 TEST_F(ModelFileTest, RecordsTheBuildLevelAndReadsFilesWithoutOne) {
   core::TensorFile file = model_to_tensor_file(actor_, sample_info());
   EXPECT_EQ(file.meta("isa_level"), core::isa_level());
   EXPECT_EQ(model_from_tensor_file(file).info.isa_level, core::isa_level());
-  file.metadata.erase("isa_level");
-  file.metadata.erase(std::string(kMetadataChecksumKey));  // a file of that time had neither
+  drop_entry(file, "isa_level");
   EXPECT_EQ(model_from_tensor_file(file).info.isa_level, "");
 }
 
@@ -310,13 +316,11 @@ TEST_F(ModelFileTest, AFileOfAnOlderBuildWithAWorldSideTargetSpeedReadsAsATarget
   ModelInfo info = model_info_for(envs::EnvConfig{}, "sddpg", SpeedAction::change, 1, 1);
   info.env["speed_action"] = "target";  // before the speed action was the policy's
   core::TensorFile file = model_to_tensor_file(actor_, info);
-  file.metadata.erase("speed_action");
-  file.metadata.erase(std::string(kMetadataChecksumKey));  // a file of that time had neither
+  drop_entry(file, "speed_action");
   EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::target);
   info.env["speed_action"] = "change";
   file = model_to_tensor_file(actor_, info);
-  file.metadata.erase("speed_action");
-  file.metadata.erase(std::string(kMetadataChecksumKey));
+  drop_entry(file, "speed_action");
   EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::change);
   file.metadata["speed_action"] = "fast";
   EXPECT_THAT([&] { model_from_tensor_file(file); },
@@ -332,8 +336,9 @@ TEST_F(ModelFileRules, AnEditedNetworkThatPassesEveryRuleIsRefusedByTheMetadataC
   spec["blocks"][0]["inputs"][0]["end"] = 17;
   file_.metadata["network"] = spec.dump();
   expect_rejected("metadata checksum mismatch: metadata_checksum says 'fnv1a64:");
-  file_.metadata.erase(std::string(kMetadataChecksumKey));  // as a file of an older build: loads
-  EXPECT_EQ(model_from_tensor_file(file_).network->spec().blocks[0].inputs[0].begin, 5);
+  // Nor does the edit pass with the key deleted: an sdnav model without it is refused, naming it.
+  file_.metadata.erase(std::string(kMetadataChecksumKey));
+  expect_rejected("missing metadata key 'metadata_checksum': every sdnav-model file carries it");
 }
 
 TEST_F(ModelFileRules, EveryOtherEntryIsCoveredToo) {
@@ -376,7 +381,24 @@ TEST_F(ModelFileRules, NetworkNumbersAreReadStrictly) {
   rejected_with([](nlohmann::json& j) { j["inputs"][0][1] = 1 << 20; }, "input \"obs\" has width 1048576");
 }
 
-// data/models/ ships trained actors: they must stay loadable by this build (layout, format).
+// data/models/ ships trained actors: every one carries both checksums, valid, and loads (the
+// loader requires metadata_checksum; checked here by name too, so that the test says why).
+TEST(ShippedModels, EveryFileCarriesValidChecksumsAndLoads) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/models")) {
+    if (entry.path().extension() != ".safetensors") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    const core::TensorFile file = core::read_safetensors(path);  // verifies data_checksum
+    ASSERT_TRUE(file.metadata.count(std::string(core::kChecksumKey))) << path;
+    ASSERT_TRUE(file.metadata.count(std::string(kMetadataChecksumKey))) << path;
+    EXPECT_EQ(file.meta(std::string(kMetadataChecksumKey)), metadata_checksum(file.metadata)) << path;
+    EXPECT_NO_THROW(load_model(path)) << path;
+  }
+  EXPECT_GE(files, 3);
+}
+
+// The seed-0 actors of the three algorithms: their metadata says what they are (layout, format).
 TEST(ShippedModels, LoadWithTheirMetadata) {
   for (const char* algo : {"sddpg", "ddpg", "td3"}) {
     const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/models/" + algo + "-ENV-I-seed0.safetensors";

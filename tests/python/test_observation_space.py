@@ -22,7 +22,7 @@ ALTITUDE = 3  # envs::kAltitude
 def fly(preset, episodes, seed, n=64):
     """(episodes, observations checked, observations outside, episodes ended on the ground) of
     `episodes` random-action episodes in VectorEnv(n)."""
-    env = sdnav.VectorEnv(n, preset)
+    env = sdnav.VectorEnv(n, preset, autoreset_mode=sdnav.AutoresetMode.SAME_STEP)  # final_obs: every episode's last
     space = env.single_observation_space
     rng = np.random.default_rng(seed)
     obs, _ = env.reset(seed=seed)

@@ -1,7 +1,10 @@
 """sdnav.load_policy and sdnav.baseline_policy: the C++ loader's actions and checks on batches."""
+import copy
 import csv
 import glob
 import os
+import pickle
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -82,11 +85,34 @@ class ModelFiles(unittest.TestCase):
             policy(np.zeros((0, sdnav.OBSERVATION_SIZE), np.float32))
 
 
+class Copies(unittest.TestCase):
+    def test_a_pickled_model_acts_as_the_original_without_its_file(self):
+        observations = flown_observations(40)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "actor.safetensors")
+            shutil.copy(MODELS[0], path)
+            policy = sdnav.load_policy(path, sdnav.UavEnv("ENV-I"))
+            data = pickle.dumps(policy)
+        twin = pickle.loads(data)  # the file is gone: the policy came from the bytes loaded
+        np.testing.assert_array_equal(twin(observations), policy(observations))
+        self.assertEqual((twin.description, twin.series), (policy.description, policy.series))
+        np.testing.assert_array_equal(copy.deepcopy(policy)(observations), policy(observations))
+
+    def test_a_pickled_baseline_starts_fresh_controllers_of_the_same_world(self):
+        env = sdnav.UavEnv("ENV-III")
+        apf = sdnav.baseline_policy("apf", env)
+        observations = flown_observations(16)
+        apf(observations)  # the controllers now hold state
+        twin = pickle.loads(pickle.dumps(apf))
+        self.assertTrue(twin.stateful)
+        np.testing.assert_array_equal(twin(observations), sdnav.baseline_policy("apf", env)(observations))
+
+
 class Baselines(unittest.TestCase):
     def test_rows_are_independent_controllers(self):
         """apf on a batch of n rows flies like n single-row apf policies, one per world."""
         n, steps = 4, 150
-        vec = sdnav.VectorEnv(n, "ENV-I")
+        vec = sdnav.VectorEnv(n, "ENV-I", autoreset_mode=sdnav.AutoresetMode.SAME_STEP)
         batch = sdnav.baseline_policy("apf", vec)
         self.assertTrue(batch.stateful)
         envs = [sdnav.UavEnv("ENV-I") for _ in range(n)]

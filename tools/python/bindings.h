@@ -1,6 +1,6 @@
 // What the parts of the `sdnav._sdnav` extension share: how a world's settings cross from Python
-// (as EnvConfig JSON text), how numpy arrays are checked, how a call gives up the GIL and takes
-// its object's lock, and the one registration function of each part (world.cpp,
+// (as EnvConfig JSON text), how numpy arrays are checked, how a call takes its object's lock (and
+// when it gives up the GIL), and the one registration function of each part (world.cpp,
 // vector_world.cpp, policies.cpp). docs/python.md is the user's view.
 #pragma once
 
@@ -24,13 +24,24 @@ namespace py = pybind11;
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
 // Every Python-visible object (World, VectorWorld, Policy) has one mutex, and every call that
-// touches the object's C++ state runs `work` through this: the GIL is released first, then the
-// mutex taken. So no thread ever waits for an object's mutex while holding the GIL, and two
-// threads cannot deadlock (one holding the mutex and waiting for the GIL, the other the reverse);
-// Python threads calling one object are serialised, and calls on different objects run at once.
+// touches the object's C++ state runs `work` through this, under that mutex. A call of at least
+// kGilFreeRows rows (world steps, observations) first releases the GIL, so other Python threads
+// run while it works; a shorter one keeps the GIL when the mutex is free, since releasing and
+// taking back the GIL costs more than a few rows' work and, with a second thread waiting, hands
+// the interpreter over twice a call (docs/python.md, "Threads", has the measurements). So:
+//  - no thread ever waits for an object's mutex while holding the GIL (a short call that finds
+//    the mutex taken releases the GIL first), and the mutex is given back before the GIL is taken
+//    back: two threads cannot deadlock;
+//  - Python threads calling one object are serialised; long calls on different objects run at once.
 // `work` must not touch Python objects (numpy buffers allocated before the call are fine).
+inline constexpr long kGilFreeRows = 16;
+
 template <class Work>
-auto locked_without_gil(std::mutex& mutex, Work&& work) {
+auto locked(std::mutex& mutex, long rows, Work&& work) {
+  if (rows < kGilFreeRows) {
+    std::unique_lock<std::mutex> lock(mutex, std::try_to_lock);
+    if (lock.owns_lock()) return work();
+  }
   py::gil_scoped_release release;
   std::lock_guard<std::mutex> lock(mutex);
   return work();
@@ -57,6 +68,11 @@ auto as_value_error(Work&& work) {
 envs::EnvConfig resolve_world(const std::string& preset, const std::string& recipe, const std::string& config_path,
                               const std::string& overrides_json);
 envs::EnvConfig config_from_json_text(const std::string& text);
+
+// `value` as float32 numbers: a numpy array or anything numpy turns into one (lists, scalars) of
+// booleans, integers or real floats. A string, a dict, complex numbers (whose imaginary part a
+// cast would drop) or other objects are a TypeError naming `what` and what it got.
+FloatArray real_numbers(py::handle value, const char* what);
 
 // Throws py::value_error unless `array` has exactly the given shape (rows < 0: one row without
 // the batch dimension, shape (columns,)) and only finite values; `what` names the array.

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/json_file.h"
 #include "envs/uav_env.h"
 #include "nets/recipe.h"
 #include "nets/run_config.h"
@@ -14,16 +15,22 @@
 
 namespace sdnav::python {
 
+namespace {
+
+// Text that the sdnav package built (json.dumps), read by the project's one strict reader.
+nlohmann::json parsed(const std::string& text, const char* what) {
+  try {
+    return base::parse_json_strict(text);
+  } catch (const base::JsonError& e) {
+    throw py::value_error(std::string(what) + " are not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
 envs::EnvConfig config_from_json_text(const std::string& text) {
-  return as_value_error([&] {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw py::value_error(std::string("world settings are not valid JSON: ") + e.what());
-    }
-    return envs::EnvConfig::from_json(j);
-  });
+  const nlohmann::json j = parsed(text, "world settings");
+  return as_value_error([&] { return envs::EnvConfig::from_json(j); });
 }
 
 envs::EnvConfig resolve_world(const std::string& preset, const std::string& recipe, const std::string& config_path,
@@ -34,13 +41,7 @@ envs::EnvConfig resolve_world(const std::string& preset, const std::string& reci
     const nets::Recipe r = recipe.empty() ? nets::kDefaultRecipe : nets::recipe_from_string(recipe);
     const envs::EnvConfig base =
         config_path.empty() ? nets::recipe_world(r, preset) : nets::RunConfig::load(config_path).env;
-    nlohmann::json overrides;
-    try {
-      overrides = nlohmann::json::parse(overrides_json);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw py::value_error(std::string("world overrides are not valid JSON: ") + e.what());
-    }
-    return envs::EnvConfig::from_json(overrides, base);
+    return envs::EnvConfig::from_json(parsed(overrides_json, "world overrides"), base);
   });
 }
 
@@ -71,18 +72,34 @@ void check_rows(const FloatArray& array, py::ssize_t rows, py::ssize_t columns, 
   }
 }
 
+FloatArray real_numbers(py::handle value, const char* what) {
+  // numpy's own conversion, without a cast: a list of strings stays strings, complex stays complex
+  // (null, with the error cleared, for what numpy cannot convert).
+  const py::array array = py::array::ensure(value);
+  const char kind = array ? array.dtype().kind() : 'O';
+  if (kind == 'b' || kind == 'i' || kind == 'u' || kind == 'f') return FloatArray::ensure(array);
+  std::string shown = py::repr(value).cast<std::string>().substr(0, 40);
+  std::replace(shown.begin(), shown.end(), '\n', ' ');  // one line
+  const std::string got = kind == 'c' ? "complex numbers (the imaginary part would be dropped)"
+                          : py::isinstance<py::array>(value)
+                              ? "a numpy array of dtype " + py::str(array.dtype()).cast<std::string>()
+                              : std::string(py::str(py::type::handle_of(value).attr("__name__"))) + " " + shown;
+  throw py::type_error(std::string(what) + " must be real numbers (a float32 array, or a list of numbers), got " + got);
+}
+
 py::array_t<float> new_float_array(std::initializer_list<py::ssize_t> shape) {
   return py::array_t<float>(std::vector<py::ssize_t>(shape));
 }
 
 namespace {
 
-// The observation's Box: envs::kObservationBounds, the bounds envs::encode clamps to.
-py::tuple observation_bounds() {
+// The observation's Box in a world: envs::observation_bounds, the bounds envs::encode clamps to.
+py::tuple observation_bounds(const std::string& config_json) {
+  const envs::ObservationBounds bounds = envs::observation_bounds(config_from_json_text(config_json).observation_scales());
   py::array_t<float> low = new_float_array({envs::kObservationSize});
   py::array_t<float> high = new_float_array({envs::kObservationSize});
-  std::copy(envs::kObservationBounds.low.begin(), envs::kObservationBounds.low.end(), low.mutable_data());
-  std::copy(envs::kObservationBounds.high.begin(), envs::kObservationBounds.high.end(), high.mutable_data());
+  std::copy(bounds.low.begin(), bounds.low.end(), low.mutable_data());
+  std::copy(bounds.high.begin(), bounds.high.end(), high.mutable_data());
   return py::make_tuple(low, high);
 }
 
@@ -111,7 +128,8 @@ PYBIND11_MODULE(_sdnav, m) {
   m.attr("RENDER_HEIGHT") = kRenderHeight;
   m.attr("RENDER_WIDTH") = kRenderWidth;
 
-  m.def("observation_bounds", &observation_bounds, "(low, high) float32 arrays of the observation's Box");
+  m.def("observation_bounds", &observation_bounds, py::arg("config_json"),
+        "(low, high) float32 arrays of the observation's Box in the world of the EnvConfig JSON");
   m.def(
       "resolve_world",
       [](const std::string& preset, const std::string& recipe, const std::string& config_path,

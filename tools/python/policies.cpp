@@ -1,15 +1,16 @@
 // sdnav._sdnav.Policy: a model file's actor or a baseline controller, called on a batch of
 // observations (one row per UAV). A model is one batched forward pass; a controller keeps state
 // between steps, so the policy holds one controller per row, and reset(rows) restarts them.
-// Every call runs under the policy's own lock with the GIL released (bindings.h,
-// locked_without_gil): the controllers a call resizes are the ones it then uses, whatever other
-// threads call the same policy.
+// Every call runs under the policy's own lock (bindings.h, locked): the controllers a call resizes
+// are the ones it then uses, whatever other threads call the same policy. A model keeps its
+// file's bytes, from which a pickled policy is made again.
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/base/files.h"
 #include "nets/policy.h"
 #include "tools/python/bindings.h"
 
@@ -25,14 +26,25 @@ class BatchPolicy {
   // A model file, checked against `world_json`'s scales unless it is empty (as `sdnav eval` checks);
   // a damaged file, a critic or other scales are a bad argument: ValueError.
   static std::unique_ptr<BatchPolicy> from_model(const std::string& path, const std::string& world_json) {
+    std::string bytes = as_value_error([&] {
+      py::gil_scoped_release release;  // reading a file touches no Python object
+      return base::read_file_bytes(path);
+    });
+    return from_model_bytes(std::move(bytes), path, world_json);
+  }
+
+  // `bytes` of the model file at `path` (which names it in messages and the description).
+  static std::unique_ptr<BatchPolicy> from_model_bytes(std::string bytes, const std::string& path,
+                                                       const std::string& world_json) {
     auto p = std::make_unique<BatchPolicy>();
     std::optional<envs::EnvConfig> world;
     if (!world_json.empty()) world = config_from_json_text(world_json);
     as_value_error([&] {
-      py::gil_scoped_release release;  // reading and checking a file touches no Python object
-      p->model_ = nets::load_actor_model(path, world ? &*world : nullptr);
+      py::gil_scoped_release release;  // checking a file touches no Python object
+      p->model_ = nets::load_actor_model_bytes(bytes, path, world ? &*world : nullptr);
       return 0;
     });
+    p->model_bytes_ = std::move(bytes);
     const auto policy = nets::make_model_policy(path, *p->model_);  // what `sdnav eval` records of it
     p->describe_ = policy->describe();
     p->series_ = policy->series();
@@ -50,7 +62,8 @@ class BatchPolicy {
   }
 
   // observations (n, kObs) -> actions (n, kAct); (kObs,) -> (kAct,).
-  py::array_t<float> call(const FloatArray& observations) {
+  py::array_t<float> call(py::handle observation_values) {
+    const FloatArray observations = real_numbers(observation_values, "observations");
     const py::ssize_t ndim = observations.ndim();
     if (ndim != 1 && ndim != 2)
       throw py::value_error("observations must be one observation of shape (" + std::to_string(kObs) +
@@ -63,7 +76,7 @@ class BatchPolicy {
     py::array_t<float> actions = one_row ? new_float_array({kAct}) : new_float_array({rows, kAct});
     const float* in = observations.data();
     float* out = actions.mutable_data();
-    locked_without_gil(mutex_, [&] {
+    locked(mutex_, static_cast<long>(rows), [&] {
       if (model_) {
         nets::act_rows(*model_, in, static_cast<int>(rows), out);
         return 0;
@@ -77,7 +90,7 @@ class BatchPolicy {
 
   // Restarts the controllers of the given rows (all when empty), as at the start of a mission.
   void reset(const std::vector<py::ssize_t>& rows) {
-    locked_without_gil(mutex_, [&] {
+    locked(mutex_, 1, [&] {
       for (py::ssize_t r : rows)
         if (r < 0 || r >= static_cast<py::ssize_t>(controllers_.size()))
           throw py::index_error("policy reset: row " + std::to_string(r) + " is not one of the " +
@@ -90,6 +103,7 @@ class BatchPolicy {
   }
 
   bool stateful() const { return !model_; }
+  py::bytes model_bytes() const { return py::bytes(model_bytes_); }  // empty for a baseline
   const std::string& series() const { return series_; }
   std::string description() const { return describe_.dump(); }
 
@@ -106,6 +120,7 @@ class BatchPolicy {
 
   std::mutex mutex_;  // guards the controllers (a model's forward pass is serialised too)
   std::optional<nets::LoadedModel> model_;
+  std::string model_bytes_;
   std::string baseline_;
   envs::EnvConfig world_;
   std::vector<std::unique_ptr<nets::Policy>> controllers_;
@@ -118,12 +133,15 @@ class BatchPolicy {
 void bind_policies(py::module_& m) {
   py::class_<BatchPolicy>(m, "Policy", "A policy on batches of observations; sdnav.load_policy / baseline_policy make one")
       .def_static("from_model", &BatchPolicy::from_model, py::arg("path"), py::arg("world_json"))
+      .def_static("from_model_bytes", &BatchPolicy::from_model_bytes, py::arg("bytes"), py::arg("path"),
+                  py::arg("world_json"))
       .def_static("baseline", &BatchPolicy::baseline, py::arg("name"), py::arg("world_json"))
       .def("__call__", &BatchPolicy::call, py::arg("observations"))
       .def("reset", &BatchPolicy::reset, py::arg("rows"))
       .def_property_readonly("stateful", &BatchPolicy::stateful)
       .def_property_readonly("series", &BatchPolicy::series)
-      .def("description_json", &BatchPolicy::description);
+      .def("description_json", &BatchPolicy::description)
+      .def("model_bytes", &BatchPolicy::model_bytes);
 }
 
 }  // namespace sdnav::python

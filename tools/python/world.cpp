@@ -1,6 +1,6 @@
 // sdnav._sdnav.World: one envs::UavEnv behind the Gymnasium-shaped calls of sdnav.UavEnv
-// (tools/python/sdnav/env.py). Every call runs under the world's own lock with the GIL released
-// (bindings.h, locked_without_gil), so Python threads may share one world.
+// (tools/python/sdnav/env.py). Every call runs under the world's own lock (bindings.h, locked), so
+// Python threads may share one world.
 #include <mutex>
 #include <optional>
 #include <string>
@@ -48,12 +48,13 @@ py::dict info_dict(const envs::StepInfo& info) {
 
 class World {
  public:
-  explicit World(const std::string& config_json) : env_(config_from_json_text(config_json), 0) {}
+  explicit World(const std::string& config_json) : env_(config_from_json_text(config_json)) {}
 
   // A new scene and task (from `seed`, or the world's RNG stream), or the saved task of
   // `scene_path`; with both, the seed starts the stream that draws refreshes beyond the saved sets.
+  // (sdnav.UavEnv passes a seed of fresh entropy to a world's first reset without one.)
   py::tuple reset(std::optional<uint64_t> seed, const std::string& scene_path) {
-    const envs::ResetResult r = locked_without_gil(mutex_, [&] {
+    const envs::ResetResult r = locked(mutex_, kGilFreeRows, [&] {  // a scene is drawn or read: many rows' work
       flight_.reset();  // a reset that throws leaves no episode to draw or save (nor to step: UavEnv)
       envs::ResetResult result;
       if (scene_path.empty()) {
@@ -72,11 +73,12 @@ class World {
     return py::make_tuple(to_array(r.observation), info_dict(r.info));
   }
 
-  py::tuple step(const FloatArray& action) {
+  py::tuple step(py::handle action_values) {
+    const FloatArray action = real_numbers(action_values, "action");
     check_rows(action, -1, envs::kActionSize, "action");
     envs::Action a;
     std::copy(action.data(), action.data() + envs::kActionSize, a.begin());
-    const envs::StepResult r = locked_without_gil(mutex_, [&] {
+    const envs::StepResult r = locked(mutex_, 1, [&] {
       envs::StepResult result = env_.step(a);  // throws on a finished episode: RuntimeError
       flight_->record(result);                 // UavEnv refused to step without an episode
       return result;
@@ -85,7 +87,7 @@ class World {
   }
 
   void save_scene(const std::string& path) {
-    locked_without_gil(mutex_, [&] {
+    locked(mutex_, kGilFreeRows, [&] {
       require_episode("save_scene");
       envs::write_scene_json(path, env_.scene());
       return 0;
@@ -96,7 +98,7 @@ class World {
   py::array_t<uint8_t> render() {
     py::array_t<uint8_t> image(std::vector<py::ssize_t>{kRenderHeight, kRenderWidth, 3});
     uint8_t* pixels = image.mutable_data();
-    locked_without_gil(mutex_, [&] {
+    locked(mutex_, kGilFreeRows, [&] {
       require_episode("render");
       draw_flight_rgb(env_.scene(), flight_->rows(), pixels);
       return 0;
@@ -105,7 +107,15 @@ class World {
   }
 
   std::string config_json() {
-    return locked_without_gil(mutex_, [&] { return env_.config().to_json().dump(); });
+    return locked(mutex_, 1, [&] { return env_.config().to_json().dump(); });
+  }
+
+  // The RNG's state, for pickling: a copy's next reset() without a seed draws what this one's would.
+  std::string rng_state() {
+    return locked(mutex_, 1, [&] { return env_.rng_state(); });
+  }
+  void set_rng_state(const std::string& state) {
+    as_value_error([&] { return locked(mutex_, 1, [&] { env_.set_rng_state(state); return 0; }); });
   }
 
  private:
@@ -130,7 +140,9 @@ void bind_world(py::module_& m) {
       .def("step", &World::step, py::arg("action"))
       .def("save_scene", &World::save_scene, py::arg("path"))
       .def("render", &World::render, "The top view of the current flight: (RENDER_HEIGHT, RENDER_WIDTH, 3) uint8, RGB")
-      .def("config_json", &World::config_json, "The settings of the current episode (a replayed scene's world)");
+      .def("config_json", &World::config_json, "The settings of the current episode (a replayed scene's world)")
+      .def("rng_state", &World::rng_state)
+      .def("set_rng_state", &World::set_rng_state, py::arg("state"));
 }
 
 }  // namespace sdnav::python

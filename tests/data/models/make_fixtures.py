@@ -26,14 +26,25 @@ def f32(values):
     return struct.pack("<%df" % len(values), *values)
 
 
+def metadata_checksum(metadata):
+    """docs/model-format.md: FNV-1a 64 of every other entry but data_checksum, in key order, each as
+    key, NUL, value, NUL; every sdnav model carries it."""
+    covered = b"".join(k.encode() + b"\0" + v.encode() + b"\0" for k, v in sorted(metadata.items())
+                       if k not in ("data_checksum", "metadata_checksum"))
+    return "fnv1a64:%016x" % fnv1a64(covered)
+
+
 def container(tensors, metadata, checksum=True):
-    """tensors: list of (name, shape, values). Returns the bytes of a valid file."""
+    """tensors: list of (name, shape, values). Returns the bytes of a valid file; an sdnav model's
+    metadata (format sdnav-model) gets its metadata_checksum."""
     header, buffer = {}, b""
     for name, shape, values in tensors:
         begin = len(buffer)
         buffer += f32(values)
         header[name] = {"dtype": "F32", "shape": shape, "data_offsets": [begin, len(buffer)]}
     metadata = dict(metadata)
+    if metadata.get("format") == "sdnav-model":
+        metadata["metadata_checksum"] = metadata_checksum(metadata)
     if checksum:
         metadata["data_checksum"] = "fnv1a64:%016x" % fnv1a64(buffer)
     header["__metadata__"] = metadata
@@ -86,7 +97,8 @@ def tiny_actor():
 
 def tiny_model(kind, checksum):
     """A 2-unit MLP actor or critic: small seeds let the fuzzer reach the model checks quickly;
-    without a checksum, mutated weights get past the container too."""
+    without a data checksum, mutated weights get past the container too (the metadata checksum
+    covers the metadata only)."""
     inputs = [["obs", 20]] if kind == "mlp_actor" else [["obs", 20], ["action", 3]]
     refs = [{"from": name} for name, _ in inputs]
     width = sum(w for _, w in inputs)

@@ -6,14 +6,14 @@
     apf = sdnav.baseline_policy("apf", env)
 
 Sizes come from the C++ build: OBSERVATION_SIZE, ACTION_SIZE, RANGE_FINDER_COUNT and
-OBSERVATION_BLOCKS (the [begin, end) columns of s_u, s_o, s_g), PRESETS, OUTCOMES, and the
-render() frame's RENDER_HEIGHT x RENDER_WIDTH. C++ errors arrive as Python exceptions carrying the
+OBSERVATION_BLOCKS (the [begin, end) columns of s_u, s_o, s_g), PRESETS, OUTCOMES, the
+render() frame's RENDER_HEIGHT x RENDER_WIDTH, and VECTOR_ENV_MAX_WORLDS. C++ errors arrive as Python exceptions carrying the
 C++ message: ValueError for a bad setting or file content, RuntimeError for a call out of order.
 Every object may be shared by Python threads (docs/python.md, "Threads").
 """
 from ._gym import AutoresetMode
 from ._sdnav import (ACTION_SIZE, OBSERVATION_BLOCKS, OBSERVATION_SIZE, OUTCOMES, PRESETS,
-                     RANGE_FINDER_COUNT, RENDER_HEIGHT, RENDER_WIDTH)
+                     RANGE_FINDER_COUNT, RENDER_HEIGHT, RENDER_WIDTH, VECTOR_ENV_MAX_WORLDS)
 from .env import UavEnv
 from .policies import Policy, baseline_policy, load_policy
 from .registration import env_ids, register_envs
@@ -23,4 +23,5 @@ from .vector import VectorEnv
 register_envs()
 
 __all__ = ["ACTION_SIZE", "OBSERVATION_BLOCKS", "OBSERVATION_SIZE", "OUTCOMES", "PRESETS", "RANGE_FINDER_COUNT",
-           "RENDER_HEIGHT", "RENDER_WIDTH", "AutoresetMode", "Box", "Policy", "UavEnv", "VectorEnv", "baseline_policy", "env_ids", "load_policy", "register_envs"]
+           "RENDER_HEIGHT", "RENDER_WIDTH", "VECTOR_ENV_MAX_WORLDS", "AutoresetMode", "Box", "Policy", "UavEnv",
+           "VectorEnv", "baseline_policy", "env_ids", "load_policy", "register_envs"]

@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from . import _sdnav
-from ._arguments import existing_file
+from ._arguments import existing_file, shown
 
 
 def _plain(key, value):
@@ -20,7 +20,7 @@ def _plain(key, value):
         raise ValueError(f"config key env.{key} must be a finite number, got {value}")
     if value is None or isinstance(value, (bool, int, float, str)):
         return value
-    raise TypeError(f"world override {key}={value!r} is not a number, boolean, string or list")
+    raise TypeError(f"world override {key}={shown(value)} is not a number, boolean, string or list")
 
 
 def world_config_json(preset=None, config=None, overrides=None, recipe=None):
@@ -32,9 +32,9 @@ def world_config_json(preset=None, config=None, overrides=None, recipe=None):
     if recipe is not None and config is not None:
         raise ValueError("give a recipe or a config file, not both (a config file holds its recipe's settings)")
     if preset is not None and not isinstance(preset, str):
-        raise TypeError(f"preset must be a name such as 'ENV-I' (a str), got {preset!r}")
+        raise TypeError(f"preset must be a name such as 'ENV-I' (a str), got {shown(preset)}")
     if recipe is not None and not isinstance(recipe, str):
-        raise TypeError(f"recipe must be a name such as 'paper' (a str), got {recipe!r}")
+        raise TypeError(f"recipe must be a name such as 'paper' (a str), got {shown(recipe)}")
     preset = "ENV-I" if preset is None and config is None else preset
     overrides = {key: _plain(key, value) for key, value in (overrides or {}).items()}
     return _sdnav.resolve_world(preset or "", recipe or "", existing_file(config) if config is not None else "",

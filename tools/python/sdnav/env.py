@@ -7,7 +7,7 @@ import json
 import numpy as np
 
 from . import _sdnav
-from ._arguments import existing_file, existing_folder_of, seed as checked_seed
+from ._arguments import existing_file, existing_folder_of, fresh_seed, seed as checked_seed, shown
 from ._config import world_config_json
 from ._gym import gymnasium
 from ._seeded import SeededRandom
@@ -16,10 +16,11 @@ from .spaces import Box
 _EnvBase = gymnasium.Env if gymnasium is not None else object
 
 
-def observation_space():
-    """The Box of one observation: bounds per component as envs/observation.h documents them (the
-    world clamps every entry into them)."""
-    low, high = _sdnav.observation_bounds()
+def observation_space(config_json):
+    """The Box of one observation in the world of config_json: bounds per component as
+    envs/observation.h documents them (the world clamps every entry into them; the goal distance's
+    bound follows from stray_distance, past which an episode ends)."""
+    low, high = _sdnav.observation_bounds(config_json)
     return Box(low, high, shape=(_sdnav.OBSERVATION_SIZE,), dtype=np.float32)
 
 
@@ -35,13 +36,15 @@ class UavEnv(SeededRandom, _EnvBase):
     world `sdnav eval --env` flies). overrides are EnvConfig fields (docs/configuration.md), e.g.
     UavEnv("ENV-II", max_steps=500).
     reset(seed) draws a new scene and task; reset() without a seed continues the world's random
-    stream (seeded 0 at construction, so an unseeded run is reproducible too);
+    stream, which a first reset without a seed starts from fresh entropy (as Gymnasium's envs do);
     reset(options={"scene": path}) replays a scene.json written by save_scene or `sdnav eval`.
     info carries "outcome" (none|success|collision|stray), "contact" (what a collision hit:
     none|ground|obstacle|boundary), "reward_terms" (target, obstacle, step, terminal, ground, overspeed; they
     sum to the reward), distance_to_goal, step, position, heading, speed, climb, ranges (m) and
     refreshed. render_mode "rgb_array": render() returns the top view of the flight so far.
-    Calls may come from several Python threads: each runs under the world's lock.
+    Calls may come from several Python threads: each runs under the world's lock. A pickled or
+    copied env is a new world with the same settings, render mode and random streams, not in an
+    episode: reset it (reset() without a seed draws what the original's would).
     """
 
     # A step has no duration in this world (speeds are m/step): 10 frames a second play a
@@ -51,12 +54,13 @@ class UavEnv(SeededRandom, _EnvBase):
     spec = None  # gymnasium.make sets it
 
     def __init__(self, preset=None, config=None, render_mode=None, recipe=None, **overrides):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        if render_mode is not None and not (isinstance(render_mode, str) and render_mode in self.metadata["render_modes"]):
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {shown(render_mode)}")
         self.render_mode = render_mode
         self._config_json = world_config_json(preset, config, overrides, recipe)
         self._world = _sdnav.World(self._config_json)
-        self.observation_space = observation_space()
+        self._world_seeded = False  # no reset has seeded the world's stream yet
+        self.observation_space = observation_space(self._config_json)
         self.action_space = action_space()
 
     @property
@@ -86,10 +90,23 @@ class UavEnv(SeededRandom, _EnvBase):
         scene_path = existing_file(scene) if scene is not None else ""
         if seed is not None:
             self._seed_np_random(seed)
-        return self._world.reset(seed, scene_path)
+        result = self._world.reset(seed if seed is not None or self._world_seeded else fresh_seed(), scene_path)
+        self._world_seeded = True
+        return result
 
     def step(self, action):
         return self._world.step(action)
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_world"] = self._world.rng_state()  # the world is made again from _config_json
+        return state
+
+    def __setstate__(self, state):
+        rng_state = state.pop("_world")
+        self.__dict__.update(state)
+        self._world = _sdnav.World(self._config_json)
+        self._world.set_rng_state(rng_state)
 
     def render(self):
         """render_mode "rgb_array": the top view of the current flight (obstacles in force, the path

@@ -5,20 +5,21 @@ controller (sdnav.baseline_policy). Call one on an (n, OBSERVATION_SIZE) float32
 A model is stateless (one batched forward pass). A controller keeps state between steps, one per
 row: call policy.reset(rows) when those rows' episodes end (policy.reset() restarts all), and a
 call with another number of rows starts fresh controllers. Calls may come from several Python
-threads: each runs under the policy's lock."""
+threads: each runs under the policy's lock. A policy pickles and copies: a model from the bytes
+of its file as loaded (the file need not exist where it is unpickled), a controller from its name
+and world, with fresh controllers."""
 import json
 
-import numpy as np
-
 from . import _sdnav
-from ._arguments import existing_file
+from ._arguments import existing_file, row_indices, shown
 from .env import UavEnv
 from .vector import VectorEnv
 
 
 class Policy:
-    def __init__(self, native):
+    def __init__(self, native, world_json):
         self._native = native
+        self._world_json = world_json  # the world it was checked against ("": none), for pickling
 
     def __call__(self, observations):
         return self._native(observations)
@@ -30,10 +31,9 @@ class Policy:
         if rows is None:
             self._native.reset([])
             return
-        rows = np.asarray(rows)
-        indices = np.flatnonzero(rows) if rows.dtype == bool else rows.astype(np.int64).ravel()
-        if indices.size:
-            self._native.reset(indices.tolist())
+        indices = row_indices(rows, "policy.reset: rows")
+        if indices:
+            self._native.reset(indices)
 
     @property
     def stateful(self):
@@ -52,6 +52,19 @@ class Policy:
     def __repr__(self):
         return f"sdnav.Policy({self.series})"
 
+    def __reduce__(self):
+        if self._native.stateful:
+            return _baseline, (self.series, self._world_json)
+        return _model, (self._native.model_bytes(), self.description["path"], self._world_json)
+
+
+def _model(model_bytes, path, world_json):
+    return Policy(_sdnav.Policy.from_model_bytes(model_bytes, path, world_json), world_json)
+
+
+def _baseline(name, world_json):
+    return Policy(_sdnav.Policy.baseline(name, world_json), world_json)
+
 
 def _world_json(env, caller):
     """The world settings of env: a UavEnv or VectorEnv, or a Gymnasium wrapper around one."""
@@ -69,7 +82,7 @@ def load_policy(path, env=None):
     With env (a UavEnv or VectorEnv), a model trained with other observation or action scales is
     refused as `sdnav eval` refuses it."""
     world = _world_json(env, "load_policy")
-    return Policy(_sdnav.Policy.from_model(existing_file(path), world))
+    return Policy(_sdnav.Policy.from_model(existing_file(path), world), world)
 
 
 def baseline_policy(name, env):
@@ -77,5 +90,5 @@ def baseline_policy(name, env):
     if env is None:
         raise ValueError("baseline_policy needs the env it flies in (the controllers read its scales)")
     if not isinstance(name, str):
-        raise TypeError(f"baseline_policy: name must be a str such as 'apf', got {name!r}")
-    return Policy(_sdnav.Policy.baseline(name, _world_json(env, "baseline_policy")))
+        raise TypeError(f"baseline_policy: name must be a str such as 'apf', got {shown(name)}")
+    return _baseline(name, _world_json(env, "baseline_policy"))

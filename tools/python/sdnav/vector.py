@@ -1,55 +1,81 @@
 """sdnav.VectorEnv: n C++ worlds stepped by one call, numpy arrays in and out.
 
 A gymnasium.vector.VectorEnv when Gymnasium 1.1 or later is importable (so its vector wrappers
-take it), else a plain class with the same attributes and methods. Autoreset is Gymnasium's
-same-step mode (metadata["autoreset_mode"] = AutoresetMode.SAME_STEP): when world i's episode ends
-(terminated or truncated), the world draws its next scene and task from its own random stream at
-once, and the returned observation row i is the first of the new episode. Every info array
-describes this step, before any reset: info["final_obs"] holds every row's observation of this
-step (the s' of a replay buffer, for every row) and info["final_info"] the same arrays as info,
-each with its Gymnasium mask ("_final_obs", "_final_info", True where the episode ended).
-info["episode_return"][i] is the return of the episode so far including this step (where done, the
-finished episode's). Outcomes are codes into sdnav.OUTCOMES.
+take it), else a plain class with the same attributes and methods. autoreset_mode is one of
+Gymnasium's three (metadata["autoreset_mode"]; docs/python.md, "Autoreset"):
 
-World i equals a single UavEnv that is reset with seed s + i (reset(seed=s)) or with seed i (a
-first reset() without a seed), then reset() without a seed after every episode; the tests check
-this. Calls may come from several Python threads: each runs under the VectorEnv's lock; several
-VectorEnvs stepped from several Python threads run in parallel (the GIL is released).
+  NEXT_STEP (the default, Gymnasium's): when world i's episode ends, the returned row is its last
+    observation; the next step() call ignores world i's action, starts its next episode (its own
+    random stream, as a single env's reset()) and returns that episode's first observation, reward
+    0, terminated and truncated False, info "step" 0.
+  SAME_STEP: world i starts its next episode within the step that ended the last one: the returned
+    row is the new episode's first observation; info["final_obs"] holds every row's observation of
+    this step (the s' of a replay buffer, for every row) and info["final_info"] the same arrays as
+    info, each with its Gymnasium mask ("_final_obs", "_final_info", True where the episode ended).
+  DISABLED: a world whose episode ended stays so until reset(options={"reset_mask": mask}) resets
+    it; stepping it before is a RuntimeError.
+
+Every info array describes this step (in SAME_STEP, before the reset): info["episode_return"][i]
+is the return of the episode so far including this step, info["step"][i] its step count. Outcomes
+are codes into sdnav.OUTCOMES.
+
+Seeding is Gymnasium's: reset(seed=s) resets world i with seed s + i (a list: one seed per world,
+None for "no seed"), a world's first reset without a seed draws fresh entropy, and later resets
+without one continue its stream. World i equals a single UavEnv reset the same way, then reset()
+after every episode; the tests check this. Calls may come from several Python threads: each runs
+under the VectorEnv's lock. A pickled or copied VectorEnv is the same worlds with their random
+streams, not in an episode: reset it.
 """
 import json
 
 import numpy as np
 
 from . import _sdnav
-from ._arguments import SEED_LIMIT, seed as checked_seed, whole_number
+from ._arguments import SEED_LIMIT, fresh_seed, seed as checked_seed, shown, whole_number
 from ._config import world_config_json
 from ._gym import AutoresetMode, VectorEnvBase
 from ._seeded import SeededRandom
 from .env import action_space, observation_space
 from .spaces import Box
 
-class VectorEnv(SeededRandom, VectorEnvBase):
-    """VectorEnv(n, preset="ENV-I", recipe=None, **overrides) or VectorEnv(n, config=path, **overrides):
-    the worlds of UavEnv with the same arguments."""
 
-    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
+def _autoreset_mode(value):
+    """An AutoresetMode member, from a member or its value ("NextStep"), as Gymnasium takes it."""
+    if isinstance(value, AutoresetMode):
+        return value
+    values = [m.value for m in AutoresetMode]
+    if isinstance(value, str) and value in values:
+        return AutoresetMode(value)
+    raise ValueError(f"VectorEnv: autoreset_mode must be one of {[m.name for m in AutoresetMode]} "
+                     f"(AutoresetMode members, or {values}), got {shown(value)}")
+
+
+class VectorEnv(SeededRandom, VectorEnvBase):
+    """VectorEnv(num_envs, preset="ENV-I", recipe=None, autoreset_mode=AutoresetMode.NEXT_STEP, **overrides)
+    or VectorEnv(num_envs, config=path, ...): num_envs worlds of UavEnv with the same arguments."""
+
     render_mode = None
     spec = None
     closed = False
 
-    def __init__(self, n, preset=None, config=None, recipe=None, **overrides):
-        n = whole_number(n, "VectorEnv: n (the number of worlds)", 1, _sdnav.VECTOR_ENV_MAX_WORLDS + 1)
+    def __init__(self, num_envs, preset=None, config=None, recipe=None, autoreset_mode=AutoresetMode.NEXT_STEP,
+                 **overrides):
+        num_envs = whole_number(num_envs, "VectorEnv: num_envs (the number of worlds)", 1,
+                                _sdnav.VECTOR_ENV_MAX_WORLDS + 1)
         if "threads" in overrides:  # not a world setting: say where it went
             raise TypeError("VectorEnv: threads is gone (spreading one call's worlds over threads was slower than one "
                             "thread); step several VectorEnvs from several Python threads (docs/python.md, Threads)")
+        self.autoreset_mode = _autoreset_mode(autoreset_mode)
+        self.metadata = {"autoreset_mode": self.autoreset_mode, "render_modes": []}
         self._config_json = world_config_json(preset, config, overrides, recipe)
-        self._world = _sdnav.VectorWorld(n, self._config_json)
-        self.num_envs = n
-        self.single_observation_space = observation_space()
+        self._world = _sdnav.VectorWorld(num_envs, self._config_json, self.autoreset_mode.value)
+        self._world_seeded = np.zeros(num_envs, dtype=bool)  # which worlds a reset has seeded
+        self.num_envs = num_envs
+        self.single_observation_space = observation_space(self._config_json)
         self.single_action_space = action_space()
         low, high = self.single_observation_space.low, self.single_observation_space.high
-        self.observation_space = Box(np.tile(low, (n, 1)), np.tile(high, (n, 1)), dtype=np.float32)
-        self.action_space = Box(-1.0, 1.0, shape=(n, _sdnav.ACTION_SIZE), dtype=np.float32)
+        self.observation_space = Box(np.tile(low, (num_envs, 1)), np.tile(high, (num_envs, 1)), dtype=np.float32)
+        self.action_space = Box(-1.0, 1.0, shape=(num_envs, _sdnav.ACTION_SIZE), dtype=np.float32)
 
     @property
     def config(self):
@@ -63,21 +89,17 @@ class VectorEnv(SeededRandom, VectorEnvBase):
         return self.num_envs
 
     def reset(self, *, seed=None, options=None):
-        """seed: None (each world's own stream), an int s (world i gets s + i) or n ints."""
-        if options:
-            raise ValueError(f"VectorEnv.reset: no options are supported, got {sorted(options)}")
-        if seed is None:
-            seeds = []
-        elif isinstance(seed, (list, tuple, np.ndarray)):
-            seeds = [checked_seed(s, f"VectorEnv.reset: seed[{i}]") for i, s in enumerate(seed)]
-        else:
-            first = checked_seed(seed, "VectorEnv.reset: seed")
-            if first + self.num_envs > SEED_LIMIT:
-                raise ValueError(f"VectorEnv.reset: seed + {self.num_envs - 1} (the last world's) must be below 2**64, "
-                                 f"got seed {first}")
-            seeds = [first + i for i in range(self.num_envs)]
-            self._seed_np_random(first)
-        return self._world.reset(seeds)
+        """seed: None, an int s (world i gets s + i) or one int or None per world; options:
+        {"reset_mask": bool array of shape (num_envs,)} resets only those worlds (the others' rows
+        are their latest observations)."""
+        mask = self._reset_mask(options)
+        seeds = self._seeds(seed)
+        for i in np.flatnonzero(mask if mask is not None else np.ones(self.num_envs, bool)):
+            if seeds[i] is None and not self._world_seeded[i]:
+                seeds[i] = fresh_seed()
+        obs, info = self._world.reset(seeds, [] if mask is None else mask.tolist())
+        self._world_seeded[mask if mask is not None else slice(None)] = True
+        return obs, info
 
     def step(self, actions):
         """actions (n, 3) -> (observations (n, 20), rewards (n,), terminated (n,), truncated (n,), info)."""
@@ -90,3 +112,45 @@ class VectorEnv(SeededRandom, VectorEnvBase):
     def close(self, **kwargs):
         """Nothing to release; marks the env closed, as Gymnasium's VectorEnv.close does."""
         self.closed = True
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_world"] = self._world.rng_states()  # the worlds are made again from _config_json
+        return state
+
+    def __setstate__(self, state):
+        rng_states = state.pop("_world")
+        self.__dict__.update(state)
+        self._world = _sdnav.VectorWorld(self.num_envs, self._config_json, self.autoreset_mode.value)
+        self._world.set_rng_states(rng_states)
+
+    def _reset_mask(self, options):
+        if options is None:
+            return None
+        if not isinstance(options, dict):
+            raise TypeError(f"VectorEnv.reset: options must be a dict, got {type(options).__name__}")
+        unknown = sorted(set(options) - {"reset_mask"})
+        if unknown:
+            raise ValueError(f"VectorEnv.reset: unknown option(s) {unknown} (known: reset_mask)")
+        if "reset_mask" not in options:
+            return None
+        mask = options["reset_mask"]
+        if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_ or mask.shape != (self.num_envs,):
+            raise ValueError(f"VectorEnv.reset: options['reset_mask'] must be a numpy bool array of shape "
+                             f"({self.num_envs},), got {shown(mask)}")
+        return mask
+
+    def _seeds(self, seed):
+        """One seed or None per world, as Gymnasium's vector envs read `seed`."""
+        if seed is None:
+            return [None] * self.num_envs
+        if isinstance(seed, (list, tuple)) or (isinstance(seed, np.ndarray) and seed.ndim > 0):
+            if len(seed) != self.num_envs:
+                raise ValueError(f"VectorEnv.reset needs one seed per world ({self.num_envs}), got {len(seed)}")
+            return [None if s is None else checked_seed(s, f"VectorEnv.reset: seed[{i}]") for i, s in enumerate(seed)]
+        first = checked_seed(seed, "VectorEnv.reset: seed")
+        if first + self.num_envs > SEED_LIMIT:
+            raise ValueError(f"VectorEnv.reset: seed + {self.num_envs - 1} (the last world's) must be below 2**64, "
+                             f"got seed {first}")
+        self._seed_np_random(first)
+        return [first + i for i in range(self.num_envs)]

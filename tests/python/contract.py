@@ -1,6 +1,8 @@
-"""A Gymnasium-style environment checker of our own (gymnasium.utils.env_checker is not
-installable here): spaces, dtypes, the reset/step contract, determinism and bad actions.
-check_env(make_env) raises AssertionError naming the first broken rule."""
+"""sdnav.UavEnv's own promises, beyond what Gymnasium's checker (gymnasium.utils.env_checker,
+run by test_env_contract.py where Gymnasium is importable) asks of any env: the spaces' sizes, the
+info's keys and reward terms, outcomes, truncation, step after the end, reproducibility and the
+refusal of bad actions. check(make_env) raises AssertionError naming the first broken rule; it
+needs numpy only, so a clone without Gymnasium checks these too."""
 import inspect
 
 import numpy as np
@@ -126,12 +128,17 @@ def check_bad_actions(make_env, seed):
         "NaN": np.array([0, np.nan, 0][:n], np.float32),
         "inf": np.array([np.inf, 0, 0][:n], np.float32),
         "not numbers": ["a", "b", "c"][:n],
+        "a string": "0.5",
+        "a dict": {"speed": 0.5},
+        "complex numbers": np.array([0.5j, 0, 0][:n]),
+        "None": None,
     }
     for name, action in bad.items():
         try:
             env.step(action)
         except (ValueError, TypeError) as e:
-            assert str(e), f"bad action ({name}): empty message"
+            assert str(e) and "\n" not in str(e), f"bad action ({name}): not a one-line message: {e}"
+            assert "incompatible function arguments" not in str(e), f"bad action ({name}): pybind's signature dump"
         else:
             raise AssertionError(f"bad action ({name}) was accepted")
     # A refused action leaves the world untouched.
@@ -143,7 +150,7 @@ def check_bad_actions(make_env, seed):
     assert np.array_equal(a[0], b[0]) and a[1] == b[1], "an action beyond [-1, 1] is not the clamped one"
 
 
-def check_env(make_env, seed=3):
+def check(make_env, seed=3):
     """Every check above on envs made by make_env(); actions from the action space's sampler."""
     env = make_env()
     check_spaces(env)
