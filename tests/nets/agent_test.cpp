@@ -1,7 +1,9 @@
 #include "nets/agent.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace sdnav::nets {
@@ -125,6 +127,27 @@ TEST(Agent, SavedStateContinuesIdentically) {
   }
   EXPECT_EQ(a.epsilon(), b.epsilon());
   EXPECT_EQ(a.act(observation(77)), b.act(observation(77)));
+}
+
+// Every number of the saved state is read strictly (core/state_reader.h), and a malformed one is
+// refused with its key, where std::stoll said "stoll" and took "12x" as 12.
+TEST(Agent, AMalformedSavedEntryIsRefusedNamingItsKey) {
+  Agent a(small("td3"), 11);
+  core::TensorFile file;
+  a.save_state(file, "agent.");
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"agent.updates", "12x", "checkpoint entry 'agent.updates' must be a whole number in [0, 9223372036854775807], got '12x'"},
+      {"agent.actor_adam.step", "-3", "checkpoint entry 'agent.actor_adam.step' must be a whole number"},
+      {"agent.epsilon", "nan", "checkpoint entry 'agent.epsilon' must be a finite number, got 'nan'"},
+      {"agent.ou", "[0.1, 0.2", "checkpoint entry 'agent.ou' must be a JSON list of finite numbers, got '[0.1, 0.2'"}};
+  for (const auto& [key, text, message] : cases) {
+    core::TensorFile bad = file;
+    ASSERT_TRUE(bad.metadata.count(key)) << key;
+    bad.metadata[key] = text;
+    Agent b(small("td3"), 3);
+    EXPECT_THAT([&] { b.load_state(bad, "agent."); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(message)));
+  }
 }
 
 }  // namespace

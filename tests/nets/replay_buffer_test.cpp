@@ -1,5 +1,6 @@
 #include "nets/replay_buffer.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <set>
@@ -91,6 +92,26 @@ TEST(ReplayBuffer, RestoreRefusesContentsOfAnotherShape) {
   broken.rewards.pop_back();
   ReplayBuffer b(8, 2, 1);
   EXPECT_THROW(b.restore(broken), std::runtime_error);
+}
+
+// The saved size and cursor are read strictly: a malformed one is refused, naming its key.
+TEST(ReplayBuffer, AMalformedSavedCountIsRefusedNamingItsKey) {
+  ReplayBuffer a(8, 2, 1);
+  for (int i = 0; i < 3; ++i) push_index(a, i);
+  core::TensorFile file;
+  a.save_state(file, "replay.");
+  for (const char* text : {"3x", "-3", "1e3", " 3"}) {
+    core::TensorFile bad = file;
+    bad.metadata["replay.cursor"] = text;
+    ReplayBuffer b(8, 2, 1);
+    EXPECT_THAT([&] { b.load_state(bad, "replay."); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                    std::string("checkpoint entry 'replay.cursor' must be a whole number in [0, 9223372036854775807], got '") +
+                    text + "'")));
+  }
+  ReplayBuffer b(8, 2, 1);
+  b.load_state(file, "replay.");
+  EXPECT_EQ(std::pair(b.size(), b.cursor()), std::pair(a.size(), a.cursor()));
 }
 
 TEST(ReplayBuffer, EmptyBufferCannotBeSampled) {

@@ -246,6 +246,13 @@ class MakeVecAndAsync(unittest.TestCase):
                 env.close()
         assert_same_flights(self, flights["vector_entry_point"], flights["sync"])
         assert_same_flights(self, flights["vector_entry_point"], flights["async"])
+        # make_vec's max_episode_steps: TimeLimit on each world in sync mode, the same truncation here.
+        limited = {}
+        for vectorization in ("vector_entry_point", "sync"):
+            env = gymnasium.make_vec("sdnav/ENV-I-v0", N, vectorization_mode=vectorization, max_episode_steps=25)
+            limited[vectorization] = fly(env, AutoresetMode.NEXT_STEP, steps=120)
+        assert_same_flights(self, limited["vector_entry_point"], limited["sync"])
+        self.assertTrue(any(r[3].any() for r in limited["sync"][1:]))
         same = gymnasium.make_vec("sdnav/ENV-I-v0", N, vectorization_mode="vector_entry_point",
                                   autoreset_mode=AutoresetMode.SAME_STEP)
         self.assertIs(same.unwrapped.autoreset_mode, AutoresetMode.SAME_STEP)

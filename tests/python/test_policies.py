@@ -2,9 +2,11 @@
 import copy
 import csv
 import glob
+import json
 import os
 import pickle
 import shutil
+import struct
 import subprocess
 import tempfile
 import unittest
@@ -71,6 +73,43 @@ class ModelFiles(unittest.TestCase):
                 sdnav.load_policy(path)
         with self.assertRaisesRegex(FileNotFoundError, "No such file or directory: '/nonexistent/model.safetensors'"):
             sdnav.load_policy("/nonexistent/model.safetensors")
+
+    def test_an_edited_or_unsigned_model_is_refused(self):
+        # A shipped model with its obstacle block moved from the range finders' columns [4, 16) to
+        # [5, 17): the same widths and tensors, so only the metadata checksum can tell.
+        with open(os.path.join(support.MODELS_DIR, "sddpg-ENV-I-seed0.safetensors"), "rb") as f:
+            data = f.read()
+        (n,) = struct.unpack("<Q", data[:8])
+        header = json.loads(data[8:8 + n])
+        network = json.loads(header["__metadata__"]["network"])
+        moved = [ref for block in network["blocks"] for ref in block["inputs"] if ref.get("begin") == 4]
+        self.assertTrue(moved)
+        for ref in moved:
+            ref["begin"], ref["end"] = 5, 17
+        header["__metadata__"]["network"] = json.dumps(network, separators=(",", ":"))
+        unsigned = dict(header, __metadata__={k: v for k, v in header["__metadata__"].items()
+                                              if k != "metadata_checksum"})
+        with tempfile.TemporaryDirectory() as tmp:
+            for name, edited, message in (("edited", header, "metadata checksum mismatch"),
+                                          ("unsigned", unsigned, "missing metadata key 'metadata_checksum'")):
+                text = json.dumps(edited, separators=(",", ":")).encode()
+                path = os.path.join(tmp, name + ".safetensors")
+                with open(path, "wb") as f:
+                    f.write(struct.pack("<Q", len(text)) + text + data[8 + n:])
+                with self.subTest(name), self.assertRaisesRegex(ValueError, message):
+                    sdnav.load_policy(path)
+
+    def test_a_five_megabyte_header_is_refused_not_hung_on(self):
+        # 80,000 tensor entries (5 MB of JSON): read in linear time, then refused (not a model).
+        entries = {f"t{i}": {"dtype": "F32", "shape": [1], "data_offsets": [4 * i, 4 * i + 4]} for i in range(80000)}
+        text = json.dumps(dict(entries, __metadata__={}), separators=(",", ":")).encode()
+        self.assertGreater(len(text), 5_000_000)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "huge.safetensors")
+            with open(path, "wb") as f:
+                f.write(struct.pack("<Q", len(text)) + text + b"\0" * (4 * 80000))
+            with self.assertRaisesRegex(ValueError, "missing metadata key 'format'"):
+                sdnav.load_policy(path)
 
     def test_bad_observations(self):
         policy = sdnav.load_policy(MODELS[0])

@@ -1,8 +1,8 @@
-"""Python threads sharing one object (issue 23): each reproducer runs in its own interpreter, so
-that a crash (exit -11, as before the per-object locks) fails the test with its exit status
-instead of taking the test runner down. Every C++ call takes the object's lock after releasing
-the GIL (tools/python/bindings.h, locked_without_gil), so these pass, and the results are the
-ones of some serial order of the calls."""
+"""Python threads sharing one object: each reproducer runs in its own interpreter, so that a crash
+(exit -11, as before the per-object locks) fails the test with its exit status instead of taking
+the test runner down. Every C++ call runs under the object's lock, taken after releasing the GIL
+for a long call or while holding it for a short one when the lock is free (tools/python/bindings.h,
+locked), so these pass, and the results are the ones of some serial order of the calls."""
 import os
 import subprocess
 import sys
@@ -46,30 +46,32 @@ class SharedObjects(unittest.TestCase):
         self.assertEqual(status, 0, f"exit status {status} (-11: a segfault)\n{stderr[-2000:]}")
         return stdout
 
-    def test_one_apf_policy_called_with_64_and_3_rows_from_two_threads(self):
-        # Before: BatchPolicy::call resized its controllers under the GIL, released it, then used
-        # them while the other thread's call replaced them (a jump into freed heap, 2 runs in 3).
+    def test_one_apf_policy_called_with_300_and_3_rows_from_two_threads(self):
+        # Before the locks: BatchPolicy::call resized its controllers under the GIL, released it,
+        # then used them while the other thread's call replaced them (a jump into freed heap, 2 runs
+        # in 3). Here a long call (300 rows: it releases the GIL under the lock) meets short ones
+        # (3 rows: they keep the GIL while the lock is free, and wait without it when it is not).
         out = self.assert_ran("""
-            env = sdnav.VectorEnv(64, "ENV-I")
+            env = sdnav.VectorEnv(300, "ENV-I")
             obs, _ = env.reset(seed=3)
             policy = sdnav.baseline_policy("apf", env)
-            fresh = {rows: sdnav.baseline_policy("apf", env)(obs[:rows]) for rows in (64, 3)}
-            calls = {64: 0, 3: 0}
-            def caller(rows):
+            fresh = {rows: sdnav.baseline_policy("apf", env)(obs[:rows]) for rows in (300, 3)}
+            calls = {300: 0, 3: 0}
+            def caller(rows, count):
                 def run():
-                    for _ in range(2000):
+                    for _ in range(count):
                         actions = policy(obs[:rows])
                         assert actions.shape == (rows, sdnav.ACTION_SIZE) and actions.dtype == np.float32
                         assert np.all(np.abs(actions) <= 1)
                         calls[rows] += 1
                 return run
-            run_threads(caller(64), caller(3))
+            run_threads(caller(300, 400), caller(3, 4000))
             # A call is atomic: with rows of one number after the other's, it starts fresh controllers.
             policy(obs[:3])
-            assert np.array_equal(policy(obs[:64]), fresh[64])
-            print(calls[64], calls[3])
+            assert np.array_equal(policy(obs[:300]), fresh[300])
+            print(calls[300], calls[3])
         """)
-        self.assertEqual(out.split(), ["2000", "2000"])
+        self.assertEqual(out.split(), ["400", "4000"])
 
     def test_one_world_stepped_and_reset_from_two_threads(self):
         # Before: reset(seed) rebuilt the scene and its grid while a step cast rays into them

@@ -34,7 +34,9 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 //    back: two threads cannot deadlock;
 //  - Python threads calling one object are serialised; long calls on different objects run at once.
 // `work` must not touch Python objects (numpy buffers allocated before the call are fine).
-inline constexpr long kGilFreeRows = 16;
+// Between the measured sizes: a VectorEnv of 64 worlds stepped from two threads ran at 0.7x one
+// thread when every call released the GIL, 512 worlds at 1.7-1.9x (a world step is ~0.5 us).
+inline constexpr long kGilFreeRows = 256;
 
 template <class Work>
 auto locked(std::mutex& mutex, long rows, Work&& work) {

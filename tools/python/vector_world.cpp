@@ -105,7 +105,7 @@ class VectorWorld {
     py::array_t<double> distances(n);
     float* o = obs.mutable_data();
     double* d = distances.mutable_data();
-    locked(mutex_, n, [&] {
+    locked(mutex_, kGilFreeRows, [&] {  // a scene is drawn per world: many rows' work
       for (int i = 0; i < n; ++i) {
         if (!mask.empty() && !mask[i]) continue;
         const envs::ResetResult r = seeds[i] ? worlds_[i].reset(*seeds[i]) : worlds_[i].reset();
@@ -175,14 +175,14 @@ class VectorWorld {
   }
 
   // Each world's RNG state, for pickling: a copy continues every world's stream.
-  std::vector<std::string> rng_states() {
+  std::vector<std::string> random_state() {
     return locked(mutex_, size(), [&] {
       std::vector<std::string> states;
       for (const envs::UavEnv& w : worlds_) states.push_back(w.rng_state());
       return states;
     });
   }
-  void set_rng_states(const std::vector<std::string>& states) {
+  void set_random_state(const std::vector<std::string>& states) {
     if (static_cast<int>(states.size()) != size())
       throw py::value_error("VectorEnv: one RNG state per world (" + std::to_string(size()) + ") is needed");
     as_value_error([&] {
@@ -267,8 +267,8 @@ void bind_vector_world(py::module_& m) {
       .def("__len__", &VectorWorld::size)
       .def("reset", &VectorWorld::reset, py::arg("seeds"), py::arg("mask"))
       .def("step", &VectorWorld::step, py::arg("actions"))
-      .def("rng_states", &VectorWorld::rng_states)
-      .def("set_rng_states", &VectorWorld::set_rng_states, py::arg("states"));
+      .def("random_state", &VectorWorld::random_state)
+      .def("set_random_state", &VectorWorld::set_random_state, py::arg("states"));
 }
 
 }  // namespace sdnav::python

@@ -111,10 +111,10 @@ class World {
   }
 
   // The RNG's state, for pickling: a copy's next reset() without a seed draws what this one's would.
-  std::string rng_state() {
+  std::string random_state() {
     return locked(mutex_, 1, [&] { return env_.rng_state(); });
   }
-  void set_rng_state(const std::string& state) {
+  void set_random_state(const std::string& state) {
     as_value_error([&] { return locked(mutex_, 1, [&] { env_.set_rng_state(state); return 0; }); });
   }
 
@@ -141,8 +141,8 @@ void bind_world(py::module_& m) {
       .def("save_scene", &World::save_scene, py::arg("path"))
       .def("render", &World::render, "The top view of the current flight: (RENDER_HEIGHT, RENDER_WIDTH, 3) uint8, RGB")
       .def("config_json", &World::config_json, "The settings of the current episode (a replayed scene's world)")
-      .def("rng_state", &World::rng_state)
-      .def("set_rng_state", &World::set_rng_state, py::arg("state"));
+      .def("random_state", &World::random_state)
+      .def("set_random_state", &World::set_random_state, py::arg("state"));
 }
 
 }  // namespace sdnav::python

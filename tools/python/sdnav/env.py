@@ -10,7 +10,7 @@ from . import _sdnav
 from ._arguments import existing_file, existing_folder_of, fresh_seed, seed as checked_seed, shown
 from ._config import world_config_json
 from ._gym import gymnasium
-from ._seeded import SeededRandom
+from ._seeded import RemadeWhenCopied, SeededRandom
 from .spaces import Box
 
 _EnvBase = gymnasium.Env if gymnasium is not None else object
@@ -29,7 +29,7 @@ def action_space():
     return Box(-1.0, 1.0, shape=(_sdnav.ACTION_SIZE,), dtype=np.float32)
 
 
-class UavEnv(SeededRandom, _EnvBase):
+class UavEnv(SeededRandom, RemadeWhenCopied, _EnvBase):
     """UavEnv(preset="ENV-I", render_mode=None, recipe=None, **overrides) or UavEnv(config="run.json", ...).
 
     A preset's reward is its recipe's (recipe="paper" | "sdnav-1" | "sdnav-2"; None: the default, the
@@ -58,7 +58,7 @@ class UavEnv(SeededRandom, _EnvBase):
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {shown(render_mode)}")
         self.render_mode = render_mode
         self._config_json = world_config_json(preset, config, overrides, recipe)
-        self._world = _sdnav.World(self._config_json)
+        self._world = self._new_world()
         self._world_seeded = False  # no reset has seeded the world's stream yet
         self.observation_space = observation_space(self._config_json)
         self.action_space = action_space()
@@ -97,16 +97,8 @@ class UavEnv(SeededRandom, _EnvBase):
     def step(self, action):
         return self._world.step(action)
 
-    def __getstate__(self):
-        state = self.__dict__.copy()
-        state["_world"] = self._world.rng_state()  # the world is made again from _config_json
-        return state
-
-    def __setstate__(self, state):
-        rng_state = state.pop("_world")
-        self.__dict__.update(state)
-        self._world = _sdnav.World(self._config_json)
-        self._world.set_rng_state(rng_state)
+    def _new_world(self):
+        return _sdnav.World(self._config_json)
 
     def render(self):
         """render_mode "rgb_array": the top view of the current flight (obstacles in force, the path

@@ -34,7 +34,7 @@ from . import _sdnav
 from ._arguments import SEED_LIMIT, fresh_seed, seed as checked_seed, shown, whole_number
 from ._config import world_config_json
 from ._gym import AutoresetMode, VectorEnvBase
-from ._seeded import SeededRandom
+from ._seeded import RemadeWhenCopied, SeededRandom
 from .env import action_space, observation_space
 from .spaces import Box
 
@@ -50,9 +50,12 @@ def _autoreset_mode(value):
                      f"(AutoresetMode members, or {values}), got {shown(value)}")
 
 
-class VectorEnv(SeededRandom, VectorEnvBase):
+class VectorEnv(SeededRandom, RemadeWhenCopied, VectorEnvBase):
     """VectorEnv(num_envs, preset="ENV-I", recipe=None, autoreset_mode=AutoresetMode.NEXT_STEP, **overrides)
-    or VectorEnv(num_envs, config=path, ...): num_envs worlds of UavEnv with the same arguments."""
+    or VectorEnv(num_envs, config=path, ...): num_envs worlds of UavEnv with the same arguments.
+    max_episode_steps, Gymnasium's TimeLimit argument (which make_vec passes a vector entry point),
+    truncates every world's episodes there, as TimeLimit would: max_steps becomes the smaller of
+    the two."""
 
     render_mode = None
     spec = None
@@ -67,10 +70,15 @@ class VectorEnv(SeededRandom, VectorEnvBase):
                             "thread); step several VectorEnvs from several Python threads (docs/python.md, Threads)")
         self.autoreset_mode = _autoreset_mode(autoreset_mode)
         self.metadata = {"autoreset_mode": self.autoreset_mode, "render_modes": []}
+        time_limit = overrides.pop("max_episode_steps", None)
         self._config_json = world_config_json(preset, config, overrides, recipe)
-        self._world = _sdnav.VectorWorld(num_envs, self._config_json, self.autoreset_mode.value)
-        self._world_seeded = np.zeros(num_envs, dtype=bool)  # which worlds a reset has seeded
+        if time_limit is not None:  # what TimeLimit(env, max_episode_steps) would do to each world
+            time_limit = whole_number(time_limit, "VectorEnv: max_episode_steps", 1, 2 ** 31)
+            if time_limit < self.config["max_steps"]:
+                self._config_json = world_config_json(preset, config, dict(overrides, max_steps=time_limit), recipe)
         self.num_envs = num_envs
+        self._world = self._new_world()
+        self._world_seeded = np.zeros(num_envs, dtype=bool)  # which worlds a reset has seeded
         self.single_observation_space = observation_space(self._config_json)
         self.single_action_space = action_space()
         low, high = self.single_observation_space.low, self.single_observation_space.high
@@ -113,16 +121,8 @@ class VectorEnv(SeededRandom, VectorEnvBase):
         """Nothing to release; marks the env closed, as Gymnasium's VectorEnv.close does."""
         self.closed = True
 
-    def __getstate__(self):
-        state = self.__dict__.copy()
-        state["_world"] = self._world.rng_states()  # the worlds are made again from _config_json
-        return state
-
-    def __setstate__(self, state):
-        rng_states = state.pop("_world")
-        self.__dict__.update(state)
-        self._world = _sdnav.VectorWorld(self.num_envs, self._config_json, self.autoreset_mode.value)
-        self._world.set_rng_states(rng_states)
+    def _new_world(self):
+        return _sdnav.VectorWorld(self.num_envs, self._config_json, self.autoreset_mode.value)
 
     def _reset_mask(self, options):
         if options is None:
