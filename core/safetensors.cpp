@@ -365,12 +365,14 @@ TensorFile parse_safetensors(std::string_view bytes, const SafetensorsOptions& o
   TensorFile file;
   file.metadata = parse_metadata(root);
   std::vector<Entry> entries;
+  entries.reserve(root.size());
   for (const auto& [name, info] : root.items()) {
     if (name != kMetadataKey) entries.push_back(parse_entry(name, info));
   }
   check_tiling(entries, buffer.size());
   verify_checksum(file.metadata, buffer);
 
+  file.tensors.reserve(entries.size());
   for (Entry& e : entries) {
     TensorRecord t{std::move(e.name), std::move(e.shape), {}};
     t.data.resize((e.end - e.begin) / kF32Bytes);

@@ -63,7 +63,8 @@ TEST(StrictJson, RefusesWhatIsNotOneJsonDocument) {
 
 // nlohmann's parse callback walks the parent object at every closing brace, which made a model
 // header of 80,000 tensor entries (5 MB) take over a minute. This reader is linear: the same
-// header is read in well under a second of CPU time (a generous ceiling; about 0.1 s).
+// header is read in well under a second of CPU time (a generous ceiling; about 0.3 s on a loaded
+// 2-vCPU machine).
 TEST(StrictJson, AFiveMegabyteObjectOfEightyThousandEntriesIsReadInWellUnderASecond) {
   std::string text = "{";
   for (int i = 0; i < 80000; ++i) {  // appended piece by piece: GCC 12 warns falsely on a + chain here

@@ -222,7 +222,7 @@ TEST(SafetensorsRules, DuplicateMetadataKeysAndFields) {
 
 // A header of 80,000 one-float tensors is 5 MB of JSON, well inside the 100 MB limit; its parse
 // took 72 s with nlohmann's parse callback (quadratic in the entries). It is read in well under a
-// second of CPU time now (a generous ceiling: the read takes about 0.2 s).
+// second of CPU time now (a generous ceiling: the read takes 0.3-0.4 s on a loaded 2-vCPU machine).
 TEST(Safetensors, AFiveMegabyteHeaderOfEightyThousandTensorsIsReadInWellUnderASecond) {
   TensorFile f;
   for (int i = 0; i < 80000; ++i) f.tensors.push_back({"layer." + std::to_string(i) + ".weight", {1}, {float(i)}});

@@ -1,5 +1,6 @@
-# The sdnav Python module's tests: unittest files run through the numpy python3 by CTest (numpy
-# only; Gymnasium is not a Debian package, so test_env_contract.py checks the contract itself).
+# The sdnav Python module's tests: unittest files run through the numpy python3 by CTest. The ones
+# of the real Gymnasium find it through SDNAV_GYMNASIUM_DIR, which CTest passes on from its own
+# environment (.ci/run sets it; support.py says how they skip where it is neither set nor installed).
 if(NOT TARGET sdnav_python)
   message(STATUS "tests/python: skipped (the Python module is not built)")
   return()

@@ -1,10 +1,9 @@
 """Gymnasium when it is importable, else None: the one place that decides (sdnav needs only numpy).
 
 VectorEnvBase is gymnasium.vector.VectorEnv from Gymnasium 1.1 on (the first with
-gymnasium.vector.AutoresetMode, which sdnav.VectorEnv declares in its metadata; 1.0's vector
-wrappers assume another autoreset than sdnav's), else object. AutoresetMode is Gymnasium's, or
-without it a stand-in with the same members and values, so metadata["autoreset_mode"] reads the
-same either way."""
+gymnasium.vector.AutoresetMode, which sdnav.VectorEnv declares in its metadata; 1.0 has no
+autoreset modes), else object. AutoresetMode is Gymnasium's, or without it a stand-in with the
+same members and values, so metadata["autoreset_mode"] reads the same either way."""
 from enum import Enum
 
 try:
