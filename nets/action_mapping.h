@@ -8,6 +8,11 @@
 // a target speed still moves with its output, so neither the critic's gradient nor the noise
 // sits on a flat edge (docs/paper-notes.md, "Learning recipe").
 //
+// A *stoppable target* is a target speed whose top is the speed from which braking at
+// max_speed_change stops the UAV within its range finders' range (envs::stopping_speed of D_r:
+// 29.2 m/step for the paper's 100 m and 5 m/step) rather than max_speed: a policy that can never
+// fly faster than its sensors can stop it from (docs/paper-notes.md, "Learning recipe").
+//
 // It is the policy's, not the world's: the trainer applies it between the actor and the world,
 // the model file records it (`speed_action` metadata), and eval, act and Python apply it, so a
 // model trained this way flies in the unchanged ENV-I..IV presets. The replay buffer holds the
@@ -24,15 +29,17 @@
 
 namespace sdnav::nets {
 
-enum class SpeedAction { change, target };
+enum class SpeedAction { change, target, stoppable_target };
 // The words a config file and a model file use (agent.speed_action, the `speed_action` metadata).
-inline constexpr base::NameTable<SpeedAction, 2> kSpeedActionNames{
-    {{"change", SpeedAction::change}, {"target", SpeedAction::target}}};
+inline constexpr base::NameTable<SpeedAction, 3> kSpeedActionNames{{{"change", SpeedAction::change},
+                                                                    {"target", SpeedAction::target},
+                                                                    {"stoppable_target", SpeedAction::stoppable_target}}};
 
 class ActionMapping {
  public:
   ActionMapping() = default;  // change: the identity
-  // The world's speed limits and its per-step speed change give a target speed its meaning.
+  // The world's speed limits, its per-step speed change and (for a stoppable target) its range
+  // finders' range give a target speed its meaning.
   ActionMapping(SpeedAction speed, const envs::EnvConfig& world);
 
   SpeedAction speed() const { return speed_; }
@@ -51,6 +58,7 @@ class ActionMapping {
   SpeedAction speed_ = SpeedAction::change;
   envs::ObservationScales scales_;
   double min_speed_ = 0;
+  double top_speed_ = 0;  // the speed an output of +1 names
   double max_speed_change_ = 0;
 };
 

@@ -152,7 +152,8 @@ SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
   }
   const std::string& word = file.meta("speed_action");
   if (const auto speed = base::mode_named(kSpeedActionNames, word)) return *speed;
-  fail("metadata malformed: 'speed_action' must be change or target, got '" + word.substr(0, 40) + "'");
+  fail("metadata malformed: 'speed_action' must be " + base::joined_names(kSpeedActionNames, ", ", " or ") + ", got '" +
+       word.substr(0, 40) + "'");
 }
 
 // The world's speed settings the model was trained with (the paper's where the file has none),
@@ -160,7 +161,8 @@ SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
 envs::EnvConfig speed_scales(const json& env) {
   envs::EnvConfig c;
   for (auto [key, field] : {std::pair{"max_speed", &c.max_speed}, {"min_speed", &c.min_speed},
-                            {"max_speed_change", &c.max_speed_change}}) {
+                            {"max_speed_change", &c.max_speed_change},
+                            {"range_finder_max_range", &c.range_finder_max_range}}) {
     const auto it = env.find(key);
     if (it == env.end()) continue;
     if (!it->is_number() || !std::isfinite(it->get<double>()))

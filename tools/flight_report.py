@@ -5,9 +5,10 @@ kinds of failure, read from `sdnav eval --out R.json --trajectories DIR` (docs/e
   sdnav eval --model M --env ENV-II --scenes 2 --missions 30 --seed 778 --out r.json --trajectories r
   python3 tools/flight_report.py r.json r
 
-Kinds: a collision is "unseen" when every range finder read its full range on the step before the
-contact (nothing the UAV could have seen: an obstacle top below the horizontal rays, or the ground),
-else "seen"; a stray is a "stall near the goal" when it ends within --near metres of the goal, else
+Kinds: a collision with an obstacle is "top" when the UAV stopped on the obstacle's roof (its
+altitude is the obstacle's height, inside its footprint): it descended onto an obstacle lower than
+itself, which the horizontal rays cannot see. Any other collision is "unseen" when every range
+finder read its full range on the step before the contact (the ground, say), else "seen"; a stray is a "stall near the goal" when it ends within --near metres of the goal, else
 "hover in the open" when it ends slower than 1 m/step, else "wander".
 """
 import argparse
@@ -27,8 +28,32 @@ def ranges(row):
     return [float(v) for k, v in row.items() if k.startswith('range_')]
 
 
-def classify(mission, rows, max_range, near):
+def on_roof(obstacle, x, y, z, tolerance=1e-3):
+    """Whether (x, y, z) lies on the obstacle's top face."""
+    if abs(z - obstacle['height']) > tolerance:
+        return False
+    dx, dy = x - obstacle['x'], y - obstacle['y']
+    if obstacle['shape'] == 'cylinder':
+        return math.hypot(dx, dy) <= obstacle['radius'] + tolerance
+    c, s = math.cos(obstacle.get('yaw', 0.0)), math.sin(obstacle.get('yaw', 0.0))
+    u, v = c * dx + s * dy, -s * dx + c * dy  # in the box's own axes
+    half = obstacle['half_size']
+    return abs(u) <= half + tolerance and abs(v) <= half + tolerance
+
+
+def active_obstacles(scene, step):
+    """The obstacle set in force at `step` (a dynamic scene's sets each start at from_step)."""
+    sets = [s for s in scene['obstacle_sets'] if s['from_step'] <= step]
+    return sets[-1]['obstacles'] if sets else []
+
+
+def classify(mission, rows, max_range, near, scene):
     if mission['outcome'] == 'collision':
+        last = rows[-1]
+        x, y, z = (float(last[k]) for k in ('x', 'y', 'z'))
+        if mission.get('contact') == 'obstacle' and any(
+                on_roof(o, x, y, z) for o in active_obstacles(scene, int(last['step']))):
+            return 'collision obstacle top'
         before = rows[-2] if len(rows) > 1 else rows[-1]
         seen = min(ranges(before)) < max_range - 1e-6
         return f"collision {mission.get('contact', 'unknown')} {'seen' if seen else 'unseen'}"
@@ -58,8 +83,9 @@ def main():
                 continue  # beyond --trajectory-limit
             rows = read_trajectory(path)
             with open(os.path.join(folder, 'scene.json')) as f:
-                goal = json.load(f)['goal']
-            kind = classify(m, rows, max_range, a.near)
+                scene = json.load(f)
+            goal = scene['goal']
+            kind = classify(m, rows, max_range, a.near, scene)
             kinds[kind] = kinds.get(kind, 0) + 1
             if a.quiet:
                 continue

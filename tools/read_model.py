@@ -133,15 +133,22 @@ def forward(network, tensors, inputs):
 
 def to_world_actions(metadata, states, actions):
     """The world's actions for an actor's outputs (nets/action_mapping.h): a "target" speed output
-    names a speed in [min_speed, max_speed], sent as the change toward it from the observed speed."""
+    names a speed in [min_speed, max_speed], a "stoppable_target" one a speed in [min_speed, the
+    speed from which braking stops the UAV within the range finders' range]; either is sent as the
+    change toward it from the observed speed."""
     actions = np.clip(actions, -1.0, 1.0)
-    if metadata.get("speed_action", "change") != "target":
+    kind = metadata.get("speed_action", "change")
+    if kind not in ("target", "stoppable_target"):
         return actions
     env = json.loads(metadata.get("env", "{}"))
     max_speed, min_speed = env.get("max_speed", 50.0), env.get("min_speed", 0.0)
     change = env.get("max_speed_change", 5.0)
+    top = max_speed
+    if kind == "stoppable_target":  # envs::stopping_speed of the range finders' range
+        reach = env.get("range_finder_max_range", 100.0)
+        top = min(max(0.5 * (np.sqrt(change * change + 8.0 * change * reach) - change), min_speed), max_speed)
     speed = states[:, 0] * max_speed  # observation column 0 is v / max_speed (envs/observation.h)
-    target = min_speed + 0.5 * (actions[:, 0] + 1.0) * (max_speed - min_speed)
+    target = min_speed + 0.5 * (actions[:, 0] + 1.0) * (top - min_speed)
     actions = actions.copy()
     actions[:, 0] = np.clip((target - speed) / change, -1.0, 1.0) if change > 0 else 0.0
     return actions

@@ -71,5 +71,29 @@ TEST(ActionMapping, ToActorInvertsToWorldWhereTheTargetIsReachable) {
     }
 }
 
+TEST(ActionMapping, StoppableTargetTopsOutWhereBrakingStopsWithinTheSensorsRange) {
+  const envs::EnvConfig c;  // 100 m range finders, 5 m/step of braking per step
+  const ActionMapping stoppable(SpeedAction::stoppable_target, c);
+  // v (v / 5 + 1) / 2 = 100 gives v = 29.18 m/step; +1 names it, -1 names min_speed.
+  const double top = 0.5 * (std::sqrt(25.0 + 8.0 * 5.0 * 100.0) - 5.0);
+  EXPECT_NEAR(top * (top / c.max_speed_change + 1) / 2, c.range_finder_max_range, 1e-9);
+  EXPECT_NEAR(stoppable.to_world(at_speed(top, c), {1, 0, 0})[0], 0.0f, 1e-5);  // there already: hold
+  EXPECT_NEAR(stoppable.to_world(at_speed(top - 1, c), {1, 0, 0})[0], 0.2f, 1e-5);
+  EXPECT_NEAR(stoppable.to_world(at_speed(40, c), {1, 0, 0})[0], -1.0f, 1e-6);  // above the top: brake
+  EXPECT_NEAR(stoppable.to_world(at_speed(4, c), {-1, 0, 0})[0], -0.8f, 1e-5);
+  // Flying at its top, the UAV stops before an obstacle first seen at the range's end.
+  double speed = top, travelled = 0;
+  while (speed > 0) {
+    speed = std::max(0.0, speed + stoppable.to_world(at_speed(speed, c), {-1, 0, 0})[0] * c.max_speed_change);
+    travelled += speed;
+  }
+  EXPECT_LE(travelled, c.range_finder_max_range);
+  for (double v : {0.0, 10.0, 25.0})
+    for (float world : {-1.0f, 0.0f, 0.8f}) {
+      if (v + world * c.max_speed_change < 0 || v + world * c.max_speed_change > top) continue;
+      EXPECT_NEAR(stoppable.to_world(at_speed(v, c), stoppable.to_actor(at_speed(v, c), {world, 0, 0}))[0], world, 1e-5);
+    }
+}
+
 }  // namespace
 }  // namespace sdnav::nets

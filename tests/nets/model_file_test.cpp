@@ -320,7 +320,7 @@ TEST_F(ModelFileTest, AFileOfAnOlderBuildWithAWorldSideTargetSpeedReadsAsATarget
   EXPECT_EQ(model_from_tensor_file(file).info.speed_action, SpeedAction::change);
   file.metadata["speed_action"] = "fast";
   EXPECT_THAT([&] { model_from_tensor_file(file); },
-              ThrowsMessage<core::FormatError>(HasSubstr("'speed_action' must be change or target, got 'fast'")));
+              ThrowsMessage<core::FormatError>(HasSubstr("'speed_action' must be change, target or stoppable_target, got 'fast'")));
 }
 
 // The network description is covered by a checksum of its own: an edit that every rule accepts

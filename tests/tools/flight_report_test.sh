@@ -15,8 +15,9 @@ grep -q "^$expected failed missions with trajectories of 20:" "$work/report.txt"
   || { echo "report does not count $expected failures:"; cat "$work/report.txt"; exit 1; }
 lines=$(grep -c "^scene " "$work/report.txt")
 [ "$lines" -eq "$expected" ] || { echo "$lines mission lines for $expected failures"; exit 1; }
-# straight never strays: every failure is a collision with what it hit and whether it was seen.
-if grep "^scene " "$work/report.txt" | grep -vqE "collision (ground|obstacle|boundary) (seen|unseen)"; then
+# straight never strays: every failure is a collision with what it hit and whether it was seen
+# (or, for an obstacle's roof, that it came down onto it).
+if grep "^scene " "$work/report.txt" | grep -vqE "collision ((ground|obstacle|boundary) (seen|unseen)|obstacle top)"; then
   echo "unclassified failure:"; cat "$work/report.txt"; exit 1
 fi
 if "$python" "$report" "$work/missing.json" "$work/r" 2> "$work/err.txt"; then echo "missing file accepted"; exit 1; fi
