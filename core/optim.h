@@ -56,6 +56,8 @@ class Adam : public Optimizer {
   OptimizerState state() const override;
   void load_state(const OptimizerState& state) override;
   const AdamOptions& options() const { return options_; }
+  // A new learning rate from the next step on (torch: param_group["lr"] = lr, as a scheduler does).
+  void set_lr(float lr) { options_.lr = lr; }
 
  private:
   AdamOptions options_;

@@ -121,6 +121,13 @@ void Agent::soft_update_targets() {
   for (size_t i = 0; i < critics_.size(); ++i) core::soft_update(*critics_[i], *critic_targets_[i], tau);
 }
 
+void Agent::set_training_progress(double done) {
+  if (config_.lr_schedule == LearningRateSchedule::constant) return;
+  const double scale = 1.0 - std::clamp(done, 0.0, 1.0) * (1.0 - config_.lr_final_fraction);
+  actor_optimizer_->set_lr(static_cast<float>(config_.actor_lr * scale));
+  for (auto& optimizer : critic_optimizers_) optimizer->set_lr(static_cast<float>(config_.critic_lr * scale));
+}
+
 UpdateStats Agent::update(const Batch& batch) {
   UpdateStats stats;
   stats.critic_loss = critic_step(batch, q_target(batch));

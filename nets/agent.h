@@ -37,6 +37,9 @@ class Agent {
   envs::Action explore(const envs::Observation& observation);
   void begin_episode();  // a fresh noise process
   void end_episode();    // epsilon <- max(epsilon - decay, min)
+  // The learning rates of lr_schedule at `done` of the run's episodes finished (in [0, 1]); the
+  // trainer sets them before every episode, so a resumed run takes them up again exactly.
+  void set_training_progress(double done);
 
   // One gradient step on a minibatch: critic(s), then (every policy_delay steps) actor and targets.
   UpdateStats update(const Batch& batch);

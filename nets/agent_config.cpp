@@ -65,6 +65,8 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("speed_action", c.speed_action, kSpeedActionNames);
   v("actor_lr", c.actor_lr, kPositive);
   v("critic_lr", c.critic_lr, kPositive);
+  v("lr_schedule", c.lr_schedule, kLearningRateScheduleNames);
+  v("lr_final_fraction", c.lr_final_fraction, SettingRange::closed(0, 1));
   v("gamma", c.gamma, kFraction);
   v("batch_size", c.batch_size, kPositive);
   v("replay_capacity", c.replay_capacity);

@@ -26,6 +26,9 @@ namespace sdnav::nets {
 enum class Algorithm { sddpg, ddpg, td3 };  // SDDPG-NAV (the paper's), and the two baselines
 enum class CriticLoss { smooth_l1, mse };  // eq. (9) | eq. (6)
 enum class ExplorationNoise { ou, gaussian };
+// How the learning rates move over a run: "constant" (the paper's), or "linear", from actor_lr and
+// critic_lr at the first episode to lr_final_fraction of them at the last.
+enum class LearningRateSchedule { constant, linear };
 
 // The words a config file, a model file and the command line use for them.
 inline constexpr base::NameTable<Algorithm, 3> kAlgorithmNames{
@@ -34,6 +37,8 @@ inline constexpr base::NameTable<CriticLoss, 2> kCriticLossNames{
     {{"smooth_l1", CriticLoss::smooth_l1}, {"mse", CriticLoss::mse}}};
 inline constexpr base::NameTable<ExplorationNoise, 2> kExplorationNoiseNames{
     {{"ou", ExplorationNoise::ou}, {"gaussian", ExplorationNoise::gaussian}}};
+inline constexpr base::NameTable<LearningRateSchedule, 2> kLearningRateScheduleNames{
+    {{"constant", LearningRateSchedule::constant}, {"linear", LearningRateSchedule::linear}}};
 
 std::string_view to_string(Algorithm algorithm);
 // Every algorithm's word, in kAlgorithmNames' order: what --algo accepts.
@@ -58,6 +63,8 @@ struct AgentConfig {
   // Optimisation (Table II).
   double actor_lr = 4e-4;
   double critic_lr = 4e-3;
+  LearningRateSchedule lr_schedule = LearningRateSchedule::constant;
+  double lr_final_fraction = 0.1;  // of actor_lr and critic_lr at the last episode, under "linear"
   double gamma = 0.99;
   int batch_size = 128;
   int64_t replay_capacity = 1'000'000;

@@ -5,6 +5,15 @@
 #include "core/base/names.h"
 
 namespace sdnav::nets {
+namespace {
+
+// ENV-II's density, the densest world of the paper's family.
+constexpr double kSdnav3TrainingDensity = 0.8;
+
+// Each recipe takes the departures of the ones before it in kRecipeNames' order.
+bool includes(Recipe recipe, Recipe step) { return static_cast<int>(recipe) >= static_cast<int>(step); }
+
+}  // namespace
 
 std::string_view to_string(Recipe recipe) { return base::name_of(kRecipeNames, recipe); }
 
@@ -16,23 +25,34 @@ Recipe recipe_from_string(std::string_view text) {
                            base::joined_names(kRecipeNames, ", ", ", ") + ")");
 }
 
+// docs/paper-notes.md, "Learning recipe", gives the measurement behind each line below.
 envs::EnvConfig recipe_world(Recipe recipe, std::string_view preset_name) {
   envs::EnvConfig c = envs::EnvConfig::preset(preset_name);
-  if (recipe != Recipe::sdnav2) return c;
-  // The reward only: docs/paper-notes.md, "Learning recipe", gives the measurement behind each line.
+  if (!includes(recipe, Recipe::sdnav2)) return c;  // sdnav-1 moves no world setting
   c.obstacle_penalty_scale = 0.0;  // paper σ = 50: every step through clutter costs more than approaching earns
   c.step_reward = -1.0;            // paper -5: a hover or a crash is the cheaper failure
   c.approach_gain_limit = envs::ApproachGainLimit::stopping;  // paper: r_tag pays for speed the sensors cannot justify
+  if (!includes(recipe, Recipe::sdnav3)) return c;
+  c.collision_reward = -100.0;  // -500: a bootstrapped hover is worth r_step / (1 - γ) = -100, so it beat trying
+  return c;
+}
+
+envs::EnvConfig recipe_training_world(Recipe recipe, std::string_view preset_name) {
+  envs::EnvConfig c = recipe_world(recipe, preset_name);
+  if (!includes(recipe, Recipe::sdnav3)) return c;
+  c.density = kSdnav3TrainingDensity;  // paper 0.4: in ENV-I's clutter too few flights learn what dense clutter asks
   return c;
 }
 
 AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   AgentConfig c = AgentConfig::defaults(algorithm);
-  if (recipe == Recipe::paper) return c;
-  // docs/paper-notes.md, "Learning recipe", gives the measurement behind each line.
+  if (!includes(recipe, Recipe::sdnav1)) return c;
   c.epsilon_min = 0.05;  // paper: 0.001 (Algorithm 1, line 23); moot for the constant-noise baselines
-  if (recipe == Recipe::sdnav1) return c;
+  if (!includes(recipe, Recipe::sdnav2)) return c;
   c.speed_action = SpeedAction::target;  // paper: eq. (1)'s Δv, flat at a hover, where braking does nothing
+  if (!includes(recipe, Recipe::sdnav3)) return c;
+  // sdnav-2's target: up to 50 m/step, faster than braking can stop within the 100 m the sensors see
+  c.speed_action = SpeedAction::stoppable_target;
   return c;
 }
 

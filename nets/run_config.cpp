@@ -11,7 +11,7 @@ namespace sdnav::nets {
 RunConfig RunConfig::defaults(const std::string& algorithm, Recipe recipe) {
   RunConfig c;
   c.recipe = recipe;
-  c.env = recipe_world(recipe, c.env_preset);
+  c.env = recipe_training_world(recipe, c.env_preset);
   c.agent = recipe_agent(recipe, algorithm);
   return c;
 }
@@ -62,7 +62,7 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   r.read("recipe", recipe);
   RunConfig c = defaults(algorithm, recipe_from_string(recipe));
   r.read("env_preset", c.env_preset);
-  c.env = envs::EnvConfig::from_json(r.child("env"), recipe_world(c.recipe, c.env_preset));
+  c.env = envs::EnvConfig::from_json(r.child("env"), recipe_training_world(c.recipe, c.env_preset));
   c.agent = AgentConfig::from_json(agent, c.agent);
   c.train = TrainSettings::from_json(r.child("train"), c.train);
   r.finish();

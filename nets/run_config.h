@@ -59,7 +59,7 @@ struct TrainSettings {
 struct RunConfig {
   Recipe recipe = kDefaultRecipe;  // whose defaults the absent keys take (nets/recipe.h)
   std::string env_preset = "ENV-I";
-  envs::EnvConfig env = recipe_world(kDefaultRecipe, "ENV-I");
+  envs::EnvConfig env = recipe_training_world(kDefaultRecipe, "ENV-I");  // the world the run trains in
   AgentConfig agent = recipe_agent(kDefaultRecipe, "sddpg");
   TrainSettings train;
 

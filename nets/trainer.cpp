@@ -82,6 +82,7 @@ EpisodeRecord Trainer::run_episode() {
   record.epsilon = agent_->epsilon();
   envs::Observation obs = env_.reset().observation;
   agent_->begin_episode();
+  agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
   double critic_sum = 0, actor_sum = 0;

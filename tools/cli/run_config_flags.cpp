@@ -33,7 +33,7 @@ nets::RunConfig RunConfigFlags::resolve() const {
     throw UsageError("--recipe " + *recipe + " but " + config_path + " is recipe " + std::string(nets::to_string(c.recipe)));
   if (env) {
     c.env_preset = *env;
-    c.env = nets::recipe_world(c.recipe, *env);
+    c.env = nets::recipe_training_world(c.recipe, *env);
   }
   if (seed) c.train.seed = *seed;
   if (episodes) c.train.episodes = *episodes;
