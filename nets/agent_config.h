@@ -59,6 +59,9 @@ struct AgentConfig {
   // What the actor's speed output commands (nets/action_mapping.h): "change", eq. (1)'s Δv (the
   // paper), or "target", a speed the mapping approaches. The world's action is eq. (1)'s either way.
   SpeedAction speed_action = SpeedAction::change;
+  // m: the goal distance the actor and critic see is clipped here (nets/observation_mapping.h);
+  // 0 = none, the paper's.
+  double goal_distance_limit = 0;
 
   // Optimisation (Table II).
   double actor_lr = 4e-4;

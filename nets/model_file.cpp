@@ -156,13 +156,22 @@ SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
        word.substr(0, 40) + "'");
 }
 
+double goal_distance_limit_entry(const core::TensorFile& file) {
+  if (!file.metadata.count("goal_distance_limit")) return 0;  // written before it was recorded: none
+  const json limit = json_entry(file, "goal_distance_limit");
+  if (!limit.is_number() || !std::isfinite(limit.get<double>()) || limit.get<double>() < 0)
+    fail("metadata malformed: 'goal_distance_limit' must be a number >= 0, got " + limit.dump().substr(0, 40));
+  return limit.get<double>();
+}
+
 // The world's speed settings the model was trained with (the paper's where the file has none),
 // read one key at a time: a file's env may hold keys of another build.
 envs::EnvConfig speed_scales(const json& env) {
   envs::EnvConfig c;
   for (auto [key, field] : {std::pair{"max_speed", &c.max_speed}, {"min_speed", &c.min_speed},
                             {"max_speed_change", &c.max_speed_change},
-                            {"range_finder_max_range", &c.range_finder_max_range}}) {
+                            {"range_finder_max_range", &c.range_finder_max_range},
+                            {"target_distance_scale", &c.target_distance_scale}}) {
     const auto it = env.find(key);
     if (it == env.end()) continue;
     if (!it->is_number() || !std::isfinite(it->get<double>()))
@@ -230,6 +239,7 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"env", info.env.dump()},
       {"algorithm", info.algorithm},
       {"speed_action", std::string(base::name_of(kSpeedActionNames, info.speed_action))},
+      {"goal_distance_limit", base::json_text(info.goal_distance_limit)},
       {"seed", std::to_string(info.seed)},
       {"episodes", std::to_string(info.episodes)},
       {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
@@ -250,6 +260,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   model.info.env = json_object_entry(file, "env");
   model.info.algorithm = file.meta("algorithm");
   model.info.speed_action = speed_action_entry(file, model.info.env);
+  model.info.goal_distance_limit = goal_distance_limit_entry(file);
   model.info.seed = integer_entry<uint64_t>(file, "seed");
   model.info.episodes = integer_entry<int64_t>(file, "episodes");
   model.info.source_revision = file.meta("source_revision");
@@ -261,7 +272,9 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
     fail(std::string("metadata malformed: 'network': ") + e.what());
   }
   core::load_state_dict(*model.network, file, "");  // the tensors are exactly its parameters (checked above)
-  model.mapping = ActionMapping(model.info.speed_action, speed_scales(model.info.env));
+  const envs::EnvConfig scales = speed_scales(model.info.env);
+  model.mapping = ActionMapping(model.info.speed_action, scales);
+  model.inputs = ObservationMapping(model.info.goal_distance_limit, scales);
   verify_metadata_checksum(file);
   return model;
 }

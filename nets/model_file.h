@@ -16,6 +16,7 @@
 #include "core/safetensors.h"
 #include "envs/env_config.h"
 #include "nets/action_mapping.h"
+#include "nets/observation_mapping.h"
 #include "nets/network.h"
 
 namespace sdnav::nets {
@@ -37,6 +38,9 @@ struct ModelInfo {
   // What the actor's speed output commands (agent.speed_action). Files written before it was
   // recorded carry none: "change", or "target" when their env says the world took target speeds.
   SpeedAction speed_action = SpeedAction::change;
+  // m, the goal distance the actor saw clipped at (agent.goal_distance_limit); 0 = none, also in
+  // files written before it was recorded.
+  double goal_distance_limit = 0;
   uint64_t seed = 0;
   int64_t episodes = 0;                                    // episodes trained
   std::string source_revision;  // empty: save_model writes this build's git revision
@@ -67,6 +71,8 @@ struct LoadedModel {
   // The actor's outputs -> the world's action, with the speed scales it was trained with (a world
   // it flies in has the same ones: observation_scale_mismatch).
   ActionMapping mapping;
+  // The world's observation -> what the actor sees (its recorded goal_distance_limit).
+  ObservationMapping inputs;
 };
 
 // The container image of a model, and back. from_tensor_file checks every metadata key and that

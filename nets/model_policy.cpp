@@ -62,6 +62,7 @@ void act_rows(const LoadedModel& actor, const float* observations, int rows, flo
   core::NoGradGuard no_grad;
   core::Matrix batch(rows, envs::kObservationSize);
   std::copy(observations, observations + rows * envs::kObservationSize, batch.data());
+  for (int r = 0; r < rows; ++r) actor.inputs.to_actor(batch.row(r).data());
   const core::Matrix a = actor.network->forward({core::Tensor(std::move(batch))}).value();
   for (int r = 0; r < rows; ++r) {
     float* row = actions + r * envs::kActionSize;

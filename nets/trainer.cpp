@@ -27,6 +27,7 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       env_(config_.env, base::stream_seed(config_.train.seed, base::kWorldStream)),
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
       mapping_(config_.agent.speed_action, config_.env),
+      inputs_(config_.agent.goal_distance_limit, config_.env),
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
       replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)) {
   config_.validate();
@@ -67,9 +68,10 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
     }
   }
   const Network& saved = config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
-  save_model(run_dir_.model_path(), saved,
-             model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)), config_.agent.speed_action,
-                            config_.train.seed, episodes_done_));
+  ModelInfo info = model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)),
+                                  config_.agent.speed_action, config_.train.seed, episodes_done_);
+  info.goal_distance_limit = config_.agent.goal_distance_limit;
+  save_model(run_dir_.model_path(), saved, info);
   run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
   return true;
 }
@@ -90,10 +92,12 @@ EpisodeRecord Trainer::run_episode() {
   while (true) {
     // The replay buffer holds the actor's outputs (a helper's action in the actor's terms); the
     // world gets what they command.
-    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(obs);
+    const envs::Observation seen = inputs_.to_actor(obs);
+    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env_.step(world_action);
-    replay_.push({obs.data(), actor_action.data(), static_cast<float>(result.reward), result.observation.data(),
+    const envs::Observation seen_next = inputs_.to_actor(result.observation);
+    replay_.push({seen.data(), actor_action.data(), static_cast<float>(result.reward), seen_next.data(),
                   result.terminated});
     ++total_steps_;
     ++process_steps_;

@@ -15,6 +15,7 @@
 
 #include "envs/uav_env.h"
 #include "nets/action_mapping.h"
+#include "nets/observation_mapping.h"
 #include "nets/agent.h"
 #include "nets/policy.h"
 #include "nets/replay_buffer.h"
@@ -72,6 +73,7 @@ class Trainer {
   envs::UavEnv env_;
   std::unique_ptr<Agent> agent_;
   ActionMapping mapping_;           // the actor's outputs -> the world's action
+  ObservationMapping inputs_;       // the world's observation -> what the agent sees
   std::unique_ptr<Policy> helper_;  // train.helper's controller, when there is one
   ReplayBuffer replay_;
   base::Rng replay_rng_;

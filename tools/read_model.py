@@ -131,6 +131,18 @@ def forward(network, tensors, inputs):
     return outputs[network["output"]]
 
 
+def actor_inputs(metadata, states):
+    """What the actor sees of the states (nets/observation_mapping.h): the goal distance, column
+    16 (v/vmax, heading, climb, z, 12 ranges, then d^h), clipped at goal_distance_limit metres."""
+    limit = float(metadata.get("goal_distance_limit", "0"))
+    if limit <= 0:
+        return states
+    scale = json.loads(metadata.get("env", "{}")).get("target_distance_scale", 1800.0)
+    states = states.copy()
+    states[:, 16] = np.minimum(states[:, 16], np.float32(limit / scale))
+    return states
+
+
 def to_world_actions(metadata, states, actions):
     """The world's actions for an actor's outputs (nets/action_mapping.h): a "target" speed output
     names a speed in [min_speed, max_speed], a "stoppable_target" one a speed in [min_speed, the
@@ -218,7 +230,7 @@ def main(argv=None):
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")
             name, width = network["inputs"][0]
             states = read_states(args.input, width)
-            actions = to_world_actions(metadata, states, forward(network, tensors, {name: states}))
+            actions = to_world_actions(metadata, states, forward(network, tensors, {name: actor_inputs(metadata, states)}))
             header = ",".join(ACTION_NAMES if actions.shape[1] == len(ACTION_NAMES)
                               else ["a%d" % i for i in range(actions.shape[1])])
             text = header + "\n" + "".join(",".join("%.9g" % v for v in row) + "\n" for row in actions)

@@ -9,6 +9,7 @@ for a learning claim (docs/results.md). Re-running skips seeds already trained a
 --eval-seed (777 by default: a tuning seed, never the protocol's 1000) unless told otherwise.
 --eval-density 0.4,0.8 flies every model in its training world at each density (0.8 is ENV-II's),
 so a candidate is judged in the dense world too; the default is the training world alone.
+--eval-env ENV-III flies every model in presets too (`sdnav eval --env`), e.g. the large world.
 --against DIR pairs the seeds with another seed set's (same seeds, same evaluation) and prints
 the mean paired difference of success and on how many seeds this set is higher.
 """
@@ -72,6 +73,13 @@ def one_seed(a, seed, config_path):
                  '--scenes', str(a.eval_scenes), '--missions', str(a.eval_missions), '--seed', str(a.eval_seed),
                  '--out', result, '--quiet'] + extra, log)
         results[density] = result
+    for preset in a.eval_env:
+        result = os.path.join(d, f'eval-{a.eval_seed}-{preset}.json')
+        if not os.path.exists(result):
+            run([a.sdnav, 'eval', '--model', os.path.join(d, 'model.safetensors'), '--env', preset,
+                 '--scenes', str(a.eval_scenes), '--missions', str(a.eval_missions), '--seed', str(a.eval_seed),
+                 '--out', result, '--quiet'], log)
+        results[preset] = result
     return seed, d, results
 
 
@@ -102,6 +110,8 @@ def paired_difference(rows, other_dir, world):
 
 
 def world_name(density):
+    if isinstance(density, str):
+        return density  # a preset
     return 'training world' if density is None else f'density {density:g}'
 
 
@@ -119,10 +129,12 @@ def main():
     p.add_argument('--eval-missions', type=int, default=50)
     p.add_argument('--eval-seed', type=int, default=777)
     p.add_argument('--against', help='another seed set folder to compare with, seed by seed')
+    p.add_argument('--eval-env', default='', help='comma-separated presets to fly every model in too')
     p.add_argument('--eval-density', default='',
                    help='comma-separated densities to fly every model at (default: the training world only)')
     a = p.parse_args()
     a.eval_density = [float(x) for x in a.eval_density.split(',')] if a.eval_density else [None]
+    a.eval_env = [x for x in a.eval_env.split(',') if x]
 
     os.makedirs(a.out, exist_ok=True)
     if a.base:
@@ -148,7 +160,7 @@ def main():
     with open(os.path.join(a.out, 'summary.json'), 'w') as f:
         json.dump([{**r, 'worlds': {world_name(k): v for k, v in r['worlds'].items()}} for r in rows], f, indent=1)
     print(f"{a.out}: {a.algo}, {a.episodes} episodes, eval {a.eval_scenes}x{a.eval_missions} seed {a.eval_seed}")
-    for density in a.eval_density:
+    for density in a.eval_density + a.eval_env:
         print(f" {world_name(density)}:")
         for r in rows:
             w = r['worlds'][density]

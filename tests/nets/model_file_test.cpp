@@ -323,6 +323,39 @@ TEST_F(ModelFileTest, AFileOfAnOlderBuildWithAWorldSideTargetSpeedReadsAsATarget
               ThrowsMessage<core::FormatError>(HasSubstr("'speed_action' must be change, target or stoppable_target, got 'fast'")));
 }
 
+// A goal distance limit is the policy's view of the world: recorded in the model file, applied by
+// every policy made from it, absent (none) in files written before it was recorded.
+TEST_F(ModelFileTest, TheGoalDistanceLimitTravelsWithTheModel) {
+  const envs::EnvConfig world = envs::EnvConfig::preset("ENV-III");
+  ModelInfo info = model_info_for(world, "td3", SpeedAction::change, 1, 1);
+  info.goal_distance_limit = 1800;
+  save_model(path("clipped.safetensors"), actor_, info);
+  save_model(path("plain.safetensors"), actor_, model_info_for(world, "td3", SpeedAction::change, 1, 1));
+  const LoadedModel clipped = load_model(path("clipped.safetensors"));
+  EXPECT_EQ(clipped.info.goal_distance_limit, 1800);
+  EXPECT_EQ(clipped.inputs.goal_distance_limit(), 1800);
+  EXPECT_EQ(load_model(path("plain.safetensors")).info.goal_distance_limit, 0);
+
+  // A goal 5 km away flies as one at the limit: the same actions as the plain model's at 1800 m.
+  envs::Observation far{}, at_limit{};
+  far[envs::kGoalDistance] = static_cast<float>(5000 / world.target_distance_scale);
+  at_limit[envs::kGoalDistance] = static_cast<float>(1800 / world.target_distance_scale);
+  far[envs::kGoalBearing] = at_limit[envs::kGoalBearing] = 0.25f;
+  const auto plain = load_model_policy(path("plain.safetensors"), world);
+  EXPECT_EQ(load_model_policy(path("clipped.safetensors"), world)->act(far), plain->act(at_limit));
+  EXPECT_NE(plain->act(far), plain->act(at_limit));  // the plain model sees the difference
+
+  core::TensorFile file = model_to_tensor_file(actor_, info);
+  file.metadata.erase("goal_distance_limit");
+  file.metadata.erase(std::string(kMetadataChecksumKey));  // as a file of an older build
+  EXPECT_EQ(model_from_tensor_file(file).info.goal_distance_limit, 0);
+  for (const char* bad : {"-5", "\"far\"", "1e999"}) {
+    file.metadata["goal_distance_limit"] = bad;
+    EXPECT_THAT([&] { model_from_tensor_file(file); },
+                ThrowsMessage<core::FormatError>(HasSubstr("metadata malformed: 'goal_distance_limit'"))) << bad;
+  }
+}
+
 // The network description is covered by a checksum of its own: an edit that every rule accepts
 // (the obstacle branch reading columns [5, 17) instead of the range finders' [4, 16)) is refused.
 TEST_F(ModelFileRules, AnEditedNetworkThatPassesEveryRuleIsRefusedByTheMetadataChecksum) {

@@ -1,7 +1,9 @@
 // Test helper for tests/tools/read_model_compare.sh: writes a model file with seeded random
 // weights and a CSV of seeded random observations, so `sdnav act` and tools/read_model.py can be
 // compared on the same inputs without training anything.
-//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]   (KIND: sddpg_actor | mlp_actor)
+//   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]
+// KIND: sddpg_actor | mlp_actor | critic | mapped_actor (an SDDPG-NAV actor whose file records a
+// stoppable target speed and a 900 m goal distance limit, so both mappings are compared).
 // CEILING (m) writes the model as trained in a world of that ceiling: other observation scales.
 #include <cstdio>
 #include <cstdlib>
@@ -52,7 +54,7 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string kind = argv[1];
-    if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic")
+    if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic" && kind != "mapped_actor")
       throw std::runtime_error("unknown kind '" + kind + "'");
     base::Rng rng(std::strtoull(argv[5], nullptr, 10));
     // A critic is a valid model file that no policy may fly: the refusal is tested.
@@ -62,7 +64,11 @@ int main(int argc, char** argv) {
     nets::Network network(spec, rng);
     envs::EnvConfig trained_in;
     if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);
-    nets::save_model(argv[2], network, nets::model_info_for(trained_in, "none (random init)", nets::SpeedAction::change, 0, 0));
+    const bool mapped = kind == "mapped_actor";
+    nets::ModelInfo info = nets::model_info_for(
+        trained_in, "none (random init)", mapped ? nets::SpeedAction::stoppable_target : nets::SpeedAction::change, 0, 0);
+    if (mapped) info.goal_distance_limit = 900;  // half of target_distance_scale: most states are clipped
+    nets::save_model(argv[2], network, info);
     base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
