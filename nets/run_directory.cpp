@@ -105,6 +105,9 @@ class EpisodeColumns {
   std::vector<std::optional<size_t>> terms_;  // return_<term>, per envs::kRewardTerms
 };
 
+// The text up to its last newline (none: nothing): what a reader may take while a row is being appended.
+std::string_view complete_lines(std::string_view text) { return text.substr(0, text.rfind('\n') + 1); }
+
 const EpisodeColumns& current_columns() {
   static const EpisodeColumns columns(base::split_fields(EpisodeRecord::csv_header()));
   return columns;
@@ -148,7 +151,8 @@ EpisodeRecord EpisodeRecord::from_csv_row(const std::string& row) {
 }
 
 std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
-  const std::vector<base::CsvLine> lines = base::csv_lines(base::read_file_bytes(path));
+  const std::string text = base::read_file_bytes(path);
+  const std::vector<base::CsvLine> lines = base::csv_lines(complete_lines(text));
   std::vector<EpisodeRecord> out;
   if (lines.empty()) return out;
   const base::CsvLine* at = &lines.front();
@@ -167,6 +171,13 @@ std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
 RunDirectory::RunDirectory(std::string root) : root_(std::move(root)) {}
 
 void RunDirectory::create() const { fs::create_directories(checkpoint_dir()); }
+
+base::FolderLock RunDirectory::lock_for_writing() const {
+  base::FolderLock lock(root_, "train");
+  // A writer killed mid-write left its temporary (a checkpoint's is as large as the checkpoint).
+  for (const std::string& dir : {root_, checkpoint_dir()}) base::remove_leftover_temporaries(dir);
+  return lock;
+}
 
 void RunDirectory::require_config(const RunConfig& config) const {
   if (!fs::exists(config_path())) return;
@@ -191,7 +202,7 @@ void RunDirectory::append_episode(const EpisodeRecord& record) const {
 
 int RunDirectory::episode_rows() const {
   if (!fs::exists(episodes_path())) return 0;
-  const size_t lines = base::csv_lines(base::read_file_bytes(episodes_path())).size();
+  const size_t lines = base::csv_lines(complete_lines(base::read_file_bytes(episodes_path()))).size();
   return lines > 0 ? static_cast<int>(lines) - 1 : 0;  // the header
 }
 

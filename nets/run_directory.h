@@ -4,8 +4,12 @@
 //   episodes.csv                       one EpisodeRecord per finished episode, appended as it ends
 //   checkpoints/episode-NNNNNNN.ckpt   the newest train.keep_checkpoints states (safetensors)
 //   model.safetensors                  the saved actor, written at the end
+//   sdnav.lock                         held by the one process writing the folder, with its
+//                                      owner record (core/base/folder_lock.h); empty otherwise
 // The trainer (nets/trainer.h) writes it; `sdnav reproduce` and `sdnav figures` read the same
-// files back through this type, so episodes.csv has one writer and one reader.
+// files back through this type, so episodes.csv has one writer and one reader. Readers take no
+// lock and may read while the run goes on: every other file is replaced whole, and a row of
+// episodes.csv counts from the moment its newline is in the file.
 //
 // A checkpoint records the episodes.csv it was written beside (core's content checksum of the
 // file), so a resume cuts episodes.csv back to exactly that text and the rest of the run is
@@ -17,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/folder_lock.h"
 #include "core/safetensors.h"
 #include "envs/outcome.h"
 #include "envs/reward.h"
@@ -44,6 +49,7 @@ struct EpisodeRecord {
 
 // Every row of an episodes.csv, its columns found by the header's names (files written before the
 // return_<term> columns existed read those terms as 0); throws naming the file and line of a bad row.
+// A last line without its newline is a row being appended (or one a crash cut) and is not read.
 std::vector<EpisodeRecord> read_episodes_csv(const std::string& path);
 
 class RunDirectory {
@@ -51,6 +57,9 @@ class RunDirectory {
   explicit RunDirectory(std::string root);
 
   void create() const;  // the folder and its checkpoints/, for a run to write
+  // The folder for this process to write, until the lock goes, cleared of the temporaries a writer
+  // killed mid-write left; throws base::FolderBusy naming the process that holds it.
+  [[nodiscard]] base::FolderLock lock_for_writing() const;
   const std::string& root() const { return root_; }
   std::string config_path() const { return root_ + "/config.json"; }
   std::string episodes_path() const { return root_ + "/episodes.csv"; }
@@ -68,7 +77,7 @@ class RunDirectory {
   void start_episodes() const;  // the header alone: a run from its first episode
   void append_episode(const EpisodeRecord& record) const;
   std::vector<EpisodeRecord> episodes() const { return read_episodes_csv(episodes_path()); }
-  // The rows after the header, without reading them (0 when there is no file): how far a run got.
+  // The complete rows after the header, without reading them (0 when there is no file): how far a run got.
   int episode_rows() const;
 
   // Writes the trainer's `state` as the checkpoint after `episodes` episodes, with the folder's own

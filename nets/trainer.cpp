@@ -33,6 +33,7 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
   if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
     helper_ = make_baseline_policy(std::string(base::name_of(kTrainingHelperNames, config_.train.helper)), config_.env);
   run_dir_.create();
+  lock_ = run_dir_.lock_for_writing();  // before anything in the folder changes
   if (resume) run_dir_.require_config(config_);
   const auto resumed = resume ? run_dir_.resume([this](const core::TensorFile& file) { restore(file); }) : std::nullopt;
   if (resumed) {

@@ -45,7 +45,8 @@ class Trainer {
   using StopFn = std::function<bool()>;
 
   // With resume, continues from the newest valid checkpoint in out_dir (or starts afresh when
-  // there is none); the config must then equal the one the run was started with.
+  // there is none); the config must then equal the one the run was started with. The trainer
+  // owns out_dir while it lives: another process writing it is refused (base::FolderBusy).
   Trainer(RunConfig config, std::string out_dir, bool resume);
   ~Trainer();
 
@@ -69,6 +70,7 @@ class Trainer {
 
   RunConfig config_;
   RunDirectory run_dir_;
+  base::FolderLock lock_;  // of run_dir_
   envs::UavEnv env_;
   std::unique_ptr<Agent> agent_;
   ActionMapping mapping_;           // the actor's outputs -> the world's action

@@ -14,6 +14,7 @@ namespace sdnav::base {
 namespace {
 
 WriteFault injected_fault;  // empty outside tests
+constexpr const char* kTemporaryInfix = ".tmp.";
 
 // errno for a stage that the test seam makes fail, else 0.
 int injected(std::string_view stage, const std::string& path) { return injected_fault ? injected_fault(stage, path) : 0; }
@@ -35,13 +36,28 @@ int write_all(int fd, std::string_view bytes, const std::string& path) {
   return 0;
 }
 
+// The temporary's name beside `path`, unique to this process and call.
+std::string temporary_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + kTemporaryInfix + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+// Whether a file name ends as temporary_name's do: ".tmp.<pid>.<count>".
+bool is_temporary_name(const std::string& name) {
+  const size_t at = name.rfind(kTemporaryInfix);
+  if (at == std::string::npos) return false;
+  const std::string tail = name.substr(at + std::strlen(kTemporaryInfix));
+  const size_t dot = tail.find('.');
+  const auto digits = [](const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; };
+  return dot != std::string::npos && digits(tail.substr(0, dot)) && digits(tail.substr(dot + 1));
+}
+
 }  // namespace
 
 void set_write_fault_for_testing(WriteFault fault) { injected_fault = std::move(fault); }
 
 void write_file_atomic(const std::string& path, std::string_view bytes) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const std::string tmp = temporary_name(path);
   int error = injected("create", path);
   const int fd = error ? -1 : ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw write_error("create a file beside", path, error ? error : errno);
@@ -69,6 +85,15 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+int remove_leftover_temporaries(const std::string& dir) {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.is_regular_file() && is_temporary_name(entry.path().filename().string()))
+      removed += std::filesystem::remove(entry.path(), ec) ? 1 : 0;
+  return removed;
 }
 
 void append_to_file(const std::string& path, std::string_view bytes) {

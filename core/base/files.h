@@ -16,6 +16,11 @@ namespace sdnav::base {
 // either the old file or the new one. Throws std::runtime_error naming the path and the system error.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
+// Removes the temporaries of write_file_atomic that a writer killed mid-write (kill -9, a power
+// cut) left in `dir`; returns how many. Only the folder's one writer may call it: another
+// writer's temporary would go too.
+int remove_leftover_temporaries(const std::string& dir);
+
 // Appends `bytes` to `path` (created if absent), for files that grow a row at a time (episodes.csv).
 // On failure the file is cut back to its old length and std::runtime_error names the path and the
 // system error: a full disk never leaves half a row behind.

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sdnav::base {
 namespace {
@@ -66,6 +69,32 @@ TEST(Files, AppendAddsBytesAndAFailureAddsNone) {
   set_write_fault_for_testing({});
   EXPECT_EQ(read_file_bytes(path), "header\n1,2\n");
   EXPECT_THROW(append_to_file((dir / "no" / "such.csv").string(), "x"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// A writer killed between its temporary and the rename leaves the temporary; the folder's owner
+// finds it by name (the name seen on disk mid-write) and nothing else.
+TEST(Files, TheTemporaryAKilledWriterLeftIsRemovedAndNothingElse) {
+  const fs::path dir = fs::temp_directory_path() / ("sdnav_files_leftover_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path checkpoint = dir / "episode-0000003.ckpt";
+  std::string temporary;
+  set_write_fault_for_testing([&](std::string_view stage, const std::string&) {
+    if (stage == "rename")
+      for (const auto& e : fs::directory_iterator(dir)) temporary = e.path().filename().string();
+    return 0;
+  });
+  write_file_atomic(checkpoint.string(), "state");
+  set_write_fault_for_testing({});
+  ASSERT_NE(temporary.find("episode-0000003.ckpt."), std::string::npos) << temporary;
+  std::ofstream(dir / temporary) << "half a checkpoint";  // as kill -9 before the rename leaves it
+  std::ofstream(dir / "notes.tmp.txt") << "not a temporary";
+  EXPECT_EQ(remove_leftover_temporaries(dir.string()), 1);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"episode-0000003.ckpt", "notes.tmp.txt"}));
+  EXPECT_EQ(read_file_bytes(checkpoint.string()), "state");
   fs::remove_all(dir);
 }
 

@@ -1,9 +1,13 @@
-// Reading a run directory's episodes.csv in tests: the columns that must repeat exactly.
+// Reading a run directory in tests: what must repeat exactly when a run is made again, resumed,
+// or made beside other runs.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace sdnav::nets::testing_support {
 
@@ -12,6 +16,27 @@ inline std::string episodes_without_wall_seconds(const std::filesystem::path& cs
   std::ifstream in(csv);
   std::string line, out;
   while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+// Every entry of a run folder, sorted, with each file's bytes; episodes.csv without wall_seconds
+// and checkpoints by name alone (they record the wall time too).
+inline std::vector<std::string> run_folder_without_wall_time(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string name = std::filesystem::relative(e.path(), dir).string();
+    if (e.is_directory() || e.path().extension() == ".ckpt") {
+      out.push_back(name);
+    } else if (e.path().filename() == "episodes.csv") {
+      out.push_back(name + ": " + episodes_without_wall_seconds(e.path()));
+    } else {
+      std::ifstream in(e.path(), std::ios::binary);
+      std::stringstream bytes;
+      bytes << in.rdbuf();
+      out.push_back(name + ": " + bytes.str());
+    }
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include "nets/run_directory.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/tools/cli_run.h"
+#include "tests/tools/tmpfs.h"
 #include "tools/eval/missions.h"
 
 namespace sdnav {
@@ -27,36 +28,7 @@ namespace fs = std::filesystem;
 using testing_cli::CliRun;
 using testing_cli::run_sdnav;
 using testing_cli::slurp;
-
-// A tmpfs of a given size at a fresh folder, unmounted when the object goes.
-class Tmpfs {
- public:
-  explicit Tmpfs(const fs::path& at) : at_(at) { fs::create_directories(at_); }
-  ~Tmpfs() {
-    if (mounted_) std::system(("umount -l '" + at_.string() + "' 2>/dev/null").c_str());
-    fs::remove_all(at_);
-  }
-  bool mount(long kib) {
-    mounted_ = std::system(("mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs '" + at_.string() + "' 2>/dev/null").c_str()) == 0;
-    return mounted_;
-  }
-  void remount(const std::string& options) {
-    ASSERT_EQ(std::system(("mount -o remount," + options + " '" + at_.string() + "'").c_str()), 0) << options;
-  }
-  // Takes every free byte: the next write on this file system fails with ENOSPC.
-  void fill() {
-    std::ofstream f(at_ / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (f.write(block.data(), block.size())) {
-    }
-  }
-  void unfill() { fs::remove(at_ / "filler"); }
-  const fs::path& path() const { return at_; }
-
- private:
-  fs::path at_;
-  bool mounted_ = false;
-};
+using testing_cli::Tmpfs;
 
 class FullDisk : public ::testing::Test {
  protected:

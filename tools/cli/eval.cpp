@@ -2,6 +2,7 @@
 // sweep for a set of policies (--sweep density|area|refresh: sweep JSON + CSV). The world is an
 // --env preset (default ENV-I) or the env section of a --config file (a run's config.json), with
 // --density / --area-factor / --refresh-interval on top. --scene FILE flies one saved task instead.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/base/number_text.h"
+#include "core/base/progress_line.h"
 #include "nets/policy.h"
 #include "nets/run_config.h"
 #include "tools/cli/commands.h"
@@ -67,11 +69,15 @@ std::vector<std::unique_ptr<nets::Policy>> load_policies(const EvalArgs& a, cons
   return out;
 }
 
+// Every 10 missions on a terminal; in a log file a line per tenth of them (base::ProgressLine).
 tools::MissionProgress progress_line(bool quiet) {
   if (quiet) return {};
-  return [](int done, int total) {
-    if (done % 10 == 0 || done == total) std::fprintf(stderr, "\rmission %d/%d ", done, total);
-    if (done == total) std::fprintf(stderr, "\n");
+  auto line = std::make_shared<base::ProgressLine>();
+  return [line](int done, int total) {
+    if (done % 10 != 0 && done != total) return;
+    line->show("mission " + std::to_string(done) + "/" + std::to_string(total),
+               done == total || done % std::max(1, total / 10) == 0);
+    if (done == total) line->finish();
   };
 }
 

@@ -1,7 +1,9 @@
 // sdnav figures: every figure and table of the paper from a reproduce folder, with an index.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
+#include "core/base/folder_lock.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 #include "tools/reproduce/paper_outputs.h"
@@ -21,6 +23,8 @@ struct FiguresArgs {
 };
 
 void run(const FiguresArgs& a) {
+  std::filesystem::create_directories(a.out);
+  const base::FolderLock owner(a.out, "figures");  // --runs is only read: no lock there
   tools::OutputOptions o;
   o.render.scale = a.scale;
   o.smoothing_window = a.smoothing;

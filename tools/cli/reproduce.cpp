@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/base/files.h"
+#include "core/base/folder_lock.h"
 #include "nets/recipe.h"
 #include "nets/run_config.h"
 #include "nets/run_directory.h"
@@ -73,7 +74,7 @@ std::vector<tools::Job> training_jobs(const std::string& self, const fs::path& r
       jobs.push_back({"train " + tools::run_name(algo, seed),
                       {self, "train", "--algo", algo, "--recipe", recipe, "--env", "ENV-I", "--seed", std::to_string(seed), "--episodes",
                        std::to_string(b.episodes), "--checkpoint-every", std::to_string(b.checkpoint_every), "--out",
-                       dir.string(), "--resume", "--quiet"},
+                       dir.string(), "--resume"},
                       root / "logs" / ("train_" + tools::run_name(algo, seed) + ".log")});
     }
   return jobs;
@@ -243,6 +244,10 @@ void require_same_recipe(const fs::path& root, const Budget& b, const std::strin
 // left to do but the drawing.
 void run_slurm(const ReproduceArgs& a, const Budget& b, const fs::path& root, const std::string& self) {
   tools::require_slurm_commands();
+  // One submitter and waiter per folder; the folder itself is taken by the figures job, which is
+  // this command with the local scheduler.
+  fs::create_directories(root / "slurm");
+  const base::FolderLock submitter((root / "slurm").string(), "reproduce --scheduler slurm");
   std::vector<tools::Job> evals = eval_jobs(self, root, b);
   for (const auto& j : evals)  // sweep and trajectory folders: the tasks write into them
     for (size_t i = 0; i + 1 < j.argv.size(); ++i)
@@ -257,7 +262,10 @@ void run_slurm(const ReproduceArgs& a, const Budget& b, const fs::path& root, co
       {"figures", {figures}, {}, true}};
   const tools::SlurmReport r = tools::run_on_slurm(root, phases, a.slurm, a.no_wait, !a.quiet, stop_signal);
   for (const auto& s : r.submitted) std::printf("submitted %s\n", s.c_str());
-  if (!r.anything_to_do) return draw(b, a.recipe, root, a.out);  // everything is there: only the drawing, here
+  if (!r.anything_to_do) {  // everything is there: only the drawing, here
+    const base::FolderLock results(root.string(), "reproduce");
+    return draw(b, a.recipe, root, a.out);
+  }
   if (a.no_wait) {
     std::printf("not waiting; the same command without --no-wait waits for these jobs and finishes\n");
     return;
@@ -287,6 +295,8 @@ void run(const ReproduceArgs& a) {
   catch_stop_signals();
   const std::string self = tools::self_executable();
   if (a.scheduler == "slurm") return run_slurm(a, b, root, self);
+  // One reproduce per folder: a second would start the same training runs and draw over the first.
+  const base::FolderLock owner(root.string(), "reproduce");
   const int parallel = a.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   run_phase(training_jobs(self, root, b, a.recipe), parallel, "train", a.quiet, training_work(root, b));
   run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);

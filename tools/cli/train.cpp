@@ -1,7 +1,9 @@
 // sdnav train: one training run (Algorithm 1) into a run directory.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
+#include "core/base/progress_line.h"
 #include "nets/trainer.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_config_flags.h"
@@ -16,11 +18,15 @@ struct TrainArgs {
   bool quiet = false;
 };
 
-void print_progress(const nets::EpisodeRecord& r, const nets::TrainProgress& p) {
-  std::fprintf(stderr, "\repisode %d/%d  return %9.1f  mean100 %9.1f  success100 %5.1f%%  %7.0f steps/s  ETA %6.0f s ",
-               p.episodes_done, p.episodes_total, r.episode_return, p.mean_return_100, 100.0 * p.success_rate_100,
-               p.steps_per_second, p.eta_seconds);
-  if (p.episodes_done == p.episodes_total) std::fprintf(stderr, "\n");
+// A line per this share of the run in a log file (base::ProgressLine), beside one every few seconds.
+constexpr int kMilestonesPerRun = 20;
+
+std::string progress_text(const nets::EpisodeRecord& r, const nets::TrainProgress& p) {
+  char text[200];
+  std::snprintf(text, sizeof text, "episode %d/%d  return %9.1f  mean100 %9.1f  success100 %5.1f%%  %7.0f steps/s  ETA %6.0f s",
+                p.episodes_done, p.episodes_total, r.episode_return, p.mean_return_100, 100.0 * p.success_rate_100,
+                p.steps_per_second, p.eta_seconds);
+  return text;
 }
 
 void run(const TrainArgs& args) {
@@ -28,16 +34,21 @@ void run(const TrainArgs& args) {
   nets::Trainer trainer(args.run.resolve(), args.out_dir, args.resume);
   if (args.resume && trainer.episodes_done() > 0)
     std::fprintf(stderr, "resuming %s after episode %d\n", args.out_dir.c_str(), trainer.episodes_done());
+  base::ProgressLine line;  // ends its line before an error's, when training throws
+  const int first = trainer.episodes_done() + 1;
+  const auto show = [&](const nets::EpisodeRecord& r, const nets::TrainProgress& p) {
+    const int step = std::max(1, p.episodes_total / kMilestonesPerRun);
+    line.show(progress_text(r, p), r.episode == first || r.episode % step == 0 || r.episode == p.episodes_total);
+  };
   // The episode under way when a signal arrives is finished (a fraction of a second to a few
   // seconds), so the checkpoint sits on an episode boundary and the resumed curve is exact.
-  const bool finished = trainer.run(args.quiet ? nets::Trainer::ProgressFn{} : print_progress,
-                                    [] { return stop_signal() != 0; });
-  if (!finished) {
-    if (!args.quiet) std::fprintf(stderr, "\n");
+  const bool finished =
+      trainer.run(args.quiet ? nets::Trainer::ProgressFn{} : show, [] { return stop_signal() != 0; });
+  line.finish();
+  if (!finished)
     throw Interrupted(stop_signal(), std::string("stopped by ") + signal_name(stop_signal()) + " after episode " +
                                          std::to_string(trainer.episodes_done()) + "; checkpoint in " + args.out_dir +
                                          "/checkpoints, continue with --resume");
-  }
   std::printf("%s/model.safetensors\n", args.out_dir.c_str());
 }
 

@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/base/progress_line.h"
+
 namespace sdnav::tools {
 namespace {
 
@@ -70,8 +72,8 @@ std::string last_log_line(const std::filesystem::path& log) {
 
 }  // namespace
 
-void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
-                    double fraction) {
+std::string progress_text(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
+                          double fraction) {
   std::string eta = "?";
   if (fraction > 0.002) {
     eta = std::to_string(static_cast<long>(elapsed * (1 - fraction) / fraction + 0.5)) + " s";
@@ -81,9 +83,10 @@ void print_progress(const std::string& phase, int done, int running, int left, d
     const double remaining = per_job * (left + running * 0.5) / std::max(1, parallel);
     eta = std::to_string(static_cast<long>(remaining + 0.5)) + " s";
   }
-  std::fprintf(stderr, "\r%-10s done %3d  running %2d  left %3d  elapsed %5.0f s  ETA %-8s", phase.c_str(), done, running,
-               left, elapsed, eta.c_str());
-  std::fflush(stderr);
+  char text[160];
+  std::snprintf(text, sizeof text, "%-10s done %3d  running %2d  left %3d  elapsed %5.0f s  ETA %s", phase.c_str(), done,
+                running, left, elapsed, eta.c_str());
+  return text;
 }
 
 std::string self_executable() {
@@ -102,6 +105,7 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
   size_t next = 0;
   const auto start = Clock::now();
   auto last_print = start - std::chrono::seconds(10);
+  base::ProgressLine line;
   // Work already done before this call (a resumed phase) does not count towards the speed.
   const double initial = work_done ? std::min(work_done(), 0.999) : 0.0;
   const auto fraction = [&] { return work_done ? (work_done() - initial) / (1.0 - initial) : -1.0; };
@@ -137,8 +141,8 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
     const auto now = Clock::now();
     if (show_progress && now - last_print > std::chrono::seconds(1)) {
       const int done = report.succeeded + static_cast<int>(report.failed.size());
-      print_progress(phase, done, static_cast<int>(running.size()), static_cast<int>(jobs.size() - next),
-                     std::chrono::duration<double>(now - start).count(), parallel, fraction());
+      line.show(progress_text(phase, done, static_cast<int>(running.size()), static_cast<int>(jobs.size() - next),
+                              std::chrono::duration<double>(now - start).count(), parallel, fraction()));
       last_print = now;
     }
     // Sleep until a child ends, a stop signal interrupts the wait, or a second has passed (the
@@ -151,13 +155,11 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
     }
     ::poll(notices.data(), notices.size(), blind ? 50 : 1000);
   }
-  if (show_progress && report.stopped_by) {
-    std::fprintf(stderr, "\n");
-  } else if (show_progress) {
-    print_progress(phase, static_cast<int>(jobs.size()), 0, 0, std::chrono::duration<double>(Clock::now() - start).count(),
-                   parallel, 1.0);
-    std::fprintf(stderr, "\n");
-  }
+  if (show_progress && !report.stopped_by)
+    line.show(progress_text(phase, static_cast<int>(jobs.size()), 0, 0,
+                            std::chrono::duration<double>(Clock::now() - start).count(), parallel, 1.0),
+              /*milestone=*/true);
+  line.finish();
   return report;
 }
 

@@ -40,10 +40,10 @@ using StopSignal = std::function<int()>;
 PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::string& phase, bool show_progress,
                     const WorkDone& work_done = {}, const StopSignal& stop = {});
 
-// The progress line every scheduler prints on stderr, rewritten in place: done / running / left and
+// The progress line every scheduler shows on stderr (base::ProgressLine): done / running / left and
 // an ETA from `fraction` of the work done (< 0: unknown, then from the mean finished job's time).
-void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
-                    double fraction);
+std::string progress_text(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
+                          double fraction);
 
 // The running program's own path (/proc/self/exe), to spawn sdnav sub-commands.
 std::string self_executable();

@@ -17,6 +17,7 @@
 
 #include "core/base/csv.h"
 #include "core/base/files.h"
+#include "core/base/progress_line.h"
 
 namespace sdnav::tools {
 namespace {
@@ -319,6 +320,7 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
   std::map<std::string, double> initial;  // work done before this wait, per phase
   for (const SlurmPhase& p : phases) initial[p.name] = p.work_done ? std::min(p.work_done(), 0.999) : 0.0;
   std::string shown;
+  base::ProgressLine line;
   while (true) {
     if (stop && (report.stopped_by = stop())) break;
     const std::map<std::string, std::string> now = queued_tasks();
@@ -336,10 +338,10 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
       if (r + l > 0) {
         current = p.name, done = d, running = r, left = l;
         if (show_progress) {
-          if (!shown.empty() && shown != current) std::fprintf(stderr, "\n");
+          if (!shown.empty() && shown != current) line.finish();
           const double fraction = p.work_done ? (p.work_done() - initial[p.name]) / (1.0 - initial[p.name]) : -1.0;
-          print_progress(p.name, done, running, left, std::chrono::duration<double>(Clock::now() - start).count(),
-                         std::max(1, running), fraction);
+          line.show(progress_text(p.name, done, running, left, std::chrono::duration<double>(Clock::now() - start).count(),
+                                  std::max(1, running), fraction));
           shown = current;
         }
         break;
@@ -348,7 +350,7 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
     if (current.empty()) break;
     for (int i = 0; i < 20 && !(stop && stop()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  if (show_progress && !shown.empty()) std::fprintf(stderr, "\n");
+  line.finish();
   if (report.stopped_by) return report;
 
   // Outcomes: a task succeeded when its script recorded exit 0, or when sacct says COMPLETED (a

@@ -1,0 +1,303 @@
+// Many trainings at once on a busy machine, with faults among them (docs/faults.md, "Many runs
+// at once"). More `sdnav train` processes than cores, each into its own folder, every one equal
+// bit for bit (wall time aside) to the same run made alone; second writers started on a running
+// folder at random moments, each refused in one line while the first ends unharmed; a writer
+// killed with SIGKILL at random moments and resumed each time, ending with the uninterrupted
+// run's folder; today's full-disk test (a disk that fills in the middle of a checkpoint) running
+// alongside; `sdnav figures` reading the runs in progress. Meanwhile a reader polls every
+// episodes.csv and must never meet half a row or a row the run alone does not have. The figures
+// are printed on one line, for docs/faults.md.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <iterator>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/base/folder_lock.h"
+#include "core/base/rng.h"
+#include "nets/run_config.h"
+#include "nets/run_directory.h"
+#include "tests/nets/episodes_csv.h"
+#include "tests/tools/cli_run.h"
+
+namespace sdnav {
+namespace {
+
+namespace fs = std::filesystem;
+using nets::testing_support::episodes_without_wall_seconds;
+using nets::testing_support::run_folder_without_wall_time;
+using testing_cli::slurp;
+using testing_cli::start_sdnav;
+using testing_cli::wait_exit;
+
+struct Training {
+  const char* algo;
+  int seed;
+  int episodes = 40;
+  std::string name() const { return std::string(algo) + "_seed" + std::to_string(seed); }
+};
+// Six runs at once, each into a folder of its own; the shared folder's first writer (long enough
+// for every second writer to find it at work) and the killed writer run beside them, and so does
+// the full-disk test.
+constexpr Training kRuns[] = {{"sddpg", 1}, {"ddpg", 2}, {"td3", 3}, {"sddpg", 4}, {"ddpg", 5}, {"td3", 6}};
+constexpr Training kSharedRun = {"sddpg", 7, 100};
+constexpr Training kKilledRun = {"ddpg", 8, 120};
+constexpr int kKills = 10;
+constexpr int kSecondWriters = 4;
+constexpr uint64_t kMomentsSeed = 32;  // the random moments of the kills and of the second writers
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : ",") + w;
+  return out;
+}
+
+// Seconds in [from, to) drawn from `rng`, slept.
+void sleep_between(base::Rng& rng, double from, double to) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(from + (to - from) * rng.uniform()));
+}
+
+bool has_owner(const fs::path& folder) {
+  std::error_code ec;
+  return fs::file_size(folder / base::FolderLock::kFileName, ec) > 0 && !ec;
+}
+
+class ManyRunsAtOnce : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+    for (const Training& r : every_training()) {
+      nets::RunConfig c = nets::RunConfig::defaults(r.algo);
+      c.env.max_steps = 60;
+      c.agent.sddpg_actor.global_hidden = {16, 16};
+      c.agent.actor_hidden = {16, 16};
+      c.agent.critic_hidden = {16, 16};
+      c.agent.batch_size = 16;
+      c.agent.learning_starts = 16;
+      c.train.episodes = r.episodes;
+      c.train.seed = r.seed;
+      c.train.checkpoint_every = 3;
+      std::ofstream(config(r)) << c.to_json().dump(2);
+    }
+  }
+  void TearDown() override { fs::remove_all(work_); }
+
+  static std::vector<Training> every_training() {
+    std::vector<Training> all(std::begin(kRuns), std::end(kRuns));
+    all.push_back(kSharedRun);
+    all.push_back(kKilledRun);
+    return all;
+  }
+  fs::path config(const Training& r) const { return work_ / (r.name() + ".json"); }
+  fs::path alone(const Training& r) const { return work_ / "alone" / r.name(); }
+  fs::path under_load(const Training& r) const { return work_ / "study" / "runs" / r.algo / ("seed_" + std::to_string(r.seed)); }
+  pid_t train(const Training& r, const fs::path& out, const fs::path& log, bool resume = false) const {
+    std::vector<std::string> args = {"train", "--config", config(r).string(), "--out", out.string(), "--quiet"};
+    if (resume) args.push_back("--resume");
+    return start_sdnav(args, log);
+  }
+
+  const fs::path work_ = fs::temp_directory_path() / ("sdnav_many_runs_" + std::to_string(::getpid()));
+};
+
+// Polls every episodes.csv through the project's one reader while the runs go on; each row read
+// must be the run-alone's row of that number.
+class Reader {
+ public:
+  void watch(const fs::path& csv, const std::vector<std::string>& expected) { watched_.push_back({csv, expected}); }
+  void start() {
+    thread_ = std::thread([this] {
+      while (!stop_) {
+        for (const auto& [csv, expected] : watched_) read(csv, expected);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    });
+  }
+  void stop() {
+    stop_ = true;
+    thread_.join();
+  }
+  long reads = 0, rows = 0, bad = 0;
+  std::string first_bad;
+
+ private:
+  void read(const fs::path& csv, const std::vector<std::string>& expected) {
+    if (!fs::exists(csv)) return;
+    try {
+      const std::vector<nets::EpisodeRecord> records = nets::read_episodes_csv(csv.string());
+      ++reads;
+      for (size_t i = 0; i < records.size(); ++i, ++rows) {
+        const std::string row = records[i].csv_row();
+        if (i + 1 >= expected.size() || row.substr(0, row.rfind(',')) != expected[i + 1])
+          throw std::runtime_error("row " + std::to_string(i + 1) + " is not the run alone's: " + row);
+      }
+    } catch (const std::exception& e) {
+      if (bad++ == 0) first_bad = csv.string() + ": " + e.what();
+    }
+  }
+
+  std::vector<std::pair<fs::path, std::vector<std::string>>> watched_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+TEST_F(ManyRunsAtOnce, EveryRunEndsAsIfAloneThroughRefusalsKillsAndAFullDisk) {
+  const auto started = std::chrono::steady_clock::now();
+  for (const Training& r : every_training())
+    ASSERT_EQ(wait_exit(train(r, alone(r), work_ / (r.name() + ".alone.log"))), 0) << r.name();
+  const double alone_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const Training& shared_run = kSharedRun;
+  const Training& killed_run = kKilledRun;
+  const fs::path shared = work_ / "shared", killed = work_ / "killed";
+
+  Reader reader;
+  for (const Training& r : kRuns) reader.watch(under_load(r) / "episodes.csv", lines_of(episodes_without_wall_seconds(alone(r) / "episodes.csv")));
+  const std::vector<std::string> killed_expected = lines_of(episodes_without_wall_seconds(alone(killed_run) / "episodes.csv"));
+  reader.watch(shared / "episodes.csv", lines_of(episodes_without_wall_seconds(alone(shared_run) / "episodes.csv")));
+  reader.watch(killed / "episodes.csv", killed_expected);
+
+  const auto load_started = std::chrono::steady_clock::now();
+  std::vector<pid_t> load;
+  for (const Training& r : kRuns) load.push_back(train(r, under_load(r), work_ / (r.name() + ".log")));
+  const pid_t first = train(shared_run, shared, work_ / "shared.log");
+  // Today's full-disk test in a process of its own (it skips, saying so, where it may not mount).
+  const fs::path disk_log = work_ / "full_disk.log";
+  const pid_t full_disk = ::fork();
+  if (full_disk == 0) {
+    const std::string self = fs::read_symlink("/proc/self/exe").string();
+    const std::string filter = "--gtest_filter=FullDisk.TrainingStopsNamingTheFileAndResumesExactlyOnceSpaceIsFreed";
+    if (!std::freopen(disk_log.c_str(), "w", stdout)) ::_exit(127);
+    ::dup2(::fileno(stdout), STDERR_FILENO);
+    ::execl(self.c_str(), self.c_str(), filter.c_str(), nullptr);
+    ::_exit(127);
+  }
+  reader.start();
+  // Second writers: each while the first is held still (SIGSTOP) at a random moment of its run,
+  // so the refusal is certain; half of them ask to --resume, which would cut episodes.csv back.
+  int attempts = 0, refusals = 0;
+  std::vector<std::string> refusal_lines;
+  std::thread second_writers([&] {
+    base::Rng moments(kMomentsSeed);
+    while (!has_owner(shared)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < kSecondWriters; ++i) {
+      sleep_between(moments, 0.02, 0.3);
+      ::kill(first, SIGSTOP);
+      if (!has_owner(shared)) break;  // the first has ended (an owner that ends clears its record)
+      ++attempts;
+      const fs::path log = work_ / ("second_" + std::to_string(i) + ".log");
+      const int status = wait_exit(train(shared_run, shared, log, /*resume=*/i % 2 == 1));
+      ::kill(first, SIGCONT);
+      const std::string text = slurp(log);
+      if (status == 1 && lines_of(text).size() == 1 && text.find(shared.string() + " is in use by sdnav train") != std::string::npos &&
+          text.find(", pid " + std::to_string(first) + ", since ") != std::string::npos)
+        ++refusals;
+      refusal_lines.push_back(text);
+    }
+  });
+
+  // The killed writer: SIGKILL at a random moment 1 to 5 episodes past where the last kill
+  // stopped it, then a --resume; what a kill leaves on disk must be rows of the run alone (up to a
+  // last line cut in the middle, which the resume drops).
+  int kills = 0, rows_left_by_kills = 0, wrong_rows_after_kills = 0;
+  std::vector<std::string> kill_rows;  // episodes.csv's rows at each kill
+  size_t torn_bytes = 0;
+  std::thread killer([&] {
+    base::Rng moments(kMomentsSeed + 1);
+    const nets::RunDirectory folder(killed.string());
+    int reached = 0;  // episodes.csv's rows at the last kill
+    for (int k = 0; k < kKills; ++k) {
+      const pid_t pid = train(killed_run, killed, work_ / ("killed_" + std::to_string(k) + ".log"), /*resume=*/k > 0);
+      const int target = reached + 1 + static_cast<int>(moments.uniform_int(5));
+      bool ended = false;
+      while (!(ended = ::waitpid(pid, nullptr, WNOHANG) == pid) && folder.episode_rows() < target)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (!ended) sleep_between(moments, 0.0, 0.02);  // anywhere in the next episode or checkpoint
+      if (ended || ::waitpid(pid, nullptr, WNOHANG) == pid) break;  // it ended before the kill
+      ::kill(pid, SIGKILL);
+      wait_exit(pid);
+      ++kills;
+      const std::string text = slurp(killed / "episodes.csv");
+      const size_t whole = text.rfind('\n') + 1;
+      torn_bytes += text.size() - whole;
+      std::ofstream(work_ / "killed_snapshot.csv") << text.substr(0, whole);
+      const std::vector<std::string> left = lines_of(episodes_without_wall_seconds(work_ / "killed_snapshot.csv"));
+      for (size_t i = 1; i < left.size(); ++i, ++rows_left_by_kills)
+        wrong_rows_after_kills += i >= killed_expected.size() || left[i] != killed_expected[i];
+      reached = static_cast<int>(left.size()) - 1;
+      kill_rows.push_back(std::to_string(reached));
+    }
+    EXPECT_EQ(wait_exit(train(killed_run, killed, work_ / "killed_last.log", /*resume=*/true)), 0)
+        << slurp(work_ / "killed_last.log");
+  });
+
+  // A reader of the runs in progress that takes no lock: the figures of the study folder.
+  while (!has_owner(under_load(kRuns[0])) || !fs::exists(under_load(kRuns[0]) / "episodes.csv"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const int figures = wait_exit(start_sdnav({"figures", "--runs", (work_ / "study").string(), "--out",
+                                             (work_ / "figures").string()}, work_ / "figures.log"));
+
+  for (size_t i = 0; i < load.size(); ++i) EXPECT_EQ(wait_exit(load[i]), 0) << slurp(work_ / (kRuns[i].name() + ".log"));
+  second_writers.join();
+  EXPECT_EQ(wait_exit(first), 0) << slurp(work_ / "shared.log");
+  killer.join();
+  const int disk_status = wait_exit(full_disk);
+  const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_started).count();
+  reader.stop();
+
+  EXPECT_EQ(figures, 0) << slurp(work_ / "figures.log");
+  EXPECT_EQ(attempts, kSecondWriters) << "the shared folder's first run ended before the second writers were done";
+  EXPECT_EQ(refusals, attempts) << testing::PrintToString(refusal_lines);
+  EXPECT_EQ(kills, kKills) << "the killed run ended before the last kill";
+  EXPECT_EQ(wrong_rows_after_kills, 0);
+  EXPECT_EQ(reader.bad, 0) << reader.first_bad;
+  EXPECT_GT(reader.rows, 0);
+  const std::string disk_text = slurp(disk_log);
+  EXPECT_EQ(disk_status, 0) << disk_text;
+  const bool disk_ran = disk_text.find("[  SKIPPED ]") == std::string::npos && disk_text.find("[  PASSED  ] 1 test") != std::string::npos;
+
+  // Every folder against its run alone: listing, config, build, model bytes, episodes.csv.
+  long bytes_lost = 0;
+  int compared = 0;
+  const auto compare = [&](const fs::path& folder, const Training& r) {
+    const std::string want = episodes_without_wall_seconds(alone(r) / "episodes.csv");
+    const std::string got = fs::exists(folder / "episodes.csv") ? episodes_without_wall_seconds(folder / "episodes.csv") : "";
+    const auto differ = std::mismatch(want.begin(), want.end(), got.begin(), got.end());
+    bytes_lost += static_cast<long>(want.end() - differ.first);
+    EXPECT_EQ(run_folder_without_wall_time(folder), run_folder_without_wall_time(alone(r))) << folder;
+    ++compared;
+  };
+  for (const Training& r : kRuns) compare(under_load(r), r);
+  compare(shared, shared_run);
+  compare(killed, killed_run);
+  EXPECT_EQ(bytes_lost, 0);
+
+  std::printf("many runs at once: %zu training runs at once on %u cores (besides: second writers, the full-disk test %s, "
+              "a figures reader); %d folders equal to their run alone; %d SIGKILLs (after rows %s; %d rows checked, %d wrong, "
+              "%zu torn bytes); %d of %d second writers refused; %ld reads of episodes.csv meanwhile (%ld rows, %ld bad); "
+              "%ld bytes lost; alone %.1f s, under load %.1f s\n",
+              load.size() + 2, std::thread::hardware_concurrency(), disk_ran ? "(ENOSPC mid-checkpoint, resumed)" : "skipped",
+              compared, kills, joined(kill_rows).c_str(), rows_left_by_kills, wrong_rows_after_kills, torn_bytes, refusals, attempts, reader.reads,
+              reader.rows, reader.bad, bytes_lost, alone_seconds, load_seconds);
+}
+
+}  // namespace
+}  // namespace sdnav

@@ -1,0 +1,167 @@
+// Many runs at once, through the CLI: a second `sdnav train` (or `--resume`, or `reproduce`) into a
+// folder that another process writes is refused at once in one line naming the folder and its
+// owner, and the first run ends as if alone; readers (eval, figures) work while a run is in
+// progress. Progress in a log file is whole lines; on a terminal it stays one updating line.
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/base/folder_lock.h"
+#include "core/base/progress_line.h"
+#include "nets/run_directory.h"
+#include "tests/nets/episodes_csv.h"
+#include "tests/tools/cli_run.h"
+
+namespace sdnav {
+namespace {
+
+namespace fs = std::filesystem;
+using nets::testing_support::run_folder_without_wall_time;
+using testing_cli::CliRun;
+using testing_cli::run_sdnav;
+using testing_cli::slurp;
+using testing_cli::start_sdnav;
+using testing_cli::wait_exit;
+
+class RunFolderOwner : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+    std::ofstream(config_) << R"({"env": {"max_steps": 60},
+      "agent": {"sddpg_actor": {"global_hidden": [16, 16]}, "critic_hidden": [16, 16], "batch_size": 16, "learning_starts": 16},
+      "train": {"episodes": 12, "seed": 3, "checkpoint_every": 4}})";
+  }
+  void TearDown() override { fs::remove_all(work_); }
+
+  std::vector<std::string> train_args(const fs::path& out) const {
+    return {"train", "--config", config_.string(), "--out", out.string(), "--quiet"};
+  }
+  // Waits until `folder` has an owner record (its writer holds it) and, for a run folder, `rows`
+  // episodes.
+  static void wait_for_owner(const fs::path& folder, int rows = 0) {
+    const fs::path record = folder / base::FolderLock::kFileName;
+    const auto ready = [&] {
+      return fs::exists(record) && fs::file_size(record) > 0 && nets::RunDirectory(folder.string()).episode_rows() >= rows;
+    };
+    for (int i = 0; i < 6000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_TRUE(ready()) << "no owner record in " << folder << " or fewer than " << rows << " episodes";
+  }
+  static void expect_refusal_naming_owner(const CliRun& r, const fs::path& folder, pid_t owner) {
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    EXPECT_NE(r.err.find("sdnav: error: " + folder.string() + " is in use by sdnav "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string("on host ") + host + ", pid " + std::to_string(owner) + ", since 20"),
+              std::string::npos)
+        << r.err;
+  }
+
+  const fs::path work_ = fs::temp_directory_path() / ("sdnav_owner_" + std::to_string(::getpid()));
+  const fs::path config_ = work_ / "tiny.json";
+};
+
+TEST_F(RunFolderOwner, ASecondWriterIsRefusedInOneLineAndTheFirstEndsAsIfAlone) {
+  ASSERT_EQ(run_sdnav(train_args(work_ / "alone")).status, 0);
+  // The shared folder sits where `sdnav figures --runs` looks for a run.
+  const fs::path shared = work_ / "study" / "runs" / "sddpg" / "seed_0";
+  const pid_t first = start_sdnav(train_args(shared), work_ / "first.log");
+  wait_for_owner(shared, /*rows=*/2);
+  ::kill(first, SIGSTOP);  // the first holds the folder for as long as the test needs
+  const std::string episodes_then = slurp(shared / "episodes.csv");
+
+  expect_refusal_naming_owner(run_sdnav(train_args(shared)), shared, first);
+  std::vector<std::string> resume = train_args(shared);
+  resume.push_back("--resume");
+  expect_refusal_naming_owner(run_sdnav(resume), shared, first);
+  EXPECT_EQ(slurp(shared / "episodes.csv"), episodes_then);  // the refused ones touched nothing
+
+  // Readers take no lock.
+  const CliRun eval = run_sdnav({"eval", "--config", (shared / "config.json").string(), "--policy", "straight", "--scenes",
+                                 "1", "--missions", "1", "--quiet"});
+  EXPECT_EQ(eval.status, 0) << eval.err;
+  const CliRun figures = run_sdnav({"figures", "--runs", (work_ / "study").string(), "--out", (work_ / "figures").string()});
+  EXPECT_EQ(figures.status, 0) << figures.err;
+  EXPECT_TRUE(fs::exists(work_ / "figures" / "figures" / "fig5_convergence.png")) << figures.err;
+
+  ::kill(first, SIGCONT);
+  ASSERT_EQ(wait_exit(first), 0) << slurp(work_ / "first.log");
+  EXPECT_EQ(run_folder_without_wall_time(shared), run_folder_without_wall_time(work_ / "alone"));
+  EXPECT_EQ(slurp(shared / base::FolderLock::kFileName), "");  // released: the next writer is welcome
+  EXPECT_EQ(run_sdnav(resume).status, 0);
+}
+
+TEST_F(RunFolderOwner, ASecondReproduceIntoTheSameFolderIsRefused) {
+  const fs::path out = work_ / "reproduce";
+  const pid_t first = start_sdnav({"reproduce", "--budget", "tiny", "--jobs", "1", "--quiet", "--out", out.string()},
+                                  work_ / "first.log");
+  wait_for_owner(out);
+  ::kill(-first, SIGSTOP);  // reproduce and any child it started
+  expect_refusal_naming_owner(run_sdnav({"reproduce", "--budget", "tiny", "--quiet", "--out", out.string()}), out, first);
+  ::kill(-first, SIGKILL);
+  wait_exit(first);
+}
+
+TEST_F(RunFolderOwner, InALogFileProgressIsAFewWholeLines) {
+  std::vector<std::string> args = train_args(work_ / "run");
+  args.back() = "--episodes";  // progress on, and a longer run
+  args.push_back("60");
+  const fs::path log = work_ / "train.log";
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(wait_exit(start_sdnav(args, log)), 0) << slurp(log);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string text = slurp(log);
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+  std::vector<std::string> lines;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_GE(lines.size(), 3u) << text;
+  EXPECT_EQ(lines.back(), (work_ / "run" / "model.safetensors").string());  // stdout's one line
+  lines.pop_back();
+  // The first episode, one per 5 % of the run (every third), and one per 10 s between them.
+  EXPECT_GE(lines.size(), 21u) << text;
+  EXPECT_LE(lines.size(), 21u + static_cast<size_t>(seconds / base::ProgressLine::kFileIntervalSeconds)) << text;
+  for (const std::string& line : lines) EXPECT_EQ(line.rfind("episode ", 0), 0u) << line;
+  EXPECT_EQ(lines.front().rfind("episode 1/60 ", 0), 0u) << text;
+  EXPECT_NE(text.find("\nepisode 30/60 "), std::string::npos) << text;
+  EXPECT_EQ(lines.back().rfind("episode 60/60 ", 0), 0u) << text;
+}
+
+TEST_F(RunFolderOwner, OnATerminalProgressIsOneUpdatingLine) {
+  int terminal = -1;
+  std::vector<std::string> args = train_args(work_ / "run");
+  args.pop_back();
+  std::vector<char*> argv = {const_cast<char*>(SDNAV_BINARY)};
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::forkpty(&terminal, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execv(SDNAV_BINARY, argv.data());
+    ::_exit(127);
+  }
+  std::string seen;
+  char chunk[4096];
+  for (ssize_t n; (n = ::read(terminal, chunk, sizeof chunk)) > 0;) seen.append(chunk, static_cast<size_t>(n));
+  ::close(terminal);
+  ASSERT_EQ(wait_exit(pid), 0) << seen;
+  // Twelve updates of one line, then its end and stdout's line: "\r\n" twice.
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), '\n'), 2) << seen;
+  EXPECT_GE(std::count(seen.begin(), seen.end(), '\r'), 12 + 2) << seen;
+  EXPECT_NE(seen.find("\repisode 12/12 "), std::string::npos) << seen;
+}
+
+}  // namespace
+}  // namespace sdnav
