@@ -123,10 +123,12 @@ int signal_after_rows(pid_t pid, const fs::path& csv, int rows, int signal) {
   }
 }
 
-// The progress line after the last '\r' of the log: "episode N/T  return ... mean100 M  success100 S% ...".
+// The log's last progress line (a log file gets whole lines): "episode N/T  return ... mean100 M  success100 S% ...".
 std::string last_progress_line(const std::string& log) {
-  const size_t at = log.rfind("\repisode ");
-  return at == std::string::npos ? "" : log.substr(at + 1, log.find('\n', at) - at - 1);
+  std::string last;
+  for (const std::string& line : lines(log))
+    if (line.rfind("episode ", 0) == 0) last = line;
+  return last;
 }
 
 std::string expected_progress_prefix(const fs::path& csv) {
