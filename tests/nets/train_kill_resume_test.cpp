@@ -23,6 +23,7 @@
 #include "nets/run_directory.h"
 #include "nets/trainer.h"
 #include "tests/nets/episodes_csv.h"
+#include "tests/nets/tiny_run.h"
 
 namespace sdnav::nets {
 namespace {
@@ -39,15 +40,7 @@ fs::path scratch(const std::string& name) {
 }
 
 fs::path write_config(const fs::path& dir) {
-  RunConfig c = RunConfig::defaults("sddpg");
-  c.env.max_steps = 60;
-  c.agent.sddpg_actor.global_hidden = {16, 16};
-  c.agent.critic_hidden = {16, 16};
-  c.agent.batch_size = 16;
-  c.agent.learning_starts = 16;
-  c.train.episodes = kEpisodes;
-  c.train.seed = 11;
-  c.train.checkpoint_every = 3;
+  const RunConfig c = testing_support::tiny_run("sddpg", kEpisodes, /*seed=*/11, /*max_steps=*/60, /*checkpoint_every=*/3);
   const fs::path path = dir / "config.json";
   std::ofstream(path) << c.to_json().dump(2);
   return path;

@@ -13,6 +13,7 @@
 #include "core/safetensors.h"
 #include "nets/model_file.h"
 #include "tests/nets/episodes_csv.h"
+#include "tests/nets/tiny_run.h"
 
 namespace sdnav::nets {
 namespace {
@@ -20,16 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 RunConfig tiny(const std::string& algorithm, int episodes) {
-  RunConfig c = RunConfig::defaults(algorithm);
-  c.env.max_steps = 40;
-  c.agent.sddpg_actor.global_hidden = {16, 16};
-  c.agent.actor_hidden = {16, 16};
-  c.agent.critic_hidden = {16, 16};
-  c.agent.batch_size = 16;
-  c.agent.learning_starts = 16;
-  c.train.episodes = episodes;
-  c.train.seed = 5;
-  c.train.checkpoint_every = 2;
+  RunConfig c = testing_support::tiny_run(algorithm, episodes, /*seed=*/5, /*max_steps=*/40, /*checkpoint_every=*/2);
   c.train.keep_checkpoints = 100;
   return c;
 }

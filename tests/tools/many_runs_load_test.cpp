@@ -26,9 +26,9 @@
 
 #include "core/base/folder_lock.h"
 #include "core/base/rng.h"
-#include "nets/run_config.h"
 #include "nets/run_directory.h"
 #include "tests/nets/episodes_csv.h"
+#include "tests/nets/tiny_run.h"
 #include "tests/tools/cli_run.h"
 
 namespace sdnav {
@@ -86,16 +86,8 @@ class ManyRunsAtOnce : public ::testing::Test {
     fs::remove_all(work_);
     fs::create_directories(work_);
     for (const Training& r : every_training()) {
-      nets::RunConfig c = nets::RunConfig::defaults(r.algo);
-      c.env.max_steps = 60;
-      c.agent.sddpg_actor.global_hidden = {16, 16};
-      c.agent.actor_hidden = {16, 16};
-      c.agent.critic_hidden = {16, 16};
-      c.agent.batch_size = 16;
-      c.agent.learning_starts = 16;
-      c.train.episodes = r.episodes;
-      c.train.seed = r.seed;
-      c.train.checkpoint_every = 3;
+      const nets::RunConfig c =
+          nets::testing_support::tiny_run(r.algo, r.episodes, r.seed, /*max_steps=*/60, /*checkpoint_every=*/3);
       std::ofstream(config(r)) << c.to_json().dump(2);
     }
   }
