@@ -108,6 +108,95 @@ class ManyRunsAtOnce : public ::testing::Test {
     return start_sdnav(args, log);
   }
 
+  // Second writers on `shared`, each started while the first is held still (SIGSTOP) at a random
+  // moment of its run, so the refusal is certain; half of them ask to --resume, which would cut
+  // episodes.csv back.
+  struct SecondWriters {
+    int attempts = 0, refusals = 0;
+    std::vector<std::string> logs;
+  };
+  SecondWriters try_second_writers(pid_t first, const fs::path& shared) const {
+    SecondWriters out;
+    base::Rng moments(kMomentsSeed);
+    while (!has_owner(shared)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < kSecondWriters; ++i) {
+      sleep_between(moments, 0.02, 0.3);
+      ::kill(first, SIGSTOP);
+      if (!has_owner(shared)) break;  // the first has ended (an owner that ends clears its record)
+      ++out.attempts;
+      const fs::path log = work_ / ("second_" + std::to_string(i) + ".log");
+      const int status = wait_exit(train(kSharedRun, shared, log, /*resume=*/i % 2 == 1));
+      ::kill(first, SIGCONT);
+      const std::string text = slurp(log);
+      out.refusals += status == 1 && lines_of(text).size() == 1 &&
+                      text.find(shared.string() + " is in use by sdnav train") != std::string::npos &&
+                      text.find(", pid " + std::to_string(first) + ", since ") != std::string::npos;
+      out.logs.push_back(text);
+    }
+    ::kill(first, SIGCONT);
+    return out;
+  }
+
+  // The killed writer: SIGKILL at a random moment 1 to 5 episodes past where the last kill
+  // stopped it, then a --resume; what a kill leaves on disk must be rows of the run alone (up to a
+  // last line cut in the middle, which the resume drops). A last --resume finishes the run.
+  struct Kills {
+    int kills = 0, rows_checked = 0, wrong_rows = 0;
+    size_t torn_bytes = 0;
+    std::vector<std::string> rows_at_kill;
+    int last_status = -1;
+  };
+  Kills kill_and_resume(const fs::path& killed, const std::vector<std::string>& expected) const {
+    Kills out;
+    base::Rng moments(kMomentsSeed + 1);
+    const nets::RunDirectory folder(killed.string());
+    int reached = 0;  // episodes.csv's rows at the last kill
+    for (int k = 0; k < kKills; ++k) {
+      const pid_t pid = train(kKilledRun, killed, work_ / ("killed_" + std::to_string(k) + ".log"), /*resume=*/k > 0);
+      const int target = reached + 1 + static_cast<int>(moments.uniform_int(5));
+      bool ended = false;
+      while (!(ended = ::waitpid(pid, nullptr, WNOHANG) == pid) && folder.episode_rows() < target)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (!ended) sleep_between(moments, 0.0, 0.02);  // anywhere in the next episode or checkpoint
+      if (ended || ::waitpid(pid, nullptr, WNOHANG) == pid) break;  // it ended before the kill
+      ::kill(pid, SIGKILL);
+      wait_exit(pid);
+      ++out.kills;
+      const std::string text = slurp(killed / "episodes.csv");
+      const size_t whole = text.rfind('\n') + 1;
+      out.torn_bytes += text.size() - whole;
+      std::ofstream(work_ / "killed_snapshot.csv") << text.substr(0, whole);
+      const std::vector<std::string> left = lines_of(episodes_without_wall_seconds(work_ / "killed_snapshot.csv"));
+      for (size_t i = 1; i < left.size(); ++i, ++out.rows_checked)
+        out.wrong_rows += i >= expected.size() || left[i] != expected[i];
+      reached = static_cast<int>(left.size()) - 1;
+      out.rows_at_kill.push_back(std::to_string(reached));
+    }
+    out.last_status = wait_exit(train(kKilledRun, killed, work_ / "killed_last.log", /*resume=*/true));
+    return out;
+  }
+
+  // Today's full-disk test, in a process of its own (it skips, saying so, where it may not mount).
+  static pid_t start_full_disk_test(const fs::path& log) {
+    const std::string self = fs::read_symlink("/proc/self/exe").string();
+    const std::string filter = "--gtest_filter=FullDisk.TrainingStopsNamingTheFileAndResumesExactlyOnceSpaceIsFreed";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      if (!std::freopen(log.c_str(), "w", stdout)) ::_exit(127);
+      ::dup2(::fileno(stdout), STDERR_FILENO);
+      ::execl(self.c_str(), self.c_str(), filter.c_str(), nullptr);
+      ::_exit(127);
+    }
+    return pid;
+  }
+
+  // The bytes of the run alone's episodes.csv (wall_seconds aside) that `folder`'s does not repeat.
+  long bytes_lost(const fs::path& folder, const Training& r) const {
+    const std::string want = episodes_without_wall_seconds(alone(r) / "episodes.csv");
+    const std::string got = fs::exists(folder / "episodes.csv") ? episodes_without_wall_seconds(folder / "episodes.csv") : "";
+    return static_cast<long>(want.end() - std::mismatch(want.begin(), want.end(), got.begin(), got.end()).first);
+  }
+
   const fs::path work_ = fs::temp_directory_path() / ("sdnav_many_runs_" + std::to_string(::getpid()));
 };
 
@@ -157,90 +246,23 @@ TEST_F(ManyRunsAtOnce, EveryRunEndsAsIfAloneThroughRefusalsKillsAndAFullDisk) {
   for (const Training& r : every_training())
     ASSERT_EQ(wait_exit(train(r, alone(r), work_ / (r.name() + ".alone.log"))), 0) << r.name();
   const double alone_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const Training& shared_run = kSharedRun;
-  const Training& killed_run = kKilledRun;
   const fs::path shared = work_ / "shared", killed = work_ / "killed";
-
+  const auto expected = [&](const Training& r) { return lines_of(episodes_without_wall_seconds(alone(r) / "episodes.csv")); };
   Reader reader;
-  for (const Training& r : kRuns) reader.watch(under_load(r) / "episodes.csv", lines_of(episodes_without_wall_seconds(alone(r) / "episodes.csv")));
-  const std::vector<std::string> killed_expected = lines_of(episodes_without_wall_seconds(alone(killed_run) / "episodes.csv"));
-  reader.watch(shared / "episodes.csv", lines_of(episodes_without_wall_seconds(alone(shared_run) / "episodes.csv")));
-  reader.watch(killed / "episodes.csv", killed_expected);
+  for (const Training& r : kRuns) reader.watch(under_load(r) / "episodes.csv", expected(r));
+  reader.watch(shared / "episodes.csv", expected(kSharedRun));
+  reader.watch(killed / "episodes.csv", expected(kKilledRun));
 
   const auto load_started = std::chrono::steady_clock::now();
   std::vector<pid_t> load;
   for (const Training& r : kRuns) load.push_back(train(r, under_load(r), work_ / (r.name() + ".log")));
-  const pid_t first = train(shared_run, shared, work_ / "shared.log");
-  // Today's full-disk test in a process of its own (it skips, saying so, where it may not mount).
-  const fs::path disk_log = work_ / "full_disk.log";
-  const pid_t full_disk = ::fork();
-  if (full_disk == 0) {
-    const std::string self = fs::read_symlink("/proc/self/exe").string();
-    const std::string filter = "--gtest_filter=FullDisk.TrainingStopsNamingTheFileAndResumesExactlyOnceSpaceIsFreed";
-    if (!std::freopen(disk_log.c_str(), "w", stdout)) ::_exit(127);
-    ::dup2(::fileno(stdout), STDERR_FILENO);
-    ::execl(self.c_str(), self.c_str(), filter.c_str(), nullptr);
-    ::_exit(127);
-  }
+  const pid_t first = train(kSharedRun, shared, work_ / "shared.log");
+  const pid_t full_disk = start_full_disk_test(work_ / "full_disk.log");
   reader.start();
-  // Second writers: each while the first is held still (SIGSTOP) at a random moment of its run,
-  // so the refusal is certain; half of them ask to --resume, which would cut episodes.csv back.
-  int attempts = 0, refusals = 0;
-  std::vector<std::string> refusal_lines;
-  std::thread second_writers([&] {
-    base::Rng moments(kMomentsSeed);
-    while (!has_owner(shared)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    for (int i = 0; i < kSecondWriters; ++i) {
-      sleep_between(moments, 0.02, 0.3);
-      ::kill(first, SIGSTOP);
-      if (!has_owner(shared)) break;  // the first has ended (an owner that ends clears its record)
-      ++attempts;
-      const fs::path log = work_ / ("second_" + std::to_string(i) + ".log");
-      const int status = wait_exit(train(shared_run, shared, log, /*resume=*/i % 2 == 1));
-      ::kill(first, SIGCONT);
-      const std::string text = slurp(log);
-      if (status == 1 && lines_of(text).size() == 1 && text.find(shared.string() + " is in use by sdnav train") != std::string::npos &&
-          text.find(", pid " + std::to_string(first) + ", since ") != std::string::npos)
-        ++refusals;
-      refusal_lines.push_back(text);
-    }
-  });
-
-  // The killed writer: SIGKILL at a random moment 1 to 5 episodes past where the last kill
-  // stopped it, then a --resume; what a kill leaves on disk must be rows of the run alone (up to a
-  // last line cut in the middle, which the resume drops).
-  int kills = 0, rows_left_by_kills = 0, wrong_rows_after_kills = 0;
-  std::vector<std::string> kill_rows;  // episodes.csv's rows at each kill
-  size_t torn_bytes = 0;
-  std::thread killer([&] {
-    base::Rng moments(kMomentsSeed + 1);
-    const nets::RunDirectory folder(killed.string());
-    int reached = 0;  // episodes.csv's rows at the last kill
-    for (int k = 0; k < kKills; ++k) {
-      const pid_t pid = train(killed_run, killed, work_ / ("killed_" + std::to_string(k) + ".log"), /*resume=*/k > 0);
-      const int target = reached + 1 + static_cast<int>(moments.uniform_int(5));
-      bool ended = false;
-      while (!(ended = ::waitpid(pid, nullptr, WNOHANG) == pid) && folder.episode_rows() < target)
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      if (!ended) sleep_between(moments, 0.0, 0.02);  // anywhere in the next episode or checkpoint
-      if (ended || ::waitpid(pid, nullptr, WNOHANG) == pid) break;  // it ended before the kill
-      ::kill(pid, SIGKILL);
-      wait_exit(pid);
-      ++kills;
-      const std::string text = slurp(killed / "episodes.csv");
-      const size_t whole = text.rfind('\n') + 1;
-      torn_bytes += text.size() - whole;
-      std::ofstream(work_ / "killed_snapshot.csv") << text.substr(0, whole);
-      const std::vector<std::string> left = lines_of(episodes_without_wall_seconds(work_ / "killed_snapshot.csv"));
-      for (size_t i = 1; i < left.size(); ++i, ++rows_left_by_kills)
-        wrong_rows_after_kills += i >= killed_expected.size() || left[i] != killed_expected[i];
-      reached = static_cast<int>(left.size()) - 1;
-      kill_rows.push_back(std::to_string(reached));
-    }
-    EXPECT_EQ(wait_exit(train(killed_run, killed, work_ / "killed_last.log", /*resume=*/true)), 0)
-        << slurp(work_ / "killed_last.log");
-  });
-
+  SecondWriters second;
+  std::thread second_writers([&] { second = try_second_writers(first, shared); });
+  Kills kills;
+  std::thread killer([&] { kills = kill_and_resume(killed, expected(kKilledRun)); });
   // A reader of the runs in progress that takes no lock: the figures of the study folder.
   while (!has_owner(under_load(kRuns[0])) || !fs::exists(under_load(kRuns[0]) / "episodes.csv"))
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -256,39 +278,35 @@ TEST_F(ManyRunsAtOnce, EveryRunEndsAsIfAloneThroughRefusalsKillsAndAFullDisk) {
   reader.stop();
 
   EXPECT_EQ(figures, 0) << slurp(work_ / "figures.log");
-  EXPECT_EQ(attempts, kSecondWriters) << "the shared folder's first run ended before the second writers were done";
-  EXPECT_EQ(refusals, attempts) << testing::PrintToString(refusal_lines);
-  EXPECT_EQ(kills, kKills) << "the killed run ended before the last kill";
-  EXPECT_EQ(wrong_rows_after_kills, 0);
+  EXPECT_EQ(second.attempts, kSecondWriters) << "the shared folder's first run ended before the second writers were done";
+  EXPECT_EQ(second.refusals, second.attempts) << testing::PrintToString(second.logs);
+  EXPECT_EQ(kills.kills, kKills) << "the killed run ended before the last kill";
+  EXPECT_EQ(kills.wrong_rows, 0);
+  EXPECT_EQ(kills.last_status, 0) << slurp(work_ / "killed_last.log");
   EXPECT_EQ(reader.bad, 0) << reader.first_bad;
   EXPECT_GT(reader.rows, 0);
-  const std::string disk_text = slurp(disk_log);
+  const std::string disk_text = slurp(work_ / "full_disk.log");
   EXPECT_EQ(disk_status, 0) << disk_text;
   const bool disk_ran = disk_text.find("[  SKIPPED ]") == std::string::npos && disk_text.find("[  PASSED  ] 1 test") != std::string::npos;
 
   // Every folder against its run alone: listing, config, build, model bytes, episodes.csv.
-  long bytes_lost = 0;
-  int compared = 0;
-  const auto compare = [&](const fs::path& folder, const Training& r) {
-    const std::string want = episodes_without_wall_seconds(alone(r) / "episodes.csv");
-    const std::string got = fs::exists(folder / "episodes.csv") ? episodes_without_wall_seconds(folder / "episodes.csv") : "";
-    const auto differ = std::mismatch(want.begin(), want.end(), got.begin(), got.end());
-    bytes_lost += static_cast<long>(want.end() - differ.first);
+  std::vector<std::pair<fs::path, Training>> folders = {{shared, kSharedRun}, {killed, kKilledRun}};
+  for (const Training& r : kRuns) folders.push_back({under_load(r), r});
+  long lost = 0;
+  for (const auto& [folder, r] : folders) {
     EXPECT_EQ(run_folder_without_wall_time(folder), run_folder_without_wall_time(alone(r))) << folder;
-    ++compared;
-  };
-  for (const Training& r : kRuns) compare(under_load(r), r);
-  compare(shared, shared_run);
-  compare(killed, killed_run);
-  EXPECT_EQ(bytes_lost, 0);
+    lost += bytes_lost(folder, r);
+  }
+  EXPECT_EQ(lost, 0);
 
   std::printf("many runs at once: %zu training runs at once on %u cores (besides: second writers, the full-disk test %s, "
-              "a figures reader); %d folders equal to their run alone; %d SIGKILLs (after rows %s; %d rows checked, %d wrong, "
-              "%zu torn bytes); %d of %d second writers refused; %ld reads of episodes.csv meanwhile (%ld rows, %ld bad); "
-              "%ld bytes lost; alone %.1f s, under load %.1f s\n",
+              "a figures reader); %zu folders compared with their run alone; %d SIGKILLs (after rows %s; %d rows checked, "
+              "%d wrong, %zu torn bytes); %d of %d second writers refused; %ld reads of episodes.csv meanwhile (%ld rows, "
+              "%ld bad); %ld bytes lost; alone %.1f s, under load %.1f s\n",
               load.size() + 2, std::thread::hardware_concurrency(), disk_ran ? "(ENOSPC mid-checkpoint, resumed)" : "skipped",
-              compared, kills, joined(kill_rows).c_str(), rows_left_by_kills, wrong_rows_after_kills, torn_bytes, refusals, attempts, reader.reads,
-              reader.rows, reader.bad, bytes_lost, alone_seconds, load_seconds);
+              folders.size(), kills.kills, joined(kills.rows_at_kill).c_str(), kills.rows_checked, kills.wrong_rows,
+              kills.torn_bytes, second.refusals, second.attempts, reader.reads, reader.rows, reader.bad, lost, alone_seconds,
+              load_seconds);
 }
 
 }  // namespace
