@@ -23,6 +23,7 @@
 #include "nets/run_directory.h"
 #include "nets/trainer.h"
 #include "tests/nets/episodes_csv.h"
+#include "tests/nets/tiny_run.h"
 
 namespace sdnav::nets {
 namespace {
@@ -39,15 +40,7 @@ fs::path scratch(const std::string& name) {
 }
 
 fs::path write_config(const fs::path& dir) {
-  RunConfig c = RunConfig::defaults("sddpg");
-  c.env.max_steps = 60;
-  c.agent.sddpg_actor.global_hidden = {16, 16};
-  c.agent.critic_hidden = {16, 16};
-  c.agent.batch_size = 16;
-  c.agent.learning_starts = 16;
-  c.train.episodes = kEpisodes;
-  c.train.seed = 11;
-  c.train.checkpoint_every = 3;
+  const RunConfig c = testing_support::tiny_run("sddpg", kEpisodes, /*seed=*/11, /*max_steps=*/60, /*checkpoint_every=*/3);
   const fs::path path = dir / "config.json";
   std::ofstream(path) << c.to_json().dump(2);
   return path;
@@ -123,10 +116,12 @@ int signal_after_rows(pid_t pid, const fs::path& csv, int rows, int signal) {
   }
 }
 
-// The progress line after the last '\r' of the log: "episode N/T  return ... mean100 M  success100 S% ...".
+// The log's last progress line (a log file gets whole lines): "episode N/T  return ... mean100 M  success100 S% ...".
 std::string last_progress_line(const std::string& log) {
-  const size_t at = log.rfind("\repisode ");
-  return at == std::string::npos ? "" : log.substr(at + 1, log.find('\n', at) - at - 1);
+  std::string last;
+  for (const std::string& line : lines(log))
+    if (line.rfind("episode ", 0) == 0) last = line;
+  return last;
 }
 
 std::string expected_progress_prefix(const fs::path& csv) {
