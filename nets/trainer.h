@@ -15,6 +15,7 @@
 
 #include "envs/uav_env.h"
 #include "nets/action_mapping.h"
+#include "nets/observation_mapping.h"
 #include "nets/agent.h"
 #include "nets/policy.h"
 #include "nets/replay_buffer.h"
@@ -45,7 +46,8 @@ class Trainer {
   using StopFn = std::function<bool()>;
 
   // With resume, continues from the newest valid checkpoint in out_dir (or starts afresh when
-  // there is none); the config must then equal the one the run was started with.
+  // there is none); the config must then equal the one the run was started with. The trainer
+  // owns out_dir while it lives: another process writing it is refused (base::FolderBusy).
   Trainer(RunConfig config, std::string out_dir, bool resume);
   ~Trainer();
 
@@ -69,9 +71,11 @@ class Trainer {
 
   RunConfig config_;
   RunDirectory run_dir_;
+  base::FolderLock lock_;  // of run_dir_
   envs::UavEnv env_;
   std::unique_ptr<Agent> agent_;
   ActionMapping mapping_;           // the actor's outputs -> the world's action
+  ObservationMapping inputs_;       // the world's observation -> what the agent sees
   std::unique_ptr<Policy> helper_;  // train.helper's controller, when there is one
   ReplayBuffer replay_;
   base::Rng replay_rng_;

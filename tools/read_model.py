@@ -131,17 +131,36 @@ def forward(network, tensors, inputs):
     return outputs[network["output"]]
 
 
+def actor_inputs(metadata, states):
+    """What the actor sees of the states (nets/observation_mapping.h): the goal distance, column
+    16 (v/vmax, heading, climb, z, 12 ranges, then d^h), clipped at goal_distance_limit metres."""
+    limit = float(metadata.get("goal_distance_limit", "0"))
+    if limit <= 0:
+        return states
+    scale = json.loads(metadata.get("env", "{}")).get("target_distance_scale", 1800.0)
+    states = states.copy()
+    states[:, 16] = np.minimum(states[:, 16], np.float32(limit / scale))
+    return states
+
+
 def to_world_actions(metadata, states, actions):
     """The world's actions for an actor's outputs (nets/action_mapping.h): a "target" speed output
-    names a speed in [min_speed, max_speed], sent as the change toward it from the observed speed."""
+    names a speed in [min_speed, max_speed], a "stoppable_target" one a speed in [min_speed, the
+    speed from which braking stops the UAV within the range finders' range]; either is sent as the
+    change toward it from the observed speed."""
     actions = np.clip(actions, -1.0, 1.0)
-    if metadata.get("speed_action", "change") != "target":
+    kind = metadata.get("speed_action", "change")
+    if kind not in ("target", "stoppable_target"):
         return actions
     env = json.loads(metadata.get("env", "{}"))
     max_speed, min_speed = env.get("max_speed", 50.0), env.get("min_speed", 0.0)
     change = env.get("max_speed_change", 5.0)
+    top = max_speed
+    if kind == "stoppable_target":  # envs::stopping_speed of the range finders' range
+        reach = env.get("range_finder_max_range", 100.0)
+        top = min(max(0.5 * (np.sqrt(change * change + 8.0 * change * reach) - change), min_speed), max_speed)
     speed = states[:, 0] * max_speed  # observation column 0 is v / max_speed (envs/observation.h)
-    target = min_speed + 0.5 * (actions[:, 0] + 1.0) * (max_speed - min_speed)
+    target = min_speed + 0.5 * (actions[:, 0] + 1.0) * (top - min_speed)
     actions = actions.copy()
     actions[:, 0] = np.clip((target - speed) / change, -1.0, 1.0) if change > 0 else 0.0
     return actions
@@ -213,7 +232,7 @@ def main(argv=None):
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")
             name, width = network["inputs"][0]
             states = read_states(args.input, width)
-            actions = to_world_actions(metadata, states, forward(network, tensors, {name: states}))
+            actions = to_world_actions(metadata, states, forward(network, tensors, {name: actor_inputs(metadata, states)}))
             header = ",".join(ACTION_NAMES if actions.shape[1] == len(ACTION_NAMES)
                               else ["a%d" % i for i in range(actions.shape[1])])
             text = header + "\n" + "".join(",".join("%.9g" % v for v in row) + "\n" for row in actions)
