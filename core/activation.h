@@ -1,45 +1,51 @@
-// Parameter-free activation modules for Sequential, each forwarding to the op of the same name,
-// and the Activation a network spec names (nets/network.h).
+// The activations a network spec names, in one table (core/activation.cpp): a row is the word of
+// network specs and model files, the op, and, where there is one, the fused op Sequential runs for
+// a Linear followed by the activation. A new activation is one functor in core/elementwise.h and
+// one row of the table.
 #pragma once
 
 #include <memory>
+#include <string_view>
 
-#include "core/base/names.h"
 #include "core/module.h"
-#include "core/ops.h"
 
 namespace sdnav::core {
 
-enum class Activation { relu, tanh, sigmoid, identity };
-inline constexpr base::NameTable<Activation, 4> kActivationNames{{{"relu", Activation::relu},
-                                                                  {"tanh", Activation::tanh},
-                                                                  {"sigmoid", Activation::sigmoid},
-                                                                  {"identity", Activation::identity}}};
+struct Activation {
+  using Op = Tensor (*)(const Tensor& x);
+  using FusedLinear = Tensor (*)(const Tensor& x, const Tensor& weight, const Tensor& bias);
 
-class ReLU : public Cloneable<ReLU, UnaryModule> {
- public:
-  Tensor forward(const Tensor& x) override { return relu(x); }
-  std::shared_ptr<Module> empty_like() const override { return std::make_shared<ReLU>(); }
+  std::string_view name;
+  Op apply;
+  FusedLinear after_linear;  // linear + this activation as one op; nullptr: two steps
 };
 
-class Tanh : public Cloneable<Tanh, UnaryModule> {
+// The row of `name`, or nullptr.
+const Activation* find_activation(std::string_view name);
+// The row of `name`; std::invalid_argument naming every word when there is none.
+const Activation& activation_named(std::string_view name);
+
+// A parameter-free module applying one activation: the element type Sequential pushes after a
+// Linear.
+class ActivationModule : public Cloneable<ActivationModule, UnaryModule> {
  public:
-  Tensor forward(const Tensor& x) override { return core::tanh(x); }
-  std::shared_ptr<Module> empty_like() const override { return std::make_shared<Tanh>(); }
+  explicit ActivationModule(const Activation& activation) : activation_(&activation) {}
+  Tensor forward(const Tensor& x) override { return activation_->apply(x); }
+  std::shared_ptr<Module> empty_like() const override;
+  const Activation& activation() const { return *activation_; }
+
+ private:
+  const Activation* activation_;
 };
 
-class Sigmoid : public Cloneable<Sigmoid, UnaryModule> {
+// LibTorch's names for the two activations a hand-built Sequential uses most.
+class ReLU : public ActivationModule {
  public:
-  Tensor forward(const Tensor& x) override { return sigmoid(x); }
-  std::shared_ptr<Module> empty_like() const override { return std::make_shared<Sigmoid>(); }
+  ReLU() : ActivationModule(activation_named("relu")) {}
 };
-
-class Identity : public Cloneable<Identity, UnaryModule> {
+class Tanh : public ActivationModule {
  public:
-  Tensor forward(const Tensor& x) override { return x; }
-  std::shared_ptr<Module> empty_like() const override { return std::make_shared<Identity>(); }
+  Tanh() : ActivationModule(activation_named("tanh")) {}
 };
-
-std::shared_ptr<UnaryModule> make_activation(Activation activation);
 
 }  // namespace sdnav::core

@@ -1,5 +1,5 @@
 // The two helpers every op uses: make_result (record a node, or not under NoGradGuard / when no
-// input needs a gradient) and accumulate_grad (add a contribution into an input's grad).
+// input needs a gradient) and accumulate_grad, the one place a gradient reaches an input.
 // Included by op implementations only; users include core/ops.h.
 #pragma once
 
@@ -39,8 +39,10 @@ inline Tensor make_result(Matrix value, std::initializer_list<const Tensor*> inp
   return make_result(std::move(value), std::span<const Tensor* const>(inputs.begin(), inputs.size()), std::move(backward));
 }
 
-// grad += contribution, or grad = contribution on the first visit (saves a zero fill and a pass).
-// `contribution` may be any Eigen expression, products included (evaluated without aliasing).
+// Every backward closure hands each input its contribution, in the input's shape, to this function
+// (Flashlight's addGrad): grad = contribution on the first visit (no zero fill, no extra pass),
+// grad += contribution after. `contribution` may be any Eigen expression, products included
+// (evaluated straight into the grad, without aliasing).
 template <class Expr>
 void accumulate_grad(TensorImpl& t, const Expr& contribution) {
   if (t.grad.size() == 0)

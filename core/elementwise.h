@@ -116,16 +116,10 @@ Tensor unary_op(const Tensor& x, F f) {
   for (Index i = 0; i < in.size(); ++i) dst[i] = f(src[i]);
   return detail::make_result(std::move(out), {&x}, [f](detail::TensorImpl& self) {
     detail::TensorImpl& input = *self.inputs[0];
-    using Jet = ceres::Jet<float, 1>;
-    const bool first = input.grad.size() == 0;
-    if (first) input.grad.resize(input.value.rows(), input.value.cols());
-    const float* xv = input.value.data();
-    const float* g = self.grad.data();
-    float* gx = input.grad.data();
-    for (Index i = 0; i < input.value.size(); ++i) {
-      const float contribution = g[i] * f(Jet(xv[i], 0)).v[0];
-      gx[i] = first ? contribution : gx[i] + contribution;
-    }
+    const auto chain_rule = [f](float grad, float value) {
+      return grad * f(ceres::Jet<float, 1>(value, 0)).v[0];
+    };
+    detail::accumulate_grad(input, self.grad.binaryExpr(input.value, chain_rule));
   });
 }
 
@@ -148,8 +142,9 @@ inline Index broadcast_dim(Index a, Index b) {
   return -1;
 }
 
-inline void allocate_zero_grad(TensorImpl& t) {
-  if (t.grad.size() == 0) t.grad.setZero(t.value.rows(), t.value.cols());
+// A zero matrix of t's shape where the contributions to t add up (no storage when t needs none).
+inline Matrix zero_contribution(const TensorImpl& t) {
+  return t.requires_grad ? Matrix::Zero(t.value.rows(), t.value.cols()) : Matrix();
 }
 
 }  // namespace detail
@@ -174,17 +169,20 @@ Tensor binary_op(const Tensor& x, const Tensor& y, F f, const char* name) {
     detail::TensorImpl& ta = *self.inputs[0];
     detail::TensorImpl& tb = *self.inputs[1];
     const detail::BroadcastView va(ta.value), vb(tb.value);
-    if (ta.requires_grad) detail::allocate_zero_grad(ta);
-    if (tb.requires_grad) detail::allocate_zero_grad(tb);
+    // Each input's contribution in its own shape: a broadcast input's element sums its repeats,
+    // in row-major order of the output.
+    Matrix ga = detail::zero_contribution(ta), gb = detail::zero_contribution(tb);
     for (Index i = 0; i < self.grad.rows(); ++i) {
       for (Index j = 0; j < self.grad.cols(); ++j) {
         const Index ia = va.at(i, j), ib = vb.at(i, j);
         const Jet d = f(Jet(ta.value.data()[ia], 0), Jet(tb.value.data()[ib], 1));
         const float g = self.grad(i, j);
-        if (ta.requires_grad) ta.grad.data()[ia] += g * d.v[0];
-        if (tb.requires_grad) tb.grad.data()[ib] += g * d.v[1];
+        if (ta.requires_grad) ga.data()[ia] += g * d.v[0];
+        if (tb.requires_grad) gb.data()[ib] += g * d.v[1];
       }
     }
+    if (ta.requires_grad) detail::accumulate_grad(ta, ga);
+    if (tb.requires_grad) detail::accumulate_grad(tb, gb);
   });
 }
 

@@ -43,8 +43,9 @@ Tensor slice_cols(const Tensor& x, Index begin, Index end) {
   Matrix out = x.value().middleCols(begin, end - begin);
   return detail::make_result(std::move(out), {&x}, [begin](TensorImpl& self) {
     TensorImpl& input = *self.inputs[0];
-    if (input.grad.size() == 0) input.grad.setZero(input.value.rows(), input.value.cols());
-    input.grad.middleCols(begin, self.grad.cols()) += self.grad;
+    Matrix contribution = Matrix::Zero(input.value.rows(), input.value.cols());
+    contribution.middleCols(begin, self.grad.cols()) = self.grad;
+    detail::accumulate_grad(input, contribution);
   });
 }
 
@@ -55,11 +56,7 @@ Tensor sum_all(const Tensor& x, float scale) {
   out(0, 0) = x.value().sum() * scale;
   return detail::make_result(std::move(out), {&x}, [scale](TensorImpl& self) {
     TensorImpl& input = *self.inputs[0];
-    const float g = self.grad(0, 0) * scale;
-    if (input.grad.size() == 0)
-      input.grad.setConstant(input.value.rows(), input.value.cols(), g);
-    else
-      input.grad.array() += g;
+    detail::accumulate_grad(input, Matrix::Constant(input.value.rows(), input.value.cols(), self.grad(0, 0) * scale));
   });
 }
 
@@ -72,11 +69,10 @@ Tensor sum_axis(const char* op, const Tensor& x, int axis, bool average) {
   Matrix out = axis == 0 ? Matrix(x.value().colwise().sum() * scale) : Matrix(x.value().rowwise().sum() * scale);
   return detail::make_result(std::move(out), {&x}, [axis, scale](TensorImpl& self) {
     TensorImpl& input = *self.inputs[0];
-    if (input.grad.size() == 0) input.grad.setZero(input.value.rows(), input.value.cols());
     if (axis == 0)
-      input.grad.rowwise() += self.grad.row(0) * scale;
+      detail::accumulate_grad(input, (self.grad.row(0) * scale).replicate(input.value.rows(), 1));
     else
-      input.grad.colwise() += self.grad.col(0) * scale;
+      detail::accumulate_grad(input, (self.grad.col(0) * scale).replicate(1, input.value.cols()));
   });
 }
 

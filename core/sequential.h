@@ -15,9 +15,9 @@ class Sequential : public Cloneable<Sequential, UnaryModule> {
   Sequential() = default;
   void push_back(std::shared_ptr<UnaryModule> module);
   // A layer and its activation: two children, as nn.Sequential numbers them, and one step of the
-  // chain. With ReLU or tanh the step is one fused op (linear_relu / linear_tanh: the same numbers,
-  // one graph node and one pass fewer); any other activation runs after the layer.
-  void push_back(std::shared_ptr<Linear> layer, Activation activation);
+  // chain when the activation has a fused op (Activation::after_linear: the same numbers, one
+  // graph node and one pass fewer); any other activation runs after the layer.
+  void push_back(std::shared_ptr<Linear> layer, const Activation& activation);
 
   Tensor forward(const Tensor& x) override;
   std::shared_ptr<Module> empty_like() const override;
@@ -26,12 +26,10 @@ class Sequential : public Cloneable<Sequential, UnaryModule> {
   const std::shared_ptr<UnaryModule>& operator[](size_t i) const { return modules_.at(i); }
 
  private:
-  using FusedLinear = Tensor (*)(const Tensor& x, const Tensor& weight, const Tensor& bias);
   struct Step {
-    std::shared_ptr<UnaryModule> module;  // run alone, or
-    std::shared_ptr<Linear> layer;        // run with its activation as `fused`
-    Activation activation = Activation::identity;
-    FusedLinear fused = nullptr;
+    std::shared_ptr<UnaryModule> module;      // run alone, or
+    std::shared_ptr<Linear> layer;            // run with its activation's fused op
+    const Activation* activation = nullptr;
   };
 
   void append_child(std::shared_ptr<UnaryModule> module);

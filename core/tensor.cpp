@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/autograd.h"
+
 namespace sdnav::core {
 
 using detail::TensorImpl;
@@ -98,7 +100,7 @@ void Tensor::backward() {
   if (!root.requires_grad)
     throw std::invalid_argument("Tensor::backward: the tensor does not require grad (no graph recorded, or already freed by an earlier backward)");
   if (root.is_leaf()) {
-    mutable_grad().array() += 1.0f;
+    detail::accumulate_grad(root, Matrix::Ones(1, 1));
     return;
   }
   std::vector<TensorImpl*> order = topological_order(&root);

@@ -17,8 +17,6 @@ namespace {
 // spec before anything of this size is allocated: nets/model_file.cpp).
 constexpr int kMaxWidth = 1 << 16;
 
-bool is_activation(const std::string& name) { return base::mode_named(core::kActivationNames, name).has_value(); }
-
 // Linear, activation, Linear, activation, ... so parameter indices match nn.Sequential's.
 // The block's layers drawn from `rng`, or all zero without one.
 std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rng) {
@@ -28,7 +26,7 @@ std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rn
     const int in = block.sizes[i], out = block.sizes[i + 1];
     const std::string& activation = i + 1 == layers ? block.output_activation : block.hidden_activation;
     seq->push_back(rng ? std::make_shared<core::Linear>(in, out, *rng) : core::Linear::zeros(in, out),
-                   *base::mode_named(core::kActivationNames, activation));
+                   core::activation_named(activation));
   }
   return seq;
 }
@@ -155,8 +153,8 @@ void NetworkSpec::validate() const {
     if (b.sizes.size() < 2) fail("block \"" + b.name + "\" needs at least an input and an output size");
     for (int s : b.sizes)
       if (s <= 0 || s > kMaxWidth) fail("block \"" + b.name + "\" has layer size " + std::to_string(s));
-    if (!is_activation(b.hidden_activation)) fail("unknown activation \"" + b.hidden_activation + "\"");
-    if (!is_activation(b.output_activation)) fail("unknown activation \"" + b.output_activation + "\"");
+    if (!core::find_activation(b.hidden_activation)) fail("unknown activation \"" + b.hidden_activation + "\"");
+    if (!core::find_activation(b.output_activation)) fail("unknown activation \"" + b.output_activation + "\"");
     int width = 0;
     for (const InputRef& r : b.inputs) {
       auto it = widths.find(r.from);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/loss.h"
@@ -146,9 +147,9 @@ TEST(Sequential, FusedForwardEqualsLayerByLayer) {
   auto l0 = std::make_shared<Linear>(3, 6, rng);
   auto l1 = std::make_shared<Linear>(6, 2, rng);
   auto l2 = std::make_shared<Linear>(2, 2, rng);
-  seq.push_back(l0, Activation::relu);     // fused
-  seq.push_back(l1, Activation::tanh);     // fused
-  seq.push_back(l2, Activation::sigmoid);  // two steps
+  seq.push_back(l0, activation_named("relu"));     // fused
+  seq.push_back(l1, activation_named("tanh"));     // fused
+  seq.push_back(l2, activation_named("sigmoid"));  // two steps
   base::Rng data(6);
   Matrix x(4, 3);
   for (Index i = 0; i < x.size(); ++i) x.data()[i] = static_cast<float>(data.uniform(-2, 2));
@@ -159,6 +160,37 @@ TEST(Sequential, FusedForwardEqualsLayerByLayer) {
   // A clone keeps the fusion and the values.
   const std::shared_ptr<Sequential> copy = seq.clone();
   EXPECT_EQ(copy->forward(input).value(), seq.forward(input).value());
+}
+
+// Each word of the table is its op, as a module and after a Linear (fused or not).
+TEST(Activation, EachWordIsItsOpAsAModuleAndAfterALinear) {
+  const std::vector<std::pair<const char*, Tensor (*)(const Tensor&)>> ops = {
+      {"relu", relu}, {"tanh", tanh}, {"sigmoid", sigmoid}, {"identity", [](const Tensor& x) { return x; }}};
+  base::Rng rng(8);
+  Matrix x(3, 4);
+  for (Index i = 0; i < x.size(); ++i) x.data()[i] = static_cast<float>(rng.uniform(-3, 3));
+  const Tensor input(x);
+  for (const auto& [word, op] : ops) {
+    const Activation& activation = activation_named(word);
+    EXPECT_EQ(activation.name, word);
+    EXPECT_EQ(find_activation(word), &activation);
+    EXPECT_EQ(ActivationModule(activation).forward(input).value(), op(input).value()) << word;
+    auto layer = std::make_shared<Linear>(4, 2, rng);
+    Sequential seq;
+    seq.push_back(layer, activation);
+    EXPECT_EQ(seq.forward(input).value(), op(layer->forward(input)).value()) << word;
+    EXPECT_EQ(seq.size(), 2u) << word;
+  }
+}
+
+TEST(Activation, AnUnknownWordIsRefusedNamingTheKnownOnes) {
+  EXPECT_EQ(find_activation("swish"), nullptr);
+  try {
+    activation_named("swish");
+    FAIL() << "an unknown activation must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown activation \"swish\" (one of relu, tanh, sigmoid, identity)");
+  }
 }
 
 TEST(Clone, IsADeepIndependentCopy) {

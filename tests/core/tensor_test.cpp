@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <vector>
+
 #include "core/no_grad.h"
 #include "core/ops.h"
 
@@ -64,6 +67,43 @@ TEST(Tensor, SharedSubexpressionGetsBothContributions) {
   Tensor loss = sum(y + y);   // d/dx = 4x
   loss.backward();
   EXPECT_TRUE(x.grad().isApprox(4.0f * x.value())) << x.grad();
+}
+
+// Every op's backward goes through the one accumulation path: its first visit sets the grad, a
+// later one adds to it. With the leaf used once per graph, two graphs give exactly twice the grad
+// of one, and a graph that sums two copies, one scaled by 0.5, exactly 1.5 times it.
+TEST(Tensor, EveryOpAddsItsContributionToTheGradAlreadyThere) {
+  const Tensor weights(filled(3, 4, 0.25f)), other(filled(3, 4, 1.5f)), square_weight(filled(4, 4, -2.0f));
+  const Tensor bias(filled(1, 4, 0.1f));
+  struct Case {
+    const char* name;
+    Index rows, cols;  // the leaf's shape
+    std::function<Tensor(const Tensor&)> op;
+  };
+  const std::vector<Case> cases = {
+      {"relu", 3, 4, [](const Tensor& x) { return relu(x - 1.0f); }},
+      {"mul", 3, 4, [&](const Tensor& x) { return x * other; }},
+      {"mul, broadcast row", 1, 4, [&](const Tensor& x) { return other * x; }},
+      {"slice_cols", 3, 6, [](const Tensor& x) { return slice_cols(x, 1, 5); }},
+      {"concat", 3, 2, [&](const Tensor& x) { return concat({x, slice_cols(other, 0, 2)}); }},
+      {"sum", 3, 4, [](const Tensor& x) { return sum(x) * 1.0f; }},
+      {"mean over rows", 3, 4, [](const Tensor& x) { return mean(x, 0); }},
+      {"sum over columns", 3, 4, [](const Tensor& x) { return sum(x, 1); }},
+      {"matmul", 3, 4, [&](const Tensor& x) { return matmul(x, square_weight); }},
+      {"linear_relu", 3, 4, [&](const Tensor& x) { return linear_relu(x, square_weight, bias); }},
+  };
+  for (const Case& c : cases) {
+    Tensor x(filled(c.rows, c.cols, -2.0f), true);
+    const auto loss = [&] { return sum(c.op(x) * weights); };
+    loss().backward();
+    const Matrix once = x.grad();
+    ASSERT_EQ(once.rows(), c.rows) << c.name;
+    loss().backward();
+    EXPECT_EQ(x.grad(), (2.0f * once).eval()) << c.name;
+    x.reset_grad();
+    (loss() + loss() * 0.5f).backward();
+    EXPECT_EQ(x.grad(), (once + 0.5f * once).eval()) << c.name;
+  }
 }
 
 TEST(Tensor, IntermediateGradsAreFreedAfterBackward) {
