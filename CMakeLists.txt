@@ -17,8 +17,8 @@ option(SDNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 # scalar and vector code paths chosen by the compiler.
 add_compile_options(-ffp-contract=off)
 # The warnings every target is built with (they change no generated code). SDNAV_WERROR makes them
-# errors; `tools/setup.sh test`, and so CI, sets it, so a new warning fails CI.
-# tests/fuzz passes the same list to its clang compiles.
+# errors; `tools/setup.sh` sets it in both modes (one set of compile flags), so a new warning fails
+# CI. tests/fuzz passes the same list to its clang compiles.
 option(SDNAV_WERROR "Treat compiler warnings as errors" OFF)
 set(SDNAV_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
 if(SDNAV_WERROR)
@@ -93,6 +93,10 @@ add_subdirectory(core)
 add_subdirectory(envs)
 add_subdirectory(nets)
 add_subdirectory(tools)
+# The layers the Python module links are position-independent code whether or not the module is
+# built, so that a tree configured before pybind11 was installed (setup.sh run, then test)
+# recompiles none of them once it is.
+set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(SDNAV_BUILD_TESTS)
   enable_testing()

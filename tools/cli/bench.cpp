@@ -21,7 +21,12 @@ double thread_cpu_seconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-void print_update_results(double checksum, const std::string& config, double cpu_us, double wall_us, int updates) {
+void print_update_results(const core::Module& actor, const std::string& config, double cpu_us, double wall_us,
+                          int updates) {
+  // Equal across runs of one build (determinism), different between instruction-set levels (FMA,
+  // vector width).
+  double checksum = 0.0;
+  for (const core::Tensor& p : actor.parameters()) checksum += p.value().cast<double>().sum();
   std::printf("actor_parameter_sum %.17g\n", checksum);
   std::printf("config %s isa=%s\n", config.c_str(), core::isa_level());
   // Wall time last, as the anchors measure it; CPU time is the fairer number on a shared machine.

@@ -59,6 +59,23 @@ Matrix random_normal(Index rows, Index cols, base::Rng& rng) {
   return m;
 }
 
+// The one minibatch every update of the bench trains on.
+struct AnchorBatch {
+  Tensor s, a, r, s2, done;
+};
+
+AnchorBatch anchor_batch(int batch, base::Rng& rng) {
+  AnchorBatch b;
+  b.s = Tensor(random_normal(batch, kAnchorState, rng));
+  Matrix actions(batch, kAnchorAction);
+  for (Index i = 0; i < actions.size(); ++i) actions.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
+  b.a = Tensor(actions);
+  b.r = Tensor(random_normal(batch, 1, rng));
+  b.s2 = Tensor(random_normal(batch, kAnchorState, rng));
+  b.done = Tensor(Matrix::Zero(batch, 1));
+  return b;
+}
+
 }  // namespace
 
 void run_anchor_update_bench(int hidden, int batch, int updates, int warmup) {
@@ -70,21 +87,15 @@ void run_anchor_update_bench(int hidden, int batch, int updates, int warmup) {
   core::Adam critic_opt(critic.parameters(), core::AdamOptions{.lr = 4e-3f});
   const float gamma = 0.99f, tau = 1e-3f;
 
-  const Tensor s(random_normal(batch, kAnchorState, rng));
-  Matrix actions(batch, kAnchorAction);
-  for (Index i = 0; i < actions.size(); ++i) actions.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
-  const Tensor a(actions);
-  const Tensor r(random_normal(batch, 1, rng));
-  const Tensor s2(random_normal(batch, kAnchorState, rng));
-  const Tensor done(Matrix::Zero(batch, 1));
+  const AnchorBatch b = anchor_batch(batch, rng);
 
   auto update = [&] {
     Tensor y;
     {
       core::NoGradGuard no_grad;
-      y = r + gamma * (1.0f - done) * critic_target->forward({s2, actor_target->forward({s2})});
+      y = b.r + gamma * (1.0f - b.done) * critic_target->forward({b.s2, actor_target->forward({b.s2})});
     }
-    Tensor critic_loss = core::smooth_l1_loss(critic.forward({s, a}), y);
+    Tensor critic_loss = core::smooth_l1_loss(critic.forward({b.s, b.a}), y);
     critic_opt.zero_grad();
     critic_loss.backward();
     critic_opt.step();
@@ -92,7 +103,7 @@ void run_anchor_update_bench(int hidden, int batch, int updates, int warmup) {
     // critic zero_grad() discards them, so skipping them changes no number.
     {
       const core::FrozenParameters frozen_critic(critic);
-      Tensor actor_loss = -core::mean(critic.forward({s, actor.forward({s})}));
+      Tensor actor_loss = -core::mean(critic.forward({b.s, actor.forward({b.s})}));
       actor_opt.zero_grad();
       actor_loss.backward();
       actor_opt.step();
@@ -107,14 +118,10 @@ void run_anchor_update_bench(int hidden, int batch, int updates, int warmup) {
   for (int i = 0; i < updates; ++i) update();
   const std::chrono::duration<double, std::micro> elapsed = std::chrono::steady_clock::now() - start;
   const double cpu_us = (thread_cpu_seconds() - cpu_start) * 1e6;
-  // Bit-level fingerprint of the trained actor: equal across runs of one build (determinism),
-  // different between instruction-set levels (FMA / vector width).
-  double checksum = 0.0;
-  for (const Tensor& p : actor.parameters()) checksum += p.value().cast<double>().sum();
   char config[160];
   std::snprintf(config, sizeof config, "engine=sdnav-core batch=%d hidden=%d updates=%d warmup=%d", batch, hidden,
                 updates, warmup);
-  print_update_results(checksum, config, cpu_us, elapsed.count(), updates);
+  print_update_results(actor, config, cpu_us, elapsed.count(), updates);
 }
 
 }  // namespace sdnav::cli

@@ -90,14 +90,12 @@ void run_agent_update_bench(const UpdateBenchOptions& options) {
     sample_cpu += t1 - t0;
     update_wall += wall.count();
   }
-  double checksum = 0.0;
-  for (const auto& [_, p] : agent.actor().named_parameters()) checksum += p.value().cast<double>().sum();
   char text[200];
   std::snprintf(text, sizeof text, "engine=nets::Agent agent=%s batch=%d hidden=%d updates=%d warmup=%d fill=%lld",
                 options.agent.c_str(), config.agent.batch_size, config.agent.critic_hidden.front(), options.updates,
                 options.warmup, static_cast<long long>(options.fill));
   std::printf("cpu_us_per_sample %.1f\n", 1e6 * sample_cpu / options.updates);
-  print_update_results(checksum, text, 1e6 * update_cpu, update_wall, options.updates);
+  print_update_results(agent.actor(), text, 1e6 * update_cpu, update_wall, options.updates);
 }
 
 void run_update_bench(const UpdateBenchOptions& options) {

@@ -14,14 +14,57 @@ constexpr double kGroupWidth = 0.8;  // of one category slot
 constexpr double kBarFill = 0.88;    // of one bar slot (a small gap between bars)
 constexpr double kCapHalf = 4.0;     // error bar cap, px at scale 1
 
-std::string label_of(const BarSeries& s) {
-  return s.label.empty() ? series_style(s.key).display_name : s.label;
-}
-
 std::string format_value(const std::string& format, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format.c_str(), v);
   return buf;
+}
+
+// The y extent the bars, their intervals and (with head room) their printed values need.
+Extent value_extent(const BarChart& chart, double y_min) {
+  Extent ye;
+  for (const auto& s : chart.series) {
+    for (double v : s.values) ye.add(v);
+    for (double v : s.hi) ye.add(v);
+    for (double v : s.lo) ye.add(v);
+  }
+  // Head room above the tallest bar for its printed value.
+  if (!chart.value_format.empty() && !ye.empty() && !chart.axes.y.max) ye.add(ye.hi + 0.08 * (ye.hi - y_min));
+  return ye;
+}
+
+// The interval [lo, hi] of a bar as a capped vertical line at pixel column px; returns the pixel
+// row of its upper end.
+double draw_interval(Canvas& plot, const Axes& axes, double px, double lo, double hi) {
+  const double y0 = axes.px_y(lo), y1 = axes.px_y(hi), cap = plot.pxd(kCapHalf);
+  plot.line({px, y0}, {px, y1}, kInk, 1.0);
+  plot.line({px - cap, y0}, {px + cap, y0}, kInk, 1.0);
+  plot.line({px - cap, y1}, {px + cap, y1}, kInk, 1.0);
+  return y1;
+}
+
+// Bar g of series i (of n): the bar from `base` to its value, its interval, its printed value.
+// What it covers goes into `occupied`, for the legend's placement.
+void draw_bar(Canvas& plot, const Axes& axes, const BarChart& chart, std::size_t i, std::size_t g, double base,
+              std::vector<cv::Point2d>& occupied) {
+  const BarSeries& s = chart.series[i];
+  const std::size_t n = chart.series.size();
+  const double cx = bar_center(g, i, n), half_width = kGroupWidth / static_cast<double>(n) * kBarFill / 2;
+  const cv::Point2d top_left = axes.to_pixel(cx - half_width, s.values[g]);
+  const cv::Rect2d bar(top_left, axes.to_pixel(cx + half_width, base));
+  plot.fill_rect(bar, series_style(s.key).color);
+  add_samples(occupied, {bar.tl(), {bar.x + bar.width, bar.y}, bar.br()}, plot.pxd(4));
+  double label_y = top_left.y;
+  if (!s.lo.empty() && std::isfinite(s.lo[g]) && std::isfinite(s.hi[g])) {
+    const double px = axes.px_x(cx);
+    const double top = draw_interval(plot, axes, px, s.lo[g], s.hi[g]);
+    occupied.push_back({px, top});
+    label_y = std::min(label_y, top);
+  }
+  if (!chart.value_format.empty()) {
+    plot.text(format_value(chart.value_format, s.values[g]), {axes.px_x(cx), label_y - plot.pxd(3)},
+              TextRole::kNote, HAlign::kCenter, VAlign::kBottom, kInk);
+  }
 }
 
 }  // namespace
@@ -50,57 +93,18 @@ Axes draw_bar_chart(Canvas& c, cv::Rect region, const BarChart& chart) {
   validate(chart);
   AxesSpec spec = chart.axes;
   if (!spec.y.min) spec.y.min = 0.0;
-  Extent xe, ye;
-  for (const auto& s : chart.series) {
-    for (double v : s.values) ye.add(v);
-    for (double v : s.hi) ye.add(v);
-    for (double v : s.lo) ye.add(v);
-  }
-  // Head room above the tallest bar for its printed value.
-  if (!chart.value_format.empty() && !ye.empty() && !spec.y.max) ye.add(ye.hi + 0.08 * (ye.hi - *spec.y.min));
-  const Axes axes = layout_axes(c, region, spec, xe, ye);
+  const Axes axes = layout_axes(c, region, spec, Extent{}, value_extent(chart, *spec.y.min));
   draw_grid(c, axes, spec);
 
   Canvas plot = c.clipped(axes.clip_rect());
-  const std::size_t n = chart.series.size();
-  const double bar_w = kGroupWidth / static_cast<double>(std::max<std::size_t>(n, 1)) * kBarFill;
   const double base = std::max(axes.y_ticks.lo, 0.0);
   std::vector<cv::Point2d> occupied;
-  for (std::size_t i = 0; i < n; ++i) {
-    const BarSeries& s = chart.series[i];
-    const cv::Scalar color = series_style(s.key).color;
-    for (std::size_t g = 0; g < s.values.size(); ++g) {
-      if (!std::isfinite(s.values[g])) continue;
-      const double cx = bar_center(g, i, n);
-      const cv::Point2d top_left = axes.to_pixel(cx - bar_w / 2, s.values[g]);
-      const cv::Point2d bottom_right = axes.to_pixel(cx + bar_w / 2, base);
-      const cv::Rect2d bar(top_left, bottom_right);
-      plot.fill_rect(bar, color);
-      add_samples(occupied, {bar.tl(), {bar.x + bar.width, bar.y}, bar.br()}, c.pxd(4));
-      double label_y = top_left.y;
-      if (!s.lo.empty() && std::isfinite(s.lo[g]) && std::isfinite(s.hi[g])) {
-        const double px = axes.px_x(cx);
-        const double y0 = axes.px_y(s.lo[g]);
-        const double y1 = axes.px_y(s.hi[g]);
-        plot.line({px, y0}, {px, y1}, kInk, 1.0);
-        plot.line({px - c.pxd(kCapHalf), y0}, {px + c.pxd(kCapHalf), y0}, kInk, 1.0);
-        plot.line({px - c.pxd(kCapHalf), y1}, {px + c.pxd(kCapHalf), y1}, kInk, 1.0);
-        occupied.push_back({px, y1});
-        label_y = std::min(label_y, y1);
-      }
-      if (!chart.value_format.empty()) {
-        plot.text(format_value(chart.value_format, s.values[g]), {axes.px_x(cx), label_y - c.pxd(3)},
-                  TextRole::kNote, HAlign::kCenter, VAlign::kBottom, kInk);
-      }
-    }
+  for (std::size_t i = 0; i < chart.series.size(); ++i) {
+    for (std::size_t g = 0; g < chart.series[i].values.size(); ++g)
+      if (std::isfinite(chart.series[i].values[g])) draw_bar(plot, axes, chart, i, g, base, occupied);
   }
   draw_frame(c, axes, spec);
-
-  if (!chart.legend) return axes;
-  std::vector<LegendEntry> entries;
-  for (const auto& s : chart.series) add_unique(entries, {label_of(s), series_style(s.key).color, Glyph::kPatch});
-  const cv::Size size = legend_size(c, entries, LegendLayout::kColumn);
-  draw_legend(c, entries, place_legend(axes.area, size, occupied, c.pxd(6)), LegendLayout::kColumn);
+  if (chart.legend) draw_series_legend(c, chart.series, Glyph::kPatch, axes.area, occupied);
   return axes;
 }
 

@@ -14,6 +14,7 @@ constexpr double kGlyphWidth = 22.0;
 constexpr double kGlyphGap = 6.0;   // glyph to label
 constexpr double kRowGap = 4.0;     // between entries of a column
 constexpr double kColumnGap = 16.0; // between entries of a row
+constexpr double kLegendInset = 6.0; // a chart's legend from the plot area's edge
 
 int row_height(const Canvas& c) { return std::max(c.text_size("Hg", TextRole::kLegend).height, c.px(10)); }
 
@@ -125,6 +126,17 @@ void add_unique(std::vector<LegendEntry>& entries, const LegendEntry& entry) {
     if (e.label == entry.label) return;
   }
   entries.push_back(entry);
+}
+
+LegendEntry series_entry(const std::string& key, const std::string& label, Glyph glyph) {
+  const SeriesStyle style = series_style(key);
+  return {label.empty() ? style.display_name : label, style.color, glyph};
+}
+
+void draw_column_legend(Canvas& c, const std::vector<LegendEntry>& entries, cv::Rect2d area,
+                        const std::vector<cv::Point2d>& occupied) {
+  const cv::Size size = legend_size(c, entries, LegendLayout::kColumn);
+  draw_legend(c, entries, place_legend(area, size, occupied, c.pxd(kLegendInset)), LegendLayout::kColumn);
 }
 
 }  // namespace sdnav::tools::plot

@@ -39,4 +39,22 @@ void add_samples(std::vector<cv::Point2d>& occupied, const std::vector<cv::Point
 // Adds an entry unless one with the same label is already there (several paths of one series).
 void add_unique(std::vector<LegendEntry>& entries, const LegendEntry& entry);
 
+// The entry of a chart's series: the palette's colour of `key`, and `label` or, when it is empty,
+// the palette's display name.
+LegendEntry series_entry(const std::string& key, const std::string& label, Glyph glyph);
+
+// The entries in one column at the corner of `area` that hides the fewest `occupied` points.
+void draw_column_legend(Canvas& canvas, const std::vector<LegendEntry>& entries, cv::Rect2d area,
+                        const std::vector<cv::Point2d>& occupied);
+
+// A chart's legend: one entry per distinct label of `series` (anything with a palette `key` and a
+// `label`), as draw_column_legend places it.
+template <class Series>
+void draw_series_legend(Canvas& canvas, const std::vector<Series>& series, Glyph glyph, cv::Rect2d area,
+                        const std::vector<cv::Point2d>& occupied) {
+  std::vector<LegendEntry> entries;
+  for (const auto& s : series) add_unique(entries, series_entry(s.key, s.label, glyph));
+  draw_column_legend(canvas, entries, area, occupied);
+}
+
 }  // namespace sdnav::tools::plot

@@ -12,10 +12,6 @@ namespace {
 constexpr double kBandOpacity = 0.22;
 constexpr double kLineWidth = 2.0;
 
-std::string label_of(const LineSeries& s) {
-  return s.label.empty() ? series_style(s.key).display_name : s.label;
-}
-
 void add_extents(const LineSeries& s, Extent& x, Extent& y) {
   for (double v : s.x) x.add(v);
   for (double v : s.y) y.add(v);
@@ -98,7 +94,10 @@ LineSeries series_over_seeds(const std::string& key, const std::vector<double>& 
     s.band_lo.push_back(m - sd);
     s.band_hi.push_back(m + sd);
   }
-  if (runs.size() == 1) s.band_lo.clear(), s.band_hi.clear();
+  if (runs.size() == 1) {  // one run has no spread: no band
+    s.band_lo.clear();
+    s.band_hi.clear();
+  }
   return s;
 }
 
@@ -141,12 +140,7 @@ Axes draw_line_chart(Canvas& c, cv::Rect region, const LineChart& chart) {
     }
   }
   draw_frame(c, axes, chart.axes);
-
-  if (!chart.legend) return axes;
-  std::vector<LegendEntry> entries;
-  for (const auto& s : chart.series) add_unique(entries, {label_of(s), series_style(s.key).color, Glyph::kLine});
-  const cv::Size size = legend_size(c, entries, LegendLayout::kColumn);
-  draw_legend(c, entries, place_legend(axes.area, size, occupied, c.pxd(6)), LegendLayout::kColumn);
+  if (chart.legend) draw_series_legend(c, chart.series, Glyph::kLine, axes.area, occupied);
   return axes;
 }
 

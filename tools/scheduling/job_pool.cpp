@@ -68,6 +68,82 @@ std::string last_log_line(const std::filesystem::path& log) {
   return line.empty() ? "its log is empty: could it be written?" : line;
 }
 
+
+using RunningJobs = std::map<pid_t, Running>;
+
+// The exit code of a reaped child (128 + N after signal N, as a shell reports it).
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
+// Moves every child that has ended from `running` into the report; true if any had.
+bool reap_ended(RunningJobs& running, const std::vector<Job>& jobs, PoolReport& report) {
+  bool reaped = false;
+  for (auto it = running.begin(); it != running.end();) {
+    int status = 0;
+    if (::waitpid(it->first, &status, WNOHANG) != it->first) {
+      ++it;
+      continue;
+    }
+    const Job& job = jobs[it->second.job];
+    const int code = exit_code(status);
+    if (code == 0)
+      ++report.succeeded;
+    else
+      report.failed.push_back(job.label + " (exit " + std::to_string(code) + ", log " + job.log.string() +
+                              "): " + last_log_line(job.log));
+    if (it->second.notice >= 0) ::close(it->second.notice);
+    it = running.erase(it);
+    reaped = true;
+  }
+  return reaped;
+}
+
+// Sleeps until a child ends, a stop signal interrupts the wait, or a second has passed (the
+// progress line, and a signal that came just before the wait began).
+void wait_for_an_exit(const RunningJobs& running) {
+  std::vector<pollfd> notices;
+  bool blind = false;  // a child without an exit notice: wake often enough to see it end
+  for (const auto& [pid, r] : running) {
+    notices.push_back({r.notice, POLLIN, 0});
+    blind = blind || r.notice < 0;
+  }
+  ::poll(notices.data(), notices.size(), blind ? 50 : 1000);
+}
+
+// The pool's progress line, printed at most once a second. Work already done before the pool
+// started (a resumed phase) does not count towards the speed.
+class PoolProgress {
+ public:
+  PoolProgress(const std::string& phase, int parallel, const WorkDone& work_done, bool shown)
+      : phase_(phase), parallel_(parallel), work_done_(work_done), shown_(shown),
+        initial_(work_done ? std::min(work_done(), 0.999) : 0.0) {}
+
+  void update(int done, int running, int left) {
+    const auto now = Clock::now();
+    if (!shown_ || now - last_print_ <= std::chrono::seconds(1)) return;
+    const double fraction = work_done_ ? (work_done_() - initial_) / (1.0 - initial_) : -1.0;
+    print_progress(phase_, done, running, left, elapsed(), parallel_, fraction);
+    last_print_ = now;
+  }
+
+  // The last line: all done, or (stopped) the line as it was.
+  void finish(bool stopped, int jobs) {
+    if (!shown_) return;
+    if (!stopped) print_progress(phase_, jobs, 0, 0, elapsed(), parallel_, 1.0);
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  const std::string& phase_;
+  int parallel_;
+  const WorkDone& work_done_;
+  bool shown_;
+  double initial_;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_print_ = start_ - std::chrono::seconds(10);
+};
+
 }  // namespace
 
 void print_progress(const std::string& phase, int done, int running, int left, double elapsed, int parallel,
@@ -98,66 +174,28 @@ PoolReport run_jobs(const std::vector<Job>& jobs, int parallel, const std::strin
   if (!kParallelJobsRange.contains(parallel))
     throw std::runtime_error(kParallelJobsRange.violation("parallel jobs", std::to_string(parallel)));
   PoolReport report;
-  std::map<pid_t, Running> running;
+  RunningJobs running;
   size_t next = 0;
-  const auto start = Clock::now();
-  auto last_print = start - std::chrono::seconds(10);
-  // Work already done before this call (a resumed phase) does not count towards the speed.
-  const double initial = work_done ? std::min(work_done(), 0.999) : 0.0;
-  const auto fraction = [&] { return work_done ? (work_done() - initial) / (1.0 - initial) : -1.0; };
+  PoolProgress progress(phase, parallel, work_done, show_progress);
   while (next < jobs.size() || !running.empty()) {
-    if (stop && !report.stopped_by && (report.stopped_by = stop())) {
-      next = jobs.size();  // start nothing more
-      for (const auto& [pid, r] : running) ::kill(pid, report.stopped_by);
+    if (stop && !report.stopped_by) {
+      report.stopped_by = stop();
+      if (report.stopped_by) {
+        next = jobs.size();  // start nothing more
+        for (const auto& [pid, r] : running) ::kill(pid, report.stopped_by);
+      }
     }
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       const pid_t pid = spawn(jobs[next]);
       running[pid] = {next, exit_notice(pid)};
       ++next;
     }
-    bool reaped = false;
-    for (auto it = running.begin(); it != running.end();) {
-      int status = 0;
-      if (::waitpid(it->first, &status, WNOHANG) != it->first) {
-        ++it;
-        continue;
-      }
-      const Job& job = jobs[it->second.job];
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      if (code == 0)
-        ++report.succeeded;
-      else
-        report.failed.push_back(job.label + " (exit " + std::to_string(code) + ", log " + job.log.string() +
-                                "): " + last_log_line(job.log));
-      if (it->second.notice >= 0) ::close(it->second.notice);
-      it = running.erase(it);
-      reaped = true;
-    }
-    if (reaped) continue;  // a free slot: start the next job at once
-    const auto now = Clock::now();
-    if (show_progress && now - last_print > std::chrono::seconds(1)) {
-      const int done = report.succeeded + static_cast<int>(report.failed.size());
-      print_progress(phase, done, static_cast<int>(running.size()), static_cast<int>(jobs.size() - next),
-                     std::chrono::duration<double>(now - start).count(), parallel, fraction());
-      last_print = now;
-    }
-    // Sleep until a child ends, a stop signal interrupts the wait, or a second has passed (the
-    // progress line, and a signal that came just before the wait began).
-    std::vector<pollfd> notices;
-    bool blind = false;  // a child without an exit notice: wake often enough to see it end
-    for (const auto& [pid, r] : running) {
-      notices.push_back({r.notice, POLLIN, 0});
-      blind = blind || r.notice < 0;
-    }
-    ::poll(notices.data(), notices.size(), blind ? 50 : 1000);
+    if (reap_ended(running, jobs, report)) continue;  // a free slot: start the next job at once
+    const int done = report.succeeded + static_cast<int>(report.failed.size());
+    progress.update(done, static_cast<int>(running.size()), static_cast<int>(jobs.size() - next));
+    wait_for_an_exit(running);
   }
-  if (show_progress && report.stopped_by) {
-    std::fprintf(stderr, "\n");
-  } else if (show_progress) {
-    print_progress(phase, static_cast<int>(jobs.size()), 0, 0, std::chrono::duration<double>(Clock::now() - start).count(),
-                   parallel, 1.0);
-    std::fprintf(stderr, "\n");
-  }
+  progress.finish(report.stopped_by != 0, static_cast<int>(jobs.size()));
   return report;
 }
 

@@ -103,7 +103,7 @@ CommandResult run_command(const std::vector<std::string>& argv) {
 // A command's output as one line (sbatch's messages passed through verbatim, line breaks aside).
 std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  for (size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
+  for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
   return text;
 }
 
@@ -252,54 +252,73 @@ std::string submit(const fs::path& root, const std::string& phase, const std::ve
   return id;
 }
 
-}  // namespace
-
-void require_slurm_commands() {
-  for (const char* program : {"sbatch", "squeue", "sacct", "scontrol"})
-    if (!on_path(program))
-      throw std::runtime_error(std::string("--scheduler slurm needs the Slurm client commands, but ") + program +
-                               " is not on PATH");
-}
-
-SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& phases, const SlurmOptions& options,
-                         bool no_wait, bool show_progress, const StopSignal& stop) {
-  require_slurm_commands();
-  const fs::path state = root / "slurm", status_dir = state / "tasks";
-  fs::create_directories(status_dir);
+// The folder a run's Slurm state lives in (DIR/slurm), with the task script written into it.
+void prepare_state(const fs::path& root) {
+  const fs::path state = root / "slurm";
+  fs::create_directories(state / "tasks");
   fs::create_directories(root / "logs" / "slurm");
   base::write_file_atomic((state / "task.sh").string(), kTaskScript);
   fs::permissions(state / "task.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
+}
 
-  // Tasks of earlier submissions still queued or running are waited for, not submitted again.
+// Tasks of earlier submissions still queued or running: they are waited for, not submitted again.
+std::vector<Task> tasks_in_flight(const fs::path& state) {
   const std::map<std::string, std::string> queued = queued_tasks();
   std::vector<Task> tracked;
   for (const Task& t : submitted_tasks(state))
     if (queued.count(t.id())) tracked.push_back(t);
+  return tracked;
+}
 
-  SlurmReport report;
+// The tracked tasks of one phase: their labels and the arrays they belong to.
+struct PhaseInFlight {
+  std::set<std::string> labels, arrays;
+};
+
+PhaseInFlight phase_in_flight(const std::string& phase, const std::vector<Task>& tracked) {
+  PhaseInFlight in_flight;
+  for (const Task& t : tracked) {
+    if (t.phase != phase) continue;
+    in_flight.labels.insert(t.label);
+    in_flight.arrays.insert(t.array_id);
+  }
+  return in_flight;
+}
+
+// The jobs of `phase` to submit now: those not in flight. A phase that follows new work (the
+// figures job) is submitted whole when an earlier phase has new work, or has tasks in flight and
+// this phase has none; an older submission of it still queued is then cancelled (it would draw
+// before the new work is in).
+std::vector<Job> jobs_to_submit(const SlurmPhase& phase, bool new_work, bool after_earlier_phases,
+                                PhaseInFlight& in_flight, std::vector<Task>& tracked) {
+  std::vector<Job> todo;
+  if (!phase.after_new_work) {
+    for (const Job& j : phase.jobs)
+      if (!in_flight.labels.count(j.label)) todo.push_back(j);
+    return todo;
+  }
+  if (new_work || (after_earlier_phases && in_flight.labels.empty())) todo = phase.jobs;
+  if (!todo.empty() && !in_flight.labels.empty()) {
+    std::vector<std::string> cancel = {"scancel"};
+    cancel.insert(cancel.end(), in_flight.arrays.begin(), in_flight.arrays.end());
+    run_command(cancel);
+    std::erase_if(tracked, [&](const Task& t) { return t.phase == phase.name; });
+    in_flight.arrays.clear();
+  }
+  return todo;
+}
+
+// Submits every phase's missing jobs, each array depending on the arrays of the phases before it,
+// and tracks their tasks.
+void submit_phases(const fs::path& root, const std::vector<SlurmPhase>& phases, const SlurmOptions& options,
+                   std::vector<Task>& tracked, SlurmReport& report) {
   std::vector<std::string> earlier;  // array ids the next phase depends on
   bool new_work = false;
   for (const SlurmPhase& phase : phases) {
-    std::set<std::string> in_flight;
-    std::set<std::string> in_flight_arrays;
-    for (const Task& t : tracked)
-      if (t.phase == phase.name) in_flight.insert(t.label), in_flight_arrays.insert(t.array_id);
-    std::vector<Job> todo;
-    if (phase.after_new_work) {
-      if (new_work || (!earlier.empty() && in_flight.empty())) todo = phase.jobs;
-      if (!todo.empty() && !in_flight.empty()) {  // an older figures job would draw before the new work is in
-        std::vector<std::string> cancel = {"scancel"};
-        cancel.insert(cancel.end(), in_flight_arrays.begin(), in_flight_arrays.end());
-        run_command(cancel);
-        std::erase_if(tracked, [&](const Task& t) { return t.phase == phase.name; });
-        in_flight_arrays.clear();
-      }
-    } else {
-      for (const Job& j : phase.jobs)
-        if (!in_flight.count(j.label)) todo.push_back(j);
-    }
-    std::vector<std::string> arrays(in_flight_arrays.begin(), in_flight_arrays.end());
+    PhaseInFlight in_flight = phase_in_flight(phase.name, tracked);
+    const std::vector<Job> todo = jobs_to_submit(phase, new_work, !earlier.empty(), in_flight, tracked);
+    std::vector<std::string> arrays(in_flight.arrays.begin(), in_flight.arrays.end());
     if (!todo.empty()) {
       const std::string id = submit(root, phase.name, todo, earlier, options);
       for (size_t i = 0; i < todo.size(); ++i)
@@ -311,49 +330,84 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
     }
     earlier.insert(earlier.end(), arrays.begin(), arrays.end());
   }
-  report.anything_to_do = !tracked.empty();
-  if (no_wait || tracked.empty()) return report;
+}
 
-  // Wait, with the progress line of the first phase that still has tasks queued or running.
+// A phase's tracked tasks by state: done (no longer in the queue), running, left (queued).
+struct TaskCounts {
+  int done = 0, running = 0, left = 0;
+};
+
+TaskCounts count_tasks(const std::string& phase, const std::vector<Task>& tracked,
+                       const std::map<std::string, std::string>& queued) {
+  TaskCounts counts;
+  for (const Task& t : tracked) {
+    if (t.phase != phase) continue;
+    const auto q = queued.find(t.id());
+    if (q == queued.end())
+      ++counts.done;
+    else if (q->second == "RUNNING")
+      ++counts.running;
+    else
+      ++counts.left;
+  }
+  return counts;
+}
+
+// The first phase with tasks still queued or running, and its counts; nullptr when none is left.
+const SlurmPhase* current_phase(const std::vector<SlurmPhase>& phases, const std::vector<Task>& tracked,
+                                TaskCounts& counts) {
+  const std::map<std::string, std::string> queued = queued_tasks();
+  for (const SlurmPhase& p : phases) {
+    counts = count_tasks(p.name, tracked, queued);
+    if (counts.running + counts.left > 0) return &p;
+  }
+  return nullptr;
+}
+
+// Waits until no tracked task is queued or running, with the progress line of the current phase;
+// returns the signal that stopped the wait early, or 0.
+int wait_for_tasks(const std::vector<SlurmPhase>& phases, const std::vector<Task>& tracked, bool show_progress,
+                   const StopSignal& stop) {
   const auto start = Clock::now();
   std::map<std::string, double> initial;  // work done before this wait, per phase
   for (const SlurmPhase& p : phases) initial[p.name] = p.work_done ? std::min(p.work_done(), 0.999) : 0.0;
   std::string shown;
+  int stopped_by = 0;
   while (true) {
-    if (stop && (report.stopped_by = stop())) break;
-    const std::map<std::string, std::string> now = queued_tasks();
-    std::string current;
-    int done = 0, running = 0, left = 0;
-    for (const SlurmPhase& p : phases) {
-      int d = 0, r = 0, l = 0;
-      for (const Task& t : tracked) {
-        if (t.phase != p.name) continue;
-        const auto q = now.find(t.id());
-        if (q == now.end()) ++d;
-        else if (q->second == "RUNNING") ++r;
-        else ++l;
-      }
-      if (r + l > 0) {
-        current = p.name, done = d, running = r, left = l;
-        if (show_progress) {
-          if (!shown.empty() && shown != current) std::fprintf(stderr, "\n");
-          const double fraction = p.work_done ? (p.work_done() - initial[p.name]) / (1.0 - initial[p.name]) : -1.0;
-          print_progress(p.name, done, running, left, std::chrono::duration<double>(Clock::now() - start).count(),
-                         std::max(1, running), fraction);
-          shown = current;
-        }
-        break;
-      }
+    stopped_by = stop ? stop() : 0;
+    if (stopped_by) break;
+    TaskCounts counts;
+    const SlurmPhase* phase = current_phase(phases, tracked, counts);
+    if (!phase) break;
+    if (show_progress) {
+      if (!shown.empty() && shown != phase->name) std::fprintf(stderr, "\n");
+      const double base = initial[phase->name];
+      const double fraction = phase->work_done ? (phase->work_done() - base) / (1.0 - base) : -1.0;
+      print_progress(phase->name, counts.done, counts.running, counts.left,
+                     std::chrono::duration<double>(Clock::now() - start).count(), std::max(1, counts.running), fraction);
+      shown = phase->name;
     }
-    if (current.empty()) break;
     for (int i = 0; i < 20 && !(stop && stop()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   if (show_progress && !shown.empty()) std::fprintf(stderr, "\n");
-  if (report.stopped_by) return report;
+  return stopped_by;
+}
 
-  // Outcomes: a task succeeded when its script recorded exit 0, or when sacct says COMPLETED (a
-  // network filesystem may show the node's new file late). One that never started, after a failure
-  // in an earlier phase, was cancelled for its dependency and is only counted.
+// "label: job 12_3 FAILED (exit 1:0), log PATH" for a task that did not succeed.
+std::string failure_line(const fs::path& root, const Task& t, const std::string& task_state, bool started) {
+  std::string what = t.label + ": job " + t.id() + " " + task_state;
+  if (started) return what + ", log " + t.log.string();
+  return what + " before its task started (is " + root.string() + " on a filesystem every node can write?), log " +
+         (root / "logs" / "slurm" / ("sdnav-" + t.phase + "_" + t.array_id + "_" + std::to_string(t.index) + ".out"))
+             .string();
+}
+
+// Outcomes: a task succeeded when its script recorded exit 0, or when sacct says COMPLETED (a
+// network filesystem may show the node's new file late). One that never started, after a failure
+// in an earlier phase, was cancelled for its dependency and is only counted.
+void collect_outcomes(const fs::path& root, const std::vector<SlurmPhase>& phases, const std::vector<Task>& tracked,
+                      SlurmReport& report) {
+  const fs::path status_dir = root / "slurm" / "tasks";
   bool earlier_failed = false;
   for (const SlurmPhase& p : phases) {
     bool failed_here = false;
@@ -367,15 +421,32 @@ SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& ph
         continue;
       }
       failed_here = true;
-      std::string what = t.label + ": job " + t.id() + " " + task_state;
-      what += started ? ", log " + t.log.string()
-                      : " before its task started (is " + root.string() + " on a filesystem every node can write?), "
-                        "log " + (root / "logs" / "slurm" / ("sdnav-" + t.phase + "_" + t.array_id + "_" +
-                                                             std::to_string(t.index) + ".out")).string();
-      report.failed.push_back(what);
+      report.failed.push_back(failure_line(root, t, task_state, started));
     }
     earlier_failed = earlier_failed || failed_here;
   }
+}
+
+}  // namespace
+
+void require_slurm_commands() {
+  for (const char* program : {"sbatch", "squeue", "sacct", "scontrol"})
+    if (!on_path(program))
+      throw std::runtime_error(std::string("--scheduler slurm needs the Slurm client commands, but ") + program +
+                               " is not on PATH");
+}
+
+SlurmReport run_on_slurm(const fs::path& root, const std::vector<SlurmPhase>& phases, const SlurmOptions& options,
+                         bool no_wait, bool show_progress, const StopSignal& stop) {
+  require_slurm_commands();
+  prepare_state(root);
+  std::vector<Task> tracked = tasks_in_flight(root / "slurm");
+  SlurmReport report;
+  submit_phases(root, phases, options, tracked, report);
+  report.anything_to_do = !tracked.empty();
+  if (no_wait || tracked.empty()) return report;
+  report.stopped_by = wait_for_tasks(phases, tracked, show_progress, stop);
+  if (!report.stopped_by) collect_outcomes(root, phases, tracked, report);
   return report;
 }
 

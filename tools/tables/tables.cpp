@@ -56,16 +56,103 @@ std::string markdown_cell(const ComparisonTable& t, const MetricRow& row, std::s
   return cut == std::string::npos ? "**" + text + "**" : "**" + text.substr(0, cut) + "**" + text.substr(cut);
 }
 
+// The two texts a table is written as: Markdown for reading, CSV with the exact numbers.
+enum class Text { kMarkdown, kCsv };
+
+// A table as lines of fields: the header, then the body rows.
+struct Lines {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> body;
+};
+
+// The header fields of one algorithm's column: its name, and in CSV its interval's two ends.
+void append_column_header(std::vector<std::string>& fields, const std::string& name, Text text) {
+  fields.push_back(name);
+  if (text == Text::kMarkdown) return;
+  fields.push_back(name + " lo");
+  fields.push_back(name + " hi");
+}
+
+// A row's cells: "93.6 % [88.1, 96.7]" (best in bold) in Markdown; value, lo, hi in CSV.
+void append_cells(std::vector<std::string>& fields, const ComparisonTable& t, const MetricRow& row, Text text) {
+  if (text == Text::kCsv) {
+    for (const auto& c : row.cells) {
+      fields.push_back(base::shortest_text(c.value));
+      fields.push_back(c.interval ? base::shortest_text(c.interval->lo) : "");
+      fields.push_back(c.interval ? base::shortest_text(c.interval->hi) : "");
+    }
+    return;
+  }
+  const std::vector<bool> best = best_cells(row, t.bold_best);
+  for (std::size_t i = 0; i < row.cells.size(); ++i) fields.push_back(markdown_cell(t, row, i, best[i]));
+}
+
+// Table III layout: a line per metric row of every block. Markdown names the block on its first
+// row only, as the paper does; CSV on every row, so that each line stands alone.
+Lines metric_rows_lines(const ComparisonTable& t, Text text) {
+  validate(t);
+  Lines lines;
+  lines.header = {t.block_header, t.metric_header};
+  for (const auto& a : t.algorithms) append_column_header(lines.header, display_name(a), text);
+  for (const auto& b : t.blocks) {
+    for (std::size_t r = 0; r < b.metrics.size(); ++r) {
+      std::vector<std::string> fields = {r == 0 || text == Text::kCsv ? b.label : "", b.metrics[r].metric};
+      append_cells(fields, t, b.metrics[r], text);
+      lines.body.push_back(std::move(fields));
+    }
+  }
+  return lines;
+}
+
+// Table IV layout needs every block to list the same metrics in the same order.
+void validate_metric_columns(const ComparisonTable& t) {
+  validate(t);
+  if (t.blocks.empty()) return;
+  const auto& metrics = t.blocks.front().metrics;
+  for (const auto& b : t.blocks) {
+    if (b.metrics.size() != metrics.size()) {
+      throw std::runtime_error("table: block '" + b.label + "' has " + std::to_string(b.metrics.size()) +
+                               " metrics, the first block has " + std::to_string(metrics.size()));
+    }
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      if (b.metrics[m].metric != metrics[m].metric) {
+        throw std::runtime_error("table: block '" + b.label + "' lists metric '" + b.metrics[m].metric +
+                                 "' where the first block has '" + metrics[m].metric + "'");
+      }
+    }
+  }
+}
+
+// Table IV layout: a line per block, a column per metric and algorithm.
+Lines metric_columns_lines(const ComparisonTable& t, Text text) {
+  validate_metric_columns(t);
+  Lines lines;
+  if (t.blocks.empty()) return lines;
+  lines.header = {t.block_header};
+  for (const auto& m : t.blocks.front().metrics) {
+    for (const auto& a : t.algorithms) append_column_header(lines.header, m.metric + ": " + display_name(a), text);
+  }
+  for (const auto& b : t.blocks) {
+    std::vector<std::string> fields = {b.label};
+    for (const auto& row : b.metrics) append_cells(fields, t, row, text);
+    lines.body.push_back(std::move(fields));
+  }
+  return lines;
+}
+
 std::string markdown_row(const std::vector<std::string>& fields) {
   std::string line = "|";
   for (const auto& f : fields) line += " " + f + " |";
   return line + "\n";
 }
 
-std::string markdown_rule(std::size_t n) {
-  std::string line = "|";
-  for (std::size_t i = 0; i < n; ++i) line += " --- |";
-  return line + "\n";
+std::string markdown_text(const Lines& lines) {
+  if (lines.header.empty()) return "";
+  std::string out = markdown_row(lines.header) + "|";
+  for (std::size_t i = 0; i < lines.header.size(); ++i) out += " --- |";
+  out += "\n";
+  for (const auto& fields : lines.body) out += markdown_row(fields);
+  return out;
 }
 
 std::string csv_row(const std::vector<std::string>& fields) {
@@ -77,16 +164,11 @@ std::string csv_row(const std::vector<std::string>& fields) {
   return line + "\n";
 }
 
-void append_csv_cell(std::vector<std::string>& fields, const TableCell& c) {
-  fields.push_back(base::shortest_text(c.value));
-  fields.push_back(c.interval ? base::shortest_text(c.interval->lo) : "");
-  fields.push_back(c.interval ? base::shortest_text(c.interval->hi) : "");
-}
-
-void append_csv_headers(std::vector<std::string>& fields, const std::string& prefix) {
-  fields.push_back(prefix);
-  fields.push_back(prefix + " lo");
-  fields.push_back(prefix + " hi");
+std::string csv_text(const Lines& lines) {
+  if (lines.header.empty()) return "";
+  std::string out = csv_row(lines.header);
+  for (const auto& fields : lines.body) out += csv_row(fields);
+  return out;
 }
 
 }  // namespace
@@ -113,87 +195,16 @@ void validate(const ComparisonTable& t) {
 }
 
 std::string markdown_metric_rows(const ComparisonTable& t) {
-  validate(t);
-  std::vector<std::string> header = {t.block_header, t.metric_header};
-  for (const auto& a : t.algorithms) header.push_back(display_name(a));
-  std::string out = markdown_row(header) + markdown_rule(header.size());
-  for (const auto& b : t.blocks) {
-    for (std::size_t r = 0; r < b.metrics.size(); ++r) {
-      const MetricRow& row = b.metrics[r];
-      // The block label only on its first row, as in the paper.
-      std::vector<std::string> fields = {r == 0 ? b.label : "", row.metric};
-      const std::vector<bool> best = best_cells(row, t.bold_best);
-      for (std::size_t i = 0; i < row.cells.size(); ++i) fields.push_back(markdown_cell(t, row, i, best[i]));
-      out += markdown_row(fields);
-    }
-  }
-  return out;
+  return markdown_text(metric_rows_lines(t, Text::kMarkdown));
 }
 
 std::string markdown_metric_columns(const ComparisonTable& t) {
-  validate(t);
-  if (t.blocks.empty()) return "";
-  const auto& metrics = t.blocks.front().metrics;
-  for (const auto& b : t.blocks) {
-    if (b.metrics.size() != metrics.size()) {
-      throw std::runtime_error("table: block '" + b.label + "' has " + std::to_string(b.metrics.size()) +
-                               " metrics, the first block has " + std::to_string(metrics.size()));
-    }
-    for (std::size_t m = 0; m < metrics.size(); ++m) {
-      if (b.metrics[m].metric != metrics[m].metric) {
-        throw std::runtime_error("table: block '" + b.label + "' lists metric '" + b.metrics[m].metric +
-                                 "' where the first block has '" + metrics[m].metric + "'");
-      }
-    }
-  }
-  std::vector<std::string> header = {t.block_header};
-  for (const auto& m : metrics) {
-    for (const auto& a : t.algorithms) header.push_back(m.metric + ": " + display_name(a));
-  }
-  std::string out = markdown_row(header) + markdown_rule(header.size());
-  for (const auto& b : t.blocks) {
-    std::vector<std::string> fields = {b.label};
-    for (const auto& row : b.metrics) {
-      const std::vector<bool> best = best_cells(row, t.bold_best);
-      for (std::size_t i = 0; i < row.cells.size(); ++i) fields.push_back(markdown_cell(t, row, i, best[i]));
-    }
-    out += markdown_row(fields);
-  }
-  return out;
+  return markdown_text(metric_columns_lines(t, Text::kMarkdown));
 }
 
-std::string csv_metric_rows(const ComparisonTable& t) {
-  validate(t);
-  std::vector<std::string> header = {t.block_header, t.metric_header};
-  for (const auto& a : t.algorithms) append_csv_headers(header, display_name(a));
-  std::string out = csv_row(header);
-  for (const auto& b : t.blocks) {
-    for (const auto& row : b.metrics) {
-      std::vector<std::string> fields = {b.label, row.metric};
-      for (const auto& c : row.cells) append_csv_cell(fields, c);
-      out += csv_row(fields);
-    }
-  }
-  return out;
-}
+std::string csv_metric_rows(const ComparisonTable& t) { return csv_text(metric_rows_lines(t, Text::kCsv)); }
 
-std::string csv_metric_columns(const ComparisonTable& t) {
-  markdown_metric_columns(t);  // the same consistency rules
-  if (t.blocks.empty()) return "";
-  std::vector<std::string> header = {t.block_header};
-  for (const auto& m : t.blocks.front().metrics) {
-    for (const auto& a : t.algorithms) append_csv_headers(header, m.metric + ": " + display_name(a));
-  }
-  std::string out = csv_row(header);
-  for (const auto& b : t.blocks) {
-    std::vector<std::string> fields = {b.label};
-    for (const auto& row : b.metrics) {
-      for (const auto& c : row.cells) append_csv_cell(fields, c);
-    }
-    out += csv_row(fields);
-  }
-  return out;
-}
+std::string csv_metric_columns(const ComparisonTable& t) { return csv_text(metric_columns_lines(t, Text::kCsv)); }
 
 ComparisonTable metric_table(const std::string& block_header, const std::vector<std::string>& block_labels,
                              const std::vector<AlgorithmMetrics>& algorithms) {
