@@ -139,6 +139,14 @@ void Canvas::text_vertical(std::string_view text, cv::Point2d center, TextRole r
   }
 }
 
+// One polygon (OpenCV's list of polygons of one) in this view's fixed point.
+std::vector<std::vector<cv::Point>> Canvas::fixed_polygon(const std::vector<cv::Point2d>& points) const {
+  std::vector<std::vector<cv::Point>> polygons(1);
+  polygons[0].reserve(points.size());
+  for (const auto& p : points) polygons[0].push_back(fixed(p));
+  return polygons;
+}
+
 void Canvas::line(cv::Point2d a, cv::Point2d b, const cv::Scalar& color, double base_thickness) {
   cv::line(image_, fixed(a), fixed(b), color, px(base_thickness), cv::LINE_AA, kShift);
 }
@@ -146,20 +154,13 @@ void Canvas::line(cv::Point2d a, cv::Point2d b, const cv::Scalar& color, double 
 void Canvas::polyline(const std::vector<cv::Point2d>& points, const cv::Scalar& color,
                       double base_thickness, bool closed) {
   if (points.size() < 2) return;
-  std::vector<cv::Point> fp;
-  fp.reserve(points.size());
-  for (const auto& p : points) fp.push_back(fixed(p));
-  cv::polylines(image_, std::vector<std::vector<cv::Point>>{fp}, closed, color, px(base_thickness),
-                cv::LINE_AA, kShift);
+  cv::polylines(image_, fixed_polygon(points), closed, color, px(base_thickness), cv::LINE_AA, kShift);
 }
 
 void Canvas::fill_polygon(const std::vector<cv::Point2d>& points, const cv::Scalar& color,
                           double alpha, bool antialias) {
   if (points.size() < 3) return;
-  std::vector<cv::Point> fp;
-  fp.reserve(points.size());
-  for (const auto& p : points) fp.push_back(fixed(p));
-  const std::vector<std::vector<cv::Point>> polys{fp};
+  const std::vector<std::vector<cv::Point>> polys = fixed_polygon(points);
   const int line_type = antialias ? cv::LINE_AA : cv::LINE_8;
   if (alpha >= 1.0) {
     cv::fillPoly(image_, polys, color, line_type, kShift);

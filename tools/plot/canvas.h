@@ -63,6 +63,7 @@ class Canvas {
  private:
   Canvas(cv::Mat image, double scale, cv::Point origin) : image_(image), scale_(scale), origin_(origin) {}
   cv::Point fixed(cv::Point2d p) const;  // image coords -> sub-pixel fixed point of this view
+  std::vector<std::vector<cv::Point>> fixed_polygon(const std::vector<cv::Point2d>& points) const;
   double font_scale(TextRole role) const;
   int font_face(TextRole role) const;
   int font_thickness(TextRole role) const;

@@ -36,18 +36,29 @@ AxisSpec metric_axis(int metric) {
   return axis;
 }
 
+// One panel per metric (success, collision and stray rate, path length): a Chart with the
+// metric's title and y axis, its series added by add_series(chart, metric).
+template <class Chart, class AddSeries>
+PanelGrid metric_panels(const std::string& title, const AddSeries& add_series) {
+  PanelGrid grid;
+  grid.title = title;
+  for (int m = 0; m < static_cast<int>(kMetrics.size()); ++m) {
+    Chart chart;
+    chart.axes.title = std::string(kMetrics[m].title);
+    chart.axes.y = metric_axis(m);
+    add_series(chart, m);
+    grid.panels.push_back(chart);
+  }
+  return grid;
+}
+
 }  // namespace
 
 PanelGrid metric_bars(const std::string& title, const std::vector<std::string>& categories,
                       const std::vector<AlgorithmMetrics>& algorithms) {
   require_points(algorithms, categories.size(), "metric_bars");
-  PanelGrid grid;
-  grid.title = title;
-  for (int m = 0; m < static_cast<int>(kMetrics.size()); ++m) {
-    BarChart chart;
-    chart.axes.title = std::string(kMetrics[m].title);
+  return metric_panels<BarChart>(title, [&](BarChart& chart, int m) {
     chart.axes.x_categories = categories;
-    chart.axes.y = metric_axis(m);
     for (const auto& a : algorithms) {
       BarSeries s{a.key, "", {}, {}, {}};
       for (const auto& p : a.points) {
@@ -58,21 +69,14 @@ PanelGrid metric_bars(const std::string& title, const std::vector<std::string>& 
       }
       chart.series.push_back(s);
     }
-    grid.panels.push_back(chart);
-  }
-  return grid;
+  });
 }
 
 PanelGrid metric_lines(const std::string& title, const std::string& x_label, const std::vector<double>& x,
                        const std::vector<AlgorithmMetrics>& algorithms) {
   require_points(algorithms, x.size(), "metric_lines");
-  PanelGrid grid;
-  grid.title = title;
-  for (int m = 0; m < static_cast<int>(kMetrics.size()); ++m) {
-    LineChart chart;
-    chart.axes.title = std::string(kMetrics[m].title);
+  return metric_panels<LineChart>(title, [&](LineChart& chart, int m) {
     chart.axes.x.label = x_label;
-    chart.axes.y = metric_axis(m);
     for (const auto& a : algorithms) {
       LineSeries s{a.key, "", x, {}, {}, {}, true};
       bool has_band = false;
@@ -83,12 +87,13 @@ PanelGrid metric_lines(const std::string& title, const std::string& x_label, con
         s.band_hi.push_back(v.hi);
         has_band = has_band || (std::isfinite(v.lo) && std::isfinite(v.hi));
       }
-      if (!has_band) s.band_lo.clear(), s.band_hi.clear();
+      if (!has_band) {  // no interval anywhere: no band
+        s.band_lo.clear();
+        s.band_hi.clear();
+      }
       chart.series.push_back(s);
     }
-    grid.panels.push_back(chart);
-  }
-  return grid;
+  });
 }
 
 LineChart convergence_chart(const std::string& title, const std::vector<SeedCurves>& algorithms,
