@@ -1,7 +1,8 @@
 // The activations a network spec names, in one table (core/activation.cpp): a row is the word of
 // network specs and model files, the op, and, where there is one, the fused op Sequential runs for
 // a Linear followed by the activation. A new activation is one functor in core/elementwise.h and
-// one row of the table.
+// one row of the table. The rows live as long as the program: modules and Sequential keep
+// pointers to them, so an Activation is passed as a reference to its row (activation_named).
 #pragma once
 
 #include <memory>
