@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -37,8 +38,49 @@ constexpr std::array<double, kRangeFinderCount> default_range_finder_angles() {
   return angles;
 }
 
-// The worlds of §IV-D that EnvConfig::preset knows, in the paper's order.
-inline constexpr std::array<std::string_view, 4> kEnvPresets{"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
+// How a scene's obstacles are laid out: the paper's grid of cylinders and cubes, or wall
+// structures with the grid's obstacles between them (envs/wall_layout.h; beyond the paper).
+enum class Layout { grid, walls };
+
+// The worlds of §IV-D, in the paper's order: the ones Table III and Fig. 8 iterate.
+inline constexpr std::array<std::string_view, 4> kPaperEnvPresets{"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
+// Worlds built of walls, beyond the paper (docs/paper-notes.md, "Worlds of walls"): sparse, dense
+// and dynamic.
+inline constexpr std::array<std::string_view, 3> kWallEnvPresets{"WALLS-SPARSE", "WALLS-DENSE", "WALLS-DYNAMIC"};
+// Every preset EnvConfig::preset knows: the paper's, then the walls'.
+inline constexpr std::array<std::string_view, kPaperEnvPresets.size() + kWallEnvPresets.size()> kEnvPresets = [] {
+  std::array<std::string_view, kPaperEnvPresets.size() + kWallEnvPresets.size()> all{};
+  for (std::size_t i = 0; i < kPaperEnvPresets.size(); ++i) all[i] = kPaperEnvPresets[i];
+  for (std::size_t i = 0; i < kWallEnvPresets.size(); ++i) all[kPaperEnvPresets.size() + i] = kWallEnvPresets[i];
+  return all;
+}();
+
+// Bounds of the walls layout's counts: far more than fit (a structure with its streets covers about
+// 0.1 km^2), few enough that the world's work and memory stay bounded (envs/wall_layout.h).
+inline constexpr double kMaxStructuresPerKm2 = 20;
+inline constexpr int kMaxLongWalls = 10;
+
+// The structures of the walls layout (envs/wall_layout.h draws them; docs/configuration.md, "env.walls").
+struct WallSettings {
+  double structures_per_km2 = 1.25;  // dead ends, courtyards and canyons per km^2 (fewer when they do not fit)
+  double dead_end_weight = 1.0;      // how often each kind is drawn, relative to the others
+  double courtyard_weight = 1.0;
+  double canyon_weight = 1.0;
+  int long_walls = 1;                // walls across the whole world, each with one gap
+  double size_min = 200.0;           // m: a structure's size s, uniform in [size_min, size_max]: the
+  double size_max = 300.0;           //   inner width and depth of a dead end, the inner side of a
+                                     //   courtyard, the length of a canyon
+  double canyon_width = 80.0;        // m, inner width of a canyon
+  double gate_width = 80.0;          // m, a courtyard's gate and a long wall's gap
+  double gap_reach = 300.0;          // m: a long wall's gap is centred at most this far from one end
+  double thickness = 20.0;           // m
+  double height = 200.0;             // m, above the ceiling: climbing over is no way out
+  double street_width = 80.0;        // m kept free between structures, long walls, the boundary and
+                                     //   the grid's obstacles
+  double site_distance_min = 60.0;   // m: a task's end outside a structure lies this far beyond it,
+  double site_distance_max = 250.0;  //   uniformly in [min, max]
+  double path_cell = 10.0;           // m, raster of the check that a path leads from start to goal
+};
 
 struct EnvConfig {
   // --- world (§IV-A) ---
@@ -66,6 +108,9 @@ struct EnvConfig {
   double task_clearance = 20.0;     // m, start/goal to obstacle surfaces and to the world boundary
   double refresh_clearance = 10.0;  // m, a refreshed obstacle's surface to the UAV and to the goal: the
                                     //   paper redraws anywhere but on them (10 m = the arrival radius)
+  Layout layout = Layout::grid;     // walls: wall structures first, the grid's obstacles between them,
+                                    //   and every task drawn around a structure (beyond the paper)
+  WallSettings walls;               // the walls layout's structures (unused by the grid layout)
   // --- UAV kinematics, eq. (1); per-step maxima scale the actions ---
   double max_speed = 50.0;          // m/step
   double min_speed = 0.0;           // m/step (a multicopter may hover)
@@ -112,7 +157,8 @@ struct EnvConfig {
 
   double world_side() const;        // area_side * sqrt(area_factor)
 
-  // "ENV-I".."ENV-IV" (§IV-D); an unknown name throws naming it and the known ones.
+  // A name of kEnvPresets: "ENV-I".."ENV-IV" (§IV-D) or a walls preset; an unknown name throws
+  // naming it and the known ones.
   static EnvConfig preset(std::string_view name);
   nlohmann::json to_json() const;
   // Fields of j override `defaults`; an unknown key or a value of the wrong type throws naming it.

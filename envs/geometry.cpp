@@ -1,5 +1,5 @@
 // Each intersection is the overlap of parameter intervals: the ray's t inside the footprint
-// (a quadratic for a circle, two slabs for a box) and inside the height slab [0, height], cut to
+// (a quadratic for a circle, two slabs for a box or a wall) and inside the height slab [0, height], cut to
 // [0, max_t]. Boundaries count as inside, so a tangent ray or a ray grazing a top face hits.
 #include "envs/geometry.h"
 
@@ -48,7 +48,7 @@ std::optional<double> first_hit(Interval inside, double max_t) {
   return inside.enter;
 }
 
-// The ray's origin and direction in the box's own frame (centre at 0, axes along its sides).
+// The ray's origin and direction in a box's or a wall's own frame (centre at 0, axes along its sides).
 void to_box_frame(const Obstacle& box, Vec3& origin, Vec3& dir) {
   const double ox = origin.x - box.x, oy = origin.y - box.y;
   if (box.yaw == 0.0) {
@@ -71,13 +71,24 @@ double Obstacle::horizontal_clearance(double px, double py) const {
   if (shape == Shape::cylinder) return std::hypot(px - x, py - y) - size;
   Vec3 p{px, py, 0}, unused{};
   to_box_frame(*this, p, unused);
-  const double qx = std::abs(p.x) - size, qy = std::abs(p.y) - size;
+  const double qx = std::abs(p.x) - half_x(), qy = std::abs(p.y) - half_y();
   const double outside = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0));
   return outside + std::min(std::max(qx, qy), 0.0);
 }
 
 bool Obstacle::contains(Vec3 p) const {
   return p.z >= 0.0 && p.z <= height && horizontal_clearance(p.x, p.y) <= 0.0;
+}
+
+Bounds footprint_bounds(const Obstacle& o) {
+  double ex = o.size, ey = o.size;
+  if (o.shape != Shape::cylinder) {  // a rectangle's corners: |c| hx + |s| hy along x, |s| hx + |c| hy along y
+    const double c = std::abs(std::cos(o.yaw)), s = std::abs(std::sin(o.yaw));
+    ex = c * o.half_x() + s * o.half_y();
+    ey = s * o.half_x() + c * o.half_y();
+  }
+  const double pad = 1e-9 * (1 + ex + ey);
+  return {o.x - ex - pad, o.x + ex + pad, o.y - ey - pad, o.y + ey + pad};
 }
 
 std::optional<double> ray_hit(const Obstacle& obstacle, Vec3 origin, Vec3 dir, double max_t) {
@@ -88,8 +99,8 @@ std::optional<double> ray_hit(const Obstacle& obstacle, Vec3 origin, Vec3 dir, d
     footprint = disc(origin.x - obstacle.x, origin.y - obstacle.y, dir.x, dir.y, obstacle.size);
   } else {
     to_box_frame(obstacle, origin, dir);
-    footprint = intersect(slab(origin.x, dir.x, -obstacle.size, obstacle.size),
-                          slab(origin.y, dir.y, -obstacle.size, obstacle.size));
+    footprint = intersect(slab(origin.x, dir.x, -obstacle.half_x(), obstacle.half_x()),
+                          slab(origin.y, dir.y, -obstacle.half_y(), obstacle.half_y()));
   }
   return first_hit(intersect(footprint, vertical), max_t);
 }

@@ -1,6 +1,7 @@
 // Closed-form intersections of rays and segments with the world's obstacles: vertical finite
-// cylinders and (optionally yawed) boxes standing on the ground (z from 0 to height).
-// Distances are along a unit direction, so they are metres.
+// cylinders, (optionally yawed) square boxes and walls (yawed boxes with a length and a thickness
+// of their own), all standing on the ground (z from 0 to height). Distances are along a unit
+// direction, so they are metres.
 #pragma once
 
 #include <cmath>
@@ -19,21 +20,35 @@ inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
 inline double horizontal_distance(Vec3 a, Vec3 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-enum class Shape { cylinder, box };
+enum class Shape { cylinder, box, wall };
 
 struct Obstacle {
   Shape shape = Shape::cylinder;
   double x = 0, y = 0;      // centre of the footprint
-  double size = 60;         // cylinder: radius; box: half side
+  double size = 60;         // cylinder: radius; box: half side; wall: half its length (along the yaw)
   double height = 100;      // top; the bottom is the ground z = 0
-  double yaw = 0;           // box only: rotation of its footprint about z, rad
+  double yaw = 0;           // box and wall: rotation of the footprint about z, rad
+  double half_width = 0;    // wall only: half its thickness (across the yaw)
 
+  // Half the footprint's extent along its own x (the yaw's direction) and y; a box is square.
+  double half_x() const { return size; }
+  double half_y() const { return shape == Shape::wall ? half_width : size; }
   // Radius of the smallest vertical cylinder around the obstacle (for the spatial index).
-  double footprint_radius() const { return shape == Shape::cylinder ? size : size * 1.4142135623730951; }
+  double footprint_radius() const {
+    if (shape == Shape::cylinder) return size;
+    return shape == Shape::box ? size * 1.4142135623730951 : std::hypot(size, half_width);
+  }
   // Horizontal distance from (px, py) to the footprint's surface; negative inside.
   double horizontal_clearance(double px, double py) const;
   bool contains(Vec3 p) const;
 };
+
+// The axis-aligned box [x_min, x_max] x [y_min, y_max] around an obstacle's footprint, padded by a
+// hair so that rounding never shaves a grazing contact off.
+struct Bounds {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+};
+Bounds footprint_bounds(const Obstacle& obstacle);
 
 // Distance t in [0, max_t] along the ray origin + t * dir (dir of unit length) to the first point
 // of the obstacle, or nothing. An origin inside the obstacle gives 0.

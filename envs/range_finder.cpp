@@ -40,24 +40,25 @@ inline bool slab(double q, double d, double s, double& enter, double& leave) {
   return true;
 }
 
-void cast_fan_box(const Obstacle& o, double qx, double qy, const RayFan& fan, Ranges& ranges) {
+// A box or a wall: a rectangle of half sides half_x() x half_y() in its own frame.
+void cast_fan_rectangle(const Obstacle& o, double qx, double qy, const RayFan& fan, Ranges& ranges) {
   double c = 1.0, s = 0.0;
-  if (o.yaw != 0.0) {  // work in the box's frame
+  if (o.yaw != 0.0) {  // work in the rectangle's frame
     c = std::cos(o.yaw);
     s = std::sin(o.yaw);
     const double x = c * qx + s * qy, y = -s * qx + c * qy;
     qx = x;
     qy = y;
   }
-  const double h = o.size;
-  if (std::abs(qx) <= h && std::abs(qy) <= h) {
+  const double hx = o.half_x(), hy = o.half_y();
+  if (std::abs(qx) <= hx && std::abs(qy) <= hy) {
     ranges.fill(0.0);
     return;
   }
   for (int i = 0; i < kRangeFinderCount; ++i) {
     const double dx = c * fan.dx[i] + s * fan.dy[i], dy = -s * fan.dx[i] + c * fan.dy[i];
     double ex, lx, ey, ly;
-    if (!slab(qx, dx, h, ex, lx) || !slab(qy, dy, h, ey, ly)) continue;
+    if (!slab(qx, dx, hx, ex, lx) || !slab(qy, dy, hy, ey, ly)) continue;
     const double enter = std::max(ex, ey), leave = std::min(lx, ly);
     if (enter <= leave && enter >= 0.0 && enter < ranges[i]) ranges[i] = enter;
   }
@@ -81,7 +82,7 @@ void cast_fan(const Obstacle& o, Vec3 p, const RayFan& fan, Ranges& ranges) {
   if (o.shape == Shape::cylinder)
     cast_fan_cylinder(qx, qy, o.size, fan, ranges);
   else
-    cast_fan_box(o, qx, qy, fan, ranges);
+    cast_fan_rectangle(o, qx, qy, fan, ranges);
 }
 
 void cast_fan_to_walls(double size_x, double size_y, Vec3 p, const RayFan& fan, Ranges& ranges) {

@@ -1,4 +1,4 @@
-// Random scenes and tasks (§IV-A).
+// Random scenes and tasks (§IV-A), and the walls layout's (envs/wall_layout.h) beside them.
 //
 // Density x_d: the world is cut into a grid of floor(side / grid_period) cells per axis (each cell
 // at least grid_period wide); round(x_d * cells) distinct cells, drawn uniformly, hold one obstacle
@@ -7,18 +7,25 @@
 // Start and goal: uniform in the area, task_clearance from every obstacle's footprint and from the
 // boundary, altitudes uniform in the start/goal band, at least min_start_goal_distance apart
 // horizontally.
+// The walls layout draws its wall structures first and then the grid's obstacles, each keeping
+// walls.street_width from every wall (fewer than round(x_d * cells) when the walls rule cells out);
+// its start and goal, under the same rules, lie at one structure's task site, and the direct line
+// between them meets a wall and a path around every obstacle joins them (envs/free_space.h).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/base/rng.h"
 #include "envs/env_config.h"
+#include "envs/free_space.h"
 #include "envs/geometry.h"
 #include "envs/scene.h"
 #include "envs/scene_io.h"
 #include "envs/spatial_grid.h"
+#include "envs/wall_layout.h"
 
 namespace sdnav::envs {
 
@@ -40,7 +47,7 @@ inline constexpr double kMaxEpisodeObstacles = static_cast<double>(kSceneObstacl
 inline double episode_obstacle_bound(const EnvConfig& config) {
   const double per_axis = std::max(1.0, std::floor(config.world_side() / config.grid_period + 1e-9));  // as obstacle_grid()
   const double sets = 1.0 + (config.refresh_interval > 0 ? std::floor(double(config.max_steps) / config.refresh_interval) : 0.0);
-  return std::round(config.density * per_axis * per_axis) * sets;
+  return (std::round(config.density * per_axis * per_axis) + wall_count_bound(config)) * sets;
 }
 
 // A point an obstacle's footprint must stay `clearance` away from (horizontally).
@@ -48,21 +55,39 @@ struct KeepOut {
   double x = 0, y = 0, clearance = 0;
 };
 
-// round(density * cells) obstacles, fewer only when keep-outs rule cells out.
-std::vector<Obstacle> generate_obstacles(const EnvConfig& config, base::Rng& rng, const std::vector<KeepOut>& keep_outs = {});
+// round(density * cells) obstacles of the grid, fewer only when keep-outs or `walls` (which they
+// keep walls.street_width from) rule cells out.
+std::vector<Obstacle> generate_obstacles(const EnvConfig& config, base::Rng& rng, const std::vector<KeepOut>& keep_outs = {},
+                                         const std::vector<Obstacle>& walls = {});
+
+// A dynamic scene's next obstacle set: the walls of `current` stay, the grid's obstacles are drawn
+// anew around them, clear of the keep-outs.
+std::vector<Obstacle> refreshed_obstacles(const EnvConfig& config, base::Rng& rng, const std::vector<KeepOut>& keep_outs,
+                                          const std::vector<Obstacle>& current);
+
+// One static obstacle field and what its tasks are drawn from: anywhere (the grid layout), or at
+// its structures' sites where a path joins start and goal (the walls layout).
+struct Field {
+  std::vector<Obstacle> obstacles;
+  std::vector<TaskSite> sites;
+  std::optional<FreeSpace> free_space;  // the walls layout's
+};
+// Throws when a walls layout finds room for no structure (settings too large for the world).
+Field generate_field(const EnvConfig& config, base::Rng& rng);
 
 struct Task {
   Vec3 start, goal;
   double start_heading = 0;
 };
-// Throws when no valid start/goal is found in 100,000 draws (an impossibly dense setting).
-Task sample_task(const EnvConfig& config, const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, base::Rng& rng);
+// `grid` indexes field.obstacles. Throws when no valid start/goal is found in 100,000 draws (an
+// impossibly dense setting).
+Task sample_task(const EnvConfig& config, const Field& field, const SpatialGrid& grid, base::Rng& rng);
 
 // Smallest horizontal clearance from (x, y) to any obstacle's footprint (+infinity if none near).
 double nearest_clearance(const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, double x, double y,
                          double search_radius);
 
-// A whole static scene: obstacles, then the task (the order of draws the env uses).
+// A whole static scene: the field, then the task (the order of draws the env uses).
 Scene generate_scene(const EnvConfig& config, base::Rng& rng);
 // The world part of a scene (size, ceiling, range finders) from the config.
 Scene empty_scene(const EnvConfig& config);

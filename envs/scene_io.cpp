@@ -49,15 +49,36 @@ Vec3 point(const json& j, const char* key) {
   return p;
 }
 
+std::string_view shape_name(Shape shape) {
+  switch (shape) {
+    case Shape::cylinder: return "cylinder";
+    case Shape::box: return "box";
+    case Shape::wall: return "wall";
+  }
+  return "";
+}
+
 json obstacle_to_json(const Obstacle& o) {
   json j;
-  j["shape"] = o.shape == Shape::cylinder ? "cylinder" : "box";
+  j["shape"] = shape_name(o.shape);
   j["x"] = o.x;
   j["y"] = o.y;
-  j[o.shape == Shape::cylinder ? "radius" : "half_size"] = o.size;
+  if (o.shape == Shape::wall) {
+    j["half_length"] = o.size;
+    j["half_width"] = o.half_width;
+  } else {
+    j[o.shape == Shape::cylinder ? "radius" : "half_size"] = o.size;
+  }
   j["height"] = o.height;
-  if (o.shape == Shape::box && o.yaw != 0.0) j["yaw"] = o.yaw;
+  if (o.shape != Shape::cylinder && o.yaw != 0.0) j["yaw"] = o.yaw;
   return j;
+}
+
+// A size of the footprint: positive, and within the coordinate limit like every length.
+double footprint_size(const json& j, const std::string& where, const char* key) {
+  const double size = number(j, where, key);
+  if (!(size > 0)) bad(where + "." + key, "must be > 0", j[key]);
+  return size;
 }
 
 Obstacle obstacle_from_json(const json& j, const std::string& where) {
@@ -65,20 +86,23 @@ Obstacle obstacle_from_json(const json& j, const std::string& where) {
   const json& shape = member(j, where, "shape");
   if (shape == "cylinder") {
     o.shape = Shape::cylinder;
-    o.size = number(j, where, "radius");
-  } else if (shape == "box") {
-    o.shape = Shape::box;
-    o.size = number(j, where, "half_size");
+    o.size = footprint_size(j, where, "radius");
+  } else if (shape == "box" || shape == "wall") {
+    o.shape = shape == "box" ? Shape::box : Shape::wall;
+    if (o.shape == Shape::box) {
+      o.size = footprint_size(j, where, "half_size");
+    } else {
+      o.size = footprint_size(j, where, "half_length");
+      o.half_width = footprint_size(j, where, "half_width");
+    }
     if (j.contains("yaw")) o.yaw = number(j, where, "yaw");
   } else {
-    bad(where + ".shape", "must be \"cylinder\" or \"box\"", shape);
+    bad(where + ".shape", "must be \"cylinder\", \"box\" or \"wall\"", shape);
   }
   o.x = number(j, where, "x");
   o.y = number(j, where, "y");
   o.height = number(j, where, "height");
-  if (!(o.size > 0 && o.size <= kSceneCoordinateLimit)) bad(where, "must have a positive radius / half_size", j);
   if (!(o.height > 0)) bad(where + ".height", "must be > 0", j["height"]);
-  if (!std::isfinite(o.yaw)) bad(where + ".yaw", "must be finite", j["yaw"]);
   return o;
 }
 

@@ -4,8 +4,9 @@
 //   {"world": {"size_x", "size_y", "ceiling"},
 //    "range_finder": {"count", "max_range", "angles_rad": [...]},
 //    "start": [x, y, z], "goal": [x, y, z], "start_heading_rad": θ,
-//    "obstacle_sets": [{"from_step": 0, "obstacles": [{"shape": "cylinder" | "box", "x", "y",
-//                       "radius" | "half_size", "height", "yaw"?}]}, ...]}
+//    "obstacle_sets": [{"from_step": 0, "obstacles": [{"shape": "cylinder" | "box" | "wall", "x", "y",
+//                       "radius" | "half_size" | "half_length" + "half_width", "height", "yaw"?}]}, ...]}
+// A box's or a wall's "yaw" is written when it is not 0 and read as 0 when absent.
 #pragma once
 
 #include <cstddef>
@@ -28,8 +29,8 @@ inline constexpr std::size_t kSceneObstacleLimit = 500000;  // over all obstacle
 inline constexpr std::int64_t kSceneStepLimit = 100000000;  // a set's from_step
 
 nlohmann::json scene_to_json(const Scene& scene);
-// Throws naming the offending key and value (missing keys, wrong types, a box with "radius", a number
-// beyond the limits above, a start or goal outside the world or inside an obstacle, from_steps that
+// Throws naming the offending key and value (missing keys, wrong types, a box with "radius", a size
+// that is not > 0, a number beyond the limits above, a start or goal outside the world or inside an obstacle, from_steps that
 // do not start at 0 and increase, ...).
 Scene scene_from_json(const nlohmann::json& j);
 

@@ -1,6 +1,8 @@
 // A uniform grid over the world's footprint: each obstacle is filed in the cell that holds its
 // centre, so the obstacles near a point are found by visiting the few cells around it, whatever
-// the world's size (a step costs the same at x_a = 8 as at x_a = 1).
+// the world's size (a step costs the same at x_a = 8 as at x_a = 1). An obstacle wider than a cell
+// (a long wall) is kept apart with its bounding box instead: filed by its centre it would widen
+// every query to its half length, and filed in every cell it crosses it would be met more than once.
 #pragma once
 
 #include <algorithm>
@@ -40,23 +42,35 @@ class SpatialGrid {
   void query(double x, double y, double radius, std::vector<int>& out) const;
 
   // Calls f(index) for the same obstacles as query(), without collecting them (the hot path).
+  // Each obstacle once: those filed in the cells first, then the wide ones.
   template <class F>
   void for_each_near(double x, double y, double radius, F&& f) const {
-    if (items_.empty()) return;
-    int x0, x1, y0, y1;
-    cell_range(x, y, radius, x0, x1, y0, y1);
-    for (int cy = y0; cy <= y1; ++cy)
-      for (int i = cell_start_[cy * nx_ + x0]; i < cell_start_[cy * nx_ + x1 + 1]; ++i) f(items_[i]);
+    if (!items_.empty()) {
+      int x0, x1, y0, y1;
+      cell_range(x, y, radius, x0, x1, y0, y1);
+      for (int cy = y0; cy <= y1; ++cy)
+        for (int i = cell_start_[cy * nx_ + x0]; i < cell_start_[cy * nx_ + x1 + 1]; ++i) f(items_[i]);
+    }
+    for (const Wide& w : wide_)
+      if (x + radius >= w.box.x_min && x - radius <= w.box.x_max && y + radius >= w.box.y_min && y - radius <= w.box.y_max)
+        f(w.index);
   }
 
  private:
   void cell_range(double x, double y, double radius, int& x0, int& x1, int& y0, int& y1) const;
 
+  // An obstacle wider than a cell, with the axis-aligned bounding box of its footprint.
+  struct Wide {
+    int index;
+    Bounds box;
+  };
+
   double cell_ = 1, inv_cell_ = 1;
   int nx_ = 0, ny_ = 0;
-  double max_footprint_ = 0;
+  double max_footprint_ = 0;     // of the obstacles filed in the cells
   std::vector<int> cell_start_;  // CSR layout: obstacles of cell c are items_[cell_start_[c] ..
   std::vector<int> items_;       //   cell_start_[c + 1])
+  std::vector<Wide> wide_;
 };
 
 }  // namespace sdnav::envs

@@ -76,7 +76,7 @@ void UavEnv::activate_set(size_t index) {
 void UavEnv::refresh_obstacles() {
   const std::vector<KeepOut> keep_outs{{uav_.position.x, uav_.position.y, config_.refresh_clearance},
                                        {scene_.goal.x, scene_.goal.y, config_.refresh_clearance}};
-  scene_.obstacle_sets.push_back({step_, generate_obstacles(config_, rng_, keep_outs)});
+  scene_.obstacle_sets.push_back({step_, refreshed_obstacles(config_, rng_, keep_outs, obstacles())});
   activate_set(scene_.obstacle_sets.size() - 1);
 }
 

@@ -31,9 +31,11 @@ TEST(RangeFinder, FanAgreesWithRayHitOnRandomObstacles) {
     const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
     const RayFan fan = RayFan::rotated(c, s, std::cos(heading), std::sin(heading));
     const Vec3 p{rng.uniform(0, 300), rng.uniform(0, 300), rng.uniform(1, 150)};
-    const bool box = rng.uniform() < 0.5;
-    const Obstacle o{box ? Shape::box : Shape::cylinder, rng.uniform(0, 300), rng.uniform(0, 300), rng.uniform(5, 60),
-                     rng.uniform(30, 240), box && rng.uniform() < 0.5 ? rng.uniform(0, 1.5) : 0.0};
+    const double kind = rng.uniform();
+    const Shape shape = kind < 1.0 / 3 ? Shape::cylinder : kind < 2.0 / 3 ? Shape::box : Shape::wall;
+    const Obstacle o{shape, rng.uniform(0, 300), rng.uniform(0, 300), rng.uniform(5, 60), rng.uniform(30, 240),
+                     shape != Shape::cylinder && rng.uniform() < 0.5 ? rng.uniform(0, 3.2) : 0.0,
+                     shape == Shape::wall ? rng.uniform(0.5, 20) : 0.0};
     Ranges fast;
     fast.fill(100.0);
     cast_fan(o, p, fan, fast);
@@ -78,6 +80,22 @@ TEST(RangeFinder, InsideGivesZeroAndBelowTheTopOnly) {
   r.fill(100);
   cast_fan({Shape::box, 0, 0, 10, 50, 0}, {30, 0, 51}, fan, r);  // above the top: unseen
   for (double v : r) EXPECT_EQ(v, 100.0);
+  r.fill(100);
+  cast_fan({Shape::wall, 0, 0, 300, 50, 0, 2}, {250, 1, 20}, fan, r);  // inside a thin wall's far end
+  for (double v : r) EXPECT_EQ(v, 0.0);
+}
+
+TEST(RangeFinder, AWallIsSeenAlongItsLengthNotOnlyNearItsCentre) {
+  std::array<double, kRangeFinderCount> c{}, s{};
+  even_angles(c, s);
+  const RayFan fan = RayFan::rotated(c, s, 1, 0);
+  Ranges r;
+  r.fill(100);
+  // A 1 km wall along x at y = 60 (40 m thick), 450 m from its centre along its length.
+  cast_fan({Shape::wall, 0, 60, 500, 200, 0, 20}, {450, 0, 20}, fan, r);
+  EXPECT_NEAR(r[3], 40.0, 1e-9);                    // straight up (90 degrees)
+  EXPECT_NEAR(r[2], 40.0 / std::sin(std::numbers::pi / 3), 1e-9);  // 60 degrees
+  EXPECT_DOUBLE_EQ(r[0], 100.0);                    // along it: nothing
 }
 
 }  // namespace

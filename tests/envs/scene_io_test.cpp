@@ -48,7 +48,7 @@ Flight fly(UavEnv& env, ResetFn reset_fn, uint64_t action_seed) {
 
 TEST(SceneFile, SaveLoadReplaysTheSameObservations) {
   const fs::path path = temp_dir() / "scene.json";
-  for (const char* preset : {"ENV-I", "ENV-IV"}) {
+  for (const char* preset : {"ENV-I", "ENV-IV", "WALLS-DENSE", "WALLS-DYNAMIC"}) {
     for (uint64_t seed = 0; seed < 10; ++seed) {
       UavEnv original(EnvConfig::preset(preset), seed);
       const Flight first = fly(original, [&] { return original.reset(); }, seed);
@@ -140,6 +140,61 @@ TEST(SceneFile, MalformedScenesNameTheProblem) {
   base::write_file_atomic(bad.string(), "{not json");
   EXPECT_THROW(read_scene_json(bad.string()), std::runtime_error);
   EXPECT_THROW(read_scene_json((temp_dir() / "missing.json").string()), std::runtime_error);
+}
+
+TEST(SceneFile, WallsCarryTheirLengthWidthAndYaw) {
+  UavEnv env(EnvConfig::preset("WALLS-SPARSE"), 3);
+  env.reset();
+  const nlohmann::json j = scene_to_json(env.scene());
+  int walls = 0;
+  for (const nlohmann::json& o : j["obstacle_sets"][0]["obstacles"]) {
+    if (o["shape"] != "wall") continue;
+    ++walls;
+    EXPECT_GE(o["half_length"].get<double>(), o["half_width"].get<double>());
+    EXPECT_EQ(o["half_width"], env.config().walls.thickness / 2);
+    EXPECT_FALSE(o.contains("radius") || o.contains("half_size"));
+  }
+  EXPECT_GT(walls, 3);
+  const Scene back = scene_from_json(j);
+  ASSERT_EQ(back.obstacle_sets[0].obstacles.size(), env.obstacles().size());
+  for (size_t i = 0; i < back.obstacle_sets[0].obstacles.size(); ++i) {
+    const Obstacle& a = back.obstacle_sets[0].obstacles[i];
+    const Obstacle& b = env.obstacles()[i];
+    EXPECT_EQ(a.shape, b.shape);
+    EXPECT_EQ(a.size, b.size);
+    EXPECT_EQ(a.half_width, b.half_width);
+    EXPECT_EQ(a.yaw, b.yaw);
+  }
+}
+
+TEST(SceneFile, ABadWallIsRefusedNamingItsField) {
+  const Scene s = read_scene_json(std::string(SDNAV_TEST_DATA_DIR) + "/envs/two_obstacles_scene.json");
+  nlohmann::json good = scene_to_json(s);
+  good["obstacle_sets"][0]["obstacles"].push_back(
+      {{"shape", "wall"}, {"x", 600}, {"y", 600}, {"half_length", 100}, {"half_width", 5}, {"height", 200}, {"yaw", 0.3}});
+  EXPECT_NO_THROW(scene_from_json(good));
+  const auto error_of = [&](const char* key, const nlohmann::json& value) {
+    nlohmann::json j = good;
+    if (value.is_null())
+      j["obstacle_sets"][0]["obstacles"][2].erase(key);
+    else
+      j["obstacle_sets"][0]["obstacles"][2][key] = value;
+    try {
+      scene_from_json(j);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const double nan = std::nan("");
+  EXPECT_EQ(error_of("half_width", -5), "scene.json: obstacle_sets[0].obstacles[2].half_width must be > 0, got -5");
+  EXPECT_EQ(error_of("half_length", 0), "scene.json: obstacle_sets[0].obstacles[2].half_length must be > 0, got 0");
+  EXPECT_NE(error_of("half_length", nan).find("obstacles[2].half_length must be in"), std::string::npos);
+  EXPECT_NE(error_of("half_width", nan).find("obstacles[2].half_width must be in"), std::string::npos);
+  EXPECT_NE(error_of("yaw", nan).find("obstacles[2].yaw must be in"), std::string::npos);
+  EXPECT_NE(error_of("yaw", "east").find("obstacles[2].yaw must be a number"), std::string::npos);
+  EXPECT_NE(error_of("half_width", nullptr).find("obstacles[2] lacks \"half_width\""), std::string::npos);
+  EXPECT_NE(error_of("height", -1).find("obstacles[2].height must be > 0"), std::string::npos);
 }
 
 TEST(TrajectoryFile, RowsFollowTheEpisodeAndRoundTrip) {

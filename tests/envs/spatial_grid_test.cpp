@@ -1,5 +1,5 @@
 // The grid index must return every obstacle that can come within the query radius (a superset is
-// allowed, a miss is not), at any world size.
+// allowed, a miss is not) and each one once, at any world size, long walls included.
 #include "envs/spatial_grid.h"
 
 #include <gtest/gtest.h>
@@ -18,6 +18,10 @@ TEST(SpatialGrid, QueryFindsEveryObstacleWithinReachOfBruteForce) {
     for (int i = 0; i < 400; ++i)
       obstacles.push_back({rng.uniform() < 0.5 ? Shape::box : Shape::cylinder, rng.uniform(0, side), rng.uniform(0, side),
                            rng.uniform(5, 60), 100, 0});
+    // Walls up to a world long, at any yaw: wider than a cell, they are kept apart from the cells.
+    for (int i = 0; i < 40; ++i)
+      obstacles.push_back({Shape::wall, rng.uniform(0, side), rng.uniform(0, side), rng.uniform(5, side / 2), 200,
+                           rng.uniform(-3.2, 3.2), rng.uniform(1, 20)});
     SpatialGrid grid;
     grid.build(obstacles, side, side, 180);
     std::vector<int> found;

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "core/base/rng.h"
 #include "envs/scene_generator.h"
 
 namespace sdnav::envs {
@@ -84,6 +86,55 @@ TEST(UavEnv, ThinBoxCornerIsNotTunnelledEither) {
   UavEnv env(cruising(50));
   env.reset(hand_made(env.config(), {{Shape::box, 525, 500.5, 1, 200, kPi / 4}}, {500, 500, 50}));
   EXPECT_EQ(env.step(kCoast).info.outcome, Outcome::collision);
+}
+
+TEST(UavEnv, AThinLongWallIsNotTunnelled) {
+  // A 1 m thick wall across 2 km (wider than a grid cell: the grid keeps it apart), crossed between
+  // two steps 600 m from its centre.
+  UavEnv env(cruising(50));
+  env.reset(hand_made(env.config(), {{Shape::wall, 525, 1000, 1000, 200, kPi / 2, 0.5}}, {500, 400, 50}));
+  const StepResult r = env.step(kCoast);
+  EXPECT_EQ(r.info.outcome, Outcome::collision);
+  EXPECT_EQ(r.info.contact, Contact::obstacle);
+  EXPECT_NEAR(r.info.uav.position.x, 524.5, 1e-9);
+}
+
+// Moves of 50 m at random headings and climbs toward a random wall: the world's swept contact is
+// where stepping along the move every centimetre first finds a point inside the wall.
+TEST(UavEnv, SweptMovesAgainstWallsAgreeWithMarching) {
+  base::Rng rng(61);
+  int collisions = 0;
+  for (int n = 0; n < 1500; ++n) {
+    EnvConfig c = cruising(50);
+    c.max_climb_rate_change = 10;
+    const Obstacle w{Shape::wall, rng.uniform(700, 1100), rng.uniform(700, 1100), rng.uniform(5, 400), rng.uniform(60, 200),
+                     rng.uniform(-3.2, 3.2), rng.uniform(0.5, 15)};
+    // Toward a point of the wall's footprint from 5 to 80 m away, so that about half the moves reach it.
+    const double along = rng.uniform(-w.size, w.size), across = rng.uniform(-w.half_width, w.half_width);
+    const double heading = rng.uniform(-kPi, kPi), away = rng.uniform(5, 80);
+    const Vec3 start{w.x + along * std::cos(w.yaw) - across * std::sin(w.yaw) - away * std::cos(heading),
+                     w.y + along * std::sin(w.yaw) + across * std::cos(w.yaw) - away * std::sin(heading), rng.uniform(40, 139)};
+    if (w.contains(start)) continue;
+    UavEnv env(c);
+    env.reset(hand_made(c, {w}, start, {1700, 1700, 50}, heading));
+    const float climb = static_cast<float>(rng.uniform(-1, 1));
+    const StepResult r = env.step({0, 0, climb});
+    const Vec3 move{50 * std::cos(heading), 50 * std::sin(heading), 10.0 * climb};
+    std::optional<double> marched;
+    for (double f = 0; f <= 1 && !marched; f += 0.0002)  // 1 cm of the 50 m move
+      if (w.contains(start + f * move)) marched = f;
+    if (marched) {
+      ASSERT_EQ(r.info.outcome, Outcome::collision) << "case " << n;
+      const double flown = norm(r.info.uav.position - start) / norm(move);
+      ASSERT_LE(flown, *marched + 1e-9) << "case " << n;
+      ASSERT_GT(flown, *marched - 0.0002 - 1e-9) << "case " << n;
+      ++collisions;
+    } else if (r.info.outcome == Outcome::collision) {  // a sliver between two samples: the contact lies on the wall
+      const Vec3 p = r.info.uav.position;
+      ASSERT_LT(w.horizontal_clearance(p.x, p.y), 1e-6) << "case " << n;
+    }
+  }
+  EXPECT_GT(collisions, 400);
 }
 
 TEST(UavEnv, ObstacleBelowTheFlightLevelIsNeitherSeenNorHit) {

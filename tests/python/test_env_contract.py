@@ -122,7 +122,7 @@ class Configs(unittest.TestCase):
 
     def test_cpp_errors_keep_their_message(self):
         cases = [
-            (dict(preset="ENV-V"), "unknown environment preset 'ENV-V' \\(known: ENV-I, ENV-II, ENV-III, ENV-IV\\)"),
+            (dict(preset="ENV-V"), f"unknown environment preset 'ENV-V' \\(known: {', '.join(sdnav.PRESETS)}\\)"),
             (dict(densty=0.5), "unknown config key env.densty"),
             (dict(density=1.5), "config key env.density must be in \\[0, 1\\], got 1.5"),
             (dict(max_steps="many"), "config key env.max_steps must be a whole number, got \"many\""),

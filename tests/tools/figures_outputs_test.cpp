@@ -50,7 +50,7 @@ class FiguresFixture : public ::testing::Test {
         csv << "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds\n";
         for (int e = 1; e <= 40; ++e) csv << e << ',' << (algo == "sddpg" ? 10.0 * e : -5.0 * e + seed) << ",10,stray,1,0,0,0,0\n";
       }
-    for (const auto& env_name : kEnvironments) {
+    for (const auto& env_name : kPaperEnvironments) {
       const auto env = envs::EnvConfig::preset(env_name);
       for (const auto& [controller, name] : std::vector<std::pair<std::string, std::string>>{
                {"apf", "sddpg_seed0"}, {"straight", "sddpg_seed1"}, {"straight", "td3_seed0"}, {"apf", "apf"}}) {

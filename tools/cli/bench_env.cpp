@@ -58,7 +58,7 @@ void run_bench_env(const EnvBenchOptions& o) {
 void add_bench_env(CLI::App& bench) {
   auto options = std::make_shared<EnvBenchOptions>();
   CLI::App* cmd = bench.add_subcommand("env", "Steps per second of the UAV world under random actions (resets excluded)");
-  cmd->add_option("--env", options->env, "Environment preset: ENV-I, ENV-II, ENV-III or ENV-IV")
+  cmd->add_option("--env", options->env, "Environment preset: " + env_preset_choices())
       ->capture_default_str()
       ->check(env_preset_name());
   add_number(*cmd, "--steps", options->steps, base::SettingRange::at_least(1).whole_numbers(), "Number of steps to time");

@@ -135,7 +135,7 @@ void add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate policies: missions x scenes, rates with Wilson 95 % intervals, sweeps");
   cmd->add_option("--model", a->models, "model file (repeatable with --sweep)");
   cmd->add_option("--policy", a->policies, "straight | apf (repeatable with --sweep)")->check(baseline_policy_name());
-  CLI::Option* env = cmd->add_option("--env", a->env, "world preset ENV-I..ENV-IV (default ENV-I; with --sweep the base world)")
+  CLI::Option* env = cmd->add_option("--env", a->env, "world preset: " + env_preset_choices() + " (default ENV-I; with --sweep the base world)")
                          ->check(env_preset_name());
   cmd->add_option("--config", a->config_path,
                   "a config file (e.g. a run's config.json): its env section, with its env_preset, is the world")

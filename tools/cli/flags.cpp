@@ -33,6 +33,12 @@ CLI::Validator env_preset_name() {
   return checked_by([](const std::string& name) { envs::EnvConfig::preset(name); });
 }
 
+std::string env_preset_choices() {
+  std::string names;
+  for (const std::string_view p : envs::kEnvPresets) names += (names.empty() ? "" : " | ") + std::string(p);
+  return names;
+}
+
 CLI::Validator baseline_policy_name() {
   return checked_by([](const std::string& name) { nets::make_baseline_policy(name, envs::EnvConfig::preset("ENV-I")); });
 }

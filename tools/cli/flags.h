@@ -79,8 +79,10 @@ CLI::Option* add_number(CLI::App& cmd, const std::string& flag, T& value, const 
 // A validator whose refusal is the message of the exception `check` throws for a bad value, so a
 // name is checked by the code that knows the names.
 CLI::Validator checked_by(std::function<void(const std::string&)> check);
-// Checks a world preset name (ENV-I..ENV-IV) with envs::EnvConfig::preset's own rule.
+// Checks a world preset name (envs::kEnvPresets) with envs::EnvConfig::preset's own rule.
 CLI::Validator env_preset_name();
+// The preset names for --help: "ENV-I | ENV-II | ... | WALLS-DYNAMIC".
+std::string env_preset_choices();
 // Checks a non-learning controller's name (straight | apf) with nets::make_baseline_policy's rule.
 CLI::Validator baseline_policy_name();
 // Checks a recipe's name (paper | sdnav-1 | sdnav-2) with nets::recipe_from_string's rule.

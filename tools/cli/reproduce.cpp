@@ -1,5 +1,5 @@
 // sdnav reproduce: train the three algorithms over seeds (parallel `sdnav train` processes),
-// evaluate every model and baseline in ENV-I..IV, run the sweeps, draw every figure and table, and
+// evaluate every model and baseline in ENV-I..IV (and, for the paper budget, the walls worlds), run the sweeps, draw every figure and table, and
 // write DIR/README.md. Re-running skips finished work: a finished training run (all its episodes
 // in episodes.csv and a model file) and an existing result file; an interrupted run resumes
 // (`sdnav train --resume`). Result files are written atomically, so one that exists is complete.
@@ -20,6 +20,7 @@
 #include "tools/scheduling/job_pool.h"
 #include "tools/reproduce/paper_outputs.h"
 #include "tools/reproduce/layout.h"
+#include "tools/reproduce/wall_outputs.h"
 #include "tools/scheduling/slurm.h"
 
 namespace sdnav::cli {
@@ -32,6 +33,7 @@ struct Budget {
   int seeds, episodes, checkpoint_every;
   int scenes, missions;  // per evaluation
   std::vector<double> density, area, refresh;
+  bool walls = false;  // also evaluate every model and baseline in the walls worlds (beyond the paper)
 };
 
 Budget budget_named(const std::string& name) {
@@ -41,7 +43,8 @@ Budget budget_named(const std::string& name) {
   if (name == "quick") return {"quick", 2, 1000, 100, 5, 20, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
   if (name == "paper")
     return {"paper", 10, 2000, 100, 10, 100, tools::default_sweep_values(tools::SweepKind::density),
-            tools::default_sweep_values(tools::SweepKind::area), tools::default_sweep_values(tools::SweepKind::refresh)};
+            tools::default_sweep_values(tools::SweepKind::area), tools::default_sweep_values(tools::SweepKind::refresh),
+            true};
   throw std::runtime_error("budget must be tiny|quick|paper, got '" + name + "'");
 }
 
@@ -114,16 +117,20 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
   std::vector<tools::Job> jobs;
   const std::vector<std::string> protocol = {"--scenes", std::to_string(b.scenes), "--missions", std::to_string(b.missions),
                                              "--seed", "1000", "--quiet"};
+  std::vector<std::string> worlds = tools::kPaperEnvironments;
+  if (b.walls) worlds.insert(worlds.end(), tools::kWallEnvironments.begin(), tools::kWallEnvironments.end());
   for (const Evaluee& e : evaluees(root, b)) {
-    for (const auto& env : tools::kEnvironments) {
+    for (const auto& env : worlds) {
       const fs::path out = tools::eval_path(root, env, e.name);
       if (fs::exists(out)) continue;
       std::vector<std::string> argv = {self, "eval", "--env", env, "--out", out.string()};
       argv.insert(argv.end(), e.source.begin(), e.source.end());
       argv.insert(argv.end(), protocol.begin(), protocol.end());
       if (e.keeps_trajectories) {
+        const bool paper_world = env.starts_with("ENV-");
+        const std::string kept = std::to_string(paper_world ? 1 : tools::kWallFlightMissions);
         for (const std::string& a : {std::string("--trajectories"), tools::trajectory_dir(root, env, e.name).string(),
-                                     std::string("--trajectory-limit"), std::string("1")})
+                                     std::string("--trajectory-limit"), kept})
           argv.push_back(a);
       }
       jobs.push_back({"eval " + e.name + " " + env, argv, root / "logs" / ("eval_" + e.name + "_" + env + ".log")});
@@ -189,23 +196,25 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
 }
 
 std::string preamble(const Budget& b, const std::string& recipe, const std::string& out) {
-  char buf[640];
+  char buf[800];
   std::snprintf(buf, sizeof buf,
                 "# Reproduction (budget: %s, recipe: %s)\n\n"
                 "`sdnav reproduce --budget %s --recipe %s --out %s`: SDDPG-NAV, DDPG and TD3 trained in ENV-I under recipe %s "
                 "(docs/paper-notes.md, \"Learning recipe\"), %d seeds x %d episodes; "
                 "each model and the straight/apf baselines evaluated with %d scenes x %d missions (seed 1000); "
-                "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I. Learned algorithms pool the missions of their seeds; "
+                "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I%s. Learned algorithms pool the missions of their seeds; "
                 "intervals are Wilson 95 %% (rates) and bootstrap 95 %% (path length, IQM). See docs/evaluation.md.\n\n",
                 b.name.c_str(), recipe.c_str(), b.name.c_str(), recipe.c_str(), out.c_str(), recipe.c_str(), b.seeds,
                 b.episodes, b.scenes, b.missions,
-                joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str());
+                joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str(),
+                b.walls ? "; every model and baseline also flies the walls worlds (beyond the paper)" : "");
   return buf;
 }
 
 // `out` as the user gave it, for the index's command line.
 void draw(const Budget& b, const std::string& recipe, const fs::path& root, const std::string& out) {
-  const auto entries = tools::write_paper_outputs(root, root);
+  auto entries = tools::write_paper_outputs(root, root);
+  for (tools::IndexEntry& e : tools::write_wall_outputs(root, root)) entries.push_back(std::move(e));
   tools::write_index(root, entries, preamble(b, recipe, out));
   std::printf("%s\n", (root / "README.md").string().c_str());
 }

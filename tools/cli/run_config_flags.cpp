@@ -12,7 +12,7 @@ void RunConfigFlags::add_to(CLI::App& cmd) {
                  nets::recipe_choices() + " (default: the config's, or " + std::string(nets::to_string(nets::kDefaultRecipe)) +
                      "): whose defaults apply")
       ->check(recipe_name());
-  cmd.add_option("--env", env, "world preset replacing the config's world: ENV-I | ENV-II | ENV-III | ENV-IV")
+  cmd.add_option("--env", env, "world preset replacing the config's world: " + env_preset_choices())
       ->check(env_preset_name());
   cmd.add_option("--config", config_path, "JSON config (default: the algorithm's built-in defaults, "
                                           "identical to data/configs/<algo>.json)");

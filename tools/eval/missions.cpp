@@ -25,13 +25,12 @@ std::string mission_dir(const std::string& trajectories_dir, int scene, int miss
 
 namespace {
 
-// A new start and goal in the obstacle field of `field` (a static scene: one obstacle set).
-envs::Scene with_new_task(const envs::Scene& field, const envs::EnvConfig& env, base::Rng& rng) {
-  envs::Scene s = field;
-  envs::SpatialGrid grid;
-  const auto& obstacles = s.obstacle_sets.at(0).obstacles;
-  grid.build(obstacles, s.size_x, s.size_y, env.grid_period);
-  const envs::Task task = envs::sample_task(env, obstacles, grid, rng);
+// A new start and goal in `field` (a static scene: one obstacle set), indexed by `grid`.
+envs::Scene with_new_task(const envs::Field& field, const envs::SpatialGrid& grid, const envs::EnvConfig& env,
+                          base::Rng& rng) {
+  envs::Scene s = envs::empty_scene(env);
+  s.obstacle_sets.push_back({0, field.obstacles});
+  const envs::Task task = envs::sample_task(env, field, grid, rng);
   s.start = task.start;
   s.goal = task.goal;
   s.start_heading = task.start_heading;
@@ -93,11 +92,13 @@ EvalResult run_missions(nets::Policy& policy, const envs::EnvConfig& env, const 
   const int total = protocol.scenes * protocol.missions;
   for (int s = 0; s < protocol.scenes; ++s) {
     base::Rng scene_rng(base::item_seed(protocol.seed, base::kSceneStream, s));
-    const envs::Scene field = envs::generate_scene(env, scene_rng);
+    const envs::Field field = envs::generate_field(env, scene_rng);
+    envs::SpatialGrid grid;
+    grid.build(field.obstacles, env.world_side(), env.world_side(), env.grid_period);
     for (int m = 0; m < protocol.missions; ++m) {
       const std::uint64_t id = static_cast<std::uint64_t>(s) * 1000003ULL + m;
       base::Rng task_rng(base::item_seed(protocol.seed, base::kTaskStream, id));
-      const envs::Scene task = with_new_task(field, env, task_rng);
+      const envs::Scene task = with_new_task(field, grid, env, task_rng);
       // A dynamic scene's refreshes come from the env's RNG: seed it per mission too.
       world.set_rng_state(base::Rng(base::item_seed(protocol.seed, base::kRefreshStream, id)).state());
       MissionRow row = fly(policy, world, task, recorder);

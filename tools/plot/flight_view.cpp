@@ -3,6 +3,18 @@
 #include <algorithm>
 
 namespace sdnav::tools::plot {
+namespace {
+
+ObstacleShape shape_of(envs::Shape shape) {
+  switch (shape) {
+    case envs::Shape::cylinder: return ObstacleShape::kCircle;
+    case envs::Shape::box: return ObstacleShape::kBox;
+    case envs::Shape::wall: return ObstacleShape::kWall;
+  }
+  return ObstacleShape::kCircle;
+}
+
+}  // namespace
 
 SceneView scene_view(const envs::Scene& scene, size_t obstacle_set) {
   SceneView v;
@@ -12,8 +24,7 @@ SceneView scene_view(const envs::Scene& scene, size_t obstacle_set) {
   v.start = Point3{scene.start.x, scene.start.y, scene.start.z};
   v.goal = Point3{scene.goal.x, scene.goal.y, scene.goal.z};
   for (const envs::Obstacle& o : scene.obstacle_sets.at(obstacle_set).obstacles)
-    v.obstacles.push_back({o.shape == envs::Shape::box ? ObstacleShape::kBox : ObstacleShape::kCircle, o.x, o.y, o.size,
-                           o.height, o.yaw});
+    v.obstacles.push_back({shape_of(o.shape), o.x, o.y, o.size, o.height, o.yaw, o.half_width});
   return v;
 }
 

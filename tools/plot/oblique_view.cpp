@@ -65,23 +65,53 @@ class Projection {
   cv::Point2d offset_;
 };
 
-std::vector<std::array<double, 2>> footprint(const ObstacleView& o) {
+// One prism the view paints: a footprint ring (counter-clockwise) standing `height` high. A wall is
+// painted as short pieces, so that the back-to-front order by centre holds along its length; the
+// cuts between pieces are no sides of the wall, so they are neither filled nor outlined.
+struct Prism {
   std::vector<std::array<double, 2>> ring;
+  std::vector<bool> side;  // ring edge i (ring[i] -> ring[i + 1]) is a side of the obstacle
+  double height = 0.0;
+  double x = 0.0, y = 0.0;  // centre, for the painting order
+  bool round = false;       // a cylinder's ring: vertical outlines at the silhouette only
+};
+
+// m: a wall is cut into pieces at most this long (or twice its thickness, if that is more).
+constexpr double kWallPiece = 40.0;
+
+std::vector<Prism> prisms_of(const ObstacleView& o) {
+  if (o.shape == ObstacleShape::kCircle) {
+    Prism p{{}, std::vector<bool>(kCircleSegments, true), o.height, o.x, o.y, true};
+    for (int i = 0; i < kCircleSegments; ++i) {
+      const double a = 2 * std::numbers::pi * i / kCircleSegments;
+      p.ring.push_back({o.x + o.radius_or_half * std::cos(a), o.y + o.radius_or_half * std::sin(a)});
+    }
+    return {p};
+  }
   if (o.shape == ObstacleShape::kBox) {
-    for (const auto& p : box_corners(o)) ring.push_back(p);
-    return ring;
+    const auto corners = box_corners(o);
+    return {Prism{{corners.begin(), corners.end()}, std::vector<bool>(4, true), o.height, o.x, o.y, false}};
   }
-  for (int i = 0; i < kCircleSegments; ++i) {
-    const double a = 2 * std::numbers::pi * i / kCircleSegments;
-    ring.push_back({o.x + o.radius_or_half * std::cos(a), o.y + o.radius_or_half * std::sin(a)});
+  const double length = 2 * o.radius_or_half;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(length / std::max(kWallPiece, 4 * o.half_width))));
+  const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+  std::vector<Prism> out;
+  for (int k = 0; k < pieces; ++k) {
+    const double u = -o.radius_or_half + (k + 0.5) * length / pieces;  // the piece's centre along the wall
+    ObstacleView piece = o;
+    piece.x = o.x + c * u;
+    piece.y = o.y + s * u;
+    piece.radius_or_half = length / pieces / 2;
+    const auto corners = box_corners(piece);  // edges: long side, +x cut or end, long side, -x cut or end
+    out.push_back({{corners.begin(), corners.end()}, {true, k == pieces - 1, true, k == 0}, o.height, piece.x, piece.y, false});
   }
-  return ring;
+  return out;
 }
 
 // Side faces that face the viewer, then the top; flat shading from a fixed light direction.
-void draw_prism(Canvas& c, const Projection& pr, const ObstacleView& o, double ceiling) {
-  const auto ring = footprint(o);
-  const cv::Scalar base = obstacle_color(o.height, ceiling);
+void draw_prism(Canvas& c, const Projection& pr, const Prism& p, double ceiling) {
+  const auto& ring = p.ring;
+  const cv::Scalar base = obstacle_color(p.height, ceiling);
   const Vec3 light{-0.5, -0.7, 0.5};
   const Vec3& view = pr.toward_viewer();
   const std::size_t n = ring.size();
@@ -91,27 +121,32 @@ void draw_prism(Canvas& c, const Projection& pr, const ObstacleView& o, double c
     const auto& b = ring[(i + 1) % n];
     // Outward normal of a counter-clockwise ring edge.
     const Vec3 normal{b[1] - a[1], a[0] - b[0], 0.0};
-    visible[i] = dot(normal, view) > 0.0;
+    visible[i] = p.side[i] && dot(normal, view) > 0.0;
     if (!visible[i]) continue;
     const double len = std::hypot(normal.x, normal.y);
     const double lambert = std::max(0.0, dot(normal, light) / len / std::sqrt(dot(light, light)));
     const cv::Scalar shade = base * (0.62 + 0.33 * lambert);
-    c.fill_polygon({pr.px(a[0], a[1], 0), pr.px(b[0], b[1], 0), pr.px(b[0], b[1], o.height),
-                    pr.px(a[0], a[1], o.height)},
+    c.fill_polygon({pr.px(a[0], a[1], 0), pr.px(b[0], b[1], 0), pr.px(b[0], b[1], p.height),
+                    pr.px(a[0], a[1], p.height)},
                    shade, 1.0, false);
   }
   std::vector<cv::Point2d> top;
-  for (const auto& p : ring) top.push_back(pr.px(p[0], p[1], o.height));
+  for (const auto& q : ring) top.push_back(pr.px(q[0], q[1], p.height));
   c.fill_polygon(top, base * 1.04, 1.0, false);
-  // Anti-aliased outline: the top rim and the vertical silhouette edges.
+  // Anti-aliased outline: the top rim and the vertical edges at corners and silhouettes.
   const cv::Scalar edge = base * 0.55;
-  c.polyline(top, edge, 1.0, true);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool prev = visible[(i + n - 1) % n];
-    const bool boundary = o.shape == ObstacleShape::kBox ? (visible[i] || prev) : (visible[i] != prev);
-    if (boundary) c.line(pr.px(ring[i][0], ring[i][1], 0), pr.px(ring[i][0], ring[i][1], o.height), edge, 1.0);
+  if (std::all_of(p.side.begin(), p.side.end(), [](bool b) { return b; })) {
+    c.polyline(top, edge, 1.0, true);
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.side[i]) c.line(top[i], top[(i + 1) % n], edge, 1.0);
   }
-  std::vector<cv::Point2d> bottom;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t before = (i + n - 1) % n;
+    const bool outline = p.round ? visible[i] != visible[before]
+                                 : p.side[i] && p.side[before] && (visible[i] || visible[before]);
+    if (outline) c.line(pr.px(ring[i][0], ring[i][1], 0), pr.px(ring[i][0], ring[i][1], p.height), edge, 1.0);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (visible[i]) {
       const auto& a = ring[i];
@@ -257,12 +292,12 @@ void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
     for (const auto& q : p.points) shadow.push_back(pr.px(q[0], q[1], 0));
     c.polyline(shadow, series_style(p.series).color * 0.35 + cv::Scalar(255, 255, 255) * 0.65, 1.0);
   }
-  std::vector<const ObstacleView*> order;
-  for (const auto& o : s.obstacles) order.push_back(&o);
-  std::sort(order.begin(), order.end(), [&](const ObstacleView* a, const ObstacleView* b) {
-    return pr.depth(a->x, a->y, 0) < pr.depth(b->x, b->y, 0);
-  });
-  for (const ObstacleView* o : order) draw_prism(c, pr, *o, box.z1);
+  std::vector<Prism> prisms;
+  for (const auto& o : s.obstacles)
+    for (Prism& p : prisms_of(o)) prisms.push_back(std::move(p));
+  std::stable_sort(prisms.begin(), prisms.end(),
+                   [&](const Prism& a, const Prism& b) { return pr.depth(a.x, a.y, 0) < pr.depth(b.x, b.y, 0); });
+  for (const Prism& p : prisms) draw_prism(c, pr, p, box.z1);
 
   // The paths in the air, drawn over the obstacles (an orthographic view has no better cue).
   const auto start = start_of(s, view.paths);

@@ -9,9 +9,9 @@ namespace sdnav::tools::plot {
 std::array<std::array<double, 2>, 4> box_corners(const ObstacleView& o) {
   const double c = std::cos(o.yaw);
   const double s = std::sin(o.yaw);
-  const double h = o.radius_or_half;
+  const double h = o.radius_or_half, w = o.shape == ObstacleShape::kWall ? o.half_width : h;
   std::array<std::array<double, 2>, 4> out{};
-  const double local[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+  const double local[4][2] = {{-h, -w}, {h, -w}, {h, w}, {-h, w}};
   for (int i = 0; i < 4; ++i) {
     out[i] = {o.x + c * local[i][0] - s * local[i][1], o.y + s * local[i][0] + c * local[i][1]};
   }
@@ -24,7 +24,8 @@ void validate(const SceneView& scene, const std::vector<PathView>& paths) {
                              " x " + std::to_string(scene.size_y) + " m");
   }
   for (const auto& o : scene.obstacles) {
-    if (!(o.radius_or_half > 0.0) || !std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.height)) {
+    const bool thick = o.shape != ObstacleShape::kWall || o.half_width > 0.0;
+    if (!(o.radius_or_half > 0.0) || !thick || !std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.height)) {
       throw std::runtime_error("scene view: an obstacle needs a finite centre and a positive size, got radius " +
                                std::to_string(o.radius_or_half) + " m at (" + std::to_string(o.x) + ", " +
                                std::to_string(o.y) + ")");

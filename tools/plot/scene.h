@@ -9,14 +9,15 @@
 
 namespace sdnav::tools::plot {
 
-enum class ObstacleShape { kCircle, kBox };
+enum class ObstacleShape { kCircle, kBox, kWall };
 
 struct ObstacleView {
   ObstacleShape shape = ObstacleShape::kCircle;
   double x = 0.0, y = 0.0;        // centre, m
-  double radius_or_half = 60.0;   // circle radius, or half the side of the square, m
+  double radius_or_half = 60.0;   // circle radius, half the side of the square, or half a wall's length, m
   double height = 100.0;          // m above the ground
-  double yaw = 0.0;               // rotation of a square, rad (counter-clockwise)
+  double yaw = 0.0;               // rotation of a square or a wall, rad (counter-clockwise)
+  double half_width = 0.0;        // half a wall's thickness, m
 };
 
 using Point3 = std::array<double, 3>;  // x, y, z in m
@@ -38,7 +39,8 @@ struct PathView {
   std::string outcome;
 };
 
-// Corners of a box obstacle's footprint, counter-clockwise, m.
+// Corners of a box's or a wall's footprint, counter-clockwise from (-half length, -half width) in
+// its own frame, m.
 std::array<std::array<double, 2>, 4> box_corners(const ObstacleView& o);
 
 // Throws when the world has no area, an obstacle has no size, or a path point is not finite.

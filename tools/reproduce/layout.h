@@ -1,6 +1,7 @@
 // The folder layout that `sdnav reproduce` writes and `sdnav figures --runs` reads:
 //   runs/<algo>/seed_<k>/            a training run (episodes.csv, model.safetensors, ...)
-//   eval/<ENV>/<name>.json           sdnav eval result; name = <algo>_seed<k> or a baseline (straight, apf)
+//   eval/<ENV>/<name>.json           sdnav eval result; name = <algo>_seed<k> or a baseline (straight, apf);
+//                                    ENV one of the paper's worlds or (paper budget) a walls world
 //   trajectories/<ENV>/<name>/scene_SS/mission_MMM/{scene.json,trajectory.csv}
 //   trajectories/dynamic/<name>/...  Fig. 11's flights: seed-0 models in ENV-I with x_f = 20
 //   eval/dynamic/<name>.json          their eval result (the numbers are Table IV's business)
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/env_config.h"
 #include "nets/agent_config.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
@@ -23,7 +25,13 @@ namespace sdnav::tools {
 
 inline const std::vector<std::string> kLearnedAlgorithms = nets::algorithm_words();
 inline const std::vector<std::string> kBaselines = {"straight", "apf"};
-inline const std::vector<std::string> kEnvironments = {"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
+// The paper's worlds: what Table III, Fig. 8 and the seed table iterate.
+inline const std::vector<std::string> kPaperEnvironments(envs::kPaperEnvPresets.begin(), envs::kPaperEnvPresets.end());
+// The walls worlds (beyond the paper), which the paper budget also evaluates every model and
+// baseline in, for a table and a figure of their own (tools/reproduce/wall_outputs.h). Their first
+// kWallFlightMissions missions' trajectories are kept, so the figure can show a failure of apf's.
+inline const std::vector<std::string> kWallEnvironments(envs::kWallEnvPresets.begin(), envs::kWallEnvPresets.end());
+inline constexpr int kWallFlightMissions = 10;
 inline const std::vector<SweepKind> kSweeps = {SweepKind::density, SweepKind::area, SweepKind::refresh};
 
 // Fig. 11 of the paper: the three algorithms fly one task in ENV-I whose obstacles are re-drawn every

@@ -9,6 +9,7 @@
 #include "core/base/files.h"
 #include "core/base/number_text.h"
 #include "envs/scene_io.h"
+#include "tools/reproduce/flights.h"
 #include "tools/reproduce/layout.h"
 #include "tools/plot/palette.h"
 
@@ -27,42 +28,6 @@ MetricPoint metric_point(const EvalSummary& s) {
 }
 
 namespace {
-
-struct Flight {
-  std::string series;
-  envs::Scene scene;
-  std::vector<envs::TrajectoryRow> rows;
-};
-
-// One mission of the first scene (the first, unless asked), as every policy flew the same task there.
-std::optional<Flight> load_flight(const fs::path& root, const std::string& env, const std::string& name, int mission = 0) {
-  const fs::path dir = mission_dir(trajectory_dir(root, env, name).string(), 0, mission);
-  if (!fs::exists(dir / "scene.json") || !fs::exists(dir / "trajectory.csv")) return std::nullopt;
-  return Flight{series_of(name), envs::read_scene_json((dir / "scene.json").string()),
-                envs::read_trajectory_csv((dir / "trajectory.csv").string())};
-}
-
-std::vector<std::string> flight_names(bool learned_only) {
-  std::vector<std::string> names;
-  for (const auto& a : kLearnedAlgorithms) names.push_back(run_name(a, 0));
-  if (!learned_only) names.insert(names.end(), kBaselines.begin(), kBaselines.end());
-  return names;
-}
-
-std::vector<Flight> load_flights(const fs::path& root, const std::string& env, bool learned_only) {
-  std::vector<Flight> out;
-  for (const auto& n : flight_names(learned_only))
-    if (auto f = load_flight(root, env, n)) out.push_back(std::move(*f));
-  return out;
-}
-
-plot::TopView top_view(const std::string& title, const std::vector<Flight>& flights) {
-  plot::TopView v;
-  v.title = title;
-  v.scene = scene_view(flights.front().scene);
-  for (const Flight& f : flights) v.paths.push_back(path_view(f.series, f.rows, f.rows.size()));
-  return v;
-}
 
 IndexEntry skipped(const std::string& caption, const std::string& why) { return {caption, "", why}; }
 
@@ -103,7 +68,7 @@ IndexEntry fig6(const fs::path& root, const fs::path& out, const OutputOptions& 
 IndexEntry fig8(const fs::path& root, const fs::path& out, const OutputOptions& o) {
   const std::string caption = "Fig. 8: flights in ENV-I..IV (every policy, one task per world)";
   plot::PanelGrid g{"Fig. 8: trajectories in ENV-I..IV", 2, 2, {}, true};
-  for (const auto& env : kEnvironments) {
+  for (const auto& env : kPaperEnvironments) {
     const auto flights = load_flights(root, env, false);
     if (!flights.empty()) g.panels.push_back(top_view(env, flights));
   }
@@ -168,23 +133,6 @@ IndexEntry fig11(const fs::path& root, const fs::path& out, const OutputOptions&
               " (" + why + "); each row its own flight, so its own re-drawn obstacles, shown as in force at each moment"};
 }
 
-// One pooled point per series and block; only series present in every block.
-std::vector<AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks) {
-  std::vector<std::string> keys;
-  for (const auto& [k, _] : blocks.front()) {
-    bool everywhere = true;
-    for (const auto& b : blocks) everywhere = everywhere && b.count(k);
-    if (everywhere) keys.push_back(k);
-  }
-  std::vector<AlgorithmMetrics> out;
-  for (const auto& k : canonical_order(keys)) {
-    AlgorithmMetrics a{k, {}};
-    for (const auto& b : blocks) a.points.push_back(metric_point(pooled_summary(b.at(k))));
-    out.push_back(std::move(a));
-  }
-  return out;
-}
-
 IndexEntry fig7(const fs::path& root, const fs::path& out, const OutputOptions& o) {
   const std::string caption = "Fig. 7: success, collision, stray rate and path length in the training world (ENV-I)";
   const auto results = load_env_results(root, "ENV-I");
@@ -203,7 +151,7 @@ std::vector<IndexEntry> table3(const fs::path& root, const fs::path& out) {
   const std::string caption = "Table III: the four worlds";
   std::vector<std::string> labels;
   std::vector<std::map<std::string, std::vector<EvalResult>>> blocks;
-  for (const auto& env : kEnvironments) {
+  for (const auto& env : kPaperEnvironments) {
     auto r = load_env_results(root, env);
     if (!r.empty()) labels.push_back(env), blocks.push_back(std::move(r));
   }
@@ -262,11 +210,28 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
+// One pooled point per series and block; only series present in every block.
+std::vector<AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks) {
+  std::vector<std::string> keys;
+  for (const auto& [k, _] : blocks.front()) {
+    bool everywhere = true;
+    for (const auto& b : blocks) everywhere = everywhere && b.count(k);
+    if (everywhere) keys.push_back(k);
+  }
+  std::vector<AlgorithmMetrics> out;
+  for (const auto& k : canonical_order(keys)) {
+    AlgorithmMetrics a{k, {}};
+    for (const auto& b : blocks) a.points.push_back(metric_point(pooled_summary(b.at(k))));
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
 std::string seed_table_markdown(const fs::path& root) {
   std::string md =
       "| Environment | Algorithm | Seeds | Success rate mean +/- std (%) | IQM (%) | IQM 95 % CI (bootstrap) |\n"
       "| --- | --- | --- | --- | --- | --- |\n";
-  for (const auto& env : kEnvironments) {
+  for (const auto& env : kPaperEnvironments) {
     const auto results = load_env_results(root, env);
     for (const auto& algo : kLearnedAlgorithms) {
       if (!results.count(algo)) continue;

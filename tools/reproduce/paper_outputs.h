@@ -13,6 +13,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,8 @@ void write_index(const std::filesystem::path& out, const std::vector<IndexEntry>
 MetricPoint metric_point(const EvalSummary& summary);
 using plot::path_view;  // tools/plot/flight_view.h
 using plot::scene_view;
+// One pooled point per series and block (a world, a sweep's x); only series present in every block.
+std::vector<AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks);
 // The seed table (mean +/- std, IQM [bootstrap 95 %]) of success rates per env and algorithm.
 std::string seed_table_markdown(const std::filesystem::path& root);
 
