@@ -165,10 +165,13 @@ EnvConfig EnvConfig::preset(std::string_view name) {
   } else if (name == "ENV-IV") {
     c.density = 0.4;
     c.refresh_interval = 45;
-  } else if (name == "WALLS-SPARSE" || name == "WALLS-DYNAMIC") {
+  } else if (name == "WALLS-SPARSE") {
     c.layout = Layout::walls;
     c.density = 0.1;
-    if (name == "WALLS-DYNAMIC") c.refresh_interval = 45;  // the grid's obstacles move, the walls stay
+  } else if (name == "WALLS-DYNAMIC") {  // WALLS-SPARSE's walls around ENV-IV's moving obstacles
+    c.layout = Layout::walls;
+    c.density = 0.4;
+    c.refresh_interval = 45;
   } else if (name == "WALLS-DENSE") {
     c.layout = Layout::walls;
     c.density = 0.2;

@@ -44,8 +44,8 @@ enum class Layout { grid, walls };
 
 // The worlds of §IV-D, in the paper's order: the ones Table III and Fig. 8 iterate.
 inline constexpr std::array<std::string_view, 4> kPaperEnvPresets{"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
-// Worlds built of walls, beyond the paper (docs/paper-notes.md, "Worlds of walls"): sparse, dense
-// and dynamic.
+// Worlds built of walls, beyond the paper (docs/paper-notes.md, "Worlds of walls"): sparse, dense,
+// and dynamic (the sparse one's walls around ENV-IV's moving obstacles).
 inline constexpr std::array<std::string_view, 3> kWallEnvPresets{"WALLS-SPARSE", "WALLS-DENSE", "WALLS-DYNAMIC"};
 // Every preset EnvConfig::preset knows: the paper's, then the walls'.
 inline constexpr std::array<std::string_view, kPaperEnvPresets.size() + kWallEnvPresets.size()> kEnvPresets = [] {

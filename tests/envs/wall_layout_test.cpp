@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -79,6 +80,102 @@ TEST(WallLayout, EveryPresetsTasksMeetAWallAndCanBeFlown) {
       EXPECT_TRUE(flood_fill_joins(obstacles, s.size_x, s.start, s.goal)) << name << " scene " << n;
     }
     EXPECT_GT(walls, 25 * 8) << name << ": too few walls to be a walls world";
+  }
+}
+
+// A pilot that knows the map, to show that the tasks are fair: the shortest path on a 10 m raster
+// keeping kKeep from every footprint, cut into straight legs wherever they keep that clearance too,
+// flown leg by leg with the world's own dynamics (braking into each corner, turning on the spot).
+class MapPilot {
+ public:
+  static constexpr double kCell = 10.0, kKeep = 18.0;  // below task_clearance, so start and goal are free
+
+  explicit MapPilot(const Scene& s) : obstacles_(s.obstacle_sets.at(0).obstacles), goal_(s.goal) {
+    const int n = static_cast<int>(std::ceil(s.size_x / kCell));
+    std::vector<int> from(static_cast<size_t>(n) * n, -2);  // -2 blocked or unseen, -1 the start, else the cell before
+    std::vector<char> free(from.size());
+    for (int c = 0; c < n * n; ++c) free[c] = clear({(c % n + 0.5) * kCell, (c / n + 0.5) * kCell, 0});
+    const auto cell = [&](Vec3 p) { return int(p.y / kCell) * n + int(p.x / kCell); };
+    const int start = cell(s.start), goal = cell(s.goal);
+    std::vector<int> queue{start};
+    from[start] = -1;
+    for (size_t q = 0; q < queue.size() && from[goal] == -2; ++q) {  // breadth first, 8 neighbours
+      const int x = queue[q] % n, y = queue[q] / n;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy, c = ny * n + nx;
+          if (nx < 0 || ny < 0 || nx >= n || ny >= n || from[c] != -2 || (!free[c] && c != goal)) continue;
+          if (dx != 0 && dy != 0 && !(free[y * n + nx] && free[ny * n + x])) continue;  // no corner cutting
+          from[c] = queue[q];
+          queue.push_back(c);
+        }
+    }
+    if (from[goal] == -2) return;
+    std::vector<Vec3> cells{{s.goal.x, s.goal.y, 0}};
+    for (int c = from[goal]; c != -1; c = from[c]) cells.push_back({(c % n + 0.5) * kCell, (c / n + 0.5) * kCell, 0});
+    cells.back() = {s.start.x, s.start.y, 0};
+    std::reverse(cells.begin(), cells.end());
+    for (size_t i = 0; i + 1 < cells.size();) {  // the farthest cell still in sight from the last corner
+      size_t j = i + 1;
+      while (j + 1 < cells.size() && sees(cells[i], cells[j + 1])) ++j;
+      legs_.push_back(cells[j]);
+      i = j;
+    }
+  }
+  bool has_path() const { return !legs_.empty(); }
+
+  Action act(const StepInfo& info, const EnvConfig& c) {
+    const Vec3 p = info.uav.position;
+    while (next_ + 1 < legs_.size() && horizontal_distance(p, legs_[next_]) < 1.0) ++next_;
+    const Vec3 to = legs_[next_];
+    const double distance = horizontal_distance(p, to);
+    const double error = std::remainder(std::atan2(to.y - p.y, to.x - p.x) - info.uav.heading, 2 * kPi);
+    const double brake = std::sqrt(2 * 0.8 * c.max_speed_change * distance);
+    const double speed = std::abs(error) > c.max_heading_change ? 0.0 : std::min({40.0, brake, distance});
+    const double climb = std::clamp(goal_.z - p.z, -5.0, 5.0);
+    return {float(std::clamp((speed - info.uav.speed) / c.max_speed_change, -1.0, 1.0)),
+            float(std::clamp(error / c.max_heading_change, -1.0, 1.0)),
+            float(std::clamp((climb - info.uav.climb) / c.max_climb_rate_change, -1.0, 1.0))};
+  }
+
+ private:
+  bool clear(Vec3 p) const {
+    for (const Obstacle& o : obstacles_)
+      if (o.horizontal_clearance(p.x, p.y) < kKeep) return false;
+    return true;
+  }
+  bool sees(Vec3 a, Vec3 b) const {
+    const int samples = static_cast<int>(horizontal_distance(a, b) / 2.0) + 1;
+    for (int k = 0; k <= samples; ++k)
+      if (!clear(a + (double(k) / samples) * (b - a))) return false;
+    return true;
+  }
+
+  std::vector<Obstacle> obstacles_;
+  Vec3 goal_;
+  std::vector<Vec3> legs_;  // corner points, the goal last
+  size_t next_ = 0;
+};
+
+TEST(WallLayout, APilotThatKnowsTheMapFliesEveryTask) {
+  for (const std::string_view name : kWallEnvPresets) {
+    const EnvConfig c = EnvConfig::preset(name);
+    UavEnv env(c, 31);
+    int arrived = 0, tasks = 0;
+    for (; tasks < 30; ++tasks) {
+      ResetResult start = env.reset();
+      MapPilot pilot(env.scene());
+      ASSERT_TRUE(pilot.has_path()) << name << " task " << tasks;
+      StepInfo info = start.info;
+      for (;;) {
+        const StepResult r = env.step(pilot.act(info, c));
+        info = r.info;
+        if (r.terminated || r.truncated) break;
+      }
+      EXPECT_EQ(info.outcome, Outcome::success) << name << " task " << tasks << ": " << to_string(info.outcome);
+      arrived += info.outcome == Outcome::success;
+    }
+    EXPECT_EQ(arrived, tasks) << name;
   }
 }
 

@@ -63,6 +63,23 @@ TEST_F(EvalSceneCli, ASavedTaskFliesAgainExactly) {
   }
 }
 
+TEST_F(EvalSceneCli, ASavedWallsTaskFliesAgainExactly) {
+  const fs::path flown = dir_ / "walls";
+  const CliRun r = run_sdnav({"eval", "--policy", "apf", "--env", "WALLS-DYNAMIC", "--scenes", "1", "--missions", "2",
+                              "--seed", "7", "--quiet", "--trajectories", flown.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (int m = 0; m < 2; ++m) {
+    const fs::path saved = flown / "scene_00" / ("mission_00" + std::to_string(m));
+    EXPECT_NE(slurp(saved / "scene.json").find("\"shape\": \"wall\""), std::string::npos);
+    const fs::path again = dir_ / ("walls_again_" + std::to_string(m));
+    const CliRun replay = run_sdnav({"eval", "--policy", "apf", "--env", "WALLS-DYNAMIC", "--scene",
+                                     (saved / "scene.json").string(), "--quiet", "--trajectories", again.string()});
+    ASSERT_EQ(replay.status, 0) << replay.err;
+    EXPECT_EQ(slurp(again / "trajectory.csv"), slurp(saved / "trajectory.csv")) << "mission " << m;
+    EXPECT_EQ(slurp(again / "scene.json"), slurp(saved / "scene.json"));
+  }
+}
+
 TEST_F(EvalSceneCli, SceneExcludesTheRandomProtocolsCounts) {
   const CliRun r = run_sdnav({"eval", "--policy", "apf", "--scene", (mission(0) / "scene.json").string(), "--scenes", "2"});
   EXPECT_EQ(r.status, 2);
@@ -84,6 +101,16 @@ TEST_F(EvalSceneCli, BadSceneFilesAreRefusedInOneLineNamingTheField) {
     return j.dump();
   };
   const json& first = good["obstacle_sets"][0]["obstacles"][0];
+  // A wall far from start and goal, one of its fields set to `value` (null: left out).
+  const auto with_wall = [&](const char* key, const json& value) {
+    json w = {{"shape", "wall"}, {"x", 5},   {"y", 5}, {"half_length", 4}, {"half_width", 1},
+              {"height", 200},   {"yaw", 0.5}};
+    if (value.is_null())
+      w.erase(key);
+    else
+      w[key] = value;
+    return w;
+  };
   std::string duplicated = text;  // the same key twice: a hand edit that nlohmann would take silently
   duplicated.insert(duplicated.find("\"goal\""), "\"goal\": [1, 1, 1], ");
   // 10^6 obstacles (a 46 MB file, inside the size limit): refused by count, before a big allocation.
@@ -102,7 +129,13 @@ TEST_F(EvalSceneCli, BadSceneFilesAreRefusedInOneLineNamingTheField) {
       {"inf", edited([](json& j) { j["world"]["size_x"] = 1; }).replace(edited([](json& j) { j["world"]["size_x"] = 1; }).find("\"size_x\":1"), 10, "\"size_x\":1e999"), "number overflow parsing '1e999'"},
       {"huge_world", edited([](json& j) { j["world"]["size_x"] = 1e12; }), "world.size_x must be in"},
       {"huge_coordinate", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0]["x"] = 1e300; }), "obstacles[0].x must be in"},
-      {"negative_radius", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0][first.contains("radius") ? "radius" : "half_size"] = -3; }), "positive radius / half_size"},
+      {"negative_radius", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0][first.contains("radius") ? "radius" : "half_size"] = -3; }), first.contains("radius") ? "obstacles[0].radius must be > 0, got -3" : "obstacles[0].half_size must be > 0, got -3"},
+      {"negative_wall_width", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0] = with_wall("half_width", -2); }), "obstacles[0].half_width must be > 0, got -2"},
+      {"zero_wall_length", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0] = with_wall("half_length", 0); }), "obstacles[0].half_length must be > 0, got 0"},
+      {"wall_without_length", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0] = with_wall("half_length", nullptr); }), "obstacles[0] lacks \"half_length\""},
+      {"wall_yaw_text", edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0] = with_wall("yaw", "north"); }), "obstacles[0].yaw must be a number"},
+      {"wall_nan_yaw", [&] { std::string t = edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0] = with_wall("yaw", 7); }); return t.replace(t.find("\"yaw\":7"), 7, "\"yaw\":NaN"); }(), "is not valid JSON"},
+      {"wall_infinite_width", [&] { std::string t = edited([&](json& j) { j["obstacle_sets"][0]["obstacles"][0] = with_wall("half_width", 7); }); return t.replace(t.find("\"half_width\":7"), 14, "\"half_width\":1e999"); }(), "number overflow parsing '1e999'"},
       {"negative_height", edited([](json& j) { j["obstacle_sets"][0]["obstacles"][0]["height"] = -10; }), "obstacles[0].height must be"},
       {"obstacle_on_start", edited([](json& j) {
          j["obstacle_sets"][0]["obstacles"][0] = {{"shape", "cylinder"}, {"x", j["start"][0]}, {"y", j["start"][1]}, {"radius", 5}, {"height", 500}};

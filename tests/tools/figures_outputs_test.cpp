@@ -17,6 +17,7 @@
 #include "nets/policy.h"
 #include "tools/reproduce/paper_outputs.h"
 #include "tools/reproduce/layout.h"
+#include "tools/reproduce/wall_outputs.h"
 #include "tools/plot/palette.h"
 
 namespace sdnav::tools {
@@ -85,6 +86,27 @@ class FiguresFixture : public ::testing::Test {
       write_sweep_files(sweep_path(root_, k, "apf").string(), s);
     }
     entries_ = write_paper_outputs(root_, root_ / "out");
+    paper_only_walls_ = write_wall_outputs(root_, root_ / "out");  // no walls evaluation yet: nothing
+    // The walls worlds, as the paper budget evaluates them: their first missions' flights kept.
+    for (const auto& env_name : kWallEnvironments) {
+      const auto env = envs::EnvConfig::preset(env_name);
+      for (const auto& [controller, name] :
+           std::vector<std::pair<std::string, std::string>>{{"straight", "sddpg_seed0"}, {"apf", "apf"}}) {
+        auto policy = nets::make_baseline_policy(controller, env);
+        EvalProtocol walls;
+        walls.scenes = 1;
+        walls.missions = 3;
+        walls.seed = 7;
+        walls.trajectories_dir = trajectory_dir(root_, env_name, name).string();
+        EvalResult r = run_missions(*policy, env, walls);
+        r.series = series_of(name);
+        r.env_name = env_name;
+        fs::create_directories(eval_path(root_, env_name, name).parent_path());
+        write_eval_json(eval_path(root_, env_name, name).string(), r);
+      }
+    }
+    walls_ = write_wall_outputs(root_, root_ / "out");
+    entries_.insert(entries_.end(), walls_.begin(), walls_.end());
     write_index(root_ / "out", entries_, "# test\n\n");
   }
   static void TearDownTestSuite() {
@@ -106,11 +128,11 @@ class FiguresFixture : public ::testing::Test {
   }
 
   static fs::path root_;
-  static std::vector<IndexEntry> entries_;
+  static std::vector<IndexEntry> entries_, walls_, paper_only_walls_;
 };
 
 fs::path FiguresFixture::root_;
-std::vector<IndexEntry> FiguresFixture::entries_;
+std::vector<IndexEntry> FiguresFixture::entries_, FiguresFixture::walls_, FiguresFixture::paper_only_walls_;
 
 TEST_F(FiguresFixture, EveryFigureAndTableIsWrittenAndIndexed) {
   std::ifstream in(root_ / "out/README.md");
@@ -121,7 +143,11 @@ TEST_F(FiguresFixture, EveryFigureAndTableIsWrittenAndIndexed) {
     EXPECT_TRUE(fs::exists(root_ / "out" / e.file)) << e.file;
     EXPECT_NE(index.str().find("(" + e.file + ")"), std::string::npos) << e.file;
   }
-  EXPECT_EQ(entries_.size(), 12u);  // 7 figures, Tables III and IV as MD + CSV, the seed table
+  EXPECT_EQ(entries_.size(), 15u);  // 7 figures, Tables III and IV as MD + CSV, the seed table; the walls' table and figure
+  EXPECT_TRUE(paper_only_walls_.empty());  // a folder without walls evaluations gets none of their outputs
+  ASSERT_EQ(walls_.size(), 3u);
+  EXPECT_EQ(walls_[0].file, "tables/walls.md");
+  EXPECT_EQ(walls_[2].file, "figures/walls_flights.png");
 }
 
 TEST_F(FiguresFixture, FigureSizesAndSeriesColoursInsideThePlots) {
@@ -212,6 +238,24 @@ TEST_F(FiguresFixture, TableThreeCarriesThePooledEvalNumbersExactly) {
       EXPECT_DOUBLE_EQ(std::stod(row[col + 2]), pooled.success.ci.hi);
     }
   EXPECT_TRUE(found);
+}
+
+TEST_F(FiguresFixture, TheWallsTableHasEveryWallsWorldAndTheFigureShowsApfFailing) {
+  const auto csv = read_csv(root_ / "out/tables/walls.csv");
+  std::vector<std::string> worlds;
+  for (const auto& row : csv)
+    if (row.size() > 1 && row[1] == "Success rate") worlds.push_back(row[0]);
+  EXPECT_EQ(worlds, kWallEnvironments);
+  for (const auto& env : kWallEnvironments) {
+    const int shown = shown_wall_mission(root_, env);
+    const EvalResult apf = read_eval_json(eval_path(root_, env, "apf").string());
+    int first_failure = 0;
+    while (first_failure < 3 && apf.rows[first_failure].outcome == envs::Outcome::success) ++first_failure;
+    EXPECT_EQ(shown, first_failure == 3 ? 0 : first_failure) << env;
+  }
+  const cv::Mat fig = image("figures/walls_flights.png");
+  ASSERT_EQ(fig.size(), cv::Size(1280, 1030));
+  EXPECT_GT(colour_pixels(fig, "apf", {60, 40, 1180, 940}), 40);
 }
 
 TEST_F(FiguresFixture, TableFourHasOneRowPerRefreshInterval) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -324,6 +325,50 @@ TEST(TopView, ObstaclesPathsStartAndGoalAreToScale) {
   // The legend row under the map names the three algorithms (their colours appear below it).
   const cv::Rect below(0, static_cast<int>(axes.area.y + axes.area.height) + 30, img.cols, img.rows);
   for (const auto& p : view.paths) EXPECT_GT(count_color(img, below, series_style(p.series).color, 20), 10);
+}
+
+// A wall 1200 m long and 20 m thick across the map, turned by 30 degrees.
+SceneView walled_scene() {
+  SceneView s;
+  s.ceiling = 300;
+  s.obstacles.push_back({ObstacleShape::kWall, 900, 900, 600, 240, std::numbers::pi / 6, 10});
+  return s;
+}
+
+TEST(TopView, AWallIsDrawnAlongItsLengthAndNoWider) {
+  TopView view{"walls", walled_scene(), {}, false, true};
+  cv::Mat img = blank();
+  Canvas canvas(img, 1.0);
+  const Axes axes = draw_top_view(canvas, {0, 0, 640, 480}, view);
+  const ObstacleView& w = view.scene.obstacles[0];
+  const double c = std::cos(w.yaw), s = std::sin(w.yaw);
+  for (const double u : {-580.0, -300.0, 0.0, 300.0, 580.0}) {  // along the wall
+    EXPECT_TRUE(color_near(img, axes.to_pixel(w.x + c * u, w.y + s * u), obstacle_color(w.height, 300), 0, 3)) << u;
+    EXPECT_TRUE(all_background(img, axes.to_pixel(w.x + c * u - s * 40, w.y + s * u + c * 40), 1)) << u;  // 40 m beside it
+  }
+  EXPECT_TRUE(all_background(img, axes.to_pixel(w.x + c * 640, w.y + s * 640), 1));  // 40 m past its end
+}
+
+TEST(ObliqueView, AWallIsOneSolidPrismWithoutSeams) {
+  ObliqueView view;
+  view.scene = walled_scene();  // seen side on from the default azimuth: its long face fills a band
+  view.legend = false;
+  const cv::Mat img = render(Panel{view});
+  // The longest run of dark pixels in any row lies across the face; inside it has one shade: the
+  // cuts between the 40 m pieces the wall is painted in leave no outline across it.
+  const auto dark = [&](int x, int y) { return distance(img.at<cv::Vec3b>(y, x), cv::Scalar(0, 0, 0)) < 140; };
+  int row = 0, from = 0, longest = 0;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0, run = 0; x < img.cols; ++x) {
+      run = dark(x, y) ? run + 1 : 0;
+      if (run > longest) longest = run, row = y, from = x - run + 1;
+    }
+  ASSERT_GT(longest, 200);  // the 1200 m face spans a third of the panel
+  const cv::Vec3b middle = img.at<cv::Vec3b>(row, from + longest / 2);
+  int off = 0;
+  for (int x = from + 10; x < from + longest - 10; ++x)  // short of the corners at its two ends
+    off += distance(img.at<cv::Vec3b>(row, x), cv::Scalar(middle[0], middle[1], middle[2])) > 2;
+  EXPECT_EQ(off, 0) << "of " << longest << " face pixels in row " << row;
 }
 
 TEST(TopView, RejectsAWorldWithoutArea) {
