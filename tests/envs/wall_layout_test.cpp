@@ -90,13 +90,14 @@ class MapPilot {
  public:
   static constexpr double kCell = 10.0, kKeep = 18.0;  // below task_clearance, so start and goal are free
 
-  explicit MapPilot(const Scene& s) : obstacles_(s.obstacle_sets.at(0).obstacles), goal_(s.goal) {
-    const int n = static_cast<int>(std::ceil(s.size_x / kCell));
+  // A plan from `from` to the goal around `obstacles` in a world of side `side`.
+  MapPilot(const std::vector<Obstacle>& obstacles, double side, Vec3 origin, Vec3 target) : obstacles_(obstacles), goal_(target) {
+    const int n = static_cast<int>(std::ceil(side / kCell));
     std::vector<int> from(static_cast<size_t>(n) * n, -2);  // -2 blocked or unseen, -1 the start, else the cell before
     std::vector<char> free(from.size());
     for (int c = 0; c < n * n; ++c) free[c] = clear({(c % n + 0.5) * kCell, (c / n + 0.5) * kCell, 0});
     const auto cell = [&](Vec3 p) { return int(p.y / kCell) * n + int(p.x / kCell); };
-    const int start = cell(s.start), goal = cell(s.goal);
+    const int start = cell(origin), goal = cell(goal_);
     std::vector<int> queue{start};
     from[start] = -1;
     for (size_t q = 0; q < queue.size() && from[goal] == -2; ++q) {  // breadth first, 8 neighbours
@@ -111,9 +112,9 @@ class MapPilot {
         }
     }
     if (from[goal] == -2) return;
-    std::vector<Vec3> cells{{s.goal.x, s.goal.y, 0}};
+    std::vector<Vec3> cells{{goal_.x, goal_.y, 0}};
     for (int c = from[goal]; c != -1; c = from[c]) cells.push_back({(c % n + 0.5) * kCell, (c / n + 0.5) * kCell, 0});
-    cells.back() = {s.start.x, s.start.y, 0};
+    cells.back() = {origin.x, origin.y, 0};
     std::reverse(cells.begin(), cells.end());
     for (size_t i = 0; i + 1 < cells.size();) {  // the farthest cell still in sight from the last corner
       size_t j = i + 1;
@@ -157,25 +158,28 @@ class MapPilot {
   size_t next_ = 0;
 };
 
+// Flies one task of `env`'s next scene with a MapPilot that plans again whenever the obstacles are
+// re-drawn; the outcome.
+Outcome fly_with_the_map(UavEnv& env) {
+  const ResetResult start = env.reset();
+  const Scene& s = env.scene();
+  MapPilot pilot(env.obstacles(), s.size_x, s.start, s.goal);
+  if (!pilot.has_path()) return Outcome::none;
+  StepInfo info = start.info;
+  for (;;) {
+    const StepResult r = env.step(pilot.act(info, env.config()));
+    info = r.info;
+    if (r.terminated || r.truncated) return info.outcome;
+    if (r.info.refreshed) pilot = MapPilot(env.obstacles(), s.size_x, info.uav.position, s.goal);
+  }
+}
+
+// Every preset's tasks, the dynamic one's too: a refresh keeps refresh_clearance from the UAV, and
+// the pilot plans again around the new obstacles. (300 tasks per preset arrived too, when measured.)
 TEST(WallLayout, APilotThatKnowsTheMapFliesEveryTask) {
   for (const std::string_view name : kWallEnvPresets) {
-    const EnvConfig c = EnvConfig::preset(name);
-    UavEnv env(c, 31);
-    int arrived = 0, tasks = 0;
-    for (; tasks < 30; ++tasks) {
-      ResetResult start = env.reset();
-      MapPilot pilot(env.scene());
-      ASSERT_TRUE(pilot.has_path()) << name << " task " << tasks;
-      StepInfo info = start.info;
-      for (;;) {
-        const StepResult r = env.step(pilot.act(info, c));
-        info = r.info;
-        if (r.terminated || r.truncated) break;
-      }
-      EXPECT_EQ(info.outcome, Outcome::success) << name << " task " << tasks << ": " << to_string(info.outcome);
-      arrived += info.outcome == Outcome::success;
-    }
-    EXPECT_EQ(arrived, tasks) << name;
+    UavEnv env(EnvConfig::preset(name), 31);
+    for (int task = 0; task < 30; ++task) EXPECT_EQ(fly_with_the_map(env), Outcome::success) << name << " task " << task;
   }
 }
 

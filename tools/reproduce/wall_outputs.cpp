@@ -42,6 +42,7 @@ std::vector<IndexEntry> wall_figure(const fs::path& root, const fs::path& out, c
   view_3d.title = first.title + ": projected 3-D view";
   view_3d.scene = first.scene;
   view_3d.paths = first.paths;
+  view_3d.z_scale = 1.0;  // walls taller than the ceiling, exaggerated, would hide the flights behind them
   g.panels.push_back(view_3d);
   plot::save_png(g, out / "figures/walls_flights.png", o.render);
   return {{"The walls worlds: one task each, flown by every policy", "figures/walls_flights.png",
