@@ -16,7 +16,8 @@ finder read its full range on the step before the contact (the ground, say), els
                                  1 m/step on average) with an obstacle in sight, yet stayed within
                                  --stuck-radius metres of one point: a potential field's trap in
                                  front of a concave obstacle (a dead end, a courtyard's wall);
-  "hover in the open"            when it ends slower than 1 m/step;
+  "hover at an obstacle"         when it ends slower than 1 m/step with an obstacle in sight,
+  "hover in the open"            or with none;
   "wander"                       otherwise.
 """
 import argparse
@@ -91,7 +92,10 @@ def classify(mission, rows, max_range, args, scene):
         return 'stray: stall near the goal'
     if stuck(rows, max_range, args.window, args.stuck_radius):
         return 'stray: stuck at a local minimum'
-    return 'stray: hover in the open' if float(rows[-1]['speed']) < 1.0 else 'stray: wander'
+    if float(rows[-1]['speed']) < 1.0:
+        sees = min(ranges(rows[-1])) < max_range - 1e-6
+        return 'stray: hover at an obstacle' if sees else 'stray: hover in the open'
+    return 'stray: wander'
 
 
 def draw(failures, series, args):

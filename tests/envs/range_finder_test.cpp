@@ -69,10 +69,15 @@ TEST(RangeFinder, WallsAgreeWithRectangleExit) {
   }
 }
 
-TEST(RangeFinder, InsideGivesZeroAndBelowTheTopOnly) {
+// The even fan of a UAV heading along +x.
+RayFan fan_along_x() {
   std::array<double, kRangeFinderCount> c{}, s{};
   even_angles(c, s);
-  const RayFan fan = RayFan::rotated(c, s, 1, 0);
+  return RayFan::rotated(c, s, 1, 0);
+}
+
+TEST(RangeFinder, InsideGivesZeroAndBelowTheTopOnly) {
+  const RayFan fan = fan_along_x();
   Ranges r;
   r.fill(100);
   cast_fan({Shape::cylinder, 0, 0, 10, 50, 0}, {1, 1, 20}, fan, r);
@@ -86,9 +91,7 @@ TEST(RangeFinder, InsideGivesZeroAndBelowTheTopOnly) {
 }
 
 TEST(RangeFinder, AWallIsSeenAlongItsLengthNotOnlyNearItsCentre) {
-  std::array<double, kRangeFinderCount> c{}, s{};
-  even_angles(c, s);
-  const RayFan fan = RayFan::rotated(c, s, 1, 0);
+  const RayFan fan = fan_along_x();
   Ranges r;
   r.fill(100);
   // A 1 km wall along x at y = 60 (40 m thick), 450 m from its centre along its length.
