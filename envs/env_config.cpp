@@ -142,6 +142,10 @@ void validate_walls(const EnvConfig& c) {
   rule(w.long_walls == 0 || (w.gap_reach >= w.gate_width / 2 + w.thickness && w.gap_reach <= c.world_side() / 4),
        "gap_reach", "in [walls.gate_width / 2 + walls.thickness, world side / 4] (the gap lies in a quarter by one end)",
        w.gap_reach);
+  rule(structure_count(c) <= kMaxStructures, "structures_per_km2",
+       "small enough for at most " + base::short_text(kMaxStructures) + " structures in a " +
+           base::short_text(c.world_side()) + " m world",
+       w.structures_per_km2);
   const double kinds = w.dead_end_weight + w.courtyard_weight + w.canyon_weight;
   rule(w.structures_per_km2 == 0 || kinds > 0, "dead_end_weight",
        "+ walls.courtyard_weight + walls.canyon_weight > 0 when there are structures", kinds);

@@ -13,9 +13,10 @@
 
 namespace sdnav::envs {
 
-// The most cells the raster may have (4 MB of labels): EnvConfig::validate refuses a walls world
-// whose walls.path_cell would need more.
-inline constexpr double kMaxPathCells = 1e6;
+// The most cells the raster may have (16 MB of labels; the largest world, x_a = 100, needs 3.24
+// million at the default 10 m): EnvConfig::validate refuses a walls world whose walls.path_cell
+// would need more.
+inline constexpr double kMaxPathCells = 4e6;
 
 class FreeSpace {
  public:

@@ -41,9 +41,9 @@ ObstacleGrid obstacle_grid(const EnvConfig& config);
 // without bound with max_steps. As many as a scene file may hold, so every episode the world makes
 // can be saved and replayed. EnvConfig::validate refuses settings beyond it.
 inline constexpr double kMaxEpisodeObstacles = static_cast<double>(kSceneObstacleLimit);
-// What the settings may ask for in one episode: round(density * cells) per set, times the first
-// set and one per refresh within max_steps. Inline, so that EnvConfig::validate needs no more of
-// envs/ than its header.
+// What the settings may ask for in one episode: round(density * cells) per set, plus the walls
+// layout's walls (a refreshed set keeps them), times the first set and one per refresh within
+// max_steps. Inline, so that EnvConfig::validate needs no more of envs/ than its header.
 inline double episode_obstacle_bound(const EnvConfig& config) {
   const double per_axis = std::max(1.0, std::floor(config.world_side() / config.grid_period + 1e-9));  // as obstacle_grid()
   const double sets = 1.0 + (config.refresh_interval > 0 ? std::floor(double(config.max_steps) / config.refresh_interval) : 0.0);

@@ -315,6 +315,9 @@ TEST(WallSettings, ImpossibleWallsWorldsAreRefusedNamingTheKey) {
   EXPECT_NE(error_of({{"structures_per_km2", 0}, {"long_walls", 0}}).find("env.walls.structures_per_km2 must be > 0 or"),
             std::string::npos);
   EXPECT_NE(error_of({{"gate_widht", 50}}).find("unknown config key env.walls.gate_widht"), std::string::npos);
+  EXPECT_NE(error_of({{"structures_per_km2", 10}}, {{"area_factor", 100}})
+                .find("env.walls.structures_per_km2 must be small enough for at most 1000 structures"),
+            std::string::npos);
   // The paper's grid layout does not care about the walls' rules.
   EXPECT_NO_THROW(EnvConfig::from_json({{"walls", {{"height", 10}}}}));
 }
