@@ -27,12 +27,14 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       env_(config_.env, base::stream_seed(config_.train.seed, base::kWorldStream)),
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
       mapping_(config_.agent.speed_action, config_.env),
+      inputs_(config_.agent.goal_distance_limit, config_.env),
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
       replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)) {
   config_.validate();
   if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
     helper_ = make_baseline_policy(std::string(base::name_of(kTrainingHelperNames, config_.train.helper)), config_.env);
   run_dir_.create();
+  lock_ = run_dir_.lock_for_writing();  // before anything in the folder changes
   if (resume) run_dir_.require_config(config_);
   const auto resumed = resume ? run_dir_.resume([this](const core::TensorFile& file) { restore(file); }) : std::nullopt;
   if (resumed) {
@@ -67,9 +69,10 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
     }
   }
   const Network& saved = config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
-  save_model(run_dir_.model_path(), saved,
-             model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)), config_.agent.speed_action,
-                            config_.train.seed, episodes_done_));
+  ModelInfo info = model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)),
+                                  config_.agent.speed_action, config_.train.seed, episodes_done_);
+  info.goal_distance_limit = config_.agent.goal_distance_limit;
+  save_model(run_dir_.model_path(), saved, info);
   run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
   return true;
 }
@@ -82,6 +85,7 @@ EpisodeRecord Trainer::run_episode() {
   record.epsilon = agent_->epsilon();
   envs::Observation obs = env_.reset().observation;
   agent_->begin_episode();
+  agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
   double critic_sum = 0, actor_sum = 0;
@@ -89,10 +93,12 @@ EpisodeRecord Trainer::run_episode() {
   while (true) {
     // The replay buffer holds the actor's outputs (a helper's action in the actor's terms); the
     // world gets what they command.
-    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(obs);
+    const envs::Observation seen = inputs_.to_actor(obs);
+    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env_.step(world_action);
-    replay_.push({obs.data(), actor_action.data(), static_cast<float>(result.reward), result.observation.data(),
+    const envs::Observation seen_next = inputs_.to_actor(result.observation);
+    replay_.push({seen.data(), actor_action.data(), static_cast<float>(result.reward), seen_next.data(),
                   result.terminated});
     ++total_steps_;
     ++process_steps_;

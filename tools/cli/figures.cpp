@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/base/folder_lock.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 #include "tools/plot/figure.h"
@@ -55,8 +57,10 @@ void draw_flights(const FiguresArgs& a) {
 }
 
 void run(const FiguresArgs& a) {
-  if (!a.flights.empty()) return draw_flights(a);
+  if (!a.flights.empty()) return draw_flights(a);  // one PNG, written atomically: no folder to own
   if (a.runs.empty()) throw UsageError("sdnav figures needs --runs DIR (a reproduce folder) or --flights DIR...");
+  std::filesystem::create_directories(a.out);
+  const base::FolderLock owner(a.out, "figures");  // --runs is only read: no lock there
   tools::OutputOptions o;
   o.render.scale = a.scale;
   o.smoothing_window = a.smoothing;
