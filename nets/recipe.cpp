@@ -1,5 +1,6 @@
 #include "nets/recipe.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/base/names.h"
@@ -40,7 +41,9 @@ envs::EnvConfig recipe_world(Recipe recipe, std::string_view preset_name) {
 envs::EnvConfig recipe_training_world(Recipe recipe, std::string_view preset_name) {
   envs::EnvConfig c = recipe_world(recipe, preset_name);
   if (!includes(recipe, Recipe::sdnav3)) return c;
-  c.density = kSdnav3TrainingDensity;  // paper 0.4: in ENV-I's clutter too few flights learn what dense clutter asks
+  // paper 0.4: in ENV-I's clutter too few flights learn what dense clutter asks. The paper's family
+  // only: a walls world's obstacles between its structures are its own preset's business.
+  if (c.layout == envs::Layout::grid) c.density = std::max(c.density, kSdnav3TrainingDensity);
   return c;
 }
 
@@ -53,6 +56,10 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   if (!includes(recipe, Recipe::sdnav3)) return c;
   // sdnav-2's target: up to 50 m/step, faster than braking can stop within the 100 m the sensors see
   c.speed_action = SpeedAction::stoppable_target;
+  // paper 10^6, more than the 600,000 steps of 2000 episodes: SDDPG-NAV's critic then regresses
+  // on its own early, bootstrapped values until Q climbs past what any flight earns and success
+  // collapses on 1 seed in 5 (seeds 11, 18); a 50,000-step window keeps it on current flights
+  c.replay_capacity = 50'000;
   return c;
 }
 

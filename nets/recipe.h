@@ -32,7 +32,7 @@ inline constexpr base::NameTable<Recipe, 4> kRecipeNames{{{"paper", Recipe::pape
                                                           {"sdnav-2", Recipe::sdnav2},
                                                           {"sdnav-3", Recipe::sdnav3}}};
 
-inline constexpr Recipe kDefaultRecipe = Recipe::sdnav2;
+inline constexpr Recipe kDefaultRecipe = Recipe::sdnav3;
 
 std::string_view to_string(Recipe recipe);
 Recipe recipe_from_string(std::string_view text);  // throws naming the known recipes

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
   // A file names its recipe; the absent keys take that recipe's defaults.
   const RunConfig from_file = RunConfig::from_json({{"recipe", "paper"}, {"agent", {{"algorithm", "td3"}}}});
   EXPECT_EQ(from_file.to_json(), RunConfig::defaults("td3", Recipe::paper).to_json());
-  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2)");
+  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3)");
 }
 
 // sdnav-2 departs from the paper in the reward and in what the actor's speed output commands,
@@ -71,6 +72,41 @@ TEST(RunConfig, Sdnav2ChangesOnlyTheRewardAndTheActorsSpeedCommand) {
     EXPECT_EQ(sdnav2.decay_epsilon, paper.decay_epsilon) << algo;
     EXPECT_EQ(sdnav2.noise, paper.noise) << algo;
   }
+}
+
+// sdnav-3 adds a cheaper collision to the presets' reward; its training world of the paper's family
+// is also at least ENV-II's density, the only geometry it moves: the world a preset names keeps the preset's.
+TEST(RunConfig, Sdnav3MovesTheCollisionRewardAndOnlyItsTrainingWorldsDensity) {
+  for (const auto preset : envs::kEnvPresets) {
+    const nlohmann::json sdnav2 = recipe_world(Recipe::sdnav2, preset).to_json();
+    const nlohmann::json world = recipe_world(Recipe::sdnav3, preset).to_json();
+    const nlohmann::json training = recipe_training_world(Recipe::sdnav3, preset).to_json();
+    std::vector<std::string> moved_in_world, moved_in_training;
+    for (const auto& [key, value] : sdnav2.items()) {
+      if (world.at(key) != value) moved_in_world.push_back(key);
+      if (training.at(key) != world.at(key)) moved_in_training.push_back(key);
+    }
+    EXPECT_EQ(moved_in_world, std::vector<std::string>{"collision_reward"}) << preset;
+    EXPECT_EQ(world.at("collision_reward"), -100.0) << preset;
+    const bool walls = envs::EnvConfig::preset(preset).layout == envs::Layout::walls;
+    const double density = envs::EnvConfig::preset(preset).density;
+    // ENV-II and ENV-IV fly at 0.8 already; a walls world trains as its preset flies.
+    const bool denser = !walls && density < 0.8;
+    EXPECT_EQ(moved_in_training, denser ? std::vector<std::string>{"density"} : std::vector<std::string>{}) << preset;
+    EXPECT_EQ(training.at("density"), walls ? density : std::max(density, 0.8)) << preset;
+    // An older recipe trains where its preset flies.
+    EXPECT_EQ(recipe_training_world(Recipe::sdnav2, preset).to_json(), sdnav2) << preset;
+  }
+  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    const AgentConfig sdnav2 = recipe_agent(Recipe::sdnav2, algo), sdnav3 = recipe_agent(Recipe::sdnav3, algo);
+    EXPECT_EQ(sdnav3.speed_action, SpeedAction::stoppable_target) << algo;
+    EXPECT_EQ(sdnav3.replay_capacity, 50'000) << algo;
+    nlohmann::json rest = sdnav3.to_json();
+    rest["speed_action"] = sdnav2.to_json()["speed_action"];
+    rest["replay_capacity"] = sdnav2.replay_capacity;
+    EXPECT_EQ(rest, sdnav2.to_json()) << algo << ": sdnav-3 moves another agent setting";
+  }
+  EXPECT_EQ(RunConfig::defaults("td3").env.density, 0.8);  // the default trains in the denser world
 }
 
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {

@@ -199,7 +199,7 @@ class Configs(unittest.TestCase):
         self.assertEqual(env.config["area_factor"], 8.0)
 
     def test_a_preset_is_the_world_the_cli_flies_under_its_recipe(self):
-        for recipe in (None, "paper", "sdnav-1", "sdnav-2"):
+        for recipe in (None, "paper", "sdnav-1", "sdnav-2", "sdnav-3"):
             with self.subTest(recipe=recipe):
                 flags = ["--recipe", recipe] if recipe else []
                 printed = subprocess.run([support.SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-III", *flags],
