@@ -56,9 +56,9 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   if (!includes(recipe, Recipe::sdnav3)) return c;
   // sdnav-2's target: up to 50 m/step, faster than braking can stop within the 100 m the sensors see
   c.speed_action = SpeedAction::stoppable_target;
-  // paper 10^6, more than the 600,000 steps of 2000 episodes: SDDPG-NAV's critic then regresses
-  // on its own early, bootstrapped values until Q climbs past what any flight earns and success
-  // collapses on 1 seed in 5 (seeds 11, 18); a 50,000-step window keeps it on current flights
+  // paper 10^6, more than the ~80,000 steps of 2000 episodes, so nothing is ever forgotten:
+  // SDDPG-NAV's critic keeps fitting its first, worst flights, its estimate drifts upward and
+  // success collapses on 2 seeds of 10; a 50,000-step window keeps it on recent flights
   c.replay_capacity = 50'000;
   return c;
 }

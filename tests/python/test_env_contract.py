@@ -199,13 +199,18 @@ class Configs(unittest.TestCase):
         self.assertEqual(env.config["area_factor"], 8.0)
 
     def test_a_preset_is_the_world_the_cli_flies_under_its_recipe(self):
+        # `sdnav config --env` prints the world a run trains in: the preset's, except that sdnav-3
+        # (the default) trains the paper's family at ENV-II's density 0.8 at least.
         for recipe in (None, "paper", "sdnav-1", "sdnav-2", "sdnav-3"):
             with self.subTest(recipe=recipe):
                 flags = ["--recipe", recipe] if recipe else []
                 printed = subprocess.run([support.SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-III", *flags],
                                          check=True, capture_output=True, text=True).stdout
-                self.assertEqual(sdnav.UavEnv("ENV-III", recipe=recipe).config, json.loads(printed)["env"])
-                self.assertEqual(sdnav.VectorEnv(2, "ENV-III", recipe=recipe).config, json.loads(printed)["env"])
+                training = json.loads(printed)["env"]
+                self.assertEqual(training["density"], 0.8 if recipe in (None, "sdnav-3") else 0.6)
+                training["density"] = 0.6  # ENV-III's, the world the preset flies
+                self.assertEqual(sdnav.UavEnv("ENV-III", recipe=recipe).config, training)
+                self.assertEqual(sdnav.VectorEnv(2, "ENV-III", recipe=recipe).config, training)
         # the recipes differ in the reward only, and the default is not the paper's
         self.assertEqual(sdnav.UavEnv(recipe="paper").config["obstacle_penalty_scale"], 50.0)
         self.assertEqual(sdnav.UavEnv().config["obstacle_penalty_scale"], 0.0)
