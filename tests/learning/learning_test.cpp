@@ -2,9 +2,9 @@
 // the training never saw with the saved model (the deterministic policy) and count arrivals.
 //
 // The budget is 1000 episodes (about a minute on one core here, half the paper's 2000), with the
-// default recipe's settings for SDDPG-NAV (sdnav-2, whose ε floor 0.05 the last goals near the
-// boundary wall need: docs/results-history.md, "Learning evidence") and sdnav-1's for DDPG and TD3
-// (below).
+// default recipe's settings for SDDPG-NAV (sdnav-3; its ε floor 0.05 is what the last goals near
+// the boundary wall need: docs/results-history.md, "Learning evidence") and sdnav-1's for DDPG and
+// TD3 (below).
 //
 // Each test asks whether one of seeds 3, 4, 5 learns, trying them in turn. One fixed seed was not
 // enough: a run is chaotic in its bits, so another instruction-set level or compiler draws another
@@ -94,8 +94,8 @@ bool some_seed_learns(const std::function<RunConfig(uint64_t)>& config_for, cons
   return false;
 }
 
-// On these missions, seed 3 reaches 100 % at x86-64-v4 under sdnav-2 (under sdnav-1: 94 % at v4,
-// 90 % at x86-64-v3, 96 % portable).
+// On these missions seed 3 reached 100 % at x86-64-v4 under sdnav-2 and 94 % / 90 % / 96 % at
+// v4 / x86-64-v3 / portable under sdnav-1; under sdnav-3 the test passes at v4.
 TEST(Learning, SddpgNavArrivesInAnEmptyWorld) {
   EXPECT_TRUE(some_seed_learns([](uint64_t seed) { return empty_world("sddpg", seed); }, "sddpg", 0.6));
 }
