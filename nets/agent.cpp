@@ -27,31 +27,55 @@ core::Tensor critic_loss(const AgentConfig& c, const core::Tensor& q, const core
   return c.critic_loss == CriticLoss::mse ? core::mse_loss(q, target) : core::smooth_l1_loss(q, target, c.smooth_l1_beta);
 }
 
+AgentConfig validated(AgentConfig config) {
+  config.validate();
+  return config;
+}
+
+// A learner's checkpoint entries: "<key>." the network, "<key>_target." its target, "<key>_adam."
+// its optimiser.
+void save_learner(const Agent::Learner& learner, core::TensorFile& file, const std::string& key) {
+  core::save_state_dict(*learner.net, file, key + ".");
+  core::save_state_dict(*learner.target, file, key + "_target.");
+  core::save_state_dict(*learner.optimizer, file, key + "_adam.");
+}
+
+// A copy of `live` with the saved values of `key`; `live` itself is not touched.
+Agent::Learner load_learner(const Agent::Learner& live, const core::TensorFile& file, const std::string& key) {
+  Agent::Learner copy{live.net->clone(), live.target->clone(), nullptr};
+  copy.optimizer = std::make_unique<core::Adam>(copy.net->parameters(), live.optimizer->options());
+  core::load_state_dict(*copy.net, file, key + ".");
+  core::load_state_dict(*copy.target, file, key + "_target.");
+  core::load_state_dict(*copy.optimizer, file, key + "_adam.");
+  return copy;
+}
+
+Agent::Learner make_learner(std::shared_ptr<Network> net, double lr) {
+  Agent::Learner learner{std::move(net), nullptr, nullptr};
+  learner.target = learner.net->clone();
+  learner.optimizer = std::make_unique<core::Adam>(learner.net->parameters(), core::AdamOptions{.lr = float(lr)});
+  return learner;
+}
+
 }  // namespace
 
 Agent::Agent(AgentConfig config, uint64_t seed)
-    : config_(std::move(config)),
+    : config_(validated(std::move(config))),
       init_rng_(base::stream_seed(seed, base::kInitStream)),
       explore_rng_(base::stream_seed(seed, base::kExploreStream)),
       smoothing_rng_(base::stream_seed(seed, base::kSmoothingStream)),
       ou_(envs::kActionSize, config_.ou),
       epsilon_(config_.epsilon_start) {
-  config_.validate();
-  actor_ = std::make_shared<Network>(actor_spec(config_), init_rng_);
-  actor_target_ = actor_->clone();
-  actor_optimizer_ = std::make_unique<core::Adam>(actor_->parameters(), core::AdamOptions{.lr = float(config_.actor_lr)});
+  actor_ = make_learner(std::make_shared<Network>(actor_spec(config_), init_rng_), config_.actor_lr);
   const int n_critics = config_.twin_critics ? 2 : 1;
-  for (int i = 0; i < n_critics; ++i) {
-    critics_.push_back(std::make_shared<Network>(critic_spec(config_.critic_hidden), init_rng_));
-    critic_targets_.push_back(critics_.back()->clone());
-    critic_optimizers_.push_back(
-        std::make_unique<core::Adam>(critics_.back()->parameters(), core::AdamOptions{.lr = float(config_.critic_lr)}));
-  }
+  for (int i = 0; i < n_critics; ++i)
+    critics_.push_back(
+        make_learner(std::make_shared<Network>(critic_spec(config_.critic_hidden), init_rng_), config_.critic_lr));
 }
 
 envs::Action Agent::act(const envs::Observation& observation) const {
   core::NoGradGuard no_grad;
-  const core::Matrix a = actor_->forward({row_tensor(observation)}).value();
+  const core::Matrix a = actor_.net->forward({row_tensor(observation)}).value();
   envs::Action action;
   for (int i = 0; i < envs::kActionSize; ++i) action[i] = a(0, i);
   return action;
@@ -76,7 +100,7 @@ void Agent::end_episode() {
 core::Tensor Agent::q_target(const Batch& batch) {
   core::NoGradGuard no_grad;
   const core::Tensor next_obs(batch.next_observation);
-  core::Tensor next_action = actor_target_->forward({next_obs});
+  core::Tensor next_action = actor_.target->forward({next_obs});
   if (config_.target_noise > 0) {  // TD3's target policy smoothing
     core::Matrix eps(next_action.rows(), next_action.cols());
     const float clip = static_cast<float>(config_.target_noise_clip);
@@ -84,9 +108,9 @@ core::Tensor Agent::q_target(const Batch& batch) {
       eps.data()[i] = std::clamp(static_cast<float>(config_.target_noise * smoothing_rng_.normal()), -clip, clip);
     next_action = core::clamp(next_action + core::Tensor(std::move(eps)), -1.0f, 1.0f);
   }
-  core::Tensor next_q = critic_targets_[0]->forward({next_obs, next_action});
-  for (size_t i = 1; i < critic_targets_.size(); ++i)  // clipped double-Q
-    next_q = core::minimum(next_q, critic_targets_[i]->forward({next_obs, next_action}));
+  core::Tensor next_q = critics_[0].target->forward({next_obs, next_action});
+  for (size_t i = 1; i < critics_.size(); ++i)  // clipped double-Q
+    next_q = core::minimum(next_q, critics_[i].target->forward({next_obs, next_action}));
   const core::Tensor discount(batch.not_terminated * static_cast<float>(config_.gamma));
   return core::Tensor(batch.reward * static_cast<float>(config_.reward_scale)) + discount * next_q;
 }
@@ -94,11 +118,11 @@ core::Tensor Agent::q_target(const Batch& batch) {
 float Agent::critic_step(const Batch& batch, const core::Tensor& target) {
   const core::Tensor obs(batch.observation), action(batch.action);
   float total = 0;
-  for (size_t i = 0; i < critics_.size(); ++i) {
-    core::Tensor loss = critic_loss(config_, critics_[i]->forward({obs, action}), target);
-    critic_optimizers_[i]->zero_grad();
+  for (Learner& critic : critics_) {
+    core::Tensor loss = critic_loss(config_, critic.net->forward({obs, action}), target);
+    critic.optimizer->zero_grad();
     loss.backward();
-    critic_optimizers_[i]->step();
+    critic.optimizer->step();
     total += loss.item();
   }
   return total / static_cast<float>(critics_.size());
@@ -106,27 +130,27 @@ float Agent::critic_step(const Batch& batch, const core::Tensor& target) {
 
 float Agent::actor_step(const Batch& batch) {
   const core::Tensor obs(batch.observation);
-  const core::FrozenParameters frozen_critic(*critics_[0]);  // only the actor learns here
-  const core::Tensor action = actor_->forward({obs});
-  core::Tensor loss = -core::mean(critics_[0]->forward({obs, action}));
+  const core::FrozenParameters frozen_critic(*critics_[0].net);  // only the actor learns here
+  const core::Tensor action = actor_.net->forward({obs});
+  core::Tensor loss = -core::mean(critics_[0].net->forward({obs, action}));
   if (config_.action_l2 > 0) loss = loss + core::mean(action * action) * static_cast<float>(config_.action_l2);
-  actor_optimizer_->zero_grad();
+  actor_.optimizer->zero_grad();
   loss.backward();
-  actor_optimizer_->step();
+  actor_.optimizer->step();
   return loss.item();
 }
 
 void Agent::soft_update_targets() {
   const float tau = static_cast<float>(config_.tau);
-  core::soft_update(*actor_, *actor_target_, tau);
-  for (size_t i = 0; i < critics_.size(); ++i) core::soft_update(*critics_[i], *critic_targets_[i], tau);
+  core::soft_update(*actor_.net, *actor_.target, tau);
+  for (const Learner& critic : critics_) core::soft_update(*critic.net, *critic.target, tau);
 }
 
 void Agent::set_training_progress(double done) {
   if (config_.lr_schedule == LearningRateSchedule::constant) return;
   const double scale = 1.0 - std::clamp(done, 0.0, 1.0) * (1.0 - config_.lr_final_fraction);
-  actor_optimizer_->set_lr(static_cast<float>(config_.actor_lr * scale));
-  for (auto& optimizer : critic_optimizers_) optimizer->set_lr(static_cast<float>(config_.critic_lr * scale));
+  actor_.optimizer->set_lr(static_cast<float>(config_.actor_lr * scale));
+  for (Learner& critic : critics_) critic.optimizer->set_lr(static_cast<float>(config_.critic_lr * scale));
 }
 
 UpdateStats Agent::update(const Batch& batch) {
@@ -140,30 +164,25 @@ UpdateStats Agent::update(const Batch& batch) {
   return stats;
 }
 
+std::string Agent::critic_key(size_t i) { return "critic" + std::to_string(i); }
+
 std::vector<std::pair<std::string, const core::Matrix*>> Agent::all_parameters() const {
   std::vector<std::pair<std::string, const core::Matrix*>> out;
   auto add = [&out](const std::string& net, const core::Module& m) {
     for (const auto& [name, t] : m.named_parameters()) out.emplace_back(net + "." + name, &t.value());
   };
-  add("actor", *actor_);
-  add("actor_target", *actor_target_);
+  add("actor", *actor_.net);
+  add("actor_target", *actor_.target);
   for (size_t i = 0; i < critics_.size(); ++i) {
-    add("critic" + std::to_string(i), *critics_[i]);
-    add("critic" + std::to_string(i) + "_target", *critic_targets_[i]);
+    add(critic_key(i), *critics_[i].net);
+    add(critic_key(i) + "_target", *critics_[i].target);
   }
   return out;
 }
 
 void Agent::save_state(core::TensorFile& file, const std::string& prefix) const {
-  core::save_state_dict(*actor_, file, prefix + "actor.");
-  core::save_state_dict(*actor_target_, file, prefix + "actor_target.");
-  core::save_state_dict(*actor_optimizer_, file, prefix + "actor_adam.");
-  for (size_t i = 0; i < critics_.size(); ++i) {
-    const std::string c = prefix + "critic" + std::to_string(i);
-    core::save_state_dict(*critics_[i], file, c + ".");
-    core::save_state_dict(*critic_targets_[i], file, c + "_target.");
-    core::save_state_dict(*critic_optimizers_[i], file, c + "_adam.");
-  }
+  save_learner(actor_, file, prefix + "actor");
+  for (size_t i = 0; i < critics_.size(); ++i) save_learner(critics_[i], file, prefix + critic_key(i));
   file.metadata[prefix + "explore_rng"] = explore_rng_.state();
   file.metadata[prefix + "smoothing_rng"] = smoothing_rng_.state();
   file.metadata[prefix + "ou"] = nlohmann::json(ou_.value()).dump();
@@ -171,22 +190,28 @@ void Agent::save_state(core::TensorFile& file, const std::string& prefix) const 
   file.metadata[prefix + "updates"] = std::to_string(updates_);
 }
 
+// Every part is read into a copy first and the agent changes only after all of them read: a
+// checkpoint that fails half-way leaves the agent as it was.
 void Agent::load_state(const core::TensorFile& file, const std::string& prefix) {
-  core::load_state_dict(*actor_, file, prefix + "actor.");
-  core::load_state_dict(*actor_target_, file, prefix + "actor_target.");
-  core::load_state_dict(*actor_optimizer_, file, prefix + "actor_adam.");
-  for (size_t i = 0; i < critics_.size(); ++i) {
-    const std::string c = prefix + "critic" + std::to_string(i);
-    core::load_state_dict(*critics_[i], file, c + ".");
-    core::load_state_dict(*critic_targets_[i], file, c + "_target.");
-    core::load_state_dict(*critic_optimizers_[i], file, c + "_adam.");
-  }
-  explore_rng_.set_state(file.meta(prefix + "explore_rng"));
-  smoothing_rng_.set_state(file.meta(prefix + "smoothing_rng"));
+  Learner actor = load_learner(actor_, file, prefix + "actor");
+  std::vector<Learner> critics;
+  for (size_t i = 0; i < critics_.size(); ++i) critics.push_back(load_learner(critics_[i], file, prefix + critic_key(i)));
+  base::Rng explore_rng = explore_rng_, smoothing_rng = smoothing_rng_;
+  explore_rng.set_state(file.meta(prefix + "explore_rng"));
+  smoothing_rng.set_state(file.meta(prefix + "smoothing_rng"));
+  OuNoise ou = ou_;
   const core::StateReader state(file, prefix);
-  ou_.set_value(state.get<std::vector<double>>("ou"));
-  state.read("epsilon", epsilon_);
-  state.read("updates", updates_);
+  ou.set_value(state.get<std::vector<double>>("ou"));
+  const auto epsilon = state.get<double>("epsilon");
+  const auto updates = state.get<int64_t>("updates");
+
+  actor_ = std::move(actor);
+  critics_ = std::move(critics);
+  explore_rng_ = explore_rng;
+  smoothing_rng_ = smoothing_rng;
+  ou_ = std::move(ou);
+  epsilon_ = epsilon;
+  updates_ = updates;
 }
 
 }  // namespace sdnav::nets

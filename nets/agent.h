@@ -46,28 +46,34 @@ class Agent {
 
   const AgentConfig& config() const { return config_; }
   double epsilon() const { return epsilon_; }
-  const Network& actor() const { return *actor_; }
+  const Network& actor() const { return *actor_.net; }
   // The Polyak average of the actor (τ per update): the frozen policy that flies better.
-  const Network& actor_target() const { return *actor_target_; }
+  const Network& actor_target() const { return *actor_.target; }
   // Every parameter tensor of every network, named "<net>.<param>", for the divergence check.
   std::vector<std::pair<std::string, const core::Matrix*>> all_parameters() const;
 
-  // Checkpoint: every piece of state that continues training exactly.
+  // Checkpoint: every piece of state that continues training exactly. load_state changes nothing
+  // when it throws (a missing, misshapen or malformed entry).
   void save_state(core::TensorFile& file, const std::string& prefix) const;
   void load_state(const core::TensorFile& file, const std::string& prefix);
+
+  // A network with its Polyak target and its optimiser: what is trained, saved and restored together.
+  struct Learner {
+    std::shared_ptr<Network> net, target;
+    std::unique_ptr<core::Adam> optimizer;
+  };
 
  private:
   core::Tensor q_target(const Batch& batch);
   float critic_step(const Batch& batch, const core::Tensor& target);
   float actor_step(const Batch& batch);
   void soft_update_targets();
+  static std::string critic_key(size_t i);  // "critic<i>": its parameters' and checkpoint entries' name
 
   AgentConfig config_;
   base::Rng init_rng_, explore_rng_, smoothing_rng_;
-  std::shared_ptr<Network> actor_, actor_target_;
-  std::vector<std::shared_ptr<Network>> critics_, critic_targets_;  // one, or two for TD3
-  std::unique_ptr<core::Adam> actor_optimizer_;
-  std::vector<std::unique_ptr<core::Adam>> critic_optimizers_;
+  Learner actor_;
+  std::vector<Learner> critics_;  // one, or two for TD3
   OuNoise ou_;
   double epsilon_;
   int64_t updates_ = 0;

@@ -73,16 +73,17 @@ void ReplayBuffer::restore(const Contents& c) {
   if (!fits)
     throw std::runtime_error("replay buffer contents do not fit: size " + std::to_string(c.size) + ", cursor " +
                              std::to_string(c.cursor) + ", capacity " + std::to_string(capacity_));
-  size_ = 0;
-  cursor_ = 0;
-  reserve_for(c.size);
-  std::copy(c.observations.begin(), c.observations.end(), obs_.begin());
-  std::copy(c.next_observations.begin(), c.next_observations.end(), next_obs_.begin());
-  std::copy(c.actions.begin(), c.actions.end(), action_.begin());
-  std::copy(c.rewards.begin(), c.rewards.end(), reward_.begin());
-  std::copy(c.terminated.begin(), c.terminated.end(), terminated_.begin());
-  size_ = c.size;
-  cursor_ = c.cursor;
+  // Filled apart and moved in whole: a failed allocation leaves this buffer as it was.
+  ReplayBuffer filled(capacity_, obs_size_, action_size_);
+  filled.reserve_for(c.size);
+  std::copy(c.observations.begin(), c.observations.end(), filled.obs_.begin());
+  std::copy(c.next_observations.begin(), c.next_observations.end(), filled.next_obs_.begin());
+  std::copy(c.actions.begin(), c.actions.end(), filled.action_.begin());
+  std::copy(c.rewards.begin(), c.rewards.end(), filled.reward_.begin());
+  std::copy(c.terminated.begin(), c.terminated.end(), filled.terminated_.begin());
+  filled.size_ = c.size;
+  filled.cursor_ = c.cursor;
+  *this = std::move(filled);
 }
 
 void ReplayBuffer::save_state(core::TensorFile& file, const std::string& prefix) const {

@@ -44,7 +44,8 @@ class ReplayBuffer {
   // Checkpointing, as state-dict entries under `prefix` (core/state_dict.h): metadata
   // "<prefix>size" and "<prefix>cursor", tensors "<prefix>observations", "<prefix>actions",
   // "<prefix>rewards", "<prefix>next_observations", "<prefix>terminated" (one row per stored
-  // transition, in storage order). load_state throws when they do not fit this buffer.
+  // transition, in storage order). load_state throws when they do not fit this buffer, and then
+  // leaves it as it was.
   void save_state(core::TensorFile& file, const std::string& prefix) const;
   void load_state(const core::TensorFile& file, const std::string& prefix);
 
@@ -54,7 +55,7 @@ class ReplayBuffer {
     int64_t size = 0, cursor = 0;
   };
   Contents contents() const;
-  void restore(const Contents& c);  // throws when sizes do not fit this buffer
+  void restore(const Contents& c);  // throws when sizes do not fit this buffer, changing nothing
 
  private:
   void reserve_for(int64_t rows);

@@ -15,6 +15,11 @@ namespace {
 
 constexpr size_t kProgressWindow = 100;  // episodes behind mean100 and success100
 
+RunConfig validated(RunConfig config) {
+  config.validate();
+  return config;
+}
+
 double now_seconds() {
   using clock = std::chrono::steady_clock;
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
@@ -23,7 +28,7 @@ double now_seconds() {
 }  // namespace
 
 Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
-    : config_(std::move(config)),
+    : config_(validated(std::move(config))),
       run_dir_(std::move(out_dir)),
       env_(config_.env, base::stream_seed(config_.train.seed, base::kWorldStream)),
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
@@ -31,7 +36,6 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       inputs_(config_.agent.goal_distance_limit, config_.env),
       replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
       replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)) {
-  config_.validate();
   if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
     helper_ = make_baseline_policy(std::string(base::name_of(kTrainingHelperNames, config_.train.helper)), config_.env);
   run_dir_.create();
@@ -176,19 +180,24 @@ void Trainer::restore(const core::TensorFile& file) {
   const core::StateReader state(file);
   if (state.json("config") != config_.to_json())
     throw std::runtime_error("checkpoint was written with a different config");
-  // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
+  // Everything is read into fresh objects first and the trainer changes only after all of it
+  // read: a checkpoint that fails half-way leaves the trainer as it was.
   auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
   agent->load_state(file, "agent.");
   ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
   buffer.load_state(file, "replay.");
   const auto total_steps = state.get<int64_t>("total_steps");
   const auto wall_seconds = state.get<double>("wall_seconds");
-  env_.set_rng_state(file.meta("env_rng"));
-  replay_rng_.set_state(file.meta("replay_rng"));
+  base::Rng env_rng, replay_rng;
+  env_rng.set_state(file.meta("env_rng"));
+  replay_rng.set_state(file.meta("replay_rng"));
+
   agent_ = std::move(agent);
   replay_ = std::move(buffer);
   total_steps_ = total_steps;
   wall_offset_ = wall_seconds;
+  env_.set_rng_state(env_rng.state());
+  replay_rng_ = replay_rng;
 }
 
 TrainProgress Trainer::progress_after(const EpisodeRecord& record) {

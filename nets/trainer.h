@@ -59,14 +59,17 @@ class Trainer {
   int episodes_done() const { return episodes_done_; }
   const Agent& agent() const { return *agent_; }
 
+  // The checkpoint: every piece of state that continues the run exactly, and back. restore throws
+  // for a checkpoint of another config or with a missing or malformed part, and then leaves the
+  // trainer as it was.
+  core::TensorFile state() const;
+  void restore(const core::TensorFile& file);
+
  private:
   EpisodeRecord run_episode();
   bool helper_flies(int episode) const;  // train.helper: does the helper fly this episode?
   void check_finite(double critic_loss, std::optional<float> actor_loss) const;
   void check_parameters_finite() const;
-  // The checkpoint: every piece of state that continues the run exactly, and back.
-  core::TensorFile state() const;
-  void restore(const core::TensorFile& file);
   TrainProgress progress_after(const EpisodeRecord& record);
 
   RunConfig config_;

@@ -150,5 +150,44 @@ TEST(Agent, AMalformedSavedEntryIsRefusedNamingItsKey) {
   }
 }
 
+// A checkpoint whose networks read but whose later parts do not changes nothing of the agent: its
+// networks, optimisers, random streams, noise, epsilon and update count are the ones it had.
+TEST(Agent, ALoadThatFailsHalfWayLeavesTheAgentAsItWas) {
+  Agent a(small("td3"), 11);
+  for (int i = 0; i < 3; ++i) a.update(random_batch(60 + i));
+  core::TensorFile saved;
+  a.save_state(saved, "agent.");
+  const auto truncated = [](core::TensorFile f, const std::string& name) {
+    for (core::TensorRecord& r : f.tensors)
+      if (r.name == name) {
+        r.shape = {1};
+        r.data.resize(1);
+      }
+    return f;
+  };
+  const auto with = [](core::TensorFile f, const std::string& key, const std::string& text) {
+    f.metadata[key] = text;
+    return f;
+  };
+  const std::vector<core::TensorFile> broken = {
+      truncated(saved, "agent.critic1_adam.slot.0"), with(saved, "agent.smoothing_rng", "xoshiro256** 1 2"),
+      with(saved, "agent.ou", "[0.1]"), with(saved, "agent.updates", "-1")};
+  Agent b(small("td3"), 12);
+  for (int i = 0; i < 2; ++i) {
+    b.update(random_batch(70 + i));
+    b.explore(observation(i));
+    b.end_episode();
+  }
+  core::TensorFile before;
+  b.save_state(before, "agent.");
+  ASSERT_NE(core::serialize_safetensors(before), core::serialize_safetensors(saved));
+  for (size_t i = 0; i < broken.size(); ++i) {
+    EXPECT_THROW(b.load_state(broken[i], "agent."), std::runtime_error) << i;
+    core::TensorFile after;
+    b.save_state(after, "agent.");
+    EXPECT_EQ(core::serialize_safetensors(after), core::serialize_safetensors(before)) << i;
+  }
+}
+
 }  // namespace
 }  // namespace sdnav::nets

@@ -114,6 +114,31 @@ TEST(ReplayBuffer, AMalformedSavedCountIsRefusedNamingItsKey) {
   EXPECT_EQ(std::pair(b.size(), b.cursor()), std::pair(a.size(), a.cursor()));
 }
 
+// A saved state that does not fit (here its last tensor is cut short) leaves the buffer's rows,
+// size and cursor as they were.
+TEST(ReplayBuffer, ALoadThatFailsLeavesTheBufferAsItWas) {
+  ReplayBuffer a(8, 2, 1);
+  for (int i = 0; i < 5; ++i) push_index(a, i);
+  core::TensorFile file;
+  a.save_state(file, "replay.");
+  for (core::TensorRecord& r : file.tensors)
+    if (r.name == "replay.terminated") {
+      r.shape[0] -= 1;
+      r.data.pop_back();
+    }
+  ReplayBuffer b(8, 2, 1);
+  for (int i = 0; i < 3; ++i) push_index(b, 100 + i, true);
+  const ReplayBuffer::Contents before = b.contents();
+  EXPECT_THROW(b.load_state(file, "replay."), std::runtime_error);
+  const ReplayBuffer::Contents after = b.contents();
+  EXPECT_EQ(std::pair(after.size, after.cursor), std::pair(before.size, before.cursor));
+  EXPECT_EQ(after.observations, before.observations);
+  EXPECT_EQ(after.actions, before.actions);
+  EXPECT_EQ(after.rewards, before.rewards);
+  EXPECT_EQ(after.next_observations, before.next_observations);
+  EXPECT_EQ(after.terminated, before.terminated);
+}
+
 TEST(ReplayBuffer, EmptyBufferCannotBeSampled) {
   ReplayBuffer b(8, 2, 1);
   base::Rng rng(0);

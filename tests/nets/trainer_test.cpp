@@ -139,6 +139,33 @@ TEST(Trainer, ADamagedCheckpointIsSkippedForAnOlderOne) {
   EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
 }
 
+// The trainer's state as bytes, without the wall time (which moves while it is read).
+std::string state_bytes(const Trainer& trainer) {
+  core::TensorFile state = trainer.state();
+  state.metadata.erase("wall_seconds");
+  return core::serialize_safetensors(state);
+}
+
+// A checkpoint whose agent and replay buffer read but whose replay random state (read after the
+// world's) or step total is malformed changes nothing of the trainer it is restored into.
+TEST(Trainer, ARestoreThatFailsHalfWayLeavesTheTrainerAsItWas) {
+  const fs::path source = fresh_dir("halfway_source");
+  train(tiny("sddpg", 4), source);
+  const core::TensorFile good = core::read_safetensors((source / "checkpoints" / "episode-0000004.ckpt").string());
+  Trainer trainer(tiny("sddpg", 4), fresh_dir("halfway").string(), /*resume=*/false);
+  ASSERT_NE(good.meta("env_rng"), trainer.state().meta("env_rng"));  // a restore that got that far would show
+  const std::string before = state_bytes(trainer);
+  for (const auto& [key, text] : std::vector<std::pair<std::string, std::string>>{
+           {"replay_rng", "xoshiro256ss 0 0 0 0 0 0"}, {"total_steps", "12.5"}}) {
+    core::TensorFile bad = good;
+    bad.metadata[key] = text;
+    EXPECT_THROW(trainer.restore(bad), std::runtime_error) << key;
+    EXPECT_EQ(state_bytes(trainer), before) << key;
+  }
+  trainer.restore(good);
+  EXPECT_EQ(trainer.state().meta("env_rng"), good.meta("env_rng"));
+}
+
 // Damaged run folders: what a resume finds and does.
 std::string file_text(const fs::path& p) { return base::read_file_bytes(p.string()); }
 
