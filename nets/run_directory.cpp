@@ -1,14 +1,10 @@
 #include "nets/run_directory.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
-#include "core/base/csv.h"
 #include "core/base/files.h"
 #include "core/base/number_text.h"
 #include "core/isa.h"
@@ -48,125 +44,12 @@ class OtherLevelCheckpoint : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The columns of an episodes.csv, found by the names of its header.
-class EpisodeColumns {
- public:
-  explicit EpisodeColumns(const std::vector<std::string>& header) : width_(header.size()) {
-    const auto column = [&](const std::string& name) -> std::optional<size_t> {
-      const auto it = std::find(header.begin(), header.end(), name);
-      return it == header.end() ? std::nullopt : std::optional<size_t>(it - header.begin());
-    };
-    for (const char* name : kRequired) {
-      const auto at = column(name);
-      if (!at) throw std::runtime_error(std::string("no '") + name + "' column in the header");
-      required_.push_back(*at);
-    }
-    for (const auto& [name, term] : envs::kRewardTerms) terms_.push_back(column("return_" + std::string(name)));
-  }
-
-  // Throws saying what is wrong with the row (its caller says where it is).
-  EpisodeRecord record(const std::vector<std::string>& fields) const {
-    if (fields.size() != width_)
-      throw std::runtime_error("episodes.csv row has " + std::to_string(fields.size()) + " fields, not " +
-                               std::to_string(width_));
-    const auto number = [&](size_t column) {
-      const std::optional<double> v = base::number_field(fields[column]);
-      if (!v) throw std::runtime_error("episodes.csv row is not a number where one belongs");
-      return *v;
-    };
-    const auto whole = [&](size_t column) {
-      const double v = number(column);
-      if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()) || v != std::floor(v))
-        throw std::runtime_error("episodes.csv row is not a whole number where one belongs");
-      return static_cast<int>(v);
-    };
-    EpisodeRecord r;
-    r.episode = whole(required_[0]);
-    r.episode_return = number(required_[1]);
-    r.steps = whole(required_[2]);
-    r.outcome = envs::outcome_from_string(fields[required_[3]]);
-    r.final_distance = number(required_[4]);
-    r.epsilon = number(required_[5]);
-    r.critic_loss = number(required_[6]);
-    r.actor_loss = number(required_[7]);
-    r.wall_seconds = number(required_[8]);
-    size_t t = 0;
-    for (const auto& [name, term] : envs::kRewardTerms) {
-      if (terms_[t]) r.return_terms.*term = number(*terms_[t]);
-      ++t;
-    }
-    return r;
-  }
-
- private:
-  static constexpr const char* kRequired[] = {"episode",    "return",      "steps",      "outcome",     "final_distance",
-                                              "epsilon",    "critic_loss", "actor_loss", "wall_seconds"};
-  size_t width_;
-  std::vector<size_t> required_;              // kRequired's columns
-  std::vector<std::optional<size_t>> terms_;  // return_<term>, per envs::kRewardTerms
-};
-
-// The text up to its last newline (none: nothing): what a reader may take while a row is being appended.
-std::string_view complete_lines(std::string_view text) { return text.substr(0, text.rfind('\n') + 1); }
-
-const EpisodeColumns& current_columns() {
-  static const EpisodeColumns columns(base::split_fields(EpisodeRecord::csv_header()));
-  return columns;
-}
-
 }  // namespace
 
 std::string RunDirectory::checkpoint_path(int episodes) const {
   char name[64];
   std::snprintf(name, sizeof name, "/episode-%07d.ckpt", episodes);
   return checkpoint_dir() + name;
-}
-
-std::string EpisodeRecord::csv_header() {
-  std::string header = "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss";
-  for (const auto& [name, term] : envs::kRewardTerms) {
-    header += ",return_";
-    header += name;
-  }
-  return header + ",wall_seconds";
-}
-
-std::string EpisodeRecord::csv_row() const {
-  std::ostringstream row;
-  char wall[32];
-  std::snprintf(wall, sizeof wall, "%.3f", wall_seconds);
-  row << episode << ',' << base::json_text(episode_return) << ',' << steps << ',' << envs::to_string(outcome) << ','
-      << base::json_text(final_distance) << ',' << base::json_text(epsilon) << ',' << base::json_text(critic_loss) << ','
-      << base::json_text(actor_loss);
-  for (const auto& [name, term] : envs::kRewardTerms) row << ',' << base::json_text(return_terms.*term);
-  row << ',' << wall;
-  return row.str();
-}
-
-EpisodeRecord EpisodeRecord::from_csv_row(const std::string& row) {
-  try {
-    return current_columns().record(base::split_fields(row));
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string(e.what()) + ": " + row);
-  }
-}
-
-std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
-  const std::string text = base::read_file_bytes(path);
-  const std::vector<base::CsvLine> lines = base::csv_lines(complete_lines(text));
-  std::vector<EpisodeRecord> out;
-  if (lines.empty()) return out;
-  const base::CsvLine* at = &lines.front();
-  try {
-    const EpisodeColumns columns(at->fields);
-    for (size_t i = 1; i < lines.size(); ++i) {
-      at = &lines[i];
-      out.push_back(columns.record(at->fields));
-    }
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + " line " + std::to_string(at->number) + ": " + e.what());
-  }
-  return out;
 }
 
 RunDirectory::RunDirectory(std::string root) : root_(std::move(root)) {}
@@ -201,11 +84,7 @@ void RunDirectory::append_episode(const EpisodeRecord& record) const {
   base::append_to_file(episodes_path(), record.csv_row() + "\n");
 }
 
-int RunDirectory::episode_rows() const {
-  if (!fs::exists(episodes_path())) return 0;
-  const size_t lines = base::csv_lines(complete_lines(base::read_file_bytes(episodes_path()))).size();
-  return lines > 0 ? static_cast<int>(lines) - 1 : 0;  // the header
-}
+int RunDirectory::episode_rows() const { return fs::exists(episodes_path()) ? episodes_csv_rows(episodes_path()) : 0; }
 
 void RunDirectory::write_checkpoint(core::TensorFile state, int episodes, int keep) const {
   state.metadata["format"] = kCheckpointFormat;

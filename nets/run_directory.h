@@ -23,34 +23,10 @@
 
 #include "core/base/folder_lock.h"
 #include "core/safetensors.h"
-#include "envs/outcome.h"
-#include "envs/reward.h"
+#include "nets/episode_record.h"
 #include "nets/run_config.h"
 
 namespace sdnav::nets {
-
-struct EpisodeRecord {
-  int episode = 0;  // 1-based
-  double episode_return = 0;
-  envs::RewardTerms return_terms;  // each reward term summed over the episode: what the return is made of
-  int steps = 0;
-  envs::Outcome outcome = envs::Outcome::none;
-  double final_distance = 0;
-  double epsilon = 0;      // the value used during this episode
-  double critic_loss = 0;  // mean over the episode's updates (0 before learning starts)
-  double actor_loss = 0;
-  double wall_seconds = 0;  // since the run first started, summed over resumes
-
-  static std::string csv_header();
-  std::string csv_row() const;
-  // One row in csv_header()'s layout; throws naming a malformed row.
-  static EpisodeRecord from_csv_row(const std::string& row);
-};
-
-// Every row of an episodes.csv, its columns found by the header's names (files written before the
-// return_<term> columns existed read those terms as 0); throws naming the file and line of a bad row.
-// A last line without its newline is a row being appended (or one a crash cut) and is not read.
-std::vector<EpisodeRecord> read_episodes_csv(const std::string& path);
 
 class RunDirectory {
  public:

@@ -1,6 +1,6 @@
-// The run folder (nets/run_directory.h): episodes.csv written and read back by one type, older
-// layouts read by their header, checkpoints kept and pruned. The resume itself is exercised through
-// the trainer (trainer_test.cpp, train_kill_resume_test.cpp).
+// The run folder (nets/run_directory.h): episodes.csv written and read back through one column
+// table (nets/episode_record.h), layout 1 read from its fixture, checkpoints kept and pruned. The
+// resume itself is exercised through the trainer (trainer_test.cpp, train_kill_resume_test.cpp).
 #include "nets/run_directory.h"
 
 #include <gmock/gmock.h>
@@ -51,17 +51,37 @@ TEST(RunDirectory, EpisodesAreWrittenAndReadBackByOneType) {
   EXPECT_EQ(back[1].return_terms.step, -2.0);
 }
 
-TEST(RunDirectory, AnOlderEpisodesCsvIsReadByItsHeader) {
+// Every column of the table goes out and comes back: the return's terms each to their own member.
+TEST(RunDirectory, EveryColumnOfTheTableIsWrittenAndReadBack) {
+  EpisodeRecord r = record(4);
+  double value = 0.125;
+  for (const auto& [name, term] : envs::kRewardTerms) r.return_terms.*term = (value *= -3);
+  const RunDirectory run(fresh_dir("columns").string());
+  run.create();
+  run.start_episodes();
+  run.append_episode(r);
+  const EpisodeRecord back = run.episodes().at(0);
+  EXPECT_EQ(back.csv_row(), r.csv_row());
+  for (const auto& [name, term] : envs::kRewardTerms) EXPECT_EQ(back.return_terms.*term, r.return_terms.*term) << name;
+  std::string header;
+  for (const EpisodeColumn& column : episode_columns()) header += (header.empty() ? "" : ",") + column.name;
+  EXPECT_EQ(base::read_file_bytes(run.episodes_path()), header + "\n" + r.csv_row() + "\n");
+  EXPECT_EQ(episode_columns().size(), 9 + envs::kRewardTerms.size());
+}
+
+// Layout 1, the file of runs trained before the return was split into terms (a fixture of it).
+TEST(RunDirectory, AnEpisodesCsvOfLayout1IsReadWithItsTermsZero) {
   const fs::path dir = fresh_dir("older");
   fs::create_directories(dir);
-  base::write_file_atomic((dir / "episodes.csv").string(),
-                          "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds\n"
-                          "1,-5.5,10,stray,1,0.7,0,0,0.5\n");
+  fs::copy_file(fs::path(SDNAV_TEST_DATA_DIR) / "runs" / "episodes-layout1.csv", dir / "episodes.csv");
   const std::vector<EpisodeRecord> back = RunDirectory(dir.string()).episodes();
-  ASSERT_EQ(back.size(), 1u);
+  ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].episode_return, -5.5);
   EXPECT_EQ(back[0].outcome, envs::Outcome::stray);
-  EXPECT_EQ(back[0].return_terms.step, 0.0);  // a column it did not have yet
+  EXPECT_EQ(back[1].steps, 31);
+  EXPECT_EQ(back[1].actor_loss, -2.25);
+  EXPECT_EQ(back[1].wall_seconds, 1.75);
+  for (const auto& [name, term] : envs::kRewardTerms) EXPECT_EQ(back[1].return_terms.*term, 0.0) << name;
 }
 
 TEST(RunDirectory, ABadRowIsNamedByFileAndLine) {

@@ -15,6 +15,7 @@
 #include "envs/scene_io.h"
 #include "envs/trajectory.h"
 #include "nets/policy.h"
+#include "nets/run_directory.h"
 #include "tools/reproduce/paper_outputs.h"
 #include "tools/reproduce/layout.h"
 #include "tools/reproduce/wall_outputs.h"
@@ -47,9 +48,17 @@ class FiguresFixture : public ::testing::Test {
     for (const std::string algo : {"sddpg", "td3"})
       for (int seed = 0; seed < 2; ++seed) {
         fs::create_directories(run_dir(root_, algo, seed));
-        std::ofstream csv(run_dir(root_, algo, seed) / "episodes.csv");
-        csv << "episode,return,steps,outcome,final_distance,epsilon,critic_loss,actor_loss,wall_seconds\n";
-        for (int e = 1; e <= 40; ++e) csv << e << ',' << (algo == "sddpg" ? 10.0 * e : -5.0 * e + seed) << ",10,stray,1,0,0,0,0\n";
+        const nets::RunDirectory run(run_dir(root_, algo, seed).string());
+        run.start_episodes();
+        for (int e = 1; e <= 40; ++e) {
+          nets::EpisodeRecord r;
+          r.episode = e;
+          r.episode_return = algo == "sddpg" ? 10.0 * e : -5.0 * e + seed;
+          r.steps = 10;
+          r.outcome = envs::Outcome::stray;
+          r.final_distance = 1;
+          run.append_episode(r);
+        }
       }
     for (const auto& env_name : kPaperEnvironments) {
       const auto env = envs::EnvConfig::preset(env_name);
