@@ -5,9 +5,9 @@
 //   optimiser  metadata "<prefix>step", tensors "<prefix>slot.<i>" (Adam: m then v, per parameter)
 // Checkpoints and model files (nets/model_file.h) store parameters this one way, in PyTorch's
 // shapes: a weight [out, in], a bias [out] (core keeps a bias 1 x out in memory). Loading needs a
-// module or optimiser of the same shape: every entry must be present with the parameter's shape,
-// else the error names it; a bias stored [1, out] (checkpoints written before the shapes were
-// one) loads too.
+// module or optimiser of the same shape: every entry must be present with the parameter's shape
+// (a bias stored [1, out], as early checkpoints held it, included), else the error names it and
+// nothing is loaded.
 #pragma once
 
 #include <string>

@@ -44,6 +44,17 @@ class OtherLevelCheckpoint : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An entry every checkpoint of this build holds (the level, episodes.csv's checksum). Checkpoints
+// of the early version-1 builds that lacked one are refused, not guessed at: a run is resumed by
+// the build that started it.
+const std::string& required_entry(const core::TensorFile& file, const std::string& key) {
+  const auto it = file.metadata.find(key);
+  if (it == file.metadata.end())
+    throw std::runtime_error("no '" + key + "' entry: a checkpoint of an early version-" + kCheckpointVersion +
+                             " build, which this build does not resume from");
+  return it->second;
+}
+
 }  // namespace
 
 std::string RunDirectory::checkpoint_path(int episodes) const {
@@ -119,32 +130,34 @@ std::string RunDirectory::kept_episodes_text(int rows, std::vector<EpisodeRecord
   return kept;
 }
 
+core::TensorFile RunDirectory::read_checkpoint(const std::string& path) const {
+  core::TensorFile file = core::read_safetensors(path);
+  if (file.meta("format") != kCheckpointFormat || file.meta("format_version") != kCheckpointVersion)
+    throw std::runtime_error("not an sdnav checkpoint of version " + std::string(kCheckpointVersion));
+  const std::string& level = required_entry(file, "isa_level");
+  if (level != core::isa_level())
+    throw OtherLevelCheckpoint("cannot resume " + root_ + ": " + fs::path(path).filename().string() +
+                               " was written at instruction-set level " + level + " and this build is " +
+                               core::isa_level() +
+                               ", so the rest of the run would not be bit-identical; resume with a build "
+                               "configured -DSDNAV_ISA=" + level);
+  return file;
+}
+
 std::optional<RunDirectory::Resumed> RunDirectory::resume(const std::function<void(const core::TensorFile&)>& restore) const {
   const std::vector<fs::path> all = fs::is_directory(checkpoint_dir()) ? list_checkpoints(checkpoint_dir())
                                                                          : std::vector<fs::path>{};
   std::vector<std::string> skipped;
   for (auto it = all.rbegin(); it != all.rend(); ++it) {
     try {
-      const core::TensorFile file = core::read_safetensors(it->string());
-      if (file.meta("format") != kCheckpointFormat || file.meta("format_version") != kCheckpointVersion)
-        throw std::runtime_error("not an sdnav checkpoint of version " + std::string(kCheckpointVersion));
-      // Checkpoints from before levels were recorded carry none and are taken as they are.
-      const auto level = file.metadata.find("isa_level");
-      if (level != file.metadata.end() && level->second != core::isa_level())
-        throw OtherLevelCheckpoint("cannot resume " + root_ + ": " + it->filename().string() +
-                                   " was written at instruction-set level " + level->second + " and this build is " +
-                                   core::isa_level() +
-                                   ", so the rest of the run would not be bit-identical; resume with a build "
-                                   "configured -DSDNAV_ISA=" + level->second);
-      restore(file);
+      const core::TensorFile file = read_checkpoint(it->string());
       Resumed resumed;
       core::StateReader(file).read("episodes_done", resumed.episodes);
       const std::string kept = kept_episodes_text(resumed.episodes, resumed.records);  // throws for a file with fewer rows
-      // Checkpoints from before the digest was recorded carry none and are taken as they are.
-      const auto digest = file.metadata.find(kEpisodesDigestKey);
-      if (digest != file.metadata.end() && digest->second != episodes_digest(kept))
+      if (required_entry(file, kEpisodesDigestKey) != episodes_digest(kept))
         throw std::runtime_error("episodes.csv's first " + std::to_string(resumed.episodes) +
                                  " rows are not the ones it recorded (edited or replaced since)");
+      restore(file);  // last: the trainer takes a checkpoint whose every other part fits
       base::write_file_atomic(episodes_path(), kept);
       for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
       return resumed;

@@ -73,6 +73,8 @@ class RunDirectory {
 
  private:
   std::string kept_episodes_text(int rows, std::vector<EpisodeRecord>& records) const;
+  // The checkpoint at `path` if this build resumes from it; throws saying why not.
+  core::TensorFile read_checkpoint(const std::string& path) const;
 
   std::string root_;
 };

@@ -99,18 +99,12 @@ void Rng::set_state(const std::string& text) {
   std::istringstream in(text);
   std::string tag;
   std::array<uint64_t, 4> words{};
-  int has_spare = 0;
+  int has_spare = -1;
   uint64_t spare_bits = 0;
   in >> tag >> std::hex;
   for (auto& word : words) in >> word;
-  bool parsed = !in.fail();
-  // The world's former form ends after the four words.
-  const bool legacy = parsed && (in >> std::ws).eof();
-  if (!legacy) {
-    has_spare = -1;
-    in >> has_spare >> spare_bits;
-    parsed = parsed && !in.fail();
-  }
+  in >> has_spare >> spare_bits;
+  const bool parsed = !in.fail();
   std::string rest;
   const bool trailing = static_cast<bool>(in >> rest);
   if (!parsed || tag != kStateTag || trailing || (has_spare != 0 && has_spare != 1) ||

@@ -28,9 +28,9 @@ class Rng {
   uint64_t uniform_int(uint64_t n);     // [0, n) without modulo bias; throws std::invalid_argument if n == 0
 
   // Text form of the whole state ("xoshiro256ss <s0> <s1> <s2> <s3> <has_spare> <spare bits>", hex);
-  // set_state(state()) continues the exact same stream. set_state also reads the world's former
-  // form "xoshiro256ss <s0> <s1> <s2> <s3>" (no spare normal), which older checkpoints hold, and
-  // throws std::runtime_error naming the text when it is malformed.
+  // set_state(state()) continues the exact same stream. set_state throws std::runtime_error
+  // naming the text when it is anything else, the four-word form without the spare normal that
+  // early checkpoints held included.
   std::string state() const;
   void set_state(const std::string& text);
 

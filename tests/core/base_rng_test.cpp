@@ -87,16 +87,6 @@ TEST(Rng, StateRoundTripContinuesTheExactStreamIncludingTheSpareNormal) {
   EXPECT_EQ(restored.uniform(), expected[5]);
 }
 
-TEST(Rng, SetStateReadsTheWorldsFormerFourWordForm) {
-  // What envs::Rng wrote into checkpoints ("env_rng") before the two generators became one.
-  Rng rng(12);
-  Rng legacy(999);
-  legacy.set_state("xoshiro256ss 0000000000000001 0000000000000002 0000000000000003 0000000000000004");
-  rng.set_state("xoshiro256ss 1 2 3 4 0 0");
-  EXPECT_EQ(legacy.state(), rng.state());
-  EXPECT_EQ(legacy.next_u64(), 11520u);
-}
-
 TEST(Rng, UniformIntMatchesTheWorldsFormerRuleAwayFromTheRejectedBands) {
   // The world's generator rejected the top (2^64 - 1) mod n + 1 raw draws, this one rejects the
   // lowest 2^64 mod n: for the n the project draws with, neither band is ever hit, and every
@@ -110,7 +100,8 @@ TEST(Rng, UniformIntMatchesTheWorldsFormerRuleAwayFromTheRejectedBands) {
 TEST(Rng, SetStateRejectsMalformedText) {
   Rng rng(11);
   const std::string good = rng.state();
-  for (const std::string& bad : {std::string(""), std::string("xoshiro256ss 1 2 3"), std::string("mt19937 1 2 3 4 0 0"),
+  for (const std::string& bad : {std::string(""), std::string("xoshiro256ss 1 2 3"),
+                                std::string("xoshiro256ss 1 2 3 4"), std::string("mt19937 1 2 3 4 0 0"),
                                 std::string("xoshiro256ss 1 2 3 4 2 0"), std::string("xoshiro256ss 0 0 0 0 0 0"),
                                 std::string("xoshiro256ss 1 2 3 4 0 0 extra"), std::string("xoshiro256ss 1 2 zz 4 0 0")}) {
     EXPECT_THROW(rng.set_state(bad), std::runtime_error) << bad;

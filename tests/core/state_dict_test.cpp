@@ -1,6 +1,7 @@
 // State dicts (core/state_dict.h): the documented names, a round trip, and the refusals.
 #include "core/state_dict.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/activation.h"
@@ -43,16 +44,18 @@ TEST(StateDict, ModuleEntriesAreThePrefixedParameterNames) {
   EXPECT_EQ(file.tensors[3].name, "net.2.bias");
 }
 
-// Checkpoints written before checkpoints and model files shared one shape held biases [1, out].
-TEST(StateDict, ABiasStoredAsOneRowStillLoads) {
+// Early checkpoints held biases [1, out]; such a file is refused, and the module keeps every value.
+TEST(StateDict, ABiasStoredAsOneRowIsRefusedAndNothingLoads) {
   TensorFile file;
   const auto saved = small_mlp(1);
   save_state_dict(*saved, file, "net.");
   for (TensorRecord& t : file.tensors)
-    if (t.shape.size() == 1) t.shape = {1, t.shape[0]};
+    if (t.name == "net.2.bias") t.shape = {1, t.shape[0]};
   auto loaded = small_mlp(2);
-  load_state_dict(*loaded, file, "net.");
-  EXPECT_EQ(loaded->named_parameters()[1].second.value(), saved->named_parameters()[1].second.value());
+  const Matrix first_weight = loaded->named_parameters()[0].second.value();
+  EXPECT_THAT([&] { load_state_dict(*loaded, file, "net."); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("net.2.bias has the wrong size")));
+  EXPECT_EQ(loaded->named_parameters()[0].second.value(), first_weight);
 }
 
 TEST(StateDict, ModuleAndOptimiserRoundTrip) {

@@ -232,13 +232,22 @@ TEST_F(ModelFileTest, LoadErrorsNameTheFile) {
               ThrowsMessage<core::FormatError>(HasSubstr(file + ": missing metadata key 'network'")));
 }
 
-// The fixture written by tests/data/models/make_fixtures.py (Python, random weights) loads too.
+// The fixture written by tests/data/models/make_fixtures.py (Python, random weights) loads too. It
+// is a version-1 file of the earliest kind (docs/model-format.md, "Versions read"): no
+// speed_action, goal_distance_limit or isa_level, and an env of one key.
 TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
-  const LoadedModel loaded = load_model(std::string(SDNAV_TEST_DATA_DIR) + "/models/tiny_actor.safetensors");
+  const std::string path = std::string(SDNAV_TEST_DATA_DIR) + "/models/tiny_actor.safetensors";
+  const core::TensorFile file = core::read_safetensors(path);
+  for (const char* key : {"speed_action", "goal_distance_limit", "isa_level"}) EXPECT_FALSE(file.metadata.count(key)) << key;
+  const LoadedModel loaded = load_model(path);
   EXPECT_EQ(loaded.network->spec().kind, NetworkKind::sddpg_actor);
   EXPECT_EQ(loaded.network->spec().output_size(), envs::kActionSize);
   EXPECT_EQ(loaded.info.seed, 4u);
   EXPECT_EQ(loaded.network->named_parameters().size(), 18u);
+  EXPECT_EQ(loaded.info.speed_action, SpeedAction::change);
+  EXPECT_EQ(loaded.info.goal_distance_limit, 0);
+  EXPECT_EQ(loaded.info.isa_level, "");
+  EXPECT_EQ(observation_scale_mismatch(loaded.info, envs::EnvConfig{}), "");  // its absent settings: the paper's
 }
 
 

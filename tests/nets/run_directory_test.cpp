@@ -128,6 +128,28 @@ TEST(RunDirectory, KeepsTheNewestCheckpointsWithTheFoldersOwnEntries) {
   EXPECT_EQ(resumed->records[2].csv_row(), record(3).csv_row());
 }
 
+// The early version-1 checkpoints without the level or episodes.csv's checksum are refused by name,
+// and the folder is left as it was.
+TEST(RunDirectory, ACheckpointOfAnEarlyBuildIsRefusedNamingTheEntryItLacks) {
+  for (const char* key : {"isa_level", "episodes_csv"}) {
+    const RunDirectory run(fresh_dir(std::string("early_") + key).string());
+    run.create();
+    run.start_episodes();
+    run.append_episode(record(1));
+    run.write_checkpoint(core::TensorFile{}, 1, 2);
+    const std::string path = run.checkpoint_path(1);
+    core::TensorFile file = core::read_safetensors(path);
+    file.metadata.erase(key);
+    core::write_safetensors_atomic(path, file);
+    const std::string episodes = base::read_file_bytes(run.episodes_path());
+    EXPECT_THAT([&] { run.resume([](const core::TensorFile&) { FAIL() << "nothing to restore"; }); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                    std::string("no '") + key + "' entry: a checkpoint of an early version-1 build")))
+        << key;
+    EXPECT_EQ(base::read_file_bytes(run.episodes_path()), episodes) << key;
+  }
+}
+
 TEST(RunDirectory, ResumeWithoutCheckpointsIsAFreshStart) {
   const RunDirectory run(fresh_dir("none").string());
   run.create();

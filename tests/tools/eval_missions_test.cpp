@@ -1,8 +1,10 @@
 // tools/eval/missions and sweep: counts, Wilson intervals, determinism, shared tasks, JSON, files.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "envs/trajectory.h"
 #include "nets/policy.h"
@@ -91,6 +93,23 @@ TEST(EvalMissions, JsonRoundTripKeepsRowsAndSummary) {
   nlohmann::json bad = j;
   bad["missions"][0]["outcome"] = "none";
   EXPECT_THROW(eval_result_from_json(bad), std::runtime_error);
+}
+
+// A result of an early build is refused in one line naming what marks it, not read with guesses.
+TEST(EvalMissions, AResultOfAnEarlyBuildIsRefusedNamingWhatMarksIt) {
+  const auto env = envs::EnvConfig::preset("ENV-I");
+  auto policy = nets::make_baseline_policy("straight", env);
+  const nlohmann::json j = to_json(run_missions(*policy, env, small_protocol()));
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> early = {
+      {[](nlohmann::json& e) { e.erase("env_name"); }, "(no 'env_name')"},
+      {[](nlohmann::json& e) { e["env"]["speed_action"] = "change"; }, "(its env holds 'speed_action')"},
+      {[](nlohmann::json& e) { e["missions"][4].erase("contact"); }, "(no 'contact' in missions[4])"}};
+  for (const auto& [edit, marks] : early) {
+    nlohmann::json e = j;
+    edit(e);
+    EXPECT_THAT([&] { eval_result_from_json(e); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("a result of an early sdnav build " + marks)));
+  }
 }
 
 TEST(EvalMissions, TrajectoryFilesForTheFirstMissionsOnly) {

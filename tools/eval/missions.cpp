@@ -208,8 +208,7 @@ MissionRow row_from_json(const nlohmann::json& j) {
   r.scene = j.at("scene").get<int>();
   r.mission = j.at("mission").get<int>();
   r.outcome = required_outcome(j.at("outcome").get<std::string>());
-  // Files written before contacts were recorded have none.
-  if (j.contains("contact")) r.contact = envs::contact_from_string(j.at("contact").get<std::string>());
+  r.contact = envs::contact_from_string(j.at("contact").get<std::string>());
   if (r.contact != envs::Contact::none && r.outcome != envs::Outcome::collision)
     throw std::runtime_error("mission contact '" + std::string(envs::to_string(r.contact)) + "' does not fit outcome '" +
                              std::string(envs::to_string(r.outcome)) + "'");
@@ -219,6 +218,20 @@ MissionRow row_from_json(const nlohmann::json& j) {
   r.final_distance = j.at("final_distance").get<double>();
   r.total_reward = j.at("total_reward").get<double>();
   return r;
+}
+
+// The results of early builds lacked env_name or a mission's contact, or held env.speed_action
+// (before the target speed became the policy's). They are refused in one line rather than read
+// with guessed values: `sdnav eval` (or `sdnav reproduce`) writes them again.
+void refuse_early_result(const nlohmann::json& j) {
+  const auto early = [](const std::string& what) {
+    throw std::runtime_error("a result of an early sdnav build (" + what + "); evaluate again to read it");
+  };
+  if (!j.contains("env_name")) early("no 'env_name'");
+  if (j.at("env").contains("speed_action")) early("its env holds 'speed_action'");
+  const nlohmann::json& missions = j.at("missions");
+  for (size_t i = 0; i < missions.size(); ++i)
+    if (!missions[i].contains("contact")) early("no 'contact' in missions[" + std::to_string(i) + "]");
 }
 
 nlohmann::json protocol_json(const EvalProtocol& p) {
@@ -261,10 +274,9 @@ EvalResult eval_result_from_json(const nlohmann::json& j) {
     EvalResult r;
     r.series = j.at("series").get<std::string>();
     r.policy = j.at("policy");
-    r.env_name = j.value("env_name", std::string());
-    nlohmann::json env = j.at("env");
-    env.erase("speed_action");  // written before the speed action became the policy's (nets/action_mapping.h)
-    r.env = envs::EnvConfig::from_json(env);
+    refuse_early_result(j);
+    r.env_name = j.at("env_name").get<std::string>();
+    r.env = envs::EnvConfig::from_json(j.at("env"));
     const auto& p = j.at("protocol");
     r.protocol.scenes = p.at("scenes").get<int>();
     r.protocol.missions = p.at("missions_per_scene").get<int>();
