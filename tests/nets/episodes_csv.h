@@ -9,13 +9,26 @@
 #include <string>
 #include <vector>
 
+#include "nets/episode_record.h"
+
 namespace sdnav::nets::testing_support {
 
-// episodes.csv without the wall_seconds column: everything a rerun or a resume must reproduce.
+// episodes.csv without the wall_seconds column (found in the column table): everything a rerun or
+// a resume must reproduce.
 inline std::string episodes_without_wall_seconds(const std::filesystem::path& csv) {
+  const std::vector<EpisodeColumn>& columns = episode_columns();
+  const auto wall = static_cast<size_t>(
+      std::find_if(columns.begin(), columns.end(), [](const EpisodeColumn& c) { return c.name == "wall_seconds"; }) -
+      columns.begin());
   std::ifstream in(csv);
   std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string field;
+    for (size_t i = 0, written = 0; std::getline(fields, field, ','); ++i)
+      if (i != wall) out += (written++ ? "," : "") + field;
+    out += "\n";
+  }
   return out;
 }
 

@@ -116,7 +116,7 @@ TEST(ReplayBuffer, AMalformedSavedCountIsRefusedNamingItsKey) {
 
 // A saved state that does not fit (here its last tensor is cut short) leaves the buffer's rows,
 // size and cursor as they were.
-TEST(ReplayBuffer, ALoadThatFailsLeavesTheBufferAsItWas) {
+TEST(ReplayBuffer, ALoadThatFailsHalfWayLeavesTheBufferAsItWas) {
   ReplayBuffer a(8, 2, 1);
   for (int i = 0; i < 5; ++i) push_index(a, i);
   core::TensorFile file;
