@@ -170,7 +170,9 @@ TEST_F(CliFlags, HelpListsEveryNumericFlagWithItsRange) {
   }
 }
 
-TEST_F(CliFlags, TheIssuesCasesAreRefused) {  // issue 17's list, word for word
+// Counts, seeds and world settings out of their ranges, and an unknown budget, each given as a
+// flag: every one is a usage error and nothing is written.
+TEST_F(CliFlags, OutOfRangeFlagsAreRefusedBeforeAnythingIsWritten) {
   const std::string out = (scratch() / "D").string();
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"train", "--algo", "sddpg", "--episodes", "-3", "--out", out},
