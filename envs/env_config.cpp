@@ -29,15 +29,20 @@ constexpr base::NameTable<ApproachGainLimit, 2> kApproachGainLimitNames{
     {{"none", ApproachGainLimit::none}, {"stopping", ApproachGainLimit::stopping}}};
 constexpr base::NameTable<Layout, 2> kLayoutNames{{{"grid", Layout::grid}, {"walls", Layout::walls}}};
 
+// exp(x) overflows a double past x = 709.78; the approach reward's exponent stays below this.
+constexpr double kLargestExpArgument = 700;
+
 constexpr SettingRange kPositiveMetres = SettingRange::above(0).in_units("m");
 constexpr SettingRange kMetresAtLeastZero = SettingRange::at_least(0).in_units("m");
 constexpr SettingRange kPositiveSpeed = SettingRange::above(0).in_units("m/step");
 constexpr SettingRange kFraction = SettingRange::closed(0, 1);
 constexpr SettingRange kAtLeastZero = SettingRange::at_least(0);
 
-// Every setting once, in the order of the file, with its range (core/base/settings.h). The rules
-// between settings follow in validate().
-const auto visit_settings = [](auto& c, auto& v) {
+// Every setting once, in the order of the file, with its range (core/base/settings.h), in four
+// groups. The rules between settings follow in validate().
+
+// The obstacle field and the task drawn in it.
+const auto visit_world_settings = [](auto& c, auto& v) {
   v("area_side", c.area_side, kPositiveMetres);
   v("area_factor", c.area_factor, kAreaFactorRange);
   v("density", c.density, kDensityRange);
@@ -60,24 +65,30 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("task_clearance", c.task_clearance, kMetresAtLeastZero);
   v("refresh_clearance", c.refresh_clearance, kMetresAtLeastZero);
   v("layout", c.layout, kLayoutNames);
-  v.section("walls", [&](auto& w) {
-    w("structures_per_km2", c.walls.structures_per_km2, SettingRange::closed(0, kMaxStructuresPerKm2));
-    w("dead_end_weight", c.walls.dead_end_weight, kAtLeastZero);
-    w("courtyard_weight", c.walls.courtyard_weight, kAtLeastZero);
-    w("canyon_weight", c.walls.canyon_weight, kAtLeastZero);
-    w("long_walls", c.walls.long_walls, SettingRange::closed(0, kMaxLongWalls));
-    w("size_min", c.walls.size_min, kPositiveMetres);
-    w("size_max", c.walls.size_max, kPositiveMetres);
-    w("canyon_width", c.walls.canyon_width, kPositiveMetres);
-    w("gate_width", c.walls.gate_width, kPositiveMetres);
-    w("gap_reach", c.walls.gap_reach, kPositiveMetres);
-    w("thickness", c.walls.thickness, kPositiveMetres);
-    w("height", c.walls.height, kPositiveMetres);
-    w("street_width", c.walls.street_width, kPositiveMetres);
-    w("site_distance_min", c.walls.site_distance_min, kMetresAtLeastZero);
-    w("site_distance_max", c.walls.site_distance_max, kMetresAtLeastZero);
-    w("path_cell", c.walls.path_cell, kPositiveMetres);
-  });
+};
+
+// The walls layout's structures (the "walls" section).
+const auto visit_walls_settings = [](auto& w, auto& v) {
+  v("structures_per_km2", w.structures_per_km2, SettingRange::closed(0, kMaxStructuresPerKm2));
+  v("dead_end_weight", w.dead_end_weight, kAtLeastZero);
+  v("courtyard_weight", w.courtyard_weight, kAtLeastZero);
+  v("canyon_weight", w.canyon_weight, kAtLeastZero);
+  v("long_walls", w.long_walls, SettingRange::closed(0, kMaxLongWalls));
+  v("size_min", w.size_min, kPositiveMetres);
+  v("size_max", w.size_max, kPositiveMetres);
+  v("canyon_width", w.canyon_width, kPositiveMetres);
+  v("gate_width", w.gate_width, kPositiveMetres);
+  v("gap_reach", w.gap_reach, kPositiveMetres);
+  v("thickness", w.thickness, kPositiveMetres);
+  v("height", w.height, kPositiveMetres);
+  v("street_width", w.street_width, kPositiveMetres);
+  v("site_distance_min", w.site_distance_min, kMetresAtLeastZero);
+  v("site_distance_max", w.site_distance_max, kMetresAtLeastZero);
+  v("path_cell", w.path_cell, kPositiveMetres);
+};
+
+// The UAV's motion limits, its range finders and the episode's end.
+const auto visit_flight_settings = [](auto& c, auto& v) {
   v("max_speed", c.max_speed, kPositiveSpeed);
   v("min_speed", c.min_speed);
   v("initial_speed", c.initial_speed);
@@ -95,6 +106,10 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("stray_distance", c.stray_distance);
   v("max_steps", c.max_steps, SettingRange::at_least(1));
   v("target_distance_scale", c.target_distance_scale, kPositiveMetres);
+};
+
+// The reward and its terms (envs/reward.h).
+const auto visit_reward_settings = [](auto& c, auto& v) {
   v("reward_mode", c.reward_mode, kRewardModeNames);
   v("approach_distance", c.approach_distance, kApproachDistanceNames);
   v("target_reward", c.target_reward, kTargetRewardNames);
@@ -112,6 +127,13 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("overspeed_penalty_scale", c.overspeed_penalty_scale, kAtLeastZero.in_units("per m/step"));
   v("arrival_reward", c.arrival_reward, SettingRange::finite());
   v("collision_reward", c.collision_reward, SettingRange::finite());
+};
+
+const auto visit_settings = [](auto& c, auto& v) {
+  visit_world_settings(c, v);
+  v.section("walls", [&](auto& w) { visit_walls_settings(c.walls, w); });
+  visit_flight_settings(c, v);
+  visit_reward_settings(c, v);
 };
 
 // A rule between settings, in the words of the range errors: "config key env.<key> must be <rule>, got <value>".
@@ -229,7 +251,7 @@ void EnvConfig::validate() const {
   require(range_finder_beam_depth >= 0 && range_finder_beam_depth <= ceiling, "range_finder_beam_depth",
           "in [0, ceiling] m", range_finder_beam_depth);
   require(stray_distance > arrival_radius, "stray_distance", "> arrival_radius", stray_distance);
-  require(approach_exponent >= 0 && approach_exponent * max_speed * 2 < 700, "approach_exponent",
+  require(approach_exponent >= 0 && approach_exponent * max_speed * 2 < kLargestExpArgument, "approach_exponent",
           ">= 0 and keep exp(approach_exponent * 2 max_speed) finite", approach_exponent);
   if (layout == Layout::walls) validate_walls(*this);
   require(episode_obstacle_bound(*this) <= kMaxEpisodeObstacles, "refresh_interval",

@@ -121,6 +121,32 @@ void require_clear(const Obstacle& o, const Scene& s, bool first_set, const std:
   if (o.contains(s.goal)) bad(where, "must not contain the goal", obstacle_to_json(o));
 }
 
+// Set k of `s` (whose world, task and earlier sets are read); `obstacle_count` counts the
+// obstacles of every set so far.
+ObstacleSet obstacle_set_from_json(const json& j, size_t k, const Scene& s, size_t& obstacle_count) {
+  const std::string where = "obstacle_sets[" + std::to_string(k) + "]";
+  ObstacleSet set;
+  const json& from = member(j, where, "from_step");
+  if (!from.is_number_integer() || from.get<std::int64_t>() < 0 || from.get<std::int64_t>() > kSceneStepLimit)
+    bad(where + ".from_step", "must be a whole number in [0, " + std::to_string(kSceneStepLimit) + "]", from);
+  set.from_step = static_cast<int>(from.get<std::int64_t>());
+  const int previous = k == 0 ? -1 : s.obstacle_sets.back().from_step;
+  if ((k == 0 && set.from_step != 0) || (k > 0 && set.from_step <= previous))
+    bad(where + ".from_step", "must be 0 for the first set and increase", from);
+  const json& obstacles = member(j, where, "obstacles");
+  if (!obstacles.is_array()) bad(where + ".obstacles", "must be a list", obstacles);
+  obstacle_count += obstacles.size();
+  if (obstacle_count > kSceneObstacleLimit)
+    bad("obstacle_sets", "must hold at most " + std::to_string(kSceneObstacleLimit) + " obstacles in all",
+        json(obstacle_count));
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const std::string at = where + ".obstacles[" + std::to_string(i) + "]";
+    set.obstacles.push_back(obstacle_from_json(obstacles[i], at));
+    require_clear(set.obstacles.back(), s, k == 0, at);
+  }
+  return set;
+}
+
 }  // namespace
 
 json scene_to_json(const Scene& s) {
@@ -167,29 +193,7 @@ Scene scene_from_json(const json& j) {
   const json& sets = member(j, "scene", "obstacle_sets");
   if (!sets.is_array() || sets.empty()) bad("obstacle_sets", "must be a non-empty list", sets);
   size_t obstacle_count = 0;
-  for (size_t k = 0; k < sets.size(); ++k) {
-    const std::string where = "obstacle_sets[" + std::to_string(k) + "]";
-    ObstacleSet set;
-    const json& from = member(sets[k], where, "from_step");
-    if (!from.is_number_integer() || from.get<std::int64_t>() < 0 || from.get<std::int64_t>() > kSceneStepLimit)
-      bad(where + ".from_step", "must be a whole number in [0, " + std::to_string(kSceneStepLimit) + "]", from);
-    set.from_step = static_cast<int>(from.get<std::int64_t>());
-    const int previous = k == 0 ? -1 : s.obstacle_sets.back().from_step;
-    if ((k == 0 && set.from_step != 0) || (k > 0 && set.from_step <= previous))
-      bad(where + ".from_step", "must be 0 for the first set and increase", from);
-    const json& obstacles = member(sets[k], where, "obstacles");
-    if (!obstacles.is_array()) bad(where + ".obstacles", "must be a list", obstacles);
-    obstacle_count += obstacles.size();
-    if (obstacle_count > kSceneObstacleLimit)
-      bad("obstacle_sets", "must hold at most " + std::to_string(kSceneObstacleLimit) + " obstacles in all",
-          json(obstacle_count));
-    for (size_t i = 0; i < obstacles.size(); ++i) {
-      const std::string at = where + ".obstacles[" + std::to_string(i) + "]";
-      set.obstacles.push_back(obstacle_from_json(obstacles[i], at));
-      require_clear(set.obstacles.back(), s, k == 0, at);
-    }
-    s.obstacle_sets.push_back(std::move(set));
-  }
+  for (size_t k = 0; k < sets.size(); ++k) s.obstacle_sets.push_back(obstacle_set_from_json(sets[k], k, s, obstacle_count));
   return s;
 }
 

@@ -80,46 +80,48 @@ void UavEnv::refresh_obstacles() {
   activate_set(scene_.obstacle_sets.size() - 1);
 }
 
-StepResult UavEnv::step(const Action& action) {
-  if (done_) throw std::runtime_error("step called on a finished episode (call reset first)");
-  // Eq. (1): the new speed, heading and climb rate are used for this step's move.
+// Eq. (1): the new speed, heading and climb rate, used for this step's move; returns where the move
+// would end, the autopilot holding the ceiling and the floor (no collision there: the climb stops).
+Vec3 UavEnv::apply_action(const Action& action) {
   uav_.speed = std::clamp(uav_.speed + clamp_action(action[kSpeedChange]) * config_.max_speed_change, config_.min_speed,
                           config_.max_speed);
   uav_.heading = base::wrap_angle(uav_.heading + clamp_action(action[kHeadingChange]) * config_.max_heading_change);
   update_heading_trig();
   uav_.climb = std::clamp(uav_.climb + clamp_action(action[kClimbRateChange]) * config_.max_climb_rate_change,
                           -config_.max_climb_rate, config_.max_climb_rate);
-  const Vec3 from = uav_.position;
+  const Vec3& from = uav_.position;
   Vec3 to{from.x + uav_.speed * heading_cos_, from.y + uav_.speed * heading_sin_, from.z + uav_.climb};
-  if (to.z > scene_.ceiling) {  // the autopilot holds the ceiling: no collision, climb stops
+  if (to.z > scene_.ceiling) {
     to.z = scene_.ceiling;
     uav_.climb = 0.0;
   }
-  if (config_.altitude_floor > 0 && to.z < config_.altitude_floor) {  // and the floor, when it has one
+  if (config_.altitude_floor > 0 && to.z < config_.altitude_floor) {  // a floor, when the world has one
     to.z = config_.altitude_floor;
     uav_.climb = 0.0;
   }
+  return to;
+}
 
+// Whichever comes first along the move: the goal's sphere (success) or a contact (collision).
+UavEnv::MoveEnd UavEnv::end_of_move(const Vec3& from, const Vec3& to) const {
   const Vec3 move = to - from;
   const double length = norm(move);
-  const Hit hit = length > 0 ? first_contact(from, (1.0 / length) * move, length) : Hit{length + 1, Contact::none};
+  const Hit hit = length > 0 ? first_contact(from, (1.0 / length) * move, length) : Hit::nothing();
   const auto arrival = segment_enters_sphere(from, to, scene_.goal, config_.arrival_radius);
-  Outcome outcome = Outcome::none;
-  Contact contact = Contact::none;
-  double travelled = 1.0;  // fraction of the move actually flown
-  if (arrival && *arrival * length <= hit.distance) {
-    outcome = Outcome::success;
-    travelled = *arrival;
-  } else if (hit.distance <= length) {
-    outcome = Outcome::collision;
-    contact = hit.what;
-    travelled = length > 0 ? hit.distance / length : 0.0;
-  }
-  uav_.position = from + travelled * move;
-  ++step_;
+  if (arrival && *arrival * length <= hit.distance) return {Outcome::success, Contact::none, *arrival};
+  if (hit.distance <= length) return {Outcome::collision, hit.what, length > 0 ? hit.distance / length : 0.0};
+  return {};
+}
 
-  bool refreshed = false;
-  if (outcome == Outcome::none) refreshed = maybe_refresh();
+StepResult UavEnv::step(const Action& action) {
+  if (done_) throw std::runtime_error("step called on a finished episode (call reset first)");
+  const Vec3 from = uav_.position;
+  const Vec3 to = apply_action(action);
+  const MoveEnd end = end_of_move(from, to);
+  uav_.position = from + end.travelled * (to - from);
+  ++step_;
+  Outcome outcome = end.outcome;
+  const bool refreshed = outcome == Outcome::none && maybe_refresh();
 
   double min_range = 0;
   const auto ranges = read_ranges(&min_range);
@@ -131,7 +133,7 @@ StepResult UavEnv::step(const Action& action) {
   if (result.truncated) outcome = Outcome::stray;
   result.info = make_info(ranges);
   result.info.outcome = outcome;
-  result.info.contact = contact;
+  result.info.contact = end.contact;
   result.info.refreshed = refreshed;
   const double approach = approach_distance();
   result.info.reward = compute_reward(config_, {previous_distance_, approach, distance, previous_nearest_, min_range,
@@ -158,7 +160,7 @@ bool UavEnv::maybe_refresh() {
 }
 
 UavEnv::Hit UavEnv::first_contact(Vec3 from, Vec3 dir, double length) const {
-  Hit hit{std::numeric_limits<double>::infinity(), Contact::none};
+  Hit hit = Hit::nothing();
   const auto nearer = [&](double t, Contact what) {  // ties keep the earlier kind
     if (t < hit.distance) hit = {t, what};
   };

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,16 @@ class UavEnv {
   struct Hit {
     double distance;  // +infinity when nothing is hit
     Contact what;
+    static Hit nothing() { return {std::numeric_limits<double>::infinity(), Contact::none}; }
   };
+  // How a move ends: the fraction of it flown, and why it stopped short (none: it did not).
+  struct MoveEnd {
+    Outcome outcome = Outcome::none;
+    Contact contact = Contact::none;
+    double travelled = 1.0;
+  };
+  Vec3 apply_action(const Action& action);
+  MoveEnd end_of_move(const Vec3& from, const Vec3& to) const;
   // Distance along the unit direction `dir` from `from` to the first obstacle, the ground or the
   // world's boundary, or +infinity if none within `length`.
   Hit first_contact(Vec3 from, Vec3 dir, double length) const;

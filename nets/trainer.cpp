@@ -93,8 +93,7 @@ EpisodeRecord Trainer::run_episode() {
   agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
-  double critic_sum = 0, actor_sum = 0;
-  int critic_n = 0, actor_n = 0;
+  LossSums losses;
   while (true) {
     // The replay buffer holds the actor's outputs (a helper's action in the actor's terms); the
     // world gets what they command.
@@ -107,19 +106,7 @@ EpisodeRecord Trainer::run_episode() {
                   result.terminated});
     ++total_steps_;
     ++process_steps_;
-    if (replay_.size() >= config_.agent.learning_starts) {
-      for (int u = 0; u < config_.agent.updates_per_step; ++u) {
-        replay_.sample(config_.agent.batch_size, replay_rng_, batch_);
-        const UpdateStats stats = agent_->update(batch_);
-        check_finite(stats.critic_loss, stats.actor_loss);
-        critic_sum += stats.critic_loss;
-        ++critic_n;
-        if (stats.actor_loss) {
-          actor_sum += *stats.actor_loss;
-          ++actor_n;
-        }
-      }
-    }
+    if (replay_.size() >= config_.agent.learning_starts) learn(losses);
     record.episode_return += result.reward;
     for (const auto& [name, term] : envs::kRewardTerms) record.return_terms.*term += result.info.reward.*term;
     obs = result.observation;
@@ -131,10 +118,26 @@ EpisodeRecord Trainer::run_episode() {
     }
   }
   agent_->end_episode();
-  record.critic_loss = critic_n ? critic_sum / critic_n : 0.0;
-  record.actor_loss = actor_n ? actor_sum / actor_n : 0.0;
+  record.critic_loss = losses.critic_n ? losses.critic / losses.critic_n : 0.0;
+  record.actor_loss = losses.actor_n ? losses.actor / losses.actor_n : 0.0;
   record.wall_seconds = wall_offset_ + (now_seconds() - process_start_);
   return record;
+}
+
+// Algorithm 1's learning step, updates_per_step times: a minibatch from the replay buffer and one
+// update of the agent.
+void Trainer::learn(LossSums& losses) {
+  for (int u = 0; u < config_.agent.updates_per_step; ++u) {
+    replay_.sample(config_.agent.batch_size, replay_rng_, batch_);
+    const UpdateStats stats = agent_->update(batch_);
+    check_finite(stats.critic_loss, stats.actor_loss);
+    losses.critic += stats.critic_loss;
+    ++losses.critic_n;
+    if (stats.actor_loss) {
+      losses.actor += *stats.actor_loss;
+      ++losses.actor_n;
+    }
+  }
 }
 
 bool Trainer::helper_flies(int episode) const {

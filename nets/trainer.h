@@ -67,6 +67,11 @@ class Trainer {
 
  private:
   EpisodeRecord run_episode();
+  struct LossSums {  // over an episode's updates, for its record's mean losses
+    double critic = 0, actor = 0;
+    int critic_n = 0, actor_n = 0;
+  };
+  void learn(LossSums& losses);
   bool helper_flies(int episode) const;  // train.helper: does the helper fly this episode?
   void check_finite(double critic_loss, std::optional<float> actor_loss) const;
   void check_parameters_finite() const;

@@ -241,26 +241,15 @@ void center_vertically(const Canvas& c, Projection& pr, const Box& b, cv::Rect r
   pr.shift_down(dy);
 }
 
-}  // namespace
-
-void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
-  const SceneView& s = view.scene;
-  validate(s, view.paths);
-  if (!(view.z_scale > 0.0) || !(view.elevation_deg > 0.0 && view.elevation_deg < 90.0)) {
-    throw std::runtime_error("oblique view: z_scale must be positive and elevation in (0, 90) degrees, got " +
-                             std::to_string(view.z_scale) + " and " + std::to_string(view.elevation_deg));
-  }
-  const Box box{s.x_min, s.x_min + s.size_x, s.y_min, s.y_min + s.size_y, s.ceiling > 0 ? s.ceiling : 1.0};
-  const std::vector<LegendEntry> legend = view.legend ? scene_legend(s, view.paths) : std::vector<LegendEntry>{};
-  const cv::Size legend_box = legend_size(c, legend, LegendLayout::kRow);
-
-  // Room for the title above, the legend below, and tick labels around the projected box.
+// The part of `region` the projected box may fill: room for the title above, the legend
+// (`legend_height`, 0 for none) below, and tick labels around the box.
+cv::Rect2d drawing_area(const Canvas& c, cv::Rect region, const std::string& title, int legend_height) {
   const double pad = c.pxd(kPad);
   double top = pad;
-  if (!view.title.empty()) top += c.text_size(view.title, TextRole::kTitle).height + c.pxd(2 * kGap);
+  if (!title.empty()) top += c.text_size(title, TextRole::kTitle).height + c.pxd(2 * kGap);
   top += c.text_size("z (m)", TextRole::kLabel).height + c.pxd(kGap);
   double bottom = pad + 2 * c.text_size("0", TextRole::kTick).height + c.text_size("x (m)", TextRole::kLabel).height + c.pxd(3 * kGap);
-  if (!legend.empty()) bottom += legend_box.height + c.pxd(kGap);
+  if (legend_height > 0) bottom += legend_height + c.pxd(kGap);
   // The z tick labels hang left of the box, the y tick labels and the y title right of it.
   const double left = pad + c.text_size("000", TextRole::kTick).width + c.pxd(2 * kGap);
   const double right = pad + c.text_size("0000", TextRole::kTick).width + c.pxd(2 * kGap) +
@@ -270,8 +259,11 @@ void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
     throw std::runtime_error("oblique view: the panel is too small (" + std::to_string(region.width) + "x" +
                              std::to_string(region.height) + " px)");
   }
+  return area;
+}
 
-  Projection pr(view);
+// Scales and places the projection so that the box's eight corners fill `area`.
+void fit_box(Projection& pr, const Box& box, const cv::Rect2d& area) {
   cv::Point2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (double x : {box.x0, box.x1}) {
     for (double y : {box.y0, box.y1}) {
@@ -283,9 +275,11 @@ void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
     }
   }
   pr.fit(lo, hi, area);
-  center_vertically(c, pr, box, region, view.title, legend.empty() ? 0 : legend_box.height);
-  draw_ground_and_axes(c, pr, box);
+}
 
+// The paths' shadows, the obstacles far to near, then the paths in the air with their markers.
+void draw_obstacles_and_paths(Canvas& c, const Projection& pr, const ObliqueView& view, const Box& box) {
+  const SceneView& s = view.scene;
   // Shadows on the ground first, so obstacles hide them as they would hide the real path.
   for (const auto& p : view.paths) {
     std::vector<cv::Point2d> shadow;
@@ -314,9 +308,30 @@ void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
   for (const auto& p : view.paths) {
     if (!p.points.empty()) draw_outcome(c, pr.px(p.points.back()[0], p.points.back()[1], p.points.back()[2]), p);
   }
+}
+
+}  // namespace
+
+void draw_oblique_view(Canvas& c, cv::Rect region, const ObliqueView& view) {
+  const SceneView& s = view.scene;
+  validate(s, view.paths);
+  if (!(view.z_scale > 0.0) || !(view.elevation_deg > 0.0 && view.elevation_deg < 90.0)) {
+    throw std::runtime_error("oblique view: z_scale must be positive and elevation in (0, 90) degrees, got " +
+                             std::to_string(view.z_scale) + " and " + std::to_string(view.elevation_deg));
+  }
+  const Box box{s.x_min, s.x_min + s.size_x, s.y_min, s.y_min + s.size_y, s.ceiling > 0 ? s.ceiling : 1.0};
+  const std::vector<LegendEntry> legend = view.legend ? scene_legend(s, view.paths) : std::vector<LegendEntry>{};
+  const cv::Size legend_box = legend_size(c, legend, LegendLayout::kRow);
+  const int legend_height = legend.empty() ? 0 : legend_box.height;
+
+  Projection pr(view);
+  fit_box(pr, box, drawing_area(c, region, view.title, legend_height));
+  center_vertically(c, pr, box, region, view.title, legend_height);
+  draw_ground_and_axes(c, pr, box);
+  draw_obstacles_and_paths(c, pr, view, box);
 
   if (!view.title.empty()) {
-    c.text(view.title, {region.x + region.width / 2.0, region.y + pad}, TextRole::kTitle, HAlign::kCenter,
+    c.text(view.title, {region.x + region.width / 2.0, region.y + c.pxd(kPad)}, TextRole::kTitle, HAlign::kCenter,
            VAlign::kTop, kInk);
   }
   if (!legend.empty()) {
