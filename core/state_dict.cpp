@@ -49,7 +49,7 @@ void load_state_dict(Module& module, const TensorFile& file, const std::string& 
   std::vector<std::pair<const TensorRecord*, Tensor>> reads;
   for (auto& [name, t] : module.named_parameters()) {
     const Matrix& value = t.value();
-    reads.emplace_back(&checked_tensor(file, prefix + name, {parameter_file_shape(name, value), matrix_shape(value)}), t);
+    reads.emplace_back(&checked_tensor(file, prefix + name, {parameter_file_shape(name, value)}), t);
   }
   for (auto& [record, t] : reads) copy_into(*record, t.mutable_value());
 }
