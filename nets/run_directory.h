@@ -2,6 +2,7 @@
 //   config.json                        the effective RunConfig (a resume must match it)
 //   build.json                         the build computing the run (instruction-set level, revision)
 //   episodes.csv                       one EpisodeRecord per finished episode, appended as it ends
+//                                      (its columns and layouts: nets/episode_record.h)
 //   checkpoints/episode-NNNNNNN.ckpt   the newest train.keep_checkpoints states (safetensors)
 //   model.safetensors                  the saved actor, written at the end
 //   sdnav.lock                         held by the one process writing the folder, with its
