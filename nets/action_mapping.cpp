@@ -6,11 +6,8 @@
 #include "envs/reward.h"
 
 namespace sdnav::nets {
-namespace {
 
 float clamp_unit(float a) { return std::isnan(a) ? 0.0f : std::clamp(a, -1.0f, 1.0f); }
-
-}  // namespace
 
 ActionMapping::ActionMapping(SpeedAction speed, const envs::EnvConfig& world)
     : speed_(speed),

@@ -35,6 +35,9 @@ inline constexpr base::NameTable<SpeedAction, 3> kSpeedActionNames{{{"change", S
                                                                     {"target", SpeedAction::target},
                                                                     {"stoppable_target", SpeedAction::stoppable_target}}};
 
+// An actor output in [-1, 1], NaN read as 0: how to_world and to_actor read every action.
+float clamp_unit(float a);
+
 class ActionMapping {
  public:
   ActionMapping() = default;  // change: the identity

@@ -14,12 +14,13 @@ namespace sdnav::nets {
 namespace {
 
 NetworkSpec actor_spec(const AgentConfig& c) {
-  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor) : mlp_actor_spec(c.actor_hidden);
+  const int width = actor_input_width(c.actor_memory);
+  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor, width) : mlp_actor_spec(c.actor_hidden, width);
 }
 
-core::Tensor row_tensor(const envs::Observation& obs) {
-  core::Matrix m(1, envs::kObservationSize);
-  std::copy(obs.begin(), obs.end(), m.data());
+core::Tensor row_tensor(std::span<const float> input) {
+  core::Matrix m(1, static_cast<core::Index>(input.size()));
+  std::copy(input.begin(), input.end(), m.data());
   return core::Tensor(std::move(m));
 }
 
@@ -41,24 +42,25 @@ Agent::Agent(AgentConfig config, uint64_t seed)
   actor_target_ = actor_->clone();
   actor_optimizer_ = std::make_unique<core::Adam>(actor_->parameters(), core::AdamOptions{.lr = float(config_.actor_lr)});
   const int n_critics = config_.twin_critics ? 2 : 1;
+  const NetworkSpec critic = critic_spec(config_.critic_hidden, actor_input_width(config_.actor_memory));
   for (int i = 0; i < n_critics; ++i) {
-    critics_.push_back(std::make_shared<Network>(critic_spec(config_.critic_hidden), init_rng_));
+    critics_.push_back(std::make_shared<Network>(critic, init_rng_));
     critic_targets_.push_back(critics_.back()->clone());
     critic_optimizers_.push_back(
         std::make_unique<core::Adam>(critics_.back()->parameters(), core::AdamOptions{.lr = float(config_.critic_lr)}));
   }
 }
 
-envs::Action Agent::act(const envs::Observation& observation) const {
+envs::Action Agent::act(std::span<const float> input) const {
   core::NoGradGuard no_grad;
-  const core::Matrix a = actor_->forward({row_tensor(observation)}).value();
+  const core::Matrix a = actor_->forward({row_tensor(input)}).value();
   envs::Action action;
   for (int i = 0; i < envs::kActionSize; ++i) action[i] = a(0, i);
   return action;
 }
 
-envs::Action Agent::explore(const envs::Observation& observation) {
-  envs::Action action = act(observation);
+envs::Action Agent::explore(std::span<const float> input) {
+  envs::Action action = act(input);
   const std::vector<double> noise = config_.noise == ExplorationNoise::ou ? ou_.sample(explore_rng_)
                                                           : gaussian_noise(envs::kActionSize, config_.gaussian_sigma,
                                                                            explore_rng_);

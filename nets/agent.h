@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,11 @@ class Agent {
  public:
   Agent(AgentConfig config, uint64_t seed);
 
-  // The deterministic policy mu(s), in [-1, 1]^3.
-  envs::Action act(const envs::Observation& observation) const;
+  // The deterministic policy mu(s), in [-1, 1]^3, on one input row: the observation as the actor
+  // sees it, then what it remembers (actor_input_width(config().actor_memory) columns in all).
+  envs::Action act(std::span<const float> input) const;
   // mu(s) + epsilon * N, clipped to [-1, 1]^3 (eq. 10).
-  envs::Action explore(const envs::Observation& observation);
+  envs::Action explore(std::span<const float> input);
   void begin_episode();  // a fresh noise process
   void end_episode();    // epsilon <- max(epsilon - decay, min)
   // The learning rates of lr_schedule at `done` of the run's episodes finished (in [0, 1]); the

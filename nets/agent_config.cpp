@@ -64,6 +64,7 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("critic_hidden", c.critic_hidden);
   v("speed_action", c.speed_action, kSpeedActionNames);
   v("goal_distance_limit", c.goal_distance_limit, kAtLeastZero);
+  v("actor_memory", c.actor_memory, kActorMemoryNames);
   v("actor_lr", c.actor_lr, kPositive);
   v("critic_lr", c.critic_lr, kPositive);
   v("lr_schedule", c.lr_schedule, kLearningRateScheduleNames);

@@ -18,6 +18,7 @@
 #include "core/base/setting_range.h"
 
 #include "nets/action_mapping.h"
+#include "nets/actor_memory.h"
 #include "nets/network.h"
 #include "nets/noise.h"
 
@@ -62,6 +63,9 @@ struct AgentConfig {
   // m: the goal distance the actor and critic see is clipped here (nets/observation_mapping.h);
   // 0 = none, the paper's.
   double goal_distance_limit = 0;
+  // What the actor and critic see besides the observation (nets/actor_memory.h): "none" (the
+  // paper) or "previous_action", the action the policy sent at the previous step.
+  ActorMemory actor_memory = ActorMemory::none;
 
   // Optimisation (Table II).
   double actor_lr = 4e-4;

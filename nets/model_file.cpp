@@ -97,9 +97,9 @@ NetworkSpec network_entry(const core::TensorFile& file) {
 
 // A network on the observation must have been laid out on the same blocks as this build's env,
 // or its column slices would feed it the wrong features without any error.
-void check_observation_layout(const NetworkSpec& spec, const json& layout) {
-  const bool reads_observation = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
-    return in.second == envs::kObservationSize;
+void check_observation_layout(const NetworkSpec& spec, const json& layout, ActorMemory memory) {
+  const bool reads_observation = std::any_of(spec.inputs.begin(), spec.inputs.end(), [memory](const auto& in) {
+    return in.second == actor_input_width(memory);
   });
   if (reads_observation && layout != observation_layout_json()) {
     fail("observation_layout " + layout.dump() + " differs from this build's " + observation_layout_json().dump());
@@ -146,6 +146,14 @@ SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
   const std::string& word = file.meta("speed_action");
   if (const auto speed = base::mode_named(kSpeedActionNames, word)) return *speed;
   fail("metadata malformed: 'speed_action' must be " + base::joined_names(kSpeedActionNames, ", ", " or ") + ", got '" +
+       word.substr(0, 40) + "'");
+}
+
+ActorMemory actor_memory_entry(const core::TensorFile& file) {
+  if (!file.metadata.count("actor_memory")) return ActorMemory::none;  // written before it was recorded
+  const std::string& word = file.meta("actor_memory");
+  if (const auto memory = base::mode_named(kActorMemoryNames, word)) return *memory;
+  fail("metadata malformed: 'actor_memory' must be " + base::joined_names(kActorMemoryNames, ", ", " or ") + ", got '" +
        word.substr(0, 40) + "'");
 }
 
@@ -245,6 +253,7 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"algorithm", info.algorithm},
       {"speed_action", std::string(base::name_of(kSpeedActionNames, info.speed_action))},
       {"goal_distance_limit", base::json_text(info.goal_distance_limit)},
+      {"actor_memory", std::string(base::name_of(kActorMemoryNames, info.actor_memory))},
       {"seed", std::to_string(info.seed)},
       {"episodes", std::to_string(info.episodes)},
       {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
@@ -259,8 +268,9 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   check_format(file);
   LoadedModel model;
   NetworkSpec spec = network_entry(file);
+  model.info.actor_memory = actor_memory_entry(file);
   model.observation_layout = json_object_entry(file, "observation_layout");
-  check_observation_layout(spec, model.observation_layout);
+  check_observation_layout(spec, model.observation_layout, model.info.actor_memory);
   model.info.action_scale = json_object_entry(file, "action_scale");
   model.info.env = json_object_entry(file, "env");
   model.info.algorithm = file.meta("algorithm");

@@ -17,6 +17,7 @@
 #include "core/safetensors.h"
 #include "envs/env_config.h"
 #include "nets/action_mapping.h"
+#include "nets/actor_memory.h"
 #include "nets/observation_mapping.h"
 #include "nets/network.h"
 
@@ -44,6 +45,9 @@ struct ModelInfo {
   // m, the goal distance the actor saw clipped at (agent.goal_distance_limit); 0 = none, also in
   // files written before it was recorded.
   double goal_distance_limit = 0;
+  // What the actor reads besides the observation (agent.actor_memory); "none" also in files
+  // written before it was recorded.
+  ActorMemory actor_memory = ActorMemory::none;
   uint64_t seed = 0;
   int64_t episodes = 0;                                    // episodes trained
   std::string source_revision;  // empty: save_model writes this build's git revision

@@ -1,7 +1,9 @@
 // The Policy of a trained actor loaded from a model file, and the batched form of the same actor.
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/base/files.h"
 #include "core/base/settings_reader.h"
@@ -14,13 +16,16 @@ namespace {
 
 class ModelPolicy : public Policy {
  public:
-  ModelPolicy(std::string path, LoadedModel model) : path_(std::move(path)), model_(std::move(model)) {}
+  ModelPolicy(std::string path, LoadedModel model)
+      : path_(std::move(path)), model_(std::move(model)), memory_(model_.info.actor_memory) {}
 
   envs::Action act(const envs::Observation& observation) override {
     envs::Action action;
-    act_rows(model_, observation.data(), 1, action.data());
+    act_remembering(model_, observation.data(), std::span(&memory_, 1), action.data());
     return action;
   }
+
+  void reset() override { memory_.reset(); }
 
   std::string series() const override { return model_.info.algorithm; }
 
@@ -31,6 +36,7 @@ class ModelPolicy : public Policy {
             {"seed", model_.info.seed},
             {"episodes", model_.info.episodes},
             {"speed_action", base::name_of(kSpeedActionNames, model_.info.speed_action)},
+            {"actor_memory", base::name_of(kActorMemoryNames, model_.info.actor_memory)},
             {"source_revision", model_.info.source_revision},
             {"isa_level", model_.info.isa_level.empty() ? "unknown" : model_.info.isa_level}};
   }
@@ -38,6 +44,7 @@ class ModelPolicy : public Policy {
  private:
   std::string path_;
   LoadedModel model_;
+  FlightMemory memory_;
 };
 
 }  // namespace
@@ -56,23 +63,48 @@ LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& pa
   if (!model.network->spec().is_actor())
     throw std::runtime_error(path + ": holds a critic, not an actor; a policy needs an actor model");
   const NetworkSpec& spec = model.network->spec();
-  if (spec.inputs.size() != 1 || spec.inputs[0].second != envs::kObservationSize ||
-      spec.output_size() != envs::kActionSize)
-    throw std::runtime_error(path + ": the actor must map one input of " + std::to_string(envs::kObservationSize) +
-                             " observation columns to " + std::to_string(envs::kActionSize) + " actions");
+  const int width = actor_input_width(model.info.actor_memory);
+  if (spec.inputs.size() != 1 || spec.inputs[0].second != width || spec.output_size() != envs::kActionSize)
+    throw std::runtime_error(path + ": the actor must map one input of " + std::to_string(width) +
+                             " columns (the observation's " + std::to_string(envs::kObservationSize) +
+                             ", then actor_memory " + std::string(base::name_of(kActorMemoryNames, model.info.actor_memory)) +
+                             "'s) to " + std::to_string(envs::kActionSize) + " actions");
   return model;
 }
 
-void act_rows(const LoadedModel& actor, const float* observations, int rows, float* actions) {
+void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, float* outputs) {
   core::NoGradGuard no_grad;
-  core::Matrix batch(rows, envs::kObservationSize);
-  std::copy(observations, observations + rows * envs::kObservationSize, batch.data());
-  for (int r = 0; r < rows; ++r) actor.inputs.to_actor(batch.row(r).data());
+  const int width = actor_input_width(actor.info.actor_memory);
+  core::Matrix batch(rows, width);
+  std::copy(inputs, inputs + static_cast<ptrdiff_t>(rows) * width, batch.data());
+  for (int r = 0; r < rows; ++r) actor.inputs.to_actor(batch.row(r).data());  // the observation's columns
   const core::Matrix a = actor.network->forward({core::Tensor(std::move(batch))}).value();
+  for (int r = 0; r < rows; ++r)
+    for (int i = 0; i < envs::kActionSize; ++i) outputs[r * envs::kActionSize + i] = clamp_unit(a(r, i));
+}
+
+void act_rows(const LoadedModel& actor, const float* inputs, int rows, float* actions) {
+  actor_outputs(actor, inputs, rows, actions);
+  const int width = actor_input_width(actor.info.actor_memory);
+  for (int r = 0; r < rows; ++r) actor.mapping.to_world(inputs + r * width, actions + r * envs::kActionSize);
+}
+
+void act_remembering(const LoadedModel& actor, const float* observations, std::span<FlightMemory> memories,
+                     float* actions) {
+  const int rows = static_cast<int>(memories.size());
+  std::vector<float> inputs;
   for (int r = 0; r < rows; ++r) {
-    float* row = actions + r * envs::kActionSize;
-    for (int i = 0; i < envs::kActionSize; ++i) row[i] = a(r, i);
-    actor.mapping.to_world(observations + r * envs::kObservationSize, row);  // also clamps to [-1, 1]
+    envs::Observation o;
+    std::copy_n(observations + r * envs::kObservationSize, envs::kObservationSize, o.begin());
+    const std::vector<float> row = memories[r].input_row(o);
+    inputs.insert(inputs.end(), row.begin(), row.end());
+  }
+  actor_outputs(actor, inputs.data(), rows, actions);
+  for (int r = 0; r < rows; ++r) {
+    envs::Action sent;
+    std::copy_n(actions + r * envs::kActionSize, envs::kActionSize, sent.begin());
+    memories[r].remember(sent);
+    actor.mapping.to_world(observations + r * envs::kObservationSize, actions + r * envs::kActionSize);
   }
 }
 

@@ -229,7 +229,7 @@ core::Tensor Network::forward(const std::vector<core::Tensor>& inputs) {
   return outputs.back();  // validate() guarantees the output block exists
 }
 
-NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes) {
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width) {
   const auto [r0, r1] = columns(envs::kRanges);
   const auto [t0, t1] = columns(envs::kTarget);
   const auto [i0, i1] = columns(envs::kInternal);
@@ -245,25 +245,25 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes) {
     target.inputs.insert(target.inputs.begin(), InputRef{"obs", i0, i1});
     target.sizes.front() += i1 - i0;
   }
-  const int global_in = 2 * sizes.branch_output + envs::kObservationSize;
+  const int global_in = 2 * sizes.branch_output + input_width;
   BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}},
                    mlp(global_in, sizes.global_hidden, envs::kActionSize)};
-  return {NetworkKind::sddpg_actor, {{"obs", envs::kObservationSize}}, {obstacle, target, global}, "global"};
+  return {NetworkKind::sddpg_actor, {{"obs", input_width}}, {obstacle, target, global}, "global"};
 }
 
-NetworkSpec mlp_actor_spec(const std::vector<int>& hidden) {
-  std::vector<int> sizes{envs::kObservationSize};
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width) {
+  std::vector<int> sizes{input_width};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(envs::kActionSize);
-  return {NetworkKind::mlp_actor, {{"obs", envs::kObservationSize}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
+  return {NetworkKind::mlp_actor, {{"obs", input_width}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
 }
 
-NetworkSpec critic_spec(const std::vector<int>& hidden) {
-  std::vector<int> sizes{envs::kObservationSize + envs::kActionSize};
+NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width) {
+  std::vector<int> sizes{input_width + envs::kActionSize};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(1);
   BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity"};
-  return {NetworkKind::critic, {{"obs", envs::kObservationSize}, {"action", envs::kActionSize}}, {q}, "q"};
+  return {NetworkKind::critic, {{"obs", input_width}, {"action", envs::kActionSize}}, {q}, "q"};
 }
 
 }  // namespace sdnav::nets

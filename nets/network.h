@@ -20,6 +20,7 @@
 #include "core/module.h"
 #include "core/sequential.h"
 #include "core/tensor.h"
+#include "envs/observation.h"
 
 namespace sdnav::nets {
 
@@ -92,11 +93,13 @@ struct SddpgActorSizes {
   bool target_branch_sees_internal = false;
 };
 // The specs below are laid out on envs/observation.h's blocks and action size (Network validates
-// a spec when it is built from one).
-NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes);
+// a spec when it is built from one). Their input "obs" is `input_width` columns wide: the
+// observation, then what the policy remembers (nets/actor_memory.h), which the SDDPG-NAV actor's
+// global network reads and its sub-networks do not.
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width = envs::kObservationSize);
 // DDPG's and TD3's actor: one MLP on the whole state, tanh output.
-NetworkSpec mlp_actor_spec(const std::vector<int>& hidden);
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize);
 // Q(s, a): one MLP on [s, a] with the global network's structure, linear output.
-NetworkSpec critic_spec(const std::vector<int>& hidden);
+NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize);
 
 }  // namespace sdnav::nets

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,7 @@
 
 #include "envs/env_config.h"
 #include "envs/observation.h"
+#include "nets/actor_memory.h"
 #include "nets/model_file.h"
 
 namespace sdnav::nets {
@@ -45,10 +47,20 @@ LoadedModel load_actor_model(const std::string& path, const envs::EnvConfig* wor
 LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& path, const envs::EnvConfig* world);
 // The Policy of an actor load_actor_model returned (it shares the network).
 std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor);
-// The world actions for `rows` observations (row-major rows x kObservationSize) into `actions`
-// (rows x kActionSize): the actor's outputs through its action mapping (LoadedModel::mapping),
-// clamped to [-1, 1]; one row is exactly what a model Policy's act() returns.
-void act_rows(const LoadedModel& actor, const float* observations, int rows, float* actions);
+// The actor's outputs, clamped to [-1, 1], for `rows` input rows (row-major, each
+// actor_input_width(actor.info.actor_memory) floats: the world's observation, then what the policy
+// remembers, nets/actor_memory.h) into `outputs` (rows x kActionSize): the actions in the actor's
+// terms, before its action mapping.
+void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, float* outputs);
+// The world actions for those input rows into `actions` (rows x kActionSize): the actor's outputs
+// through its action mapping (LoadedModel::mapping), clamped to [-1, 1]. For an actor without
+// memory the rows are observations, and one row is exactly what a model Policy's act() returns.
+void act_rows(const LoadedModel& actor, const float* inputs, int rows, float* actions);
+// The world actions of memories.size() flights at their observations (row-major, kObservationSize
+// each) into `actions`: each flight's memory completes its input row and is then told the action
+// sent. One flight is what a model Policy's act() does; reset a flight's memory at its mission's start.
+void act_remembering(const LoadedModel& actor, const float* observations, std::span<FlightMemory> memories,
+                     float* actions);
 
 // One observation row (kObservationSize floats) through policy.act() into its action row
 // (kActionSize floats): how a row of a batch becomes an action wherever a policy flies rows

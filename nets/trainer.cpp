@@ -29,7 +29,7 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
       mapping_(config_.agent.speed_action, config_.env),
       inputs_(config_.agent.goal_distance_limit, config_.env),
-      replay_(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize),
+      replay_(config_.agent.replay_capacity, actor_input_width(config_.agent.actor_memory), envs::kActionSize),
       replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)) {
   config_.validate();
   if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
@@ -73,6 +73,7 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
   ModelInfo info = model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)),
                                   config_.agent.speed_action, config_.train.seed, episodes_done_);
   info.goal_distance_limit = config_.agent.goal_distance_limit;
+  info.actor_memory = config_.agent.actor_memory;
   save_model(run_dir_.model_path(), saved, info);
   run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
   return true;
@@ -89,16 +90,18 @@ EpisodeRecord Trainer::run_episode() {
   agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
+  FlightMemory memory(config_.agent.actor_memory);  // zeros at the episode's first step
   double critic_sum = 0, actor_sum = 0;
   int critic_n = 0, actor_n = 0;
   while (true) {
-    // The replay buffer holds the actor's outputs (a helper's action in the actor's terms); the
-    // world gets what they command.
-    const envs::Observation seen = inputs_.to_actor(obs);
+    // The replay buffer holds the rows the agent sees and the actor's outputs (a helper's action
+    // in the actor's terms); the world gets what they command.
+    const std::vector<float> seen = memory.input_row(inputs_.to_actor(obs));
     const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env_.step(world_action);
-    const envs::Observation seen_next = inputs_.to_actor(result.observation);
+    memory.remember(actor_action);
+    const std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
     replay_.push({seen.data(), actor_action.data(), static_cast<float>(result.reward), seen_next.data(),
                   result.terminated});
     ++total_steps_;
@@ -179,7 +182,7 @@ void Trainer::restore(const core::TensorFile& file) {
   // Build into fresh objects first: a checkpoint that fails half-way must not leave a mixed state.
   auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
   agent->load_state(file, "agent.");
-  ReplayBuffer buffer(config_.agent.replay_capacity, envs::kObservationSize, envs::kActionSize);
+  ReplayBuffer buffer(config_.agent.replay_capacity, actor_input_width(config_.agent.actor_memory), envs::kActionSize);
   buffer.load_state(file, "replay.");
   const auto total_steps = state.get<int64_t>("total_steps");
   const auto wall_seconds = state.get<double>("wall_seconds");

@@ -15,6 +15,7 @@
 
 #include "envs/uav_env.h"
 #include "nets/action_mapping.h"
+#include "nets/actor_memory.h"
 #include "nets/observation_mapping.h"
 #include "nets/agent.h"
 #include "nets/policy.h"

@@ -143,6 +143,23 @@ def actor_inputs(metadata, states):
     return states
 
 
+OBSERVATION_SIZE = 20
+ACTOR_MEMORY_WIDTHS = {"none": 0, "previous_action": 3}  # nets/actor_memory.h
+
+
+def actor_input_width(metadata, network_width):
+    """The columns of a states row: the observation's, then those of the memory the file records
+    (previous_action: the actor's output at the previous step, zeros at a mission's first step)."""
+    memory = metadata.get("actor_memory", "none")
+    if memory not in ACTOR_MEMORY_WIDTHS:
+        raise ModelFileError("metadata malformed: 'actor_memory' must be none or previous_action, got %r" % memory)
+    width = OBSERVATION_SIZE + ACTOR_MEMORY_WIDTHS[memory]
+    if network_width != width:
+        raise ModelFileError("the actor reads %d columns, but the observation and actor_memory %s make %d"
+                             % (network_width, memory, width))
+    return width
+
+
 def to_world_actions(metadata, states, actions):
     """The world's actions for an actor's outputs (nets/action_mapping.h): a "target" speed output
     names a speed in [min_speed, max_speed], a "stoppable_target" one a speed in [min_speed, the
@@ -212,7 +229,8 @@ def print_model(path, metadata, table):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("model")
-    parser.add_argument("--input", help="CSV of states, one row each (docs/model-format.md)")
+    parser.add_argument("--input", help="CSV of states, one row each; for a model with actor_memory "
+                        "previous_action, the observation then the previous action (docs/model-format.md)")
     parser.add_argument("--output", help="CSV of actions to write (needs --input)")
     parser.add_argument("--quiet", action="store_true", help="do not print the metadata and tensor table")
     args = parser.parse_args(argv)
@@ -231,7 +249,7 @@ def main(argv=None):
             if len(network["inputs"]) != 1:
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")
             name, width = network["inputs"][0]
-            states = read_states(args.input, width)
+            states = read_states(args.input, actor_input_width(metadata, width))
             actions = to_world_actions(metadata, states, forward(network, tensors, {name: actor_inputs(metadata, states)}))
             header = ",".join(ACTION_NAMES if actions.shape[1] == len(ACTION_NAMES)
                               else ["a%d" % i for i in range(actions.shape[1])])

@@ -46,6 +46,11 @@ if [ "$mode" = errors ]; then
   expect_error "text in a headerless first row" 1 "text_first.csv line 1 column 1: 'speed' is not a finite number" act --model "$model" --input "$work/text_first.csv" --output "$out"
   expect_error "header of the wrong width" 1 "short_header.csv line 1: a header of 3 column names, expected 20" act --model "$model" --input "$work/short_header.csv" --output "$out"
   expect_error "no rows" 1 "empty.csv: no state rows" act --model "$model" --input "$work/empty.csv" --output "$out"
+  # A model with a memory reads the observation and the previous action: 20 columns are too few.
+  "$fixture" memory_actor "$work/memory.safetensors" "$work/memory.csv" 4 1
+  expect_error "observations without the previous action" 1 "good.csv line 1: a header of 20 column names, expected 23" act --model "$work/memory.safetensors" --input "$good" --output "$out"
+  "$sdnav" act --model "$work/memory.safetensors" --input "$work/memory.csv" --output "$work/memory-out.csv" ||
+    fail "act refused a memory model's own 23-column states"
   expect_error "unwritable output" 1 "cannot create a file beside" act --model "$model" --input "$good" --output "$work/no/such/dir/out.csv"
   # A model trained with other observation scales is refused, by act as by eval.
   "$fixture" sddpg_actor "$work/tall.safetensors" "$work/tall.csv" 4 1 300
@@ -73,7 +78,7 @@ if [ -z "$python" ] || ! "$python" -c "import numpy" 2>/dev/null; then
   echo "skipped: no python3 with numpy (configure with -DSDNAV_NUMPY_PYTHON=/path/to/python3)"
   exit 77
 fi
-for kind in sddpg_actor mlp_actor mapped_actor; do
+for kind in sddpg_actor mlp_actor mapped_actor memory_actor; do
   "$fixture" "$kind" "$work/$kind.safetensors" "$work/$kind-states.csv" 500 11
   "$sdnav" act --model "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-cli.csv"
   "$python" "$read_model" --quiet "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-py.csv"

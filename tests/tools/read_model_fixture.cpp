@@ -3,7 +3,9 @@
 // compared on the same inputs without training anything.
 //   read_model_fixture KIND MODEL_OUT STATES_OUT ROWS SEED [CEILING]
 // KIND: sddpg_actor | mlp_actor | critic | mapped_actor (an SDDPG-NAV actor whose file records a
-// stoppable target speed and a 900 m goal distance limit, so both mappings are compared).
+// stoppable target speed and a 900 m goal distance limit, so both mappings are compared) |
+// memory_actor (an SDDPG-NAV actor with actor_memory previous_action and a target speed: its states
+// carry a previous action in [-1, 1]^3 after the observation).
 // CEILING (m) writes the model as trained in a world of that ceiling: other observation scales.
 #include <cstdio>
 #include <cstdlib>
@@ -25,10 +27,10 @@ using namespace sdnav;
 
 // Each block of the observation in its documented range, and now and then well outside it,
 // so the comparison also covers saturated tanh units.
-std::string random_states_csv(base::Rng& rng, int rows) {
+std::string random_states_csv(base::Rng& rng, int rows, bool previous_action) {
   std::string out = "v,theta,omega,z";
   for (int i = 0; i < envs::kRangeFinderCount; ++i) out += ",range" + std::to_string(i);
-  out += ",d_h,d_v,bearing,elevation\n";
+  out += previous_action ? ",d_h,d_v,bearing,elevation,a_speed,a_heading,a_climb\n" : ",d_h,d_v,bearing,elevation\n";
   char number[32];
   for (int r = 0; r < rows; ++r) {
     const double spread = (r % 10 == 9) ? 20.0 : 1.0;
@@ -38,6 +40,10 @@ std::string random_states_csv(base::Rng& rng, int rows) {
       const double v = unit ? rng.uniform(0.0, spread) : rng.uniform(-spread, spread);
       std::snprintf(number, sizeof number, "%.9g", v);
       if (c) out += ",";
+      out += number;
+    }
+    for (int c = 0; previous_action && c < envs::kActionSize; ++c) {
+      std::snprintf(number, sizeof number, ",%.9g", rng.uniform(-1.0, 1.0));
       out += number;
     }
     out += '\n';
@@ -54,22 +60,28 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string kind = argv[1];
-    if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic" && kind != "mapped_actor")
+    if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic" && kind != "mapped_actor" &&
+        kind != "memory_actor")
       throw std::runtime_error("unknown kind '" + kind + "'");
+    const bool memory = kind == "memory_actor";
+    const int input_width = nets::actor_input_width(memory ? nets::ActorMemory::previous_action : nets::ActorMemory::none);
     base::Rng rng(std::strtoull(argv[5], nullptr, 10));
     // A critic is a valid model file that no policy may fly: the refusal is tested.
     const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
                                    : kind == "critic"  ? nets::critic_spec({16, 16})
-                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{});
+                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{}, input_width);
     nets::Network network(spec, rng);
     envs::EnvConfig trained_in;
     if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);
     const bool mapped = kind == "mapped_actor";
-    nets::ModelInfo info = nets::model_info_for(
-        trained_in, "none (random init)", mapped ? nets::SpeedAction::stoppable_target : nets::SpeedAction::change, 0, 0);
+    const nets::SpeedAction speed = mapped   ? nets::SpeedAction::stoppable_target
+                                    : memory ? nets::SpeedAction::target
+                                             : nets::SpeedAction::change;
+    nets::ModelInfo info = nets::model_info_for(trained_in, "none (random init)", speed, 0, 0);
     if (mapped) info.goal_distance_limit = 900;  // half of target_distance_scale: most states are clipped
+    if (memory) info.actor_memory = nets::ActorMemory::previous_action;
     nets::save_model(argv[2], network, info);
-    base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4])));
+    base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4]), memory));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
     return 1;

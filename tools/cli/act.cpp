@@ -5,7 +5,10 @@
 // speed_change,heading_change,climb_rate_change). The input may start with a header line of 20
 // column names (each a word, none a number or nan/inf); it is skipped. Blank lines are skipped.
 // Any other bad row, a first row of data with a bad value included, is an error naming the file,
-// line and column. See docs/model-format.md.
+// line and column. A model with a memory (its `actor_memory` metadata, nets/actor_memory.h) keeps
+// none between rows: each row is its whole input, the observation followed by what it remembers
+// (23 numbers for previous_action: the actor's output at the previous step, zeros at a mission's
+// first step). See docs/model-format.md.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -148,7 +151,7 @@ void run_act(const ActOptions& options) {
   // A model trained with other observation or action scales would read these states as something else.
   const nets::LoadedModel model = nets::load_actor_model(options.model, &world);
   check_tanh_output(options.model, model.network->spec());
-  const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
+  const core::Matrix states = read_states_csv(options.input, nets::actor_input_width(model.info.actor_memory));
   // The world actions, as eval flies them: the actor's outputs through its action mapping.
   core::Matrix actions(states.rows(), envs::kActionSize);
   nets::act_rows(model, states.data(), static_cast<int>(states.rows()), actions.data());
@@ -169,7 +172,10 @@ void add_act_command(CLI::App& app) {
                           ->check(env_preset_name());
   act->add_option("--config", options->config_path, "a config file (e.g. a run's config.json): its env section is the world")
       ->excludes(env);
-  act->add_option("--input", options->input, "CSV of states: 20 columns per row, optional header line")->required();
+  act->add_option("--input", options->input,
+                  "CSV of states: 20 columns per row (a model with actor_memory previous_action: 23, the "
+                  "observation then the previous action), optional header line")
+      ->required();
   act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
   act->callback([options] { run_act(*options); });
 }

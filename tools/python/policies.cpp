@@ -1,6 +1,7 @@
 // sdnav._sdnav.Policy: a model file's actor or a baseline controller, called on a batch of
-// observations (one row per UAV). A model is one batched forward pass; a controller keeps state
-// between steps, so the policy holds one controller per row, and reset(rows) restarts them.
+// observations (one row per UAV). A model is one batched forward pass; a controller, and a model
+// with a memory (nets/actor_memory.h), keep state between steps, so the policy holds one
+// controller or memory per row, and reset(rows) restarts them.
 // Every call runs under the policy's own lock (bindings.h, locked): the controllers a call resizes
 // are the ones it then uses, whatever other threads call the same policy. A model keeps its
 // file's bytes, from which a pickled policy is made again.
@@ -77,8 +78,13 @@ class BatchPolicy {
     const float* in = observations.data();
     float* out = actions.mutable_data();
     locked(mutex_, static_cast<long>(rows), [&] {
-      if (model_) {
+      if (model_ && !stateful()) {
         nets::act_rows(*model_, in, static_cast<int>(rows), out);
+        return 0;
+      }
+      if (model_) {
+        resize_memories(static_cast<size_t>(rows));
+        nets::act_remembering(*model_, in, memories_, out);
         return 0;
       }
       resize_controllers(static_cast<size_t>(rows));
@@ -88,21 +94,27 @@ class BatchPolicy {
     return actions;
   }
 
-  // Restarts the controllers of the given rows (all when empty), as at the start of a mission.
+  // Restarts the controllers or memories of the given rows (all when empty), as at the start of a mission.
   void reset(const std::vector<py::ssize_t>& rows) {
     locked(mutex_, 1, [&] {
+      const size_t known = model_ ? memories_.size() : controllers_.size();
       for (py::ssize_t r : rows)
-        if (r < 0 || r >= static_cast<py::ssize_t>(controllers_.size()))
+        if (r < 0 || r >= static_cast<py::ssize_t>(known))
           throw py::index_error("policy reset: row " + std::to_string(r) + " is not one of the " +
-                                std::to_string(controllers_.size()) + " rows of the last call");
-      if (rows.empty())
+                                std::to_string(known) + " rows of the last call");
+      if (rows.empty()) {
         for (auto& c : controllers_) c->reset();
-      for (py::ssize_t r : rows) controllers_[r]->reset();
+        for (auto& m : memories_) m.reset();
+      }
+      for (py::ssize_t r : rows) {
+        if (model_) memories_[r].reset();
+        else controllers_[r]->reset();
+      }
       return 0;
     });
   }
 
-  bool stateful() const { return !model_; }
+  bool stateful() const { return !model_ || model_->info.actor_memory != nets::ActorMemory::none; }
   py::bytes model_bytes() const { return py::bytes(model_bytes_); }  // empty for a baseline
   const std::string& series() const { return series_; }
   std::string description() const { return describe_.dump(); }
@@ -118,8 +130,14 @@ class BatchPolicy {
     }
   }
 
-  std::mutex mutex_;  // guards the controllers (a model's forward pass is serialised too)
+  // A batch of another size means other UAVs: every row starts with an empty memory.
+  void resize_memories(size_t rows) {
+    if (memories_.size() != rows) memories_.assign(rows, nets::FlightMemory(model_->info.actor_memory));
+  }
+
+  std::mutex mutex_;  // guards the controllers and memories (a model's forward pass is serialised too)
   std::optional<nets::LoadedModel> model_;
+  std::vector<nets::FlightMemory> memories_;  // one per row of the last call, for a model with a memory
   std::string model_bytes_;
   std::string baseline_;
   envs::EnvConfig world_;

@@ -2,12 +2,15 @@
 controller (sdnav.baseline_policy). Call one on an (n, OBSERVATION_SIZE) float32 array for
 (n, ACTION_SIZE) actions in [-1, 1], or on one observation for one action.
 
-A model is stateless (one batched forward pass). A controller keeps state between steps, one per
-row: call policy.reset(rows) when those rows' episodes end (policy.reset() restarts all), and a
-call with another number of rows starts fresh controllers. Calls may come from several Python
-threads: each runs under the policy's lock. A policy pickles and copies: a model from the bytes
-of its file as loaded (the file need not exist where it is unpickled), a controller from its name
-and world, with fresh controllers."""
+A model is one batched forward pass, stateless unless its file records a memory (actor_memory
+previous_action: each row's actor also reads the action it sent at the previous step). A
+controller, and a model with a memory, keep state between steps, one per row (policy.stateful):
+call policy.reset(rows) when those rows' episodes end, as a VectorEnv's autoreset rows or a
+UavEnv's reset begin new missions (policy.reset() restarts all), and a call with another number
+of rows starts fresh ones. Calls may come from several Python threads: each runs under the
+policy's lock. A policy pickles and copies: a model from the bytes of its file as loaded (the file
+need not exist where it is unpickled), a controller from its name and world, each with fresh
+state."""
 import json
 
 from . import _sdnav
@@ -25,7 +28,7 @@ class Policy:
         return self._native(observations)
 
     def reset(self, rows=None):
-        """Restarts the controllers of `rows` (indices or a boolean mask; None: all)."""
+        """Restarts the controllers or memories of `rows` (indices or a boolean mask; None: all)."""
         if not self._native.stateful:
             return
         if rows is None:
@@ -53,9 +56,10 @@ class Policy:
         return f"sdnav.Policy({self.series})"
 
     def __reduce__(self):
-        if self._native.stateful:
+        model_bytes = self._native.model_bytes()  # empty for a controller
+        if not model_bytes:
             return _baseline, (self.series, self._world_json)
-        return _model, (self._native.model_bytes(), self.description["path"], self._world_json)
+        return _model, (model_bytes, self.description["path"], self._world_json)
 
 
 def _model(model_bytes, path, world_json):
