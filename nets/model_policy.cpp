@@ -66,9 +66,9 @@ LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& pa
   const int width = actor_input_width(model.info.actor_memory);
   if (spec.inputs.size() != 1 || spec.inputs[0].second != width || spec.output_size() != envs::kActionSize)
     throw std::runtime_error(path + ": the actor must map one input of " + std::to_string(width) +
-                             " columns (the observation's " + std::to_string(envs::kObservationSize) +
-                             ", then actor_memory " + std::string(base::name_of(kActorMemoryNames, model.info.actor_memory)) +
-                             "'s) to " + std::to_string(envs::kActionSize) + " actions");
+                             " columns (the observation, then actor_memory " +
+                             std::string(base::name_of(kActorMemoryNames, model.info.actor_memory)) + ") to " +
+                             std::to_string(envs::kActionSize) + " actions");
   return model;
 }
 

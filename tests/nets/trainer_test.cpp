@@ -241,5 +241,66 @@ TEST(Trainer, DivergenceStopsWithTheEpisodeAndKeepsTheCheckpoint) {
   EXPECT_FALSE(fs::exists(dir / "model.safetensors"));
 }
 
+RunConfig with_memory(RunConfig c) {
+  c.agent.actor_memory = ActorMemory::previous_action;
+  return c;
+}
+
+std::vector<int> episode_steps(const fs::path& dir) {
+  std::ifstream in(dir / "episodes.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<int> steps;
+  while (std::getline(in, line)) steps.push_back(EpisodeRecord::from_csv_row(line).steps);
+  return steps;
+}
+
+// The replay buffer holds what the agent saw: each row's observation followed by the action the
+// policy sent at the step before, zeros at an episode's first step; its next row carries the
+// action of the row itself.
+TEST(Trainer, WithMemoryTheAgentSeesTheActionOfTheStepBeforeAndZerosAtAnEpisodesStart) {
+  const RunConfig c = with_memory(tiny("sddpg", 4));
+  const fs::path dir = fresh_dir("memory_rows");
+  train(c, dir);
+  ReplayBuffer buffer(c.agent.replay_capacity, actor_input_width(ActorMemory::previous_action), envs::kActionSize);
+  buffer.load_state(core::read_safetensors((dir / "checkpoints" / "episode-0000004.ckpt").string()), "replay.");
+  const ReplayBuffer::Contents rows = buffer.contents();
+  const int width = envs::kObservationSize + envs::kActionSize, act = envs::kActionSize;
+  const auto memory = [&](const std::vector<float>& block, int64_t row, int i) {
+    return block[row * width + envs::kObservationSize + i];
+  };
+  int64_t row = 0;
+  bool some_memory_nonzero = false;
+  for (int steps : episode_steps(dir)) {
+    for (int t = 0; t < steps; ++t, ++row) {
+      ASSERT_LT(row, rows.size);
+      for (int i = 0; i < act; ++i) {
+        const float previous = t == 0 ? 0.0f : rows.actions[(row - 1) * act + i];
+        EXPECT_EQ(memory(rows.observations, row, i), previous) << "row " << row << " step " << t;
+        EXPECT_EQ(memory(rows.next_observations, row, i), rows.actions[row * act + i]) << "row " << row;
+        some_memory_nonzero |= memory(rows.observations, row, i) != 0.0f;
+      }
+    }
+  }
+  EXPECT_EQ(row, rows.size);
+  EXPECT_TRUE(some_memory_nonzero);
+  // The saved actor reads the observation and the previous action, and its file says so.
+  const LoadedModel model = load_model((dir / "model.safetensors").string());
+  EXPECT_EQ(model.info.actor_memory, ActorMemory::previous_action);
+  EXPECT_EQ(model.network->spec().inputs.at(0).second, width);
+}
+
+TEST(Trainer, WithMemoryResumeFromAMidRunCheckpointIsExact) {
+  for (const char* algo : {"sddpg", "td3"}) {
+    const std::string uncut = train(with_memory(tiny(algo, 6)), fresh_dir(std::string("memory_uncut_") + algo));
+    const fs::path dir = fresh_dir(std::string("memory_cut_") + algo);
+    train(with_memory(tiny(algo, 6)), dir);
+    fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
+    fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+    EXPECT_EQ(train(with_memory(tiny(algo, 6)), dir, /*resume=*/true), uncut) << algo;
+    EXPECT_NE(uncut, train(tiny(algo, 6), fresh_dir(std::string("memoryless_") + algo))) << algo;
+  }
+}
+
 }  // namespace
 }  // namespace sdnav::nets

@@ -7,7 +7,9 @@ this module before sdnav: sdnav decides at import whether Gymnasium is there. Th
 put on PYTHONPATH, so the interpreters the tests start see the same Gymnasium. Where neither has
 it, the tests that need it are skipped, saying so; where SDNAV_GYMNASIUM_DIR is set (CI), a
 Gymnasium that does not import is an error, so that none of them is skipped there."""
+import json
 import os
+import subprocess
 import sys
 import unittest
 
@@ -49,3 +51,21 @@ def scheduled_action(step):
 def scripted_actions(steps, n):
     """A different scheduled action for every world at every step: steps arrays of shape (n, 3)."""
     return [np.stack([scheduled_action(t + 7 * i) for i in range(n)]) for t in range(steps)]
+
+
+def train_memory_model(folder):
+    """A model with actor_memory previous_action, trained by `sdnav train` for a few short episodes
+    in ENV-I (speed_action change, so the action it remembers is the one the world is sent)."""
+    config = json.loads(subprocess.run([SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-I"], check=True,
+                                       capture_output=True, text=True).stdout)
+    config["agent"].update(actor_memory="previous_action", speed_action="change", batch_size=16, learning_starts=16,
+                           critic_hidden=[16, 16])
+    config["agent"]["sddpg_actor"]["global_hidden"] = [16, 16]
+    config["env"]["max_steps"] = 60
+    config["train"].update(episodes=3, checkpoint_every=0)
+    config_path, run = os.path.join(folder, "memory-config.json"), os.path.join(folder, "memory-run")
+    with open(config_path, "w") as f:
+        json.dump(config, f)
+    subprocess.run([SDNAV_BINARY, "train", "--config", config_path, "--out", run, "--quiet"], check=True,
+                   capture_output=True)
+    return os.path.join(run, "model.safetensors")

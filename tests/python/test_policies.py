@@ -147,6 +147,55 @@ class Copies(unittest.TestCase):
         np.testing.assert_array_equal(twin(observations), sdnav.baseline_policy("apf", env)(observations))
 
 
+class Memory(unittest.TestCase):
+    """A model that reads its previous action keeps one memory per row, as a controller does."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.model = support.train_memory_model(cls.tmp.name)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_rows_remember_their_own_actions_and_forget_them_at_reset(self):
+        n, steps = 3, 80
+        vec = sdnav.VectorEnv(n, "ENV-I", autoreset_mode=sdnav.AutoresetMode.SAME_STEP)
+        batch = sdnav.load_policy(self.model, vec)
+        self.assertTrue(batch.stateful)
+        self.assertEqual(batch.description["actor_memory"], "previous_action")
+        singles = [sdnav.load_policy(self.model, vec) for _ in range(n)]
+        obs, _ = vec.reset(seed=70)
+        ended = 0
+        for _ in range(steps):
+            actions = batch(obs)
+            np.testing.assert_allclose(actions, np.stack([p(o) for p, o in zip(singles, obs)]), atol=1e-5)
+            obs, _, terminated, truncated, _ = vec.step(actions)
+            done = terminated | truncated
+            batch.reset(done)  # the rows whose episodes ended start over with zeros
+            for i in np.flatnonzero(done):
+                singles[i].reset()
+            ended += int(done.sum())
+        self.assertGreater(ended, 0)
+        # A fresh policy acts as one after reset(), and not as one that remembers.
+        fresh = sdnav.load_policy(self.model, vec)
+        first = fresh(obs)
+        self.assertFalse(np.array_equal(fresh(obs), first), "the memory changes nothing: the test shows nothing")
+        fresh.reset()
+        np.testing.assert_array_equal(fresh(obs), first)
+
+    def test_a_pickled_policy_starts_with_an_empty_memory(self):
+        env = sdnav.UavEnv("ENV-I")
+        policy = sdnav.load_policy(self.model, env)
+        observations = flown_observations(8)
+        first = policy(observations)
+        policy(observations)  # now it remembers
+        twin = pickle.loads(pickle.dumps(policy))
+        self.assertTrue(twin.stateful)
+        np.testing.assert_array_equal(twin(observations), first)
+
+
 class Baselines(unittest.TestCase):
     def test_rows_are_independent_controllers(self):
         """apf on a batch of n rows flies like n single-row apf policies, one per world."""
