@@ -34,8 +34,8 @@ std::vector<float> with_previous(const envs::Observation& o, const envs::Action&
 TEST(FlightMemory, WithoutMemoryTheRowIsTheObservation) {
   FlightMemory memory;
   memory.remember({0.5f, -0.5f, 1.0f});
-  const std::vector<float> row = memory.input_row(observation(1));
-  EXPECT_EQ(row, std::vector<float>(observation(1).begin(), observation(1).end()));
+  const envs::Observation o = observation(1);
+  EXPECT_EQ(memory.input_row(o), std::vector<float>(o.begin(), o.end()));
   EXPECT_EQ(actor_input_width(ActorMemory::none), envs::kObservationSize);
 }
 
@@ -116,8 +116,10 @@ TEST_F(ModelWithMemory, EachFlightOfABatchRemembersItsOwnAction) {
   std::vector<FlightMemory> alone(2, FlightMemory(ActorMemory::previous_action));
   for (int t = 0; t < 3; ++t) {
     std::vector<float> observations;
-    for (int r = 0; r < 2; ++r)
-      observations.insert(observations.end(), observation(30 + 2 * t + r).begin(), observation(30 + 2 * t + r).end());
+    for (int r = 0; r < 2; ++r) {
+      const envs::Observation o = observation(30 + 2 * t + r);
+      observations.insert(observations.end(), o.begin(), o.end());
+    }
     std::vector<float> actions(2 * envs::kActionSize);
     act_remembering(model, observations.data(), memories, actions.data());
     for (int r = 0; r < 2; ++r) {

@@ -375,10 +375,13 @@ TEST_F(ModelFileRules, AnEditedNetworkThatPassesEveryRuleIsRefusedByTheMetadataC
 
 TEST_F(ModelFileRules, EveryOtherEntryIsCoveredToo) {
   const core::TensorFile saved = file_;
-  for (const char* key : {"env", "action_scale", "algorithm", "seed", "source_revision", "speed_action"}) {
+  for (const char* key : {"env", "action_scale", "algorithm", "seed", "source_revision", "speed_action", "actor_memory"}) {
     file_ = saved;
-    file_.metadata[key] = key == std::string("seed") ? "8" : key == std::string("speed_action") ? "target"
-                          : key == std::string("env") || key == std::string("action_scale") ? "{}" : "edited";
+    file_.metadata[key] = key == std::string("seed")           ? "8"
+                          : key == std::string("speed_action") ? "target"
+                          : key == std::string("actor_memory") ? "previous_action"
+                          : key == std::string("env") || key == std::string("action_scale") ? "{}"
+                                                                                            : "edited";
     expect_rejected("metadata checksum mismatch");
   }
   file_ = saved;
