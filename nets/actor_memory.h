@@ -10,8 +10,9 @@
 //
 // Like ActionMapping it is the policy's, not the world's: the trainer builds the rows the agent
 // sees (the replay buffer holds them, so the critic and its target see them too), the model file
-// records it (`actor_memory` metadata), and eval, act, Python and tools/read_model.py feed it, so
-// the world's observation stays the paper's. Every flight resets it at a mission's start.
+// records it (`actor_memory` metadata), eval and Python keep one per flight and reset it at each
+// mission's start, and `sdnav act` and tools/read_model.py, which keep nothing between rows, read
+// it as the row's last columns; the world's observation stays the paper's.
 #pragma once
 
 #include <array>

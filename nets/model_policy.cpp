@@ -76,7 +76,7 @@ void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, floa
   core::NoGradGuard no_grad;
   const int width = actor_input_width(actor.info.actor_memory);
   core::Matrix batch(rows, width);
-  std::copy(inputs, inputs + static_cast<ptrdiff_t>(rows) * width, batch.data());
+  std::copy(inputs, inputs + static_cast<std::ptrdiff_t>(rows) * width, batch.data());
   for (int r = 0; r < rows; ++r) actor.inputs.to_actor(batch.row(r).data());  // the observation's columns
   const core::Matrix a = actor.network->forward({core::Tensor(std::move(batch))}).value();
   for (int r = 0; r < rows; ++r)

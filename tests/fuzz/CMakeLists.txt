@@ -92,7 +92,7 @@ sdnav_add_fuzzer(fuzz_model_file BUILT_BY_TEST SOURCES ${CMAKE_CURRENT_SOURCE_DI
                  ${core_sources} ${base_sources} ${PROJECT_SOURCE_DIR}/envs/env_config.cpp
                  ${PROJECT_SOURCE_DIR}/nets/network.cpp ${PROJECT_SOURCE_DIR}/nets/model_file.cpp
                  ${PROJECT_SOURCE_DIR}/nets/action_mapping.cpp ${PROJECT_SOURCE_DIR}/envs/reward.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/observation_mapping.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/observation_mapping.cpp ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp
                  CORPUS ${model_corpus} DICT ${model_dict} MAX_LEN 8192)
 
 # The scene loader and a replay of what it accepts (`sdnav eval --scene`).
