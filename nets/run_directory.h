@@ -2,6 +2,7 @@
 //   config.json                        the effective RunConfig (a resume must match it)
 //   build.json                         the build computing the run (instruction-set level, revision)
 //   episodes.csv                       one EpisodeRecord per finished episode, appended as it ends
+//                                      (its columns and layouts: nets/episode_record.h)
 //   checkpoints/episode-NNNNNNN.ckpt   the newest train.keep_checkpoints states (safetensors)
 //   model.safetensors                  the saved actor, written at the end
 //   sdnav.lock                         held by the one process writing the folder, with its
@@ -23,34 +24,10 @@
 
 #include "core/base/folder_lock.h"
 #include "core/safetensors.h"
-#include "envs/outcome.h"
-#include "envs/reward.h"
+#include "nets/episode_record.h"
 #include "nets/run_config.h"
 
 namespace sdnav::nets {
-
-struct EpisodeRecord {
-  int episode = 0;  // 1-based
-  double episode_return = 0;
-  envs::RewardTerms return_terms;  // each reward term summed over the episode: what the return is made of
-  int steps = 0;
-  envs::Outcome outcome = envs::Outcome::none;
-  double final_distance = 0;
-  double epsilon = 0;      // the value used during this episode
-  double critic_loss = 0;  // mean over the episode's updates (0 before learning starts)
-  double actor_loss = 0;
-  double wall_seconds = 0;  // since the run first started, summed over resumes
-
-  static std::string csv_header();
-  std::string csv_row() const;
-  // One row in csv_header()'s layout; throws naming a malformed row.
-  static EpisodeRecord from_csv_row(const std::string& row);
-};
-
-// Every row of an episodes.csv, its columns found by the header's names (files written before the
-// return_<term> columns existed read those terms as 0); throws naming the file and line of a bad row.
-// A last line without its newline is a row being appended (or one a crash cut) and is not read.
-std::vector<EpisodeRecord> read_episodes_csv(const std::string& path);
 
 class RunDirectory {
  public:
@@ -97,6 +74,8 @@ class RunDirectory {
 
  private:
   std::string kept_episodes_text(int rows, std::vector<EpisodeRecord>& records) const;
+  // The checkpoint at `path` if this build resumes from it; throws saying why not.
+  core::TensorFile read_checkpoint(const std::string& path) const;
 
   std::string root_;
 };
