@@ -234,11 +234,12 @@ TEST_F(ModelFileTest, LoadErrorsNameTheFile) {
 
 // The fixture written by tests/data/models/make_fixtures.py (Python, random weights) loads too. It
 // is a version-1 file of the earliest kind (docs/model-format.md, "Versions read"): no
-// speed_action, goal_distance_limit or isa_level, and an env of one key.
+// speed_action, goal_distance_limit, actor_memory or isa_level, and an env of one key.
 TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
   const std::string path = std::string(SDNAV_TEST_DATA_DIR) + "/models/tiny_actor.safetensors";
   const core::TensorFile file = core::read_safetensors(path);
-  for (const char* key : {"speed_action", "goal_distance_limit", "isa_level"}) EXPECT_FALSE(file.metadata.count(key)) << key;
+  for (const char* key : {"speed_action", "goal_distance_limit", "actor_memory", "isa_level"})
+    EXPECT_FALSE(file.metadata.count(key)) << key;
   const LoadedModel loaded = load_model(path);
   EXPECT_EQ(loaded.network->spec().kind, NetworkKind::sddpg_actor);
   EXPECT_EQ(loaded.network->spec().output_size(), envs::kActionSize);
@@ -246,6 +247,7 @@ TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
   EXPECT_EQ(loaded.network->named_parameters().size(), 18u);
   EXPECT_EQ(loaded.info.speed_action, SpeedAction::change);
   EXPECT_EQ(loaded.info.goal_distance_limit, 0);
+  EXPECT_EQ(loaded.info.actor_memory, ActorMemory::none);
   EXPECT_EQ(loaded.info.isa_level, "");
   EXPECT_EQ(observation_scale_mismatch(loaded.info, envs::EnvConfig{}), "");  // its absent settings: the paper's
 }
@@ -450,6 +452,8 @@ TEST(ShippedModels, LoadWithTheirMetadata) {
     EXPECT_EQ(model.info.algorithm, algo);
     EXPECT_EQ(model.info.episodes, 2000);
     EXPECT_EQ(model.network->spec().kind, std::string(algo) == "sddpg" ? NetworkKind::sddpg_actor : NetworkKind::mlp_actor);
+    EXPECT_FALSE(core::read_safetensors(path).metadata.count("actor_memory")) << "written before the memory was recorded";
+    EXPECT_EQ(model.info.actor_memory, ActorMemory::none) << path;
     EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset("ENV-I")), "") << path;
   }
 }
