@@ -184,7 +184,9 @@ core::TensorFile Trainer::state() const {
 
 void Trainer::restore(const core::TensorFile& file) {
   const core::StateReader state(file);
-  if (state.json("config") != config_.to_json())
+  // Read through RunConfig, as config.json is: a key that a newer build added takes its recipe's
+  // default, so a run of an older build resumes when its settings are this run's.
+  if (RunConfig::from_json(state.json("config")).to_json() != config_.to_json())
     throw std::runtime_error("checkpoint was written with a different config");
   // Everything is read into fresh objects first and the trainer changes only after all of it
   // read: a checkpoint that fails half-way leaves the trainer as it was.

@@ -218,6 +218,23 @@ TEST(Trainer, ResumeRefusesADifferentConfig) {
   EXPECT_THROW(Trainer(other, dir.string(), true), std::runtime_error);
 }
 
+// A run of a build before a setting existed recorded no key for it; resumed by this build, the
+// absent key takes its recipe's default, as config.json's do, and the run goes on bit for bit.
+TEST(Trainer, ResumesARunWhoseRecordedConfigLacksANewerKey) {
+  const std::string uncut = train(tiny("sddpg", 4), fresh_dir("older_uncut"));
+  const fs::path dir = fresh_dir("older");
+  train(tiny("sddpg", 4), dir);
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");  // as if killed after episode 4's row
+  const std::string path = (dir / "checkpoints" / "episode-0000002.ckpt").string();
+  core::TensorFile file = core::read_safetensors(path);
+  nlohmann::json recorded = nlohmann::json::parse(file.meta("config"));
+  ASSERT_EQ(recorded["agent"].erase("actor_memory"), 1u);
+  file.metadata["config"] = recorded.dump();
+  core::write_safetensors_atomic(path, file);
+  std::ofstream(dir / "config.json") << recorded.dump(2) << "\n";
+  EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
+}
+
 TEST(Trainer, RecordsTheBuildLevelInTheRunDirectoryAndCheckpoints) {
   const fs::path dir = fresh_dir("level");
   train(tiny("sddpg", 2), dir);
