@@ -197,15 +197,19 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
 }
 
 std::string preamble(const Budget& b, const std::string& recipe, const std::string& out) {
-  char buf[800];
+  // A recipe may train ENV-I's task in a denser world than ENV-I (nets::recipe_training_world).
+  const double training_density = nets::recipe_training_world(nets::recipe_from_string(recipe), "ENV-I").density;
+  char buf[1000];
   std::snprintf(buf, sizeof buf,
                 "# Reproduction (budget: %s, recipe: %s)\n\n"
-                "`sdnav reproduce --budget %s --recipe %s --out %s`: SDDPG-NAV, DDPG and TD3 trained in ENV-I under recipe %s "
+                "`sdnav reproduce --budget %s --recipe %s --out %s`: SDDPG-NAV, DDPG and TD3 trained on ENV-I's task "
+                "at density %g under recipe %s "
                 "(docs/paper-notes.md, \"Learning recipe\"), %d seeds x %d episodes; "
                 "each model and the straight/apf baselines evaluated with %d scenes x %d missions (seed 1000); "
                 "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I%s. Learned algorithms pool the missions of their seeds; "
                 "intervals are Wilson 95 %% (rates) and bootstrap 95 %% (path length, IQM). See docs/evaluation.md.\n\n",
-                b.name.c_str(), recipe.c_str(), b.name.c_str(), recipe.c_str(), out.c_str(), recipe.c_str(), b.seeds,
+                b.name.c_str(), recipe.c_str(), b.name.c_str(), recipe.c_str(), out.c_str(), training_density,
+                recipe.c_str(), b.seeds,
                 b.episodes, b.scenes, b.missions,
                 joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str(),
                 b.walls ? "; every model and baseline also flies the walls worlds (beyond the paper)" : "");
