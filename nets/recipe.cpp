@@ -58,7 +58,8 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   c.speed_action = SpeedAction::stoppable_target;
   // paper 10^6, more than the ~80,000 steps of 2000 episodes, so nothing is ever forgotten:
   // SDDPG-NAV's critic keeps fitting its first, worst flights, its estimate drifts upward and
-  // success collapses on 2 seeds of 10; a 50,000-step window keeps it on recent flights
+  // success collapses on 2 seeds of 10; a 50,000-step window keeps it on recent flights (it stopped
+  // those collapses, not every late collapse of the single-critic algorithms)
   c.replay_capacity = 50'000;
   return c;
 }

@@ -1,8 +1,9 @@
 // The starting points of every run: `paper`, the paper's literal reading (Table II, eq. 1-13, as
 // docs/paper-notes.md resolves its gaps); `sdnav-1`, the first learning recipe (the ε floor);
-// `sdnav-2`, under which SDDPG-NAV learns the paper's task; and `sdnav-3`, under which all three
-// algorithms learn it on every seed and fly the dense worlds (docs/paper-notes.md, "Learning
-// recipe"). sdnav-3 is the default; each recipe keeps the departures of the one before it.
+// `sdnav-2`, under which SDDPG-NAV learns the paper's task; and `sdnav-3`, under which no
+// algorithm is trapped in a hover by the reward and TD3 learns the task on every seed, while
+// SDDPG-NAV and DDPG still collapse late on some (docs/paper-notes.md, "Learning recipe"). sdnav-3
+// is the default; each recipe keeps the departures of the one before it.
 //
 // Each departure of a recipe is its own setting elsewhere (envs::EnvConfig's reward terms,
 // AgentConfig, TrainSettings); this file only lists which settings the recipe moves and to what,
@@ -10,8 +11,9 @@
 // No recipe changes the evaluation worlds' geometry, the vehicle or the sensors: a model of any
 // recipe flies in the ENV-I..IV presets as they are. A recipe may train in another world of the
 // same family (sdnav-3 trains at ENV-II's density), which is why the world a run trains in
-// (recipe_training_world) and the world a preset names (recipe_world) are two functions. A config file names its recipe at the top level
-// ({"recipe": "paper", ...}); absent keys take that recipe's defaults.
+// (recipe_training_world) and the world a preset names (recipe_world) are two functions. A config
+// file names its recipe at the top level ({"recipe": "paper", ...}); absent keys take that
+// recipe's defaults.
 #pragma once
 
 #include <array>
