@@ -96,15 +96,16 @@ EpisodeRecord Trainer::run_episode() {
   if (helper) helper->reset();
   FlightMemory memory(config_.agent.actor_memory);  // zeros at the episode's first step
   LossSums losses;
+  // The row the agent sees; each step's next row is the following step's row, built once.
+  std::vector<float> seen = memory.input_row(inputs_.to_actor(obs));
   while (true) {
     // The replay buffer holds the rows the agent sees and the actor's outputs (a helper's action
     // in the actor's terms); the world gets what they command.
-    const std::vector<float> seen = memory.input_row(inputs_.to_actor(obs));
     const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env_.step(world_action);
     memory.remember(actor_action);
-    const std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
+    std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
     replay_.push({seen.data(), actor_action.data(), static_cast<float>(result.reward), seen_next.data(),
                   result.terminated});
     ++total_steps_;
@@ -113,6 +114,7 @@ EpisodeRecord Trainer::run_episode() {
     record.episode_return += result.reward;
     for (const auto& [name, term] : envs::kRewardTerms) record.return_terms.*term += result.info.reward.*term;
     obs = result.observation;
+    seen = std::move(seen_next);
     if (result.terminated || result.truncated) {
       record.steps = result.info.step;
       record.outcome = result.info.outcome;
