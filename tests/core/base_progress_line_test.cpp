@@ -42,10 +42,11 @@ TEST(ProgressLine, InAFileTheFirstUpdateMilestonesAndTheLastStateAreWholeLines) 
 TEST(ProgressLine, InAFileAnUpdateAfterTheIntervalIsALine) {
   std::FILE* file = std::tmpfile();
   ASSERT_NE(file, nullptr);
-  ProgressLine line(file, /*file_interval_seconds=*/0.05);
+  // An interval long enough that no scheduling delay between the first two updates reaches it.
+  ProgressLine line(file, /*file_interval_seconds=*/0.5);
   line.show("train done 0");
   line.show("train done 1");  // within the interval: kept for later
-  std::this_thread::sleep_for(std::chrono::milliseconds(80));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
   line.show("train done 2");
   line.finish();
   line.finish();  // nothing left to write

@@ -10,12 +10,11 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 #include "core/safetensors.h"
@@ -24,6 +23,7 @@
 #include "nets/trainer.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
+#include "tests/tools/stepped_child.h"
 
 namespace sdnav::nets {
 namespace {
@@ -88,32 +88,27 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-// Kills the process once episodes.csv holds `rows` complete rows, or returns false if it ended first.
-bool kill_after_rows(pid_t pid, const fs::path& csv, int rows) {
-  while (true) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
-    if (fs::exists(csv) && complete_rows(csv) >= rows) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      return true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+// The same run held (tests/tools/stepped_child.h), so that it stands still wherever the test
+// looks at it.
+std::unique_ptr<testing_cli::SteppedChild> held_train(const fs::path& config, const fs::path& out, bool resume,
+                                                      const fs::path& log) {
+  std::vector<std::string> args = {"train", "--algo", "sddpg", "--config", config.string(), "--out", out.string()};
+  if (resume) args.push_back("--resume");
+  return std::make_unique<testing_cli::SteppedChild>(SDNAV_BINARY, args, log, /*append=*/true);
+}
+
+// Kills the run once episodes.csv holds `rows` complete rows, or returns false if it ended first.
+bool kill_after_rows(testing_cli::SteppedChild& run, const fs::path& csv, int rows) {
+  if (!run.run_until([&] { return fs::exists(csv) && complete_rows(csv) >= rows; })) return false;
+  run.finish(SIGKILL);
+  return true;
 }
 
 // Sends `signal` once episodes.csv holds `rows` complete rows; returns the exit status (or -1 if the
 // run ended before it could be signalled).
-int signal_after_rows(pid_t pid, const fs::path& csv, int rows, int signal) {
-  while (true) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;
-    if (fs::exists(csv) && complete_rows(csv) >= rows) {
-      ::kill(pid, signal);
-      return wait_exit(pid);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+int signal_after_rows(testing_cli::SteppedChild& run, const fs::path& csv, int rows, int signal) {
+  if (!run.run_until([&] { return fs::exists(csv) && complete_rows(csv) >= rows; })) return -1;
+  return run.finish(signal);
 }
 
 // The log's last progress line (a log file gets whole lines): "episode N/T  return ... mean100 M  success100 S% ...".
@@ -151,12 +146,12 @@ TEST(TrainKillResume, KilledRunsResumeToTheUninterruptedCurve) {
   bool resume = false;
   int kills = 0;
   for (int rows : {1, 4, 10, 17}) {
-    if (kill_after_rows(start_train(config, cut, resume, log), csv, rows)) ++kills;
+    if (kill_after_rows(*held_train(config, cut, resume, log), csv, rows)) ++kills;
     resume = true;
   }
   std::ofstream(log, std::ios::trunc).close();  // keep only the last process's lines
   ASSERT_EQ(wait_exit(start_train(config, cut, true, log)), 0) << read(log);
-  EXPECT_GE(kills, 3) << "the runs ended before they could be killed";
+  EXPECT_EQ(kills, 4) << "a run ended before it could be killed";
 
   EXPECT_EQ(testing_support::episodes_without_wall_seconds(csv),
             testing_support::episodes_without_wall_seconds(dir / "whole" / "episodes.csv"));
@@ -174,7 +169,7 @@ TEST(TrainKillResume, SignalledRunsCheckpointExitConventionallyAndResumeExactly)
 
   const fs::path cut = dir / "cut", csv = cut / "episodes.csv";
   // Off the checkpoint_every (3) grid, so the stop writes a checkpoint of its own.
-  ASSERT_EQ(signal_after_rows(start_train(config, cut, false, dir / "term.log"), csv, 5, SIGTERM), 143)
+  ASSERT_EQ(signal_after_rows(*held_train(config, cut, false, dir / "term.log"), csv, 5, SIGTERM), 143)
       << read(dir / "term.log");
   const std::string term = read(dir / "term.log");
   const size_t at = term.find("sdnav: stopped by SIGTERM after episode ");
@@ -185,7 +180,7 @@ TEST(TrainKillResume, SignalledRunsCheckpointExitConventionallyAndResumeExactly)
   EXPECT_TRUE(fs::exists(checkpoint)) << checkpoint;
   EXPECT_FALSE(fs::exists(cut / "model.safetensors"));
 
-  ASSERT_EQ(signal_after_rows(start_train(config, cut, true, dir / "int.log"), csv, stopped_after + 4, SIGINT), 130)
+  ASSERT_EQ(signal_after_rows(*held_train(config, cut, true, dir / "int.log"), csv, stopped_after + 4, SIGINT), 130)
       << read(dir / "int.log");
   EXPECT_NE(read(dir / "int.log").find("sdnav: stopped by SIGINT after episode "), std::string::npos) << read(dir / "int.log");
   ASSERT_EQ(wait_exit(start_train(config, cut, true, dir / "last.log")), 0) << read(dir / "last.log");

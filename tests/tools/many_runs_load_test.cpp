@@ -13,8 +13,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <iterator>
 #include <atomic>
+#include <iterator>
+#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +31,7 @@
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
 #include "tests/tools/cli_run.h"
+#include "tests/tools/stepped_child.h"
 
 namespace sdnav {
 namespace {
@@ -39,6 +41,7 @@ using nets::testing_support::episodes_without_wall_seconds;
 using nets::testing_support::run_folder_without_wall_time;
 using testing_cli::slurp;
 using testing_cli::start_sdnav;
+using testing_cli::SteppedChild;
 using testing_cli::wait_exit;
 
 struct Training {
@@ -55,6 +58,7 @@ constexpr Training kSharedRun = {"sddpg", 7, 100};
 constexpr Training kKilledRun = {"ddpg", 8, 120};
 constexpr int kKills = 10;
 constexpr int kSecondWriters = 4;
+constexpr int kSecondWriterGap = 15;  // episodes of the first run at most between two second writers
 constexpr uint64_t kMomentsSeed = 32;  // the random moments of the kills and of the second writers
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -70,10 +74,8 @@ std::string joined(const std::vector<std::string>& words) {
   return out;
 }
 
-// Seconds in [from, to) drawn from `rng`, slept.
-void sleep_between(base::Rng& rng, double from, double to) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(from + (to - from) * rng.uniform()));
-}
+// Seconds in [from, to) drawn from `rng`.
+double seconds_between(base::Rng& rng, double from, double to) { return from + (to - from) * rng.uniform(); }
 
 bool has_owner(const fs::path& folder) {
   std::error_code ec;
@@ -102,38 +104,46 @@ class ManyRunsAtOnce : public ::testing::Test {
   fs::path config(const Training& r) const { return work_ / (r.name() + ".json"); }
   fs::path alone(const Training& r) const { return work_ / "alone" / r.name(); }
   fs::path under_load(const Training& r) const { return work_ / "study" / "runs" / r.algo / ("seed_" + std::to_string(r.seed)); }
-  pid_t train(const Training& r, const fs::path& out, const fs::path& log, bool resume = false) const {
+  std::vector<std::string> train_args(const Training& r, const fs::path& out, bool resume = false) const {
     std::vector<std::string> args = {"train", "--config", config(r).string(), "--out", out.string(), "--quiet"};
     if (resume) args.push_back("--resume");
-    return start_sdnav(args, log);
+    return args;
+  }
+  pid_t train(const Training& r, const fs::path& out, const fs::path& log, bool resume = false) const {
+    return start_sdnav(train_args(r, out, resume), log);
+  }
+  // The same, held: it runs only in the slices the test gives it (tests/tools/stepped_child.h).
+  std::unique_ptr<SteppedChild> held_train(const Training& r, const fs::path& out, const fs::path& log,
+                                           bool resume = false) const {
+    return std::make_unique<SteppedChild>(SDNAV_BINARY, train_args(r, out, resume), log);
   }
 
-  // Second writers on `shared`, each started while the first is held still (SIGSTOP) at a random
-  // moment of its run, so the refusal is certain; half of them ask to --resume, which would cut
-  // episodes.csv back.
+  // Second writers on `shared`, each started while the first is held still at a moment of its run
+  // counted in episodes (1 to kSecondWriterGap past the last), so the refusal is certain and the
+  // first cannot end before the last of them, however loaded the machine; half of them ask to
+  // --resume, which would cut episodes.csv back.
   struct SecondWriters {
     int attempts = 0, refusals = 0;
     std::vector<std::string> logs;
   };
-  SecondWriters try_second_writers(pid_t first, const fs::path& shared) const {
+  SecondWriters try_second_writers(SteppedChild& first, const fs::path& shared) const {
+    static_assert(kSecondWriters * kSecondWriterGap < kSharedRun.episodes, "the first would end before the last writer");
     SecondWriters out;
     base::Rng moments(kMomentsSeed);
-    while (!has_owner(shared)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const nets::RunDirectory folder(shared.string());
+    int target = 0;
     for (int i = 0; i < kSecondWriters; ++i) {
-      sleep_between(moments, 0.02, 0.3);
-      ::kill(first, SIGSTOP);
-      if (!has_owner(shared)) break;  // the first has ended (an owner that ends clears its record)
+      target += 1 + static_cast<int>(moments.uniform_int(kSecondWriterGap));
+      if (!first.run_until([&] { return has_owner(shared) && folder.episode_rows() >= target; })) break;
       ++out.attempts;
       const fs::path log = work_ / ("second_" + std::to_string(i) + ".log");
       const int status = wait_exit(train(kSharedRun, shared, log, /*resume=*/i % 2 == 1));
-      ::kill(first, SIGCONT);
       const std::string text = slurp(log);
       out.refusals += status == 1 && lines_of(text).size() == 1 &&
                       text.find(shared.string() + " is in use by sdnav train") != std::string::npos &&
-                      text.find(", pid " + std::to_string(first) + ", since ") != std::string::npos;
+                      text.find(", pid " + std::to_string(first.pid()) + ", since ") != std::string::npos;
       out.logs.push_back(text);
     }
-    ::kill(first, SIGCONT);
     return out;
   }
 
@@ -152,15 +162,12 @@ class ManyRunsAtOnce : public ::testing::Test {
     const nets::RunDirectory folder(killed.string());
     int reached = 0;  // episodes.csv's rows at the last kill
     for (int k = 0; k < kKills; ++k) {
-      const pid_t pid = train(kKilledRun, killed, work_ / ("killed_" + std::to_string(k) + ".log"), /*resume=*/k > 0);
+      const auto writer = held_train(kKilledRun, killed, work_ / ("killed_" + std::to_string(k) + ".log"), /*resume=*/k > 0);
       const int target = reached + 1 + static_cast<int>(moments.uniform_int(5));
-      bool ended = false;
-      while (!(ended = ::waitpid(pid, nullptr, WNOHANG) == pid) && folder.episode_rows() < target)
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      if (!ended) sleep_between(moments, 0.0, 0.02);  // anywhere in the next episode or checkpoint
-      if (ended || ::waitpid(pid, nullptr, WNOHANG) == pid) break;  // it ended before the kill
-      ::kill(pid, SIGKILL);
-      wait_exit(pid);
+      // Held at the target row, then let run anywhere into the next episode or checkpoint.
+      if (!writer->run_until([&] { return folder.episode_rows() >= target; })) break;  // it ended before the kill
+      if (!writer->run_for(seconds_between(moments, 0.0, 0.02))) break;
+      writer->finish(SIGKILL);
       ++out.kills;
       const std::string text = slurp(killed / "episodes.csv");
       const size_t whole = text.rfind('\n') + 1;
@@ -256,11 +263,11 @@ TEST_F(ManyRunsAtOnce, EveryRunEndsAsIfAloneThroughRefusalsKillsAndAFullDisk) {
   const auto load_started = std::chrono::steady_clock::now();
   std::vector<pid_t> load;
   for (const Training& r : kRuns) load.push_back(train(r, under_load(r), work_ / (r.name() + ".log")));
-  const pid_t first = train(kSharedRun, shared, work_ / "shared.log");
+  const auto first = held_train(kSharedRun, shared, work_ / "shared.log");
   const pid_t full_disk = start_full_disk_test(work_ / "full_disk.log");
   reader.start();
   SecondWriters second;
-  std::thread second_writers([&] { second = try_second_writers(first, shared); });
+  std::thread second_writers([&] { second = try_second_writers(*first, shared); });
   Kills kills;
   std::thread killer([&] { kills = kill_and_resume(killed, expected(kKilledRun)); });
   // A reader of the runs in progress that takes no lock: the figures of the study folder.
@@ -271,7 +278,7 @@ TEST_F(ManyRunsAtOnce, EveryRunEndsAsIfAloneThroughRefusalsKillsAndAFullDisk) {
 
   for (size_t i = 0; i < load.size(); ++i) EXPECT_EQ(wait_exit(load[i]), 0) << slurp(work_ / (kRuns[i].name() + ".log"));
   second_writers.join();
-  EXPECT_EQ(wait_exit(first), 0) << slurp(work_ / "shared.log");
+  EXPECT_EQ(first->finish(), 0) << slurp(work_ / "shared.log");
   killer.join();
   const int disk_status = wait_exit(full_disk);
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_started).count();
