@@ -74,10 +74,41 @@ base::FolderLock RunDirectory::lock_for_writing() const {
   return lock;
 }
 
+std::optional<std::string> RunDirectory::run_held() const {
+  const int rows = episode_rows();
+  const std::vector<fs::path> checkpoints =
+      fs::is_directory(checkpoint_dir()) ? list_checkpoints(checkpoint_dir()) : std::vector<fs::path>{};
+  const std::string episodes = std::to_string(rows) + (rows == 1 ? " episode" : " episodes");
+  if (fs::exists(model_path())) return "a finished run of " + episodes;
+  if (!checkpoints.empty()) {
+    const std::string newest = checkpoints.back().stem().string();  // episode-NNNNNNN
+    return "an interrupted run: " + episodes + ", checkpoints up to episode " +
+           std::to_string(std::stoi(newest.substr(newest.find('-') + 1)));
+  }
+  if (rows > 0) return "an interrupted run: " + episodes + " and no checkpoint";
+  if (fs::exists(config_path())) return "a run's config.json and no episode";
+  return std::nullopt;
+}
+
+void RunDirectory::remove_run() const {
+  for (const std::string& file : {config_path(), root_ + "/build.json", episodes_path(), model_path()}) fs::remove(file);
+  if (fs::is_directory(checkpoint_dir()))
+    for (const fs::path& checkpoint : list_checkpoints(checkpoint_dir())) fs::remove(checkpoint);
+}
+
 void RunDirectory::require_config(const RunConfig& config) const {
   if (!fs::exists(config_path())) return;
-  if (RunConfig::load(config_path()).to_json() != config.to_json())
-    throw std::runtime_error("cannot resume " + root_ + ": its config.json differs from this run's settings");
+  const nlohmann::json recorded = RunConfig::load(config_path()).to_json(), wanted = config.to_json();
+  const nlohmann::json patch = nlohmann::json::diff(recorded, wanted);
+  if (patch.empty()) return;
+  // The first difference, as a dotted key with the folder's value and this run's.
+  const nlohmann::json::json_pointer at(patch[0]["path"].get<std::string>());
+  const auto value_in = [&](const nlohmann::json& j) { return j.contains(at) ? j.at(at).dump() : std::string("absent"); };
+  std::string key = at.to_string().substr(1);
+  std::replace(key.begin(), key.end(), '/', '.');
+  throw std::runtime_error("cannot resume " + root_ + ": its config.json has " + key + " " + value_in(recorded) +
+                           " and this run's settings " + value_in(wanted) +
+                           " (resume with its settings, or start over with --overwrite)");
 }
 
 void RunDirectory::write_config(const RunConfig& config) const {
@@ -149,28 +180,33 @@ std::optional<RunDirectory::Resumed> RunDirectory::resume(const std::function<vo
                                                                          : std::vector<fs::path>{};
   std::vector<std::string> skipped;
   for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    Resumed resumed;
+    std::string kept;
     try {
       const core::TensorFile file = read_checkpoint(it->string());
-      Resumed resumed;
       core::StateReader(file).read("episodes_done", resumed.episodes);
-      const std::string kept = kept_episodes_text(resumed.episodes, resumed.records);  // throws for a file with fewer rows
+      kept = kept_episodes_text(resumed.episodes, resumed.records);  // throws for a file with fewer rows
       if (required_entry(file, kEpisodesDigestKey) != episodes_digest(kept))
         throw std::runtime_error("episodes.csv's first " + std::to_string(resumed.episodes) +
                                  " rows are not the ones it recorded (edited or replaced since)");
       restore(file);  // last: the trainer takes a checkpoint whose every other part fits
-      base::write_file_atomic(episodes_path(), kept);
-      for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
-      return resumed;
     } catch (const OtherLevelCheckpoint&) {
       throw;
     } catch (const std::exception& e) {
       skipped.push_back(it->filename().string() + ": " + e.what());
+      continue;
     }
+    // Outside the search: a failed write is no fault of this checkpoint, so it ends the resume
+    // (and the trainer being built) instead of moving on to an older one; the file is replaced
+    // whole or not at all.
+    base::write_file_atomic(episodes_path(), kept);
+    for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
+    return resumed;
   }
   if (!all.empty())
     throw std::runtime_error("cannot resume " + root_ + ": none of its " + std::to_string(all.size()) +
                              " checkpoints restores (newest " + skipped.front() +
-                             "); nothing was changed — remove checkpoints/ to start the run afresh");
+                             "); nothing was changed — start the run over with --overwrite");
   return std::nullopt;
 }
 

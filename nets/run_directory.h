@@ -44,7 +44,14 @@ class RunDirectory {
   std::string checkpoint_dir() const { return root_ + "/checkpoints"; }
   std::string checkpoint_path(int episodes) const;  // the checkpoint after `episodes` episodes
 
-  // config.json: with a resume, the run's settings must equal those it was started with.
+  // What the folder holds of a run ("a finished run of 400 episodes", "an interrupted run: 234
+  // episodes, checkpoints up to episode 231"), or nothing for a folder no run has written.
+  std::optional<std::string> run_held() const;
+  // Removes the files of the run it holds (config, build record, episodes, model, checkpoints): a
+  // run started over on purpose (`sdnav train --overwrite`).
+  void remove_run() const;
+  // config.json: with a resume, the run's settings must equal those it was started with; throws
+  // naming the first setting that differs, with both values.
   void require_config(const RunConfig& config) const;
   void write_config(const RunConfig& config) const;
   // build.json: which build computes this run, needed to replay it bit for bit (docs/regression.md).

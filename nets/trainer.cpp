@@ -27,7 +27,7 @@ double now_seconds() {
 
 }  // namespace
 
-Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
+Trainer::Trainer(RunConfig config, std::string out_dir, Start start)
     : config_(validated(std::move(config))),
       run_dir_(std::move(out_dir)),
       env_(config_.env, base::stream_seed(config_.train.seed, base::kWorldStream)),
@@ -40,8 +40,14 @@ Trainer::Trainer(RunConfig config, std::string out_dir, bool resume)
     helper_ = make_baseline_policy(std::string(base::name_of(kTrainingHelperNames, config_.train.helper)), config_.env);
   run_dir_.create();
   lock_ = run_dir_.lock_for_writing();  // before anything in the folder changes
-  if (resume) run_dir_.require_config(config_);
-  const auto resumed = resume ? run_dir_.resume([this](const core::TensorFile& file) { restore(file); }) : std::nullopt;
+  if (start == Start::fresh)
+    if (const auto held = run_dir_.run_held())
+      throw std::runtime_error(run_dir_.root() + " holds " + *held +
+                               ": continue it with --resume, or start over with --overwrite");
+  if (start == Start::overwrite) run_dir_.remove_run();
+  if (start == Start::resume) run_dir_.require_config(config_);
+  const auto resumed =
+      start == Start::resume ? run_dir_.resume([this](const core::TensorFile& file) { restore(file); }) : std::nullopt;
   if (resumed) {
     episodes_done_ = resumed->episodes;
     // The progress line goes on from where the stopped run stood.

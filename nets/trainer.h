@@ -46,10 +46,13 @@ class Trainer {
   // Asked after every episode; true stops the run early (a signal arrived: preemption, Ctrl-C).
   using StopFn = std::function<bool()>;
 
-  // With resume, continues from the newest valid checkpoint in out_dir (or starts afresh when
-  // there is none); the config must then equal the one the run was started with. The trainer
-  // owns out_dir while it lives: another process writing it is refused (base::FolderBusy).
-  Trainer(RunConfig config, std::string out_dir, bool resume);
+  // How a run meets its folder: `fresh` refuses a folder that holds a run (finished or not),
+  // naming what it holds, so nothing is replaced by accident; `resume` continues from the newest
+  // valid checkpoint (or starts afresh when there is none), the config equal to the one the run was
+  // started with; `overwrite` removes the run the folder holds and starts over.
+  enum class Start { fresh, resume, overwrite };
+  // The trainer owns out_dir while it lives: another process writing it is refused (base::FolderBusy).
+  Trainer(RunConfig config, std::string out_dir, Start start);
   ~Trainer();
 
   // Runs the remaining episodes, then writes model.safetensors and a final checkpoint; returns true.

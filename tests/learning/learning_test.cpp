@@ -74,7 +74,7 @@ std::pair<double, double> train_and_evaluate(const RunConfig& config, const std:
   const ActionMapping mapping(config.agent.speed_action, config.env);  // what the trainer sends the world
   const double before =
       greedy_success_rate([&](const envs::Observation& o) { return mapping.to_world(o, untrained.act(o)); }, config.env);
-  Trainer(config, dir.string(), false).run();
+  Trainer(config, dir.string(), Trainer::Start::fresh).run();
   const std::unique_ptr<Policy> trained = load_model_policy((dir / "model.safetensors").string());
   const double after = greedy_success_rate([&](const envs::Observation& o) { return trained->act(o); }, config.env);
   std::printf("%s: success %.0f %% before training, %.0f %% after %d episodes\n", name.c_str(), 100 * before,

@@ -6,9 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 
 #include "core/base/files.h"
+#include "core/base/folder_lock.h"
 #include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
@@ -45,7 +48,7 @@ int rows(const fs::path& dir) {
 }
 
 std::string train(const RunConfig& c, const fs::path& dir, bool resume = false) {
-  Trainer(c, dir.string(), resume).run();
+  Trainer(c, dir.string(), resume ? Trainer::Start::resume : Trainer::Start::fresh).run();
   return deterministic_columns(dir);
 }
 
@@ -69,7 +72,7 @@ TEST(Trainer, SavesTheTargetActorUnlessToldOtherwise) {
     RunConfig c = tiny("sddpg", 2);
     c.train.saved_actor = std::string(which) == "target" ? SavedActor::target : SavedActor::online;
     const fs::path dir = fresh_dir(std::string("saved_") + which);
-    Trainer trainer(c, dir.string(), false);
+    Trainer trainer(c, dir.string(), Trainer::Start::fresh);
     trainer.run();
     const Network& expected = std::string(which) == "target" ? trainer.agent().actor_target() : trainer.agent().actor();
     const Network& other = std::string(which) == "target" ? trainer.agent().actor() : trainer.agent().actor_target();
@@ -152,7 +155,7 @@ TEST(Trainer, ARestoreThatFailsHalfWayLeavesTheTrainerAsItWas) {
   const fs::path source = fresh_dir("halfway_source");
   train(tiny("sddpg", 4), source);
   const core::TensorFile good = core::read_safetensors((source / "checkpoints" / "episode-0000004.ckpt").string());
-  Trainer trainer(tiny("sddpg", 4), fresh_dir("halfway").string(), /*resume=*/false);
+  Trainer trainer(tiny("sddpg", 4), fresh_dir("halfway").string(), Trainer::Start::fresh);
   ASSERT_NE(good.meta("env_rng"), trainer.state().meta("env_rng"));  // a restore that got that far would show
   const std::string before = state_bytes(trainer);
   for (const auto& [key, text] : std::vector<std::pair<std::string, std::string>>{
@@ -189,7 +192,7 @@ TEST(Trainer, AnEditedEpisodesCsvIsRefusedAndTheFolderLeftAsItWas) {
   csv.replace(csv.find(',', row1) + 1, 1, "9");  // episode 1's return, changed by hand
   base::write_file_atomic((dir / "episodes.csv").string(), csv);
   const std::string newest = file_text(dir / "checkpoints" / "episode-0000004.ckpt");
-  EXPECT_THAT([&] { Trainer(tiny("sddpg", 4), dir.string(), true); },
+  EXPECT_THAT([&] { Trainer(tiny("sddpg", 4), dir.string(), Trainer::Start::resume); },
               testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
                   testing::HasSubstr("none of its 2 checkpoints restores"),
                   testing::HasSubstr("episodes.csv's first 4 rows are not the ones it recorded"))));
@@ -210,12 +213,62 @@ TEST(Trainer, ACheckpointOfAnotherRunIsSkippedForTheRunsOwn) {
   EXPECT_EQ(train(tiny("sddpg", 4), dir, /*resume=*/true), uncut);
 }
 
-TEST(Trainer, ResumeRefusesADifferentConfig) {
+TEST(Trainer, ResumeRefusesADifferentConfigNamingTheSettingWithBothValues) {
   const fs::path dir = fresh_dir("mismatch");
-  train(tiny("sddpg", 2), dir);
+  const std::string before = train(tiny("sddpg", 2), dir);
   RunConfig other = tiny("sddpg", 2);
+  const double recorded_lr = other.agent.actor_lr;
   other.agent.actor_lr = 1e-3;
-  EXPECT_THROW(Trainer(other, dir.string(), true), std::runtime_error);
+  EXPECT_THAT([&] { Trainer(other, dir.string(), Trainer::Start::resume); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                  "its config.json has agent.actor_lr " + nlohmann::json(recorded_lr).dump() +
+                  " and this run's settings " + nlohmann::json(1e-3).dump())));
+  EXPECT_EQ(deterministic_columns(dir), before);
+}
+
+// A run folder is never replaced by accident: a fresh start into a finished or an interrupted
+// run's folder is refused, naming what it holds, and every file stays as it was; --overwrite
+// starts over on purpose and ends as a run into an empty folder.
+std::map<std::string, std::string> folder_bytes(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().filename() != base::FolderLock::kFileName) {
+      std::ifstream in(entry.path(), std::ios::binary);
+      out[fs::relative(entry.path(), dir).string()] = std::string(std::istreambuf_iterator<char>(in), {});
+    }
+  return out;
+}
+
+TEST(Trainer, AFreshStartIntoAFinishedRunIsRefusedAndTouchesNothing) {
+  const fs::path dir = fresh_dir("finished");
+  train(tiny("td3", 4), dir);
+  const auto before = folder_bytes(dir);
+  EXPECT_THAT([&] { Trainer(tiny("ddpg", 2), dir.string(), Trainer::Start::fresh); },
+              testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  testing::HasSubstr(dir.string() + " holds a finished run of 4 episodes"),
+                  testing::HasSubstr("--resume"), testing::HasSubstr("--overwrite"))));
+  EXPECT_TRUE(folder_bytes(dir) == before) << "a refused start changed a file of the run";
+}
+
+TEST(Trainer, AFreshStartIntoAnInterruptedRunIsRefusedAndTouchesNothing) {
+  const fs::path dir = fresh_dir("interrupted");
+  train(tiny("td3", 4), dir);
+  fs::remove(dir / "model.safetensors");  // as if killed before the end
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+  const auto before = folder_bytes(dir);
+  EXPECT_THAT([&] { Trainer(tiny("td3", 4), dir.string(), Trainer::Start::fresh); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr(dir.string() + " holds an interrupted run: 4 episodes, checkpoints up to episode 2")));
+  EXPECT_TRUE(folder_bytes(dir) == before) << "a refused start changed a file of the run";
+}
+
+TEST(Trainer, OverwriteStartsOverAsIntoAnEmptyFolder) {
+  const std::string alone = train(tiny("ddpg", 2), fresh_dir("overwrite_alone"));
+  const fs::path dir = fresh_dir("overwrite");
+  train(tiny("td3", 4), dir);
+  Trainer(tiny("ddpg", 2), dir.string(), Trainer::Start::overwrite).run();
+  EXPECT_EQ(deterministic_columns(dir), alone);
+  EXPECT_FALSE(fs::exists(dir / "checkpoints" / "episode-0000004.ckpt"));  // the old run's
 }
 
 // A run of a build before a setting existed recorded no key for it; resumed by this build, the
@@ -258,7 +311,7 @@ TEST(Trainer, ResumeRefusesACheckpointOfAnotherLevel) {
     core::write_safetensors_atomic(path, file);
   }
   RunConfig longer = tiny("sddpg", 4);
-  EXPECT_THAT([&] { Trainer(longer, dir.string(), true); },
+  EXPECT_THAT([&] { Trainer(longer, dir.string(), Trainer::Start::resume); },
               testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
                   testing::HasSubstr("instruction-set level x86-64-v1-other"), testing::HasSubstr(core::isa_level()))));
   EXPECT_EQ(deterministic_columns(dir), before);
@@ -271,7 +324,7 @@ TEST(Trainer, DivergenceStopsWithTheEpisodeAndKeepsTheCheckpoint) {
   c.agent.actor_lr = 1e30;
   c.agent.learning_starts = 100;  // no update, so no divergence, before the episode-2 checkpoint
   try {
-    Trainer(c, dir.string(), false).run();
+    Trainer(c, dir.string(), Trainer::Start::fresh).run();
     FAIL() << "expected divergence";
   } catch (const TrainingDiverged& e) {
     EXPECT_NE(std::string(e.what()).find("episode"), std::string::npos) << e.what();

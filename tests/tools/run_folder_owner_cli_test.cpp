@@ -2,6 +2,7 @@
 // folder that another process writes is refused at once in one line naming the folder and its
 // owner, and the first run ends as if alone; readers (eval, figures) work while a run is in
 // progress. Progress in a log file is whole lines; on a terminal it stays one updating line.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <pty.h>
 #include <signal.h>
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -22,6 +24,7 @@
 #include "nets/run_directory.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/tools/cli_run.h"
+#include "tests/tools/stepped_child.h"
 
 namespace sdnav {
 namespace {
@@ -32,6 +35,7 @@ using testing_cli::CliRun;
 using testing_cli::run_sdnav;
 using testing_cli::slurp;
 using testing_cli::start_sdnav;
+using testing_cli::SteppedChild;
 using testing_cli::wait_exit;
 
 class RunFolderOwner : public ::testing::Test {
@@ -48,15 +52,10 @@ class RunFolderOwner : public ::testing::Test {
   std::vector<std::string> train_args(const fs::path& out) const {
     return {"train", "--config", config_.string(), "--out", out.string(), "--quiet"};
   }
-  // Waits until `folder` has an owner record (its writer holds it) and, for a run folder, `rows`
-  // episodes.
-  static void wait_for_owner(const fs::path& folder, int rows = 0) {
+  // Whether `folder` has an owner record (its writer holds it) and, for a run folder, `rows` episodes.
+  static bool owned(const fs::path& folder, int rows = 0) {
     const fs::path record = folder / base::FolderLock::kFileName;
-    const auto ready = [&] {
-      return fs::exists(record) && fs::file_size(record) > 0 && nets::RunDirectory(folder.string()).episode_rows() >= rows;
-    };
-    for (int i = 0; i < 6000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    ASSERT_TRUE(ready()) << "no owner record in " << folder << " or fewer than " << rows << " episodes";
+    return fs::exists(record) && fs::file_size(record) > 0 && nets::RunDirectory(folder.string()).episode_rows() >= rows;
   }
   static void expect_refusal_naming_owner(const CliRun& r, const fs::path& folder, pid_t owner) {
     EXPECT_EQ(r.status, 1) << r.err;
@@ -77,15 +76,15 @@ TEST_F(RunFolderOwner, ASecondWriterIsRefusedInOneLineAndTheFirstEndsAsIfAlone) 
   ASSERT_EQ(run_sdnav(train_args(work_ / "alone")).status, 0);
   // The shared folder sits where `sdnav figures --runs` looks for a run.
   const fs::path shared = work_ / "study" / "runs" / "sddpg" / "seed_0";
-  const pid_t first = start_sdnav(train_args(shared), work_ / "first.log");
-  wait_for_owner(shared, /*rows=*/2);
-  ::kill(first, SIGSTOP);  // the first holds the folder for as long as the test needs
+  // The first is held still with its folder and 2 episodes written, for as long as the test needs.
+  SteppedChild first(SDNAV_BINARY, train_args(shared), work_ / "first.log");
+  ASSERT_TRUE(first.run_until([&] { return owned(shared, /*rows=*/2); })) << slurp(work_ / "first.log");
   const std::string episodes_then = slurp(shared / "episodes.csv");
 
-  expect_refusal_naming_owner(run_sdnav(train_args(shared)), shared, first);
+  expect_refusal_naming_owner(run_sdnav(train_args(shared)), shared, first.pid());
   std::vector<std::string> resume = train_args(shared);
   resume.push_back("--resume");
-  expect_refusal_naming_owner(run_sdnav(resume), shared, first);
+  expect_refusal_naming_owner(run_sdnav(resume), shared, first.pid());
   EXPECT_EQ(slurp(shared / "episodes.csv"), episodes_then);  // the refused ones touched nothing
 
   // Readers take no lock.
@@ -96,8 +95,7 @@ TEST_F(RunFolderOwner, ASecondWriterIsRefusedInOneLineAndTheFirstEndsAsIfAlone) 
   EXPECT_EQ(figures.status, 0) << figures.err;
   EXPECT_TRUE(fs::exists(work_ / "figures" / "figures" / "fig5_convergence.png")) << figures.err;
 
-  ::kill(first, SIGCONT);
-  ASSERT_EQ(wait_exit(first), 0) << slurp(work_ / "first.log");
+  ASSERT_EQ(first.finish(), 0) << slurp(work_ / "first.log");
   EXPECT_EQ(run_folder_without_wall_time(shared), run_folder_without_wall_time(work_ / "alone"));
   EXPECT_EQ(slurp(shared / base::FolderLock::kFileName), "");  // released: the next writer is welcome
   EXPECT_EQ(run_sdnav(resume).status, 0);
@@ -105,13 +103,83 @@ TEST_F(RunFolderOwner, ASecondWriterIsRefusedInOneLineAndTheFirstEndsAsIfAlone) 
 
 TEST_F(RunFolderOwner, ASecondReproduceIntoTheSameFolderIsRefused) {
   const fs::path out = work_ / "reproduce";
-  const pid_t first = start_sdnav({"reproduce", "--budget", "tiny", "--jobs", "1", "--quiet", "--out", out.string()},
-                                  work_ / "first.log");
-  wait_for_owner(out);
-  ::kill(-first, SIGSTOP);  // reproduce and any child it started
-  expect_refusal_naming_owner(run_sdnav({"reproduce", "--budget", "tiny", "--quiet", "--out", out.string()}), out, first);
-  ::kill(-first, SIGKILL);
-  wait_exit(first);
+  // Held still (reproduce and any child it started) once it owns its folder.
+  SteppedChild first(SDNAV_BINARY, {"reproduce", "--budget", "tiny", "--jobs", "1", "--quiet", "--out", out.string()},
+                     work_ / "first.log");
+  ASSERT_TRUE(first.run_until([&] { return owned(out); })) << slurp(work_ / "first.log");
+  expect_refusal_naming_owner(run_sdnav({"reproduce", "--budget", "tiny", "--quiet", "--out", out.string()}), out,
+                              first.pid());
+  first.finish(SIGKILL);
+}
+
+// Every file of the run under `folder` with its bytes: what a refused command must leave as it
+// was. The lock file is the folder's owner record, not the run's (a killed owner's record is
+// cleared by the next process that takes the lock, refused or not).
+std::map<std::string, std::string> folder_bytes(const fs::path& folder) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.is_regular_file() && entry.path().filename() != base::FolderLock::kFileName)
+      out[fs::relative(entry.path(), folder).string()] = slurp(entry.path());
+  return out;
+}
+
+// The files whose bytes differ between two folder_bytes listings (or exist in one only).
+std::vector<std::string> changed_files(const std::map<std::string, std::string>& before,
+                                       const std::map<std::string, std::string>& after) {
+  std::vector<std::string> changed;
+  for (const auto& [name, bytes] : before)
+    if (!after.contains(name) || after.at(name) != bytes) changed.push_back(name);
+  for (const auto& [name, bytes] : after)
+    if (!before.contains(name)) changed.push_back(name);
+  return changed;
+}
+
+TEST_F(RunFolderOwner, APlainTrainIntoAFinishedRunIsRefusedInOneLineAndTouchesNothing) {
+  const fs::path run = work_ / "finished";
+  ASSERT_EQ(run_sdnav(train_args(run)).status, 0);
+  const auto before = folder_bytes(run);
+  const CliRun again = run_sdnav({"train", "--algo", "ddpg", "--episodes", "3", "--out", run.string(), "--quiet"});
+  EXPECT_EQ(again.status, 1) << again.err;
+  EXPECT_EQ(again.err_lines(), 1) << again.err;
+  EXPECT_NE(again.err.find("sdnav: error: " + run.string() +
+                           " holds a finished run of 12 episodes: continue it with --resume, or start over with --overwrite"),
+            std::string::npos)
+      << again.err;
+  EXPECT_THAT(changed_files(before, folder_bytes(run)), testing::IsEmpty());
+  // Started over on purpose, it is the run an empty folder gets.
+  std::vector<std::string> overwrite = train_args(run);
+  overwrite.push_back("--overwrite");
+  ASSERT_EQ(run_sdnav(overwrite).status, 0);
+  ASSERT_EQ(run_sdnav(train_args(work_ / "alone")).status, 0);
+  EXPECT_EQ(run_folder_without_wall_time(run), run_folder_without_wall_time(work_ / "alone"));
+}
+
+TEST_F(RunFolderOwner, APlainTrainIntoAKilledRunIsRefusedInOneLineAndTouchesNothing) {
+  const fs::path run = work_ / "killed";
+  SteppedChild first(SDNAV_BINARY, train_args(run), work_ / "first.log");
+  ASSERT_TRUE(first.run_until([&] { return nets::RunDirectory(run.string()).episode_rows() >= 6; }))
+      << slurp(work_ / "first.log");
+  first.finish(SIGKILL);
+  const auto before = folder_bytes(run);
+  const CliRun again = run_sdnav(train_args(run));
+  EXPECT_EQ(again.status, 1) << again.err;
+  EXPECT_EQ(again.err_lines(), 1) << again.err;
+  EXPECT_NE(again.err.find(run.string() + " holds an interrupted run: "), std::string::npos) << again.err;
+  int newest = 0;  // the kill's moment is the scheduler's: read what it left
+  for (int e = 1; e <= 12; ++e) newest = fs::exists(nets::RunDirectory(run.string()).checkpoint_path(e)) ? e : newest;
+  ASSERT_GT(newest, 0);
+  EXPECT_NE(again.err.find("checkpoints up to episode " + std::to_string(newest) +
+                           ": continue it with --resume, or start over with --overwrite"),
+            std::string::npos)
+      << again.err;
+  EXPECT_THAT(changed_files(before, folder_bytes(run)), testing::IsEmpty());
+  // And a resume with other settings names the first that differs, with both values.
+  std::vector<std::string> resume = train_args(run);
+  resume.insert(resume.end(), {"--resume", "--seed", "4"});
+  const CliRun other = run_sdnav(resume);
+  EXPECT_EQ(other.status, 1) << other.err;
+  EXPECT_NE(other.err.find("its config.json has train.seed 3 and this run's settings 4"), std::string::npos) << other.err;
+  EXPECT_THAT(changed_files(before, folder_bytes(run)), testing::IsEmpty());
 }
 
 TEST_F(RunFolderOwner, InALogFileProgressIsAFewWholeLines) {

@@ -15,6 +15,7 @@ struct TrainArgs {
   RunConfigFlags run;
   std::string out_dir;
   bool resume = false;
+  bool overwrite = false;
   bool quiet = false;
 };
 
@@ -31,7 +32,10 @@ std::string progress_text(const nets::EpisodeRecord& r, const nets::TrainProgres
 
 void run(const TrainArgs& args) {
   catch_stop_signals();  // before the first episode: a signal during start-up also stops cleanly
-  nets::Trainer trainer(args.run.resolve(), args.out_dir, args.resume);
+  const auto start = args.resume      ? nets::Trainer::Start::resume
+                     : args.overwrite ? nets::Trainer::Start::overwrite
+                                      : nets::Trainer::Start::fresh;
+  nets::Trainer trainer(args.run.resolve(), args.out_dir, start);
   if (args.resume && trainer.episodes_done() > 0)
     std::fprintf(stderr, "resuming %s after episode %d\n", args.out_dir.c_str(), trainer.episodes_done());
   base::ProgressLine line;  // ends its line before an error's, when training throws
@@ -60,7 +64,11 @@ void add_train_command(CLI::App& app) {
   args->run.add_to(*cmd);
   cmd->add_option("--out", args->out_dir, "run directory (episodes.csv, config.json, model.safetensors, checkpoints/)")
       ->required();
-  cmd->add_flag("--resume", args->resume, "continue from the newest valid checkpoint in --out");
+  CLI::Option* resume = cmd->add_flag("--resume", args->resume, "continue from the newest valid checkpoint in --out");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "start over in an --out that holds a run, removing its episodes, checkpoints and model (without "
+                "it, or --resume, such a folder is refused)")
+      ->excludes(resume);
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] { run(*args); });
 }
