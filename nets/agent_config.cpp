@@ -23,6 +23,13 @@ AgentConfig AgentConfig::defaults(std::string_view algorithm) {
   AgentConfig c;
   c.algorithm = *named;
   if (c.algorithm == Algorithm::sddpg) return c;
+  if (c.algorithm == Algorithm::sddpg_twin) {  // TD3's critic side on SDDPG-NAV, Fujimoto et al. 2018
+    c.twin_critics = true;
+    c.policy_delay = 2;
+    c.target_noise = 0.2;
+    c.target_noise_clip = 0.5;
+    return c;
+  }
   // The baselines share Table II's optimisation settings, so that the comparison isolates what
   // the paper claims (decomposition, smooth L1, decayed noise); their own papers' ingredients:
   c.decomposed_actor = false;

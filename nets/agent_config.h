@@ -24,7 +24,11 @@
 
 namespace sdnav::nets {
 
-enum class Algorithm { sddpg, ddpg, td3 };  // SDDPG-NAV (the paper's), and the two baselines
+// SDDPG-NAV (the paper's), the two baselines, and a variant of the paper's: SDDPG-NAV's decomposed
+// actor, loss and noise with TD3's critic side (twin critics, policy delay, target smoothing), which
+// separates the two ideas the paper compares. A variant is an algorithm word of its own, so its runs,
+// models and results never join the paper's algorithm's rows.
+enum class Algorithm { sddpg, ddpg, td3, sddpg_twin };
 enum class CriticLoss { smooth_l1, mse };  // eq. (9) | eq. (6)
 enum class ExplorationNoise { ou, gaussian };
 // How the learning rates move over a run: "constant" (the paper's), or "linear", from actor_lr and
@@ -32,8 +36,10 @@ enum class ExplorationNoise { ou, gaussian };
 enum class LearningRateSchedule { constant, linear };
 
 // The words a config file, a model file and the command line use for them.
-inline constexpr base::NameTable<Algorithm, 3> kAlgorithmNames{
-    {{"sddpg", Algorithm::sddpg}, {"ddpg", Algorithm::ddpg}, {"td3", Algorithm::td3}}};
+inline constexpr base::NameTable<Algorithm, 4> kAlgorithmNames{{{"sddpg", Algorithm::sddpg},
+                                                                {"ddpg", Algorithm::ddpg},
+                                                                {"td3", Algorithm::td3},
+                                                                {"sddpg-twin", Algorithm::sddpg_twin}}};
 inline constexpr base::NameTable<CriticLoss, 2> kCriticLossNames{
     {{"smooth_l1", CriticLoss::smooth_l1}, {"mse", CriticLoss::mse}}};
 inline constexpr base::NameTable<ExplorationNoise, 2> kExplorationNoiseNames{
@@ -103,8 +109,8 @@ struct AgentConfig {
   double target_noise = 0.0;  // std of the target policy smoothing noise; 0 = off
   double target_noise_clip = 0.5;
 
-  // The defaults of one algorithm: "sddpg" (Table II), "ddpg", "td3" (docs/paper-notes.md); another
-  // word throws naming the three.
+  // The defaults of one algorithm: "sddpg" (Table II), "ddpg", "td3", "sddpg-twin"
+  // (docs/paper-notes.md); another word throws naming the known ones.
   static AgentConfig defaults(std::string_view algorithm);
   nlohmann::json to_json() const;
   // Keys absent from `j` keep `base`'s value; an unknown key or a bad value throws naming it.

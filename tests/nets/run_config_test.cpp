@@ -25,7 +25,7 @@ TEST(RunConfig, ShippedConfigFilesEqualTheBuiltInDefaults) {
   for (const Recipe recipe : {kDefaultRecipe, Recipe::paper}) {
     const std::string folder = recipe == kDefaultRecipe ? "/data/configs/" : "/data/configs/paper/";
     const std::string flag = recipe == kDefaultRecipe ? "" : " --recipe paper";
-    for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+    for (const std::string& algo : algorithm_words()) {
       const std::string path = std::string(SDNAV_SOURCE_DIR) + folder + algo + ".json";
       const nlohmann::json defaults = RunConfig::defaults(algo, recipe).to_json();
       EXPECT_EQ(RunConfig::load(path).to_json(), defaults)
@@ -48,7 +48,7 @@ TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
   // A file names its recipe; the absent keys take that recipe's defaults.
   const RunConfig from_file = RunConfig::from_json({{"recipe", "paper"}, {"agent", {{"algorithm", "td3"}}}});
   EXPECT_EQ(from_file.to_json(), RunConfig::defaults("td3", Recipe::paper).to_json());
-  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3)");
+  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4)");
 }
 
 // sdnav-2 departs from the paper in the reward and in what the actor's speed output commands,

@@ -15,19 +15,20 @@ cv::Scalar from_rgb_hex(std::uint32_t rgb) {
 
 // Tableau-10 colours without its red and green (those mark start and goal), per known series.
 std::optional<cv::Scalar> known_color(std::string_view key) {
-  static const std::array<std::pair<std::string_view, std::uint32_t>, 5> colors{{
-      {"sddpg", 0x1F77B4},     // blue
-      {"ddpg", 0xFF7F0E},      // orange
-      {"td3", 0x9467BD},       // purple
-      {"straight", 0x8C564B},  // brown
-      {"apf", 0x17BECF},       // cyan
+  static const std::array<std::pair<std::string_view, std::uint32_t>, 6> colors{{
+      {"sddpg", 0x1F77B4},       // blue
+      {"ddpg", 0xFF7F0E},        // orange
+      {"td3", 0x9467BD},         // purple
+      {"sddpg-twin", 0xE377C2},  // pink
+      {"straight", 0x8C564B},    // brown
+      {"apf", 0x17BECF},         // cyan
   }};
   for (const auto& [k, rgb] : colors)
     if (k == key) return from_rgb_hex(rgb);
   return std::nullopt;
 }
 
-constexpr std::array<std::uint32_t, 4> kFallbackRgb = {0xE377C2, 0xBCBD22, 0x7F7F7F, 0x393B79};
+constexpr std::array<std::uint32_t, 4> kFallbackRgb = {0xBCBD22, 0x7F7F7F, 0x393B79, 0xAEC7E8};
 
 std::uint64_t fnv1a(std::string_view s) {
   std::uint64_t h = 1469598103934665603ull;
