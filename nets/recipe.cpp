@@ -61,6 +61,15 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   // success collapses on 2 seeds of 10; a 50,000-step window keeps it on recent flights (it stopped
   // those collapses, not every late collapse of the single-critic algorithms)
   c.replay_capacity = 50'000;
+  if (!includes(recipe, Recipe::sdnav4)) return c;
+  // paper β = 1 (eq. 9): with TD errors in the hundreds at this reward scale smooth L1 is an L1
+  // loss, a median fit whose steps never shrink, and the single critic's estimate climbs past the
+  // arrival reward; quadratic within ±100 it is a least-squares fit near the target
+  c.smooth_l1_beta = 100.0;
+  c.critic_lr = 1e-3;  // paper 4e-3 (Table II): the single critic's steps chase its own estimate upward
+  // paper: none. ENV-I's tasks never show a goal farther than ~2.5 km, so an actor extrapolates one
+  // in ENV-III (up to 7 km) and dives; clipped at the world's side it sees what it was trained on
+  c.goal_distance_limit = 1800.0;
   return c;
 }
 
