@@ -10,6 +10,8 @@
 #include "core/base/angles.h"
 #include "core/base/json_file.h"
 #include "core/base/settings.h"
+#include "nets/flight.h"
+#include "nets/wall_follower.h"
 
 namespace sdnav::nets {
 namespace {
@@ -54,6 +56,26 @@ const auto visit_apf = [](auto& s, auto& v) {
   v("min_speed", s.min_speed, kSpeedAtLeastZero);
 };
 
+constexpr SettingRange kAngleDegrees = SettingRange::left_open(0, 180).in_units("deg");
+
+const auto visit_wall_follower = [](auto& s, auto& v) {
+  visit_apf(s, v);
+  v("stuck_steps", s.stuck_steps, SettingRange::at_least(1));
+  v("progress_distance", s.progress_distance, kPositiveMetres);
+  v("follow_distance", s.follow_distance, kPositiveMetres);
+  v("follow_speed", s.follow_speed, kPositive.in_units("m/step"));
+  v("steering_gain", s.steering_gain, kAtLeastZero);
+  v("max_correction_deg", s.max_correction_deg, SettingRange::closed(0, 90).in_units("deg"));
+  v("corridor_half_width", s.corridor_half_width, kPositiveMetres);
+  v("front_clearance", s.front_clearance, kPositiveMetres);
+  v("turn_step_deg", s.turn_step_deg, kAngleDegrees);
+  v("memory_steps", s.memory_steps, SettingRange::closed(0, 1000));
+  v("leave_margin", s.leave_margin, kMetresAtLeastZero);
+  v("leave_clearance", s.leave_clearance, kMetresAtLeastZero);
+  v("switch_excess", s.switch_excess, kPositiveMetres);
+  v("follow_budget_steps", s.follow_budget_steps, SettingRange::at_least(1));
+};
+
 void validate_flight(const FlightSettings& s, const std::string& section) {
   base::check_setting_ranges(section, s, visit_flight);
 }
@@ -64,72 +86,15 @@ void validate_apf(const ApfSettings& s) {
                         base::setting_value_text(s.slow_distance));
 }
 
-// ---- shared flight logic ------------------------------------------------------------------------
+}  // namespace
 
-// What a controller wants for the next step, in the world's units.
-struct Command {
-  double speed = 0;           // m/step
-  double heading_change = 0;  // rad
-  double climb = 0;           // m/step
-};
-
-float to_unit(double wanted_change, double max_change) {
-  if (!(max_change > 0)) return 0.0f;
-  const double a = wanted_change / max_change;
-  return std::isfinite(a) ? static_cast<float>(std::clamp(a, -1.0, 1.0)) : 0.0f;
+void validate_wall_follower(const WallFollowerSettings& s) {
+  base::check_setting_ranges("wallfollow", s, visit_wall_follower);
+  base::require_setting(s.slow_distance > s.stop_distance, "wallfollow.slow_distance", "> wallfollow.stop_distance",
+                        base::setting_value_text(s.slow_distance));
 }
 
-// The fastest rate that can still be braked to zero over `distance` with `deceleration` per step,
-// and never more than `distance` itself (no overshoot within one step).
-double braking_rate(double distance, double deceleration) {
-  return std::min(distance, std::sqrt(2.0 * deceleration * distance));
-}
-
-// The climb rate, the speed limit and the stop above the goal, given a desired horizontal
-// direction (relative to the heading) and a speed cap from the caller.
-class Flight {
- public:
-  Flight(const FlightSettings& s, const envs::EnvConfig& env) : s_(s), env_(env) {}
-
-  // Still below the cruise altitude (observed, s_u) before the final approach: climb at the full
-  // rate before flying on. The descent onto the goal is not a climb: it keeps its horizontal speed
-  // to stay on the goal.
-  bool climbing(const envs::ObservationFields& p) const {
-    return !final_approach(p) && p.altitude < cruise_altitude() - 1.0;
-  }
-  bool final_approach(const envs::ObservationFields& p) const { return p.goal_distance < s_.descent_radius; }
-
-  Command command(const envs::ObservationFields& p, double direction, double speed_cap) const {
-    Command c;
-    const double vertical_error = final_approach(p) ? p.goal_dz : cruise_altitude() - p.altitude;
-    const double climb_brake = env_.max_climb_rate_change * s_.vertical_braking_margin;
-    c.climb = std::copysign(std::min(env_.max_climb_rate, braking_rate(std::abs(vertical_error), climb_brake)),
-                            vertical_error);
-    if (climbing(p)) c.climb = env_.max_climb_rate;  // the ceiling hold stops it
-    double speed = std::min({s_.cruise_speed, env_.max_speed, speed_cap,
-                             braking_rate(p.goal_distance, env_.max_speed_change * s_.braking_margin)});
-    if (climbing(p)) speed = std::min(speed, s_.climb_speed);
-    if (std::abs(direction) > s_.turn_angle_deg * kDegree) speed = std::min(speed, s_.turn_speed);
-    c.speed = std::max(0.0, speed);
-    // Right above the goal the bearing is noise: keep the heading.
-    c.heading_change = p.goal_distance > 0.5 ? direction : 0.0;
-    return c;
-  }
-
-  envs::Action to_action(const Command& c, const envs::ObservationFields& p) const {
-    envs::Action a;
-    a[envs::kSpeedChange] = to_unit(c.speed - p.speed, env_.max_speed_change);
-    a[envs::kHeadingChange] = to_unit(base::wrap_angle(c.heading_change), env_.max_heading_change);
-    a[envs::kClimbRateChange] = to_unit(c.climb - p.climb_rate, env_.max_climb_rate_change);
-    return a;
-  }
-
-  double cruise_altitude() const { return env_.ceiling - s_.cruise_below_ceiling; }
-
- private:
-  const FlightSettings& s_;
-  const envs::EnvConfig& env_;
-};
+namespace {
 
 // ---- straight -----------------------------------------------------------------------------------
 
@@ -144,7 +109,7 @@ class StraightPolicy : public Policy {
   void reset() override {}  // nothing carries over from one mission to the next
   std::string series() const override { return "straight"; }
   nlohmann::json describe() const override {
-    return {{"kind", "controller"}, {"name", "straight"}, {"settings", BaselineSettings{s_, {}}.to_json()["straight"]}};
+    return {{"kind", "controller"}, {"name", "straight"}, {"settings", BaselineSettings{s_, {}, {}}.to_json()["straight"]}};
   }
 
  private:
@@ -154,16 +119,6 @@ class StraightPolicy : public Policy {
 };
 
 // ---- apf ----------------------------------------------------------------------------------------
-
-struct Vec2 {
-  double x = 0, y = 0;
-};
-Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-Vec2 operator*(double k, Vec2 a) { return {k * a.x, k * a.y}; }
-double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-double length(Vec2 a) { return std::hypot(a.x, a.y); }
-Vec2 unit_at(double angle) { return {std::cos(angle), std::sin(angle)}; }
-Vec2 left_of(Vec2 a) { return {-a.y, a.x}; }
 
 class ApfPolicy : public Policy {
  public:
@@ -180,7 +135,7 @@ class ApfPolicy : public Policy {
   }
   std::string series() const override { return "apf"; }
   nlohmann::json describe() const override {
-    return {{"kind", "controller"}, {"name", "apf"}, {"settings", BaselineSettings{{}, s_}.to_json()["apf"]}};
+    return {{"kind", "controller"}, {"name", "apf"}, {"settings", BaselineSettings{{}, s_, {}}.to_json()["apf"]}};
   }
 
  private:
@@ -246,7 +201,9 @@ class ApfPolicy : public Policy {
 // ---- public -------------------------------------------------------------------------------------
 
 nlohmann::json BaselineSettings::to_json() const {
-  return {{"straight", base::settings_to_json(straight, visit_flight)}, {"apf", base::settings_to_json(apf, visit_apf)}};
+  return {{"straight", base::settings_to_json(straight, visit_flight)},
+          {"apf", base::settings_to_json(apf, visit_apf)},
+          {"wallfollow", base::settings_to_json(wall_follower, visit_wall_follower)}};
 }
 
 BaselineSettings BaselineSettings::from_json(const nlohmann::json& j) {
@@ -255,6 +212,7 @@ BaselineSettings BaselineSettings::from_json(const nlohmann::json& j) {
   // Each controller's keys are named by its own section ("apf.min_speed"), as validate() names them.
   base::load_settings(top.child("straight"), "straight", s.straight, visit_flight);
   base::load_settings(top.child("apf"), "apf", s.apf, visit_apf);
+  base::load_settings(top.child("wallfollow"), "wallfollow", s.wall_follower, visit_wall_follower);
   top.finish();
   s.validate();
   return s;
@@ -263,6 +221,7 @@ BaselineSettings BaselineSettings::from_json(const nlohmann::json& j) {
 void BaselineSettings::validate() const {
   validate_flight(straight, "straight");
   validate_apf(apf);
+  validate_wall_follower(wall_follower);
 }
 
 BaselineSettings read_baseline_settings(const std::string& path) {
@@ -284,7 +243,8 @@ std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs
                                              const BaselineSettings& settings) {
   if (name == "straight") return make_straight_policy(settings.straight, env);
   if (name == "apf") return make_apf_policy(settings.apf, env);
-  throw std::runtime_error("unknown policy '" + name + "' (known: straight, apf)");
+  if (name == "wallfollow") return make_wall_follower_policy(settings.wall_follower, env);
+  throw std::runtime_error("unknown policy '" + name + "' (known: straight, apf, wallfollow)");
 }
 
 std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env) {

@@ -1,4 +1,4 @@
-// Two non-learning controllers that see exactly what the agents see, so that the
+// Three non-learning controllers that see exactly what the agents see, so that the
 // difficulty of the world is visible beside the learned policies:
 //
 //   straight  climb to the cruise altitude, turn toward the goal, fly at cruise speed, brake to a
@@ -7,6 +7,9 @@
 //             potential field: attraction to the goal, repulsion from short range-finder readings,
 //             and a tangential escape term (side kept with hysteresis) against the local minimum
 //             in front of an obstacle that lies between the UAV and the goal.
+//   wallfollow  apf's field while it makes progress, and a Bug-family escape with memory from its
+//             local minima: boundary following along the wall the rays see, left when closer to
+//             the goal than where the wall was met (nets/wall_follower.h).
 //
 // Both read the observation through envs::decode (envs/observation.h), in metres and radians,
 // including the UAV's own altitude (s_u), which decides when the climb to cruise altitude is over.
@@ -54,23 +57,51 @@ struct ApfSettings : FlightSettings {
   double min_speed = 5.0;             // m/step
 };
 
+// apf's field for the motion to the goal (its settings, its defaults), and the follower's own.
+struct WallFollowerSettings : ApfSettings {
+  // The field is stuck: its best goal distance has not shrunk by progress_distance for stuck_steps.
+  int stuck_steps = 12;
+  double progress_distance = 20.0;    // m
+  // Boundary following.
+  double follow_distance = 30.0;      // m kept from the nearest wall point
+  double follow_speed = 15.0;         // m/step along the wall (slower where the way ahead is short)
+  double steering_gain = 1.0;         // turn toward (away from) the wall per follow_distance too far (near)
+  double max_correction_deg = 60.0;   // the most that distance error turns it off the wall's tangent
+  double corridor_half_width = 20.0;  // m: a wall point nearer than this to a direction's line blocks it
+  double front_clearance = 45.0;      // m a direction must be free ahead, else it turns away from the wall
+  double turn_step_deg = 15.0;        // the step of that turn
+  int memory_steps = 8;               // steps a ray's hit point is remembered (its corner seen behind)
+  // Leaving the wall: closer to the goal than where it was met by leave_margin, the goal's way free
+  // for leave_clearance (or up to the goal when nearer).
+  double leave_margin = 10.0;         // m
+  double leave_clearance = 80.0;      // m
+  // The wrong way round: farther from the goal than where the wall was met by switch_excess, or
+  // longer than follow_budget_steps on one side (a budget that doubles at each switch).
+  double switch_excess = 500.0;       // m
+  int follow_budget_steps = 120;
+};
+
 struct BaselineSettings {
   StraightSettings straight;
   ApfSettings apf;
+  WallFollowerSettings wall_follower;  // JSON key "wallfollow", as --policy names it
 
   nlohmann::json to_json() const;
-  // {"straight": {...}, "apf": {...}}; keys absent keep the built-in default; an unknown key, a
-  // wrong type or an out-of-range value throws naming it.
+  // {"straight": {...}, "apf": {...}, "wallfollow": {...}}; keys absent keep the built-in
+  // default; an unknown key, a wrong type or an out-of-range value throws naming it.
   static BaselineSettings from_json(const nlohmann::json& j);
   void validate() const;
 };
+
+// Throws naming the key ("wallfollow.follow_speed") of an out-of-range setting.
+void validate_wall_follower(const WallFollowerSettings& settings);
 
 // Reads a baselines.json (data/configs/baselines.json is the tuned one).
 BaselineSettings read_baseline_settings(const std::string& path);
 
 std::unique_ptr<Policy> make_straight_policy(const StraightSettings& settings, const envs::EnvConfig& env);
 std::unique_ptr<Policy> make_apf_policy(const ApfSettings& settings, const envs::EnvConfig& env);
-// "straight" or "apf" with the given settings; an unknown name throws naming it.
+// "straight", "apf" or "wallfollow" with the given settings; an unknown name throws naming it.
 std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env,
                                              const BaselineSettings& settings);
 

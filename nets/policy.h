@@ -1,5 +1,5 @@
 // A policy maps what the UAV observes to an action: a trained actor from a model file, or one of
-// the non-learning controllers (straight, apf) that use the same observations. Evaluation, `act`,
+// the non-learning controllers (straight, apf, wallfollow) that use the same observations. Evaluation, `act`,
 // sweeps, figures and reproduction take any of them, so a baseline stands wherever a model does.
 #pragma once
 
@@ -24,7 +24,7 @@ class Policy {
   virtual envs::Action act(const envs::Observation& observation) = 0;
   // Called at the start of every mission (for controllers that keep state between steps).
   virtual void reset() {}
-  // The series key used for colours and table rows: sddpg, ddpg, td3, straight, apf, ...
+  // The series key used for colours and table rows: sddpg, ddpg, td3, straight, apf, wallfollow, ...
   virtual std::string series() const = 0;
   // What a results file records about where the policy came from (model path and metadata, or
   // the controller's settings).
@@ -67,7 +67,7 @@ void act_remembering(const LoadedModel& actor, const float* observations, std::s
 // (`sdnav act`, the Python module's controllers).
 void act_on_row(Policy& policy, const float* observation, float* action);
 
-// "straight" or "apf" with their settings from data/configs/baselines.json (or built-in defaults)
+// "straight", "apf" or "wallfollow" with their settings from data/configs/baselines.json (or built-in defaults)
 // for the world `env` (the controllers need its scales to read the normalised observation).
 // Defined with the controllers (nets/baselines.h).
 std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env);

@@ -88,6 +88,7 @@ struct Evaluee {
   std::vector<std::string> source;  // --model FILE or --policy NAME
   bool keeps_trajectories;          // seed 0 and the baselines draw the map figures
   bool flies_dynamic_task;          // the learned seed-0 models also fly Fig. 11's task
+  bool walls_only = false;          // a controller flown in the walls worlds alone (tools::kWallBaselines)
 };
 
 std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
@@ -97,6 +98,8 @@ std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
       out.push_back({tools::run_name(algo, seed), {"--model", (tools::run_dir(root, algo, seed) / "model.safetensors").string()},
                      seed == 0, seed == 0});
   for (const auto& p : tools::kBaselines) out.push_back({p, {"--policy", p}, true, false});
+  if (b.walls)
+    for (const auto& p : tools::kWallBaselines) out.push_back({p, {"--policy", p}, true, false, true});
   return out;
 }
 
@@ -122,6 +125,7 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
   if (b.walls) worlds.insert(worlds.end(), tools::kWallEnvironments.begin(), tools::kWallEnvironments.end());
   for (const Evaluee& e : evaluees(root, b)) {
     for (const auto& env : worlds) {
+      if (e.walls_only && !tools::is_wall_environment(env)) continue;
       const fs::path out = tools::eval_path(root, env, e.name);
       if (fs::exists(out)) continue;
       std::vector<std::string> argv = {self, "eval", "--env", env, "--out", out.string()};
@@ -150,6 +154,7 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
       }
     }
     for (tools::SweepKind k : tools::kSweeps) {
+      if (e.walls_only) break;  // the sweeps are the paper's ENV-I
       const fs::path out = tools::sweep_path(root, k, e.name);
       if (fs::exists(out)) continue;
       fs::create_directories(out.parent_path());
@@ -212,7 +217,8 @@ std::string preamble(const Budget& b, const std::string& recipe, const std::stri
                 recipe.c_str(), b.seeds,
                 b.episodes, b.scenes, b.missions,
                 joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str(),
-                b.walls ? "; every model and baseline also flies the walls worlds (beyond the paper)" : "");
+                b.walls ? "; every model and baseline also flies the walls worlds (beyond the paper), "
+                         "and so does the wall-follower (there only)" : "");
   return buf;
 }
 

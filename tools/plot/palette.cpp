@@ -15,12 +15,13 @@ cv::Scalar from_rgb_hex(std::uint32_t rgb) {
 
 // Tableau-10 colours without its red and green (those mark start and goal), per known series.
 std::optional<cv::Scalar> known_color(std::string_view key) {
-  static const std::array<std::pair<std::string_view, std::uint32_t>, 5> colors{{
+  static const std::array<std::pair<std::string_view, std::uint32_t>, 6> colors{{
       {"sddpg", 0x1F77B4},     // blue
       {"ddpg", 0xFF7F0E},      // orange
       {"td3", 0x9467BD},       // purple
       {"straight", 0x8C564B},  // brown
       {"apf", 0x17BECF},       // cyan
+      {"wallfollow", 0xE7BA52},  // gold (not one of the fallback colours)
   }};
   for (const auto& [k, rgb] : colors)
     if (k == key) return from_rgb_hex(rgb);

@@ -23,6 +23,8 @@ std::vector<std::string> flight_names(bool learned_only) {
   std::vector<std::string> names;
   for (const auto& a : kLearnedAlgorithms) names.push_back(run_name(a, 0));
   if (!learned_only) names.insert(names.end(), kBaselines.begin(), kBaselines.end());
+  // Flown in the walls worlds only: elsewhere they have no flights, and load_flights skips them.
+  if (!learned_only) names.insert(names.end(), kWallBaselines.begin(), kWallBaselines.end());
   return names;
 }
 

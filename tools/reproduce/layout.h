@@ -1,6 +1,6 @@
 // The folder layout that `sdnav reproduce` writes and `sdnav figures --runs` reads:
 //   runs/<algo>/seed_<k>/            a training run (episodes.csv, model.safetensors, ...)
-//   eval/<ENV>/<name>.json           sdnav eval result; name = <algo>_seed<k> or a baseline (straight, apf);
+//   eval/<ENV>/<name>.json           sdnav eval result; name = <algo>_seed<k> or a baseline (straight, apf, wallfollow);
 //                                    ENV one of the paper's worlds or (paper budget) a walls world
 //   trajectories/<ENV>/<name>/scene_SS/mission_MMM/{scene.json,trajectory.csv}
 //   trajectories/dynamic/<name>/...  Fig. 11's flights: seed-0 models in ENV-I with x_f = 20
@@ -10,6 +10,7 @@
 // reported separately, as mean +/- std and IQM with bootstrap intervals).
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -32,6 +33,12 @@ inline const std::vector<std::string> kPaperEnvironments(envs::kPaperEnvPresets.
 // kWallFlightMissions missions' trajectories are kept, so the figure can show a failure of apf's.
 inline const std::vector<std::string> kWallEnvironments(envs::kWallEnvPresets.begin(), envs::kWallEnvPresets.end());
 inline constexpr int kWallFlightMissions = 10;
+// Controllers flown in the walls worlds alone (tables/walls.md and its figure), so that the paper's
+// tables, figures and sweeps stay exactly as they were.
+inline const std::vector<std::string> kWallBaselines = {"wallfollow"};
+inline bool is_wall_environment(const std::string& env) {
+  return std::find(kWallEnvironments.begin(), kWallEnvironments.end(), env) != kWallEnvironments.end();
+}
 inline const std::vector<SweepKind> kSweeps = {SweepKind::density, SweepKind::area, SweepKind::refresh};
 
 // Fig. 11 of the paper: the three algorithms fly one task in ENV-I whose obstacles are re-drawn every

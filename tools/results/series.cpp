@@ -7,8 +7,12 @@
 namespace sdnav::tools {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 5> kKnownSeries{{
-    {"sddpg", "SDDPG-NAV"}, {"ddpg", "DDPG"}, {"td3", "TD3"}, {"straight", "Straight"}, {"apf", "APF"}}};
+constexpr std::array<std::pair<std::string_view, std::string_view>, 6> kKnownSeries{{{"sddpg", "SDDPG-NAV"},
+                                                                                   {"ddpg", "DDPG"},
+                                                                                   {"td3", "TD3"},
+                                                                                   {"straight", "Straight"},
+                                                                                   {"apf", "APF"},
+                                                                                   {"wallfollow", "Wall-follower"}}};
 
 }  // namespace
 

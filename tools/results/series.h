@@ -1,5 +1,5 @@
 // The series of the results: one key per policy ("sddpg", "ddpg", "td3" as --algo names them,
-// "straight", "apf" as --policy does), its name in figures and tables, and the one order in which
+// "straight", "apf", "wallfollow" as --policy does), its name in figures and tables, and the one order in which
 // every figure, table and the reproduce index lists them. Colours are tools/plot/palette.h's.
 #pragma once
 

@@ -44,7 +44,7 @@ class Policy:
 
     @property
     def series(self):
-        """sddpg, ddpg, td3, straight, apf: the key of tables and figures."""
+        """sddpg, ddpg, td3, straight, apf, wallfollow: the key of tables and figures."""
         return self._native.series
 
     @property
@@ -90,7 +90,7 @@ def load_policy(path, env=None):
 
 
 def baseline_policy(name, env):
-    """"straight" or "apf" (nets/baselines.h) with the tuned settings, for env's world scales."""
+    """"straight", "apf" or "wallfollow" (nets/baselines.h) with the tuned settings, for env's world scales."""
     if env is None:
         raise ValueError("baseline_policy needs the env it flies in (the controllers read its scales)")
     if not isinstance(name, str):

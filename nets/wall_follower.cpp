@@ -1,0 +1,289 @@
+// The wallfollow controller (nets/wall_follower.h): apf's field, and a boundary follower with
+// memory for its local minima.
+#include "nets/wall_follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "core/base/angles.h"
+#include "nets/flight.h"
+
+namespace sdnav::nets {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDegree = kPi / 180.0;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A reading this close to the range finders' reach saw nothing (it is exactly 1 in the observation).
+constexpr double kNothingSeen = 0.999;
+// A side whose wall the rays see all round (no end in sight) costs this much more than one whose
+// end they see (m): the end in sight is the way out TangentBug takes.
+constexpr double kClosedSidePenalty = 1000.0;
+
+// The UAV in the goal's frame: the goal at the origin, the world's axes.
+struct Pose {
+  Vec2 position;        // m, the UAV relative to the goal
+  double heading = 0;   // rad from the world's +x axis
+};
+
+Pose locate(const envs::ObservationFields& p) {
+  return {(-p.goal_distance) * unit_at(p.heading + p.goal_bearing), p.heading};
+}
+
+struct WallPoint {
+  Vec2 point;
+  double distance = 0;  // m from the UAV
+};
+
+// The rays' hit points of this step and the last few, in the goal's frame: what the UAV knows of
+// the walls around it, including a wall's end that has slipped between this step's rays.
+class WallMemory {
+ public:
+  explicit WallMemory(int remembered_steps) : remembered_steps_(remembered_steps) {}
+
+  void clear() { steps_.clear(); }
+  void add(std::vector<Vec2> hits) {
+    steps_.push_back(std::move(hits));
+    while (static_cast<int>(steps_.size()) > remembered_steps_ + 1) steps_.pop_front();
+  }
+
+  // The nearest point `accept`ed, if any.
+  template <class Accept>
+  std::optional<WallPoint> nearest(Vec2 from, Accept accept) const {
+    std::optional<WallPoint> best;
+    for (const auto& step : steps_)
+      for (const Vec2& q : step) {
+        const double d = length(q - from);
+        if (accept(q) && (!best || d < best->distance)) best = WallPoint{q, d};
+      }
+    return best;
+  }
+
+  // How far the UAV can fly from `from` along `direction` (world frame) before a known point lies
+  // within `half_width` of its line; `reach` when none does.
+  double clearance(Vec2 from, double direction, double half_width, double reach) const {
+    const Vec2 ahead = unit_at(direction);
+    double free = reach;
+    for (const auto& step : steps_)
+      for (const Vec2& q : step) {
+        const Vec2 w = q - from;
+        const double along = dot(w, ahead);
+        if (along > 0 && std::abs(cross(ahead, w)) < half_width) free = std::min(free, along);
+      }
+    return free;
+  }
+
+ private:
+  int remembered_steps_;
+  std::deque<std::vector<Vec2>> steps_;
+};
+
+enum class Mode { to_goal, following };
+
+class WallFollowerPolicy : public Policy {
+ public:
+  WallFollowerPolicy(const WallFollowerSettings& s, const envs::EnvConfig& env)
+      : s_(s), env_(env), flight_(s_, env_), field_(make_apf_policy(s_, env_)), memory_(s_.memory_steps) {}
+
+  envs::Action act(const envs::Observation& observation) override {
+    const envs::ObservationFields p = envs::decode(observation, env_.observation_scales());
+    const Pose pose = locate(p);
+    memory_.add(hits(p, pose));
+    if (mode_ == Mode::to_goal && field_stuck(p)) {
+      start_following(p, pose);
+    } else if (mode_ == Mode::following) {
+      follow_or_leave(p, pose);
+    }
+    // Until the field is first stuck this is apf's flight, action for action.
+    if (mode_ == Mode::to_goal) return field_->act(observation);
+    return follow(p, pose);
+  }
+
+  void reset() override {
+    field_->reset();
+    memory_.clear();
+    mode_ = Mode::to_goal;
+    restart_progress();
+    side_ = 0;
+    hit_distance_ = kInfinity;
+    follow_steps_ = 0;
+    budget_steps_ = 0;
+    switched_ = false;
+    last_direction_ = 0;
+  }
+
+  std::string series() const override { return "wallfollow"; }
+  nlohmann::json describe() const override {
+    return {{"kind", "controller"},
+            {"name", "wallfollow"},
+            {"settings", BaselineSettings{{}, {}, s_}.to_json()["wallfollow"]}};
+  }
+
+ private:
+  std::vector<Vec2> hits(const envs::ObservationFields& p, const Pose& pose) const {
+    std::vector<Vec2> out;
+    for (int i = 0; i < envs::kRangeFinderCount; ++i)
+      if (sees_wall(p, i)) out.push_back(ray_hit(p, pose, i));
+    return out;
+  }
+  bool sees_wall(const envs::ObservationFields& p, int i) const {
+    return p.ranges[i] < kNothingSeen * env_.range_finder_max_range;
+  }
+  Vec2 ray_hit(const envs::ObservationFields& p, const Pose& pose, int i) const {
+    return pose.position + p.ranges[i] * unit_at(pose.heading + env_.range_finder_angles[i]);
+  }
+
+  // ---- to the goal ----------------------------------------------------------------------------
+
+  void restart_progress() {
+    progress_mark_ = kInfinity;
+    closest_ = kInfinity;
+    steps_without_progress_ = 0;
+  }
+
+  // The field's local minimum: its goal distance has not shrunk by progress_distance for
+  // stuck_steps. The climb (no horizontal speed) and the descent onto the goal do not count.
+  bool field_stuck(const envs::ObservationFields& p) {
+    if (flight_.climbing(p) || flight_.final_approach(p)) return false;
+    closest_ = std::min(closest_, p.goal_distance);
+    if (p.goal_distance < progress_mark_ - s_.progress_distance) {
+      progress_mark_ = p.goal_distance;
+      steps_without_progress_ = 0;
+      return false;
+    }
+    return ++steps_without_progress_ >= s_.stuck_steps;
+  }
+
+  void start_following(const envs::ObservationFields& p, const Pose& pose) {
+    mode_ = Mode::following;
+    hit_distance_ = std::min(closest_, p.goal_distance);
+    side_ = choose_side(p, pose);
+    follow_steps_ = 0;
+    budget_steps_ = s_.follow_budget_steps;
+    switched_ = false;
+    last_direction_ = pose.heading;
+  }
+
+  // TangentBug's choice: the side over whose end, as far as the rays see the wall, the way to the
+  // goal is shorter. +1 goes round with the wall on the right (turning left), as apf's side does.
+  int choose_side(const envs::ObservationFields& p, const Pose& pose) const {
+    int nearest = 0;
+    for (int i = 1; i < envs::kRangeFinderCount; ++i)
+      if (p.ranges[i] < p.ranges[nearest]) nearest = i;
+    if (!sees_wall(p, nearest)) return p.goal_bearing >= 0 ? 1 : -1;
+    return way_over_end(p, pose, nearest, 1) <= way_over_end(p, pose, nearest, -1) ? 1 : -1;
+  }
+
+  // Walks the rays from the nearest one, counter-clockwise for turn = +1 (the rays are laid out
+  // counter-clockwise, envs::default_range_finder_angles), while they still hit: the last hit is
+  // the wall's end on that side as far as the rays see. The way is UAV -> end -> goal.
+  double way_over_end(const envs::ObservationFields& p, const Pose& pose, int nearest, int turn) const {
+    constexpr int n = envs::kRangeFinderCount;
+    int last = nearest;
+    bool open = false;
+    for (int k = 1; k <= n / 2 && !open; ++k) {
+      const int i = ((nearest + turn * k) % n + n) % n;
+      open = !sees_wall(p, i);
+      if (!open) last = i;
+    }
+    const Vec2 end = ray_hit(p, pose, last);
+    return length(end - pose.position) + length(end) + (open ? 0.0 : kClosedSidePenalty);
+  }
+
+  // ---- following ------------------------------------------------------------------------------
+
+  void follow_or_leave(const envs::ObservationFields& p, const Pose& pose) {
+    ++follow_steps_;
+    if (p.goal_distance < hit_distance_ - s_.leave_margin && goal_way_free(p, pose)) {
+      mode_ = Mode::to_goal;
+      field_->reset();
+      restart_progress();
+      return;
+    }
+    const bool far_beyond = !switched_ && p.goal_distance > hit_distance_ + s_.switch_excess;
+    if (far_beyond || follow_steps_ > budget_steps_) {
+      side_ = -side_;
+      switched_ = true;
+      budget_steps_ *= 2;
+      follow_steps_ = 0;
+    }
+  }
+
+  bool goal_way_free(const envs::ObservationFields& p, const Pose& pose) const {
+    const double wanted = std::min(p.goal_distance, s_.leave_clearance);
+    return clearance(pose, angle_of((-1.0) * pose.position)) >= wanted;
+  }
+
+  double clearance(const Pose& pose, double direction) const {
+    return memory_.clearance(pose.position, direction, s_.corridor_half_width, env_.range_finder_max_range);
+  }
+
+  envs::Action follow(const envs::ObservationFields& p, const Pose& pose) {
+    const double direction = follow_direction(pose);
+    const double free = std::max(0.0, clearance(pose, direction) - s_.stop_distance);
+    const double speed = std::clamp(braking_rate(free, env_.max_speed_change * s_.braking_margin), s_.min_speed,
+                                    std::max(s_.min_speed, s_.follow_speed));
+    return flight_.to_action(flight_.command(p, base::wrap_angle(direction - pose.heading), speed), p);
+  }
+
+  // Along the wall's tangent at its nearest point on the wall's side, turned toward the wall when
+  // farther than follow_distance and away when nearer; then away from the wall until the way
+  // ahead is free for front_clearance. With no wall in memory, back toward where it was.
+  double follow_direction(const Pose& pose) {
+    const auto wall = memory_.nearest(pose.position, [&](Vec2 q) { return on_wall_side(pose, q); });
+    double direction = last_direction_ - side_ * s_.turn_step_deg * kDegree;
+    if (wall) {
+      const double error = (wall->distance - s_.follow_distance) / s_.follow_distance;
+      const double limit = s_.max_correction_deg * kDegree;
+      const double correction = std::clamp(s_.steering_gain * error, -limit, limit);
+      direction = angle_of(wall->point - pose.position) + side_ * (kPi / 2 - correction);
+    }
+    const double step = s_.turn_step_deg * kDegree;
+    for (double turned = 0; turned < 2 * kPi && clearance(pose, direction) < s_.front_clearance; turned += step)
+      direction += side_ * step;
+    last_direction_ = base::wrap_angle(direction);
+    return last_direction_;
+  }
+
+  // A point on the followed wall's side of the way flown (or a little beyond straight ahead, where
+  // the wall met is): in a street the wall across is not the one followed.
+  bool on_wall_side(const Pose& pose, Vec2 q) const {
+    const double relative = base::wrap_angle(angle_of(q - pose.position) - last_direction_);
+    return side_ * relative <= 30.0 * kDegree;
+  }
+
+  WallFollowerSettings s_;
+  envs::EnvConfig env_;
+  Flight flight_;
+  std::unique_ptr<Policy> field_;  // apf with this controller's field settings
+  WallMemory memory_;
+
+  Mode mode_ = Mode::to_goal;
+  // To the goal: the goal distance of the last progress, the closest since the field took over,
+  // and the steps since the last progress.
+  double progress_mark_ = kInfinity;
+  double closest_ = kInfinity;
+  int steps_without_progress_ = 0;
+  // Following: the side (+1 the wall on the right), the hit point's goal distance, the steps on
+  // this side and its budget, whether the side was switched, and the last direction flown (rad).
+  int side_ = 0;
+  double hit_distance_ = kInfinity;
+  int follow_steps_ = 0;
+  int budget_steps_ = 0;
+  bool switched_ = false;
+  double last_direction_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Policy> make_wall_follower_policy(const WallFollowerSettings& settings, const envs::EnvConfig& env) {
+  validate_wall_follower(settings);
+  return std::make_unique<WallFollowerPolicy>(settings, env);
+}
+
+}  // namespace sdnav::nets

@@ -1,0 +1,45 @@
+// wallfollow: a controller with memory, on the sensors every other policy has (the 12 horizontal
+// range finders, the goal vector, the UAV's own motion). A Bug-family algorithm (Bug2, Lumelsky &
+// Stepanov 1987; TangentBug, Kamon, Rivlin & Rimon 1998) whose motion to the goal is apf's field:
+//
+//   to the goal   apf's flight, action for action, while its best goal distance keeps shrinking,
+//                 so where apf arrives (ENV-I..IV) this flies as apf does;
+//   stuck         no progress for stuck_steps (the field's local minimum in front of a wall):
+//                 remember the best goal distance so far (the hit point) and follow the wall on
+//                 the side whose end the rays see nearer the goal (TangentBug's choice);
+//   following     keep follow_distance from the nearest wall point (this step's hits and the
+//                 remembered ones of the last memory_steps, so a wall's end seen behind still
+//                 counts), turning away from the wall while the way ahead is short;
+//   leave         closer to the goal than at the hit point and the goal's way free: back to apf;
+//   wrong way     farther than switch_excess beyond the hit point's distance, or longer than the
+//                 side's step budget (doubled at each switch): follow the other way round.
+//
+// No absolute position is needed: the UAV's position relative to the goal is computed each step
+// from the observation (goal distance, bearing and heading), and memory is kept in that frame.
+//
+// Where it is complete and where not (docs/results.md, "A wall-follower with memory"):
+//   - Static walls, flat at the cruise altitude: the follower goes round any obstacle the rays
+//     see, and the alternating, doubling budget eventually tries both ways round, so a
+//     reachable goal is reached given enough steps; within a 300-step mission the budget can run
+//     out on a long wall followed the wrong way first.
+//   - The world's edge is sensed as a wall and followed like one: the side switch is what brings
+//     the UAV back from following it away from the goal.
+//   - Moving obstacles (WALLS-DYNAMIC, ENV-IV) are not modelled: a re-drawn obstacle is followed
+//     as if it had always been there, and the hit point's memory may belong to a wall gone since;
+//     only the apf field and the short point memory react to the change.
+//   - It flies at the cruise altitude and never goes over: in the 3-D worlds where climbing over
+//     a low obstacle is shorter (the paper's, whose obstacles the ceiling does not clear), it
+//     takes the way round (the walls are taller than the ceiling, so there it is the only way).
+#pragma once
+
+#include <memory>
+
+#include "envs/env_config.h"
+#include "nets/baselines.h"
+#include "nets/policy.h"
+
+namespace sdnav::nets {
+
+std::unique_ptr<Policy> make_wall_follower_policy(const WallFollowerSettings& settings, const envs::EnvConfig& env);
+
+}  // namespace sdnav::nets

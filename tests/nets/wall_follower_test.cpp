@@ -1,0 +1,188 @@
+// The wallfollow controller: it leaves the local minimum apf stays in, flies as apf does where the
+// field makes progress, forgets its memory at reset, and names its settings' errors.
+#include "nets/wall_follower.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/base/rng.h"
+#include "envs/scene_generator.h"
+#include "envs/uav_env.h"
+
+namespace sdnav::nets {
+namespace {
+
+envs::EnvConfig empty_world() {
+  envs::EnvConfig c;
+  c.density = 0.0;
+  return c;
+}
+
+envs::Outcome fly(Policy& policy, envs::UavEnv& env, envs::ResetResult start) {
+  policy.reset();
+  envs::Observation o = start.observation;
+  for (;;) {
+    const envs::StepResult r = env.step(policy.act(o));
+    o = r.observation;
+    if (r.terminated || r.truncated) return r.info.outcome;
+  }
+}
+
+// A wall taller than the ceiling, centred at (x, y), `length` long along `yaw`, 20 m thick.
+envs::Obstacle wall(double x, double y, double length, double yaw) {
+  envs::Obstacle o;
+  o.shape = envs::Shape::wall;
+  o.x = x;
+  o.y = y;
+  o.size = length / 2;
+  o.half_width = 10;
+  o.height = 200;
+  o.yaw = yaw;
+  return o;
+}
+
+// A dead end open toward the start, its back wall across the line to the goal: the field's local
+// minimum in its back, as in WALLS-SPARSE's dead ends (300 m wide and deep).
+envs::Scene dead_end(const envs::EnvConfig& c) {
+  envs::Scene s = envs::empty_scene(c);
+  s.start = {500, 900, 60};
+  s.goal = {1300, 900, 60};
+  s.start_heading = 0.0;
+  const double across = std::numbers::pi / 2;
+  s.obstacle_sets.push_back({0, {wall(1000, 900, 320, across), wall(850, 750, 300, 0), wall(850, 1050, 300, 0)}});
+  return s;
+}
+
+// A long wall across most of the world with its way round 450 m off the line to the goal.
+envs::Scene long_wall(const envs::EnvConfig& c) {
+  envs::Scene s = envs::empty_scene(c);
+  s.start = {900, 500, 60};
+  s.goal = {900, 1300, 60};
+  s.start_heading = std::numbers::pi / 2;
+  s.obstacle_sets.push_back({0, {wall(750, 900, 1200, 0)}});
+  return s;
+}
+
+TEST(WallFollower, ArrivesBehindADeadEndWhereApfIsStuck) {
+  const envs::EnvConfig c = empty_world();
+  envs::UavEnv env(c);
+  const envs::Scene scene = dead_end(c);
+  auto apf = make_baseline_policy("apf", c);
+  EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);  // the scene holds apf's minimum
+  auto follower = make_baseline_policy("wallfollow", c);
+  EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+}
+
+TEST(WallFollower, GoesRoundALongWallWhereApfIsStuck) {
+  const envs::EnvConfig c = empty_world();
+  envs::UavEnv env(c);
+  const envs::Scene scene = long_wall(c);
+  auto apf = make_baseline_policy("apf", c);
+  EXPECT_NE(fly(*apf, env, env.reset(scene)), envs::Outcome::success);
+  auto follower = make_baseline_policy("wallfollow", c);
+  EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+}
+
+// Where the field never stalls, the follower's memory never takes over: apf's flight, exactly.
+TEST(WallFollower, FliesAsApfWhileTheFieldMakesProgress) {
+  const envs::EnvConfig c = empty_world();
+  envs::UavEnv apf_env(c), follower_env(c);
+  auto apf = make_baseline_policy("apf", c);
+  auto follower = make_baseline_policy("wallfollow", c);
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    envs::Observation a = apf_env.reset(seed).observation;
+    envs::Observation f = follower_env.reset(seed).observation;
+    apf->reset();
+    follower->reset();
+    while (!apf_env.episode_over()) {
+      const envs::Action action = apf->act(a);
+      ASSERT_EQ(follower->act(f), action) << "seed " << seed;
+      a = apf_env.step(action).observation;
+      f = follower_env.step(action).observation;
+    }
+    EXPECT_EQ(apf_env.episode_over(), follower_env.episode_over());
+  }
+}
+
+TEST(WallFollower, ResetForgetsTheWallMet) {
+  const envs::EnvConfig c = empty_world();
+  envs::UavEnv env(c);
+  auto follower = make_baseline_policy("wallfollow", c);
+  auto actions_in = [&](const envs::Scene& scene) {
+    envs::Observation o = env.reset(scene).observation;
+    follower->reset();
+    std::vector<envs::Action> actions;
+    while (!env.episode_over()) {
+      actions.push_back(follower->act(o));
+      o = env.step(actions.back()).observation;
+    }
+    return actions;
+  };
+  const auto first = actions_in(dead_end(c));
+  ASSERT_GT(first.size(), 40u);  // long enough to have met the wall and followed it
+  actions_in(long_wall(c));
+  EXPECT_EQ(actions_in(dead_end(c)), first);
+}
+
+TEST(WallFollower, ActionsStayInTheUnitCubeForRandomObservations) {
+  const envs::EnvConfig c;
+  base::Rng rng(11);
+  auto policy = make_baseline_policy("wallfollow", c);
+  for (int episode = 0; episode < 20; ++episode) {
+    policy->reset();
+    for (int step = 0; step < 200; ++step) {
+      envs::Observation o;
+      for (float& v : o) v = static_cast<float>(rng.uniform(-1.5, 1.5));
+      o[envs::kGoalDistance] = static_cast<float>(rng.uniform(0.0, 3.0));
+      if (rng.uniform_int(50) == 0) o[rng.uniform_int(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
+      for (float a : policy->act(o)) {
+        EXPECT_GE(a, -1.0f);
+        EXPECT_LE(a, 1.0f);
+        EXPECT_FALSE(std::isnan(a));
+      }
+    }
+  }
+}
+
+std::string error_of(const char* settings_json) {
+  try {
+    BaselineSettings::from_json(nlohmann::json::parse(settings_json));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(WallFollower, SettingsErrorsNameTheKey) {
+  EXPECT_NE(error_of(R"({"wallfollow": {"folow_speed": 10}})").find("wallfollow.folow_speed"), std::string::npos);
+  EXPECT_NE(error_of(R"({"wallfollow": {"follow_speed": -1}})").find("wallfollow.follow_speed"), std::string::npos);
+  EXPECT_NE(error_of(R"({"wallfollow": {"stuck_steps": 0}})").find("wallfollow.stuck_steps"), std::string::npos);
+  EXPECT_NE(error_of(R"({"wallfollow": {"turn_step_deg": "wide"}})").find("wallfollow.turn_step_deg"),
+            std::string::npos);
+  // The field's settings are the follower's own keys, checked under its name.
+  EXPECT_NE(error_of(R"({"wallfollow": {"braking_margin": 2}})").find("wallfollow.braking_margin"), std::string::npos);
+  EXPECT_NE(error_of(R"({"wallfollow": {"slow_distance": 10}})").find("wallfollow.slow_distance"), std::string::npos);
+  WallFollowerSettings bad;
+  bad.follow_distance = 0;
+  EXPECT_THROW(make_wall_follower_policy(bad, envs::EnvConfig{}), std::runtime_error);
+}
+
+TEST(WallFollower, SettingsRoundTripAndDescribeThemselves) {
+  BaselineSettings s;
+  s.wall_follower.follow_distance = 35;
+  s.wall_follower.influence_distance = 45;
+  EXPECT_EQ(BaselineSettings::from_json(s.to_json()).to_json(), s.to_json());
+  auto policy = make_baseline_policy("wallfollow", envs::EnvConfig{}, s);
+  EXPECT_EQ(policy->series(), "wallfollow");
+  EXPECT_EQ(policy->describe()["settings"], s.to_json()["wallfollow"]);
+  // Its field is apf's, with apf's defaults.
+  EXPECT_EQ(BaselineSettings{}.to_json()["wallfollow"]["cruise_speed"], BaselineSettings{}.to_json()["apf"]["cruise_speed"]);
+}
+
+}  // namespace
+}  // namespace sdnav::nets
