@@ -64,6 +64,7 @@ const auto visit_wall_follower = [](auto& s, auto& v) {
   v("progress_distance", s.progress_distance, kPositiveMetres);
   v("follow_distance", s.follow_distance, kPositiveMetres);
   v("follow_speed", s.follow_speed, kPositive.in_units("m/step"));
+  v("corner_speed", s.corner_speed, kPositive.in_units("m/step"));
   v("steering_gain", s.steering_gain, kAtLeastZero);
   v("max_correction_deg", s.max_correction_deg, SettingRange::closed(0, 90).in_units("deg"));
   v("corridor_half_width", s.corridor_half_width, kPositiveMetres);
@@ -72,6 +73,8 @@ const auto visit_wall_follower = [](auto& s, auto& v) {
   v("memory_steps", s.memory_steps, SettingRange::closed(0, 1000));
   v("leave_margin", s.leave_margin, kMetresAtLeastZero);
   v("leave_clearance", s.leave_clearance, kMetresAtLeastZero);
+  v("edge_run_length", s.edge_run_length, kPositiveMetres);
+  v("corner_angle_deg", s.corner_angle_deg, kAngleDegrees);
   v("switch_excess", s.switch_excess, kPositiveMetres);
   v("follow_budget_steps", s.follow_budget_steps, SettingRange::at_least(1));
 };

@@ -64,7 +64,8 @@ struct WallFollowerSettings : ApfSettings {
   double progress_distance = 20.0;    // m
   // Boundary following.
   double follow_distance = 30.0;      // m kept from the nearest wall point
-  double follow_speed = 15.0;         // m/step along the wall (slower where the way ahead is short)
+  double follow_speed = 25.0;         // m/step along a straight wall (slower where the way ahead is short)
+  double corner_speed = 10.0;         // m/step where the way along the wall turns by a step's full turn
   double steering_gain = 1.0;         // turn toward (away from) the wall per follow_distance too far (near)
   double max_correction_deg = 60.0;   // the most that distance error turns it off the wall's tangent
   double corridor_half_width = 20.0;  // m: a wall point nearer than this to a direction's line blocks it
@@ -75,9 +76,13 @@ struct WallFollowerSettings : ApfSettings {
   // for leave_clearance (or up to the goal when nearer).
   double leave_margin = 10.0;         // m
   double leave_clearance = 80.0;      // m
-  // The wrong way round: farther from the goal than where the wall was met by switch_excess, or
-  // longer than follow_budget_steps on one side (a budget that doubles at each switch).
-  double switch_excess = 500.0;       // m
+  // The wrong way round: a straight run of more than edge_run_length along the wall ending in an
+  // inner corner (a long wall meeting the world's edge; a turn of corner_angle_deg is a corner),
+  // once round an obstacle, farther from the goal than where the wall was met by switch_excess,
+  // or longer than follow_budget_steps on one side (a budget that doubles at each switch).
+  double edge_run_length = 450.0;     // m, longer than any structure's wall (walls.size_max 300 m)
+  double corner_angle_deg = 60.0;
+  double switch_excess = 1200.0;      // m
   int follow_budget_steps = 120;
 };
 

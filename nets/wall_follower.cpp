@@ -24,6 +24,7 @@ constexpr double kNothingSeen = 0.999;
 // A side whose wall the rays see all round (no end in sight) costs this much more than one whose
 // end they see (m): the end in sight is the way out TangentBug takes.
 constexpr double kClosedSidePenalty = 1000.0;
+constexpr double kTurnAround = 120.0 * kDegree;
 
 // The UAV in the goal's frame: the goal at the origin, the world's axes.
 struct Pose {
@@ -83,6 +84,45 @@ class WallMemory {
   std::deque<std::vector<Vec2>> steps_;
 };
 
+// The course along the followed wall: how far its tangent has turned in all (a full turn is once
+// round an obstacle, back where it was met), and the straight run before the last corner. A
+// straight run longer than any structure's wall that ends in an inner corner (turning away from
+// the wall) is a long wall meeting the world's edge: its gap is the other way.
+class WallCourse {
+ public:
+  void restart() { *this = WallCourse{}; }
+
+  // The wall's tangent this step (rad), the side followed, and the distance flown since the last.
+  void add(double tangent, int side, double flown, double corner_angle, double edge_run) {
+    if (!started_) {
+      started_ = true;
+      previous_ = run_direction_ = tangent;
+      return;
+    }
+    winding_ += base::wrap_angle(tangent - previous_);
+    previous_ = tangent;
+    const double turn = base::wrap_angle(tangent - run_direction_);
+    if (std::abs(turn) < corner_angle) {
+      run_length_ += flown;
+      return;
+    }
+    if (side * turn > 0 && run_length_ > edge_run) met_edge_ = true;
+    run_direction_ = tangent;
+    run_length_ = 0;
+  }
+
+  bool met_edge() const { return met_edge_; }
+  bool went_round() const { return std::abs(winding_) > 2 * kPi; }
+
+ private:
+  bool started_ = false;
+  double previous_ = 0;       // rad, last step's tangent
+  double winding_ = 0;        // rad, the tangent's turn in all
+  double run_direction_ = 0;  // rad, the tangent at the start of this straight run
+  double run_length_ = 0;     // m flown on it
+  bool met_edge_ = false;
+};
+
 enum class Mode { to_goal, following };
 
 class WallFollowerPolicy : public Policy {
@@ -115,6 +155,7 @@ class WallFollowerPolicy : public Policy {
     budget_steps_ = 0;
     switched_ = false;
     last_direction_ = 0;
+    course_.restart();
   }
 
   std::string series() const override { return "wallfollow"; }
@@ -167,6 +208,7 @@ class WallFollowerPolicy : public Policy {
     budget_steps_ = s_.follow_budget_steps;
     switched_ = false;
     last_direction_ = pose.heading;
+    course_.restart();
   }
 
   // TangentBug's choice: the side over whose end, as far as the rays see the wall, the way to the
@@ -206,11 +248,14 @@ class WallFollowerPolicy : public Policy {
       return;
     }
     const bool far_beyond = !switched_ && p.goal_distance > hit_distance_ + s_.switch_excess;
-    if (far_beyond || follow_steps_ > budget_steps_) {
+    if (far_beyond || course_.met_edge() || course_.went_round() || follow_steps_ > budget_steps_) {
+      // The same wall on the other hand: turn round along it.
       side_ = -side_;
+      last_direction_ = base::wrap_angle(last_direction_ + kPi);
       switched_ = true;
       budget_steps_ *= 2;
       follow_steps_ = 0;
+      course_.restart();
     }
   }
 
@@ -224,24 +269,44 @@ class WallFollowerPolicy : public Policy {
   }
 
   envs::Action follow(const envs::ObservationFields& p, const Pose& pose) {
-    const double direction = follow_direction(pose);
-    const double free = std::max(0.0, clearance(pose, direction) - s_.stop_distance);
-    const double speed = std::clamp(braking_rate(free, env_.max_speed_change * s_.braking_margin), s_.min_speed,
-                                    std::max(s_.min_speed, s_.follow_speed));
-    return flight_.to_action(flight_.command(p, base::wrap_angle(direction - pose.heading), speed), p);
+    const double direction = follow_direction(p, pose);
+    const double turn = turn_away_from_wall(pose, base::wrap_angle(direction - pose.heading));
+    return flight_.to_action(flight_.command(p, turn, follow_speed(clearance(pose, direction), turn)), p);
+  }
+
+  // A turn of more than kTurnAround (after a side switch, the way back along the same wall) goes
+  // round on the side away from the nearest wall point: the shorter way may sweep through the wall.
+  double turn_away_from_wall(const Pose& pose, double turn) const {
+    if (std::abs(turn) <= kTurnAround) return turn;
+    const auto wall = memory_.nearest(pose.position, [](Vec2) { return true; });
+    if (!wall) return turn;
+    const double wall_side = base::wrap_angle(angle_of(wall->point - pose.position) - pose.heading);
+    const double size = std::min(std::abs(turn), kPi - 1e-6);  // -pi would wrap round to +pi
+    return wall_side > 0 ? -size : size;
+  }
+
+  // follow_speed on a straight wall, slower where the way ahead is short (it can stop before it)
+  // and down to corner_speed where the wall turns by a full step's heading change or more.
+  double follow_speed(double clearance_ahead, double turn) const {
+    const double free = std::max(0.0, clearance_ahead - s_.stop_distance);
+    const double fast = std::max(s_.min_speed, s_.follow_speed);
+    const double sharpness = std::min(1.0, std::abs(turn) / env_.max_heading_change);
+    const double cap = fast + sharpness * (std::min(s_.corner_speed, fast) - fast);
+    return std::clamp(braking_rate(free, env_.max_speed_change * s_.braking_margin), s_.min_speed, std::max(s_.min_speed, cap));
   }
 
   // Along the wall's tangent at its nearest point on the wall's side, turned toward the wall when
   // farther than follow_distance and away when nearer; then away from the wall until the way
   // ahead is free for front_clearance. With no wall in memory, back toward where it was.
-  double follow_direction(const Pose& pose) {
+  double follow_direction(const envs::ObservationFields& p, const Pose& pose) {
     const auto wall = memory_.nearest(pose.position, [&](Vec2 q) { return on_wall_side(pose, q); });
     double direction = last_direction_ - side_ * s_.turn_step_deg * kDegree;
     if (wall) {
+      const double tangent = angle_of(wall->point - pose.position) + side_ * kPi / 2;
+      course_.add(tangent, side_, p.speed, s_.corner_angle_deg * kDegree, s_.edge_run_length);
       const double error = (wall->distance - s_.follow_distance) / s_.follow_distance;
       const double limit = s_.max_correction_deg * kDegree;
-      const double correction = std::clamp(s_.steering_gain * error, -limit, limit);
-      direction = angle_of(wall->point - pose.position) + side_ * (kPi / 2 - correction);
+      direction = tangent - side_ * std::clamp(s_.steering_gain * error, -limit, limit);
     }
     const double step = s_.turn_step_deg * kDegree;
     for (double turned = 0; turned < 2 * kPi && clearance(pose, direction) < s_.front_clearance; turned += step)
@@ -277,6 +342,7 @@ class WallFollowerPolicy : public Policy {
   int budget_steps_ = 0;
   bool switched_ = false;
   double last_direction_ = 0;
+  WallCourse course_;
 };
 
 }  // namespace
