@@ -70,9 +70,12 @@ const auto visit_wall_follower = [](auto& s, auto& v) {
   v("corridor_half_width", s.corridor_half_width, kPositiveMetres);
   v("front_clearance", s.front_clearance, kPositiveMetres);
   v("turn_step_deg", s.turn_step_deg, kAngleDegrees);
+  v("side_view_deg", s.side_view_deg, SettingRange::closed(-90, 180).in_units("deg"));
+  v("opening_ratio", s.opening_ratio, SettingRange::above(1));
   v("memory_steps", s.memory_steps, SettingRange::closed(0, 1000));
   v("leave_margin", s.leave_margin, kMetresAtLeastZero);
   v("leave_clearance", s.leave_clearance, kMetresAtLeastZero);
+  v("leave_free_min", s.leave_free_min, kMetresAtLeastZero);
   v("edge_run_length", s.edge_run_length, kPositiveMetres);
   v("corner_angle_deg", s.corner_angle_deg, kAngleDegrees);
   v("switch_excess", s.switch_excess, kPositiveMetres);

@@ -3,6 +3,8 @@
 #include "nets/wall_follower.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -139,6 +141,10 @@ class WallFollowerPolicy : public Policy {
     } else if (mode_ == Mode::following) {
       follow_or_leave(p, pose);
     }
+    if (std::getenv("WF_DEBUG"))
+      std::fprintf(stderr, "DBG pos %.0f %.0f h %.2f d %.0f mode %d side %d hit %.0f closest %.0f reach %.0f wall %.0f\n",
+                   pose.position.x, pose.position.y, pose.heading, p.goal_distance, int(mode_), side_, hit_distance_,
+                   closest_followed_, reachable_distance(p, pose), wall_distance_.value_or(-1));
     // Until the field is first stuck this is apf's flight, action for action.
     if (mode_ == Mode::to_goal) return field_->act(observation);
     return follow(p, pose);
@@ -151,10 +157,12 @@ class WallFollowerPolicy : public Policy {
     restart_progress();
     side_ = 0;
     hit_distance_ = kInfinity;
+    closest_followed_ = kInfinity;
     follow_steps_ = 0;
     budget_steps_ = 0;
     switched_ = false;
     last_direction_ = 0;
+    wall_distance_.reset();
     course_.restart();
   }
 
@@ -203,6 +211,7 @@ class WallFollowerPolicy : public Policy {
   void start_following(const envs::ObservationFields& p, const Pose& pose) {
     mode_ = Mode::following;
     hit_distance_ = std::min(closest_, p.goal_distance);
+    closest_followed_ = closest_wall_point();
     side_ = choose_side(p, pose);
     follow_steps_ = 0;
     budget_steps_ = s_.follow_budget_steps;
@@ -241,7 +250,8 @@ class WallFollowerPolicy : public Policy {
 
   void follow_or_leave(const envs::ObservationFields& p, const Pose& pose) {
     ++follow_steps_;
-    if (p.goal_distance < hit_distance_ - s_.leave_margin && goal_way_free(p, pose)) {
+    closest_followed_ = std::min(closest_followed_, closest_wall_point());
+    if (reachable_distance(p, pose) < closest_followed_ - s_.leave_margin) {
       mode_ = Mode::to_goal;
       field_->reset();
       restart_progress();
@@ -259,9 +269,20 @@ class WallFollowerPolicy : public Policy {
     }
   }
 
-  bool goal_way_free(const envs::ObservationFields& p, const Pose& pose) const {
-    const double wanted = std::min(p.goal_distance, s_.leave_clearance);
-    return clearance(pose, angle_of((-1.0) * pose.position)) >= wanted;
+  // The goal distance of the known wall point nearest the goal (TangentBug's d_followed is the
+  // least of these since the hit).
+  double closest_wall_point() const {
+    const auto q = memory_.nearest(Vec2{}, [](Vec2) { return true; });
+    return q ? q->distance : kInfinity;
+  }
+
+  // TangentBug's d_reach: the goal distance of the farthest point the UAV sees free on its way to
+  // the goal (0 when it sees the goal itself free); infinite when the way is free for less than
+  // leave_free_min (and the goal is farther), since that point is at the wall, the field's minimum.
+  double reachable_distance(const envs::ObservationFields& p, const Pose& pose) const {
+    const double free = std::min(clearance(pose, angle_of((-1.0) * pose.position)), s_.leave_clearance);
+    if (free < std::min(p.goal_distance, s_.leave_free_min)) return kInfinity;
+    return std::max(0.0, p.goal_distance - free);
   }
 
   double clearance(const Pose& pose, double direction) const {
@@ -271,7 +292,9 @@ class WallFollowerPolicy : public Policy {
   envs::Action follow(const envs::ObservationFields& p, const Pose& pose) {
     const double direction = follow_direction(p, pose);
     const double turn = turn_away_from_wall(pose, base::wrap_angle(direction - pose.heading));
-    return flight_.to_action(flight_.command(p, turn, follow_speed(clearance(pose, direction), turn)), p);
+    double speed = follow_speed(clearance(pose, direction), turn);
+    if (wall_distance_ && opening_ahead(p, *wall_distance_)) speed = std::min(speed, s_.corner_speed);
+    return flight_.to_action(flight_.command(p, turn, speed), p);
   }
 
   // A turn of more than kTurnAround (after a side switch, the way back along the same wall) goes
@@ -301,7 +324,9 @@ class WallFollowerPolicy : public Policy {
   double follow_direction(const envs::ObservationFields& p, const Pose& pose) {
     const auto wall = memory_.nearest(pose.position, [&](Vec2 q) { return on_wall_side(pose, q); });
     double direction = last_direction_ - side_ * s_.turn_step_deg * kDegree;
+    wall_distance_.reset();
     if (wall) {
+      wall_distance_ = wall->distance;
       const double tangent = angle_of(wall->point - pose.position) + side_ * kPi / 2;
       course_.add(tangent, side_, p.speed, s_.corner_angle_deg * kDegree, s_.edge_run_length);
       const double error = (wall->distance - s_.follow_distance) / s_.follow_distance;
@@ -315,11 +340,23 @@ class WallFollowerPolicy : public Policy {
     return last_direction_;
   }
 
-  // A point on the followed wall's side of the way flown (or a little beyond straight ahead, where
-  // the wall met is): in a street the wall across is not the one followed.
+  // A point on the followed wall's side of the way flown, side_view_deg or more round from straight
+  // ahead: in a street the wall across is not the one followed, and the wall beyond a gate ahead
+  // does not pull the UAV past the gate (the wall ahead is the front clearance's business).
   bool on_wall_side(const Pose& pose, Vec2 q) const {
     const double relative = base::wrap_angle(angle_of(q - pose.position) - last_direction_);
-    return side_ * relative <= 30.0 * kDegree;
+    return side_ * relative <= -s_.side_view_deg * kDegree;
+  }
+
+  // The rays ahead on the wall's side read far more than a wall going on at its distance would
+  // give: the wall ends (a gate, a gap, its end) within a few steps, to be turned round slowly.
+  bool opening_ahead(const envs::ObservationFields& p, double wall_distance) const {
+    for (int i = 0; i < envs::kRangeFinderCount; ++i) {
+      const double toward_wall = -side_ * base::wrap_angle(env_.range_finder_angles[i]);
+      if (toward_wall < 15.0 * kDegree || toward_wall > 75.0 * kDegree) continue;
+      if (p.ranges[i] > s_.opening_ratio * wall_distance / std::sin(toward_wall)) return true;
+    }
+    return false;
   }
 
   WallFollowerSettings s_;
@@ -338,10 +375,12 @@ class WallFollowerPolicy : public Policy {
   // this side and its budget, whether the side was switched, and the last direction flown (rad).
   int side_ = 0;
   double hit_distance_ = kInfinity;
+  double closest_followed_ = kInfinity;  // m, TangentBug's d_followed: a wall point's least since the hit
   int follow_steps_ = 0;
   int budget_steps_ = 0;
   bool switched_ = false;
   double last_direction_ = 0;
+  std::optional<double> wall_distance_;  // m to the followed wall this step, when in memory
   WallCourse course_;
 };
 
