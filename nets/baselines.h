@@ -83,10 +83,12 @@ struct WallFollowerSettings : ApfSettings {
   double leave_free_min = 60.0;       // m
   // The wrong way round: a straight run of more than edge_run_length along the wall ending in an
   // inner corner (a long wall meeting the world's edge; a turn of corner_angle_deg is a corner),
-  // once round an obstacle, farther from the goal than where the wall was met by switch_excess,
-  // or longer than follow_budget_steps on one side (a budget that doubles at each switch).
+  // round_turns turns of the wall's tangent (round an obstacle and on), farther from the goal than
+  // where the wall was met by switch_excess, or longer than follow_budget_steps on one side (a
+  // budget that doubles at each switch).
   double edge_run_length = 450.0;     // m, longer than any structure's wall (walls.size_max 300 m)
   double corner_angle_deg = 60.0;
+  double round_turns = 1.5;
   double switch_excess = 1200.0;      // m
   int follow_budget_steps = 120;
 };

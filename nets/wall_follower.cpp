@@ -87,7 +87,7 @@ class WallMemory {
 };
 
 // The course along the followed wall: how far its tangent has turned in all (a full turn is once
-// round an obstacle, back where it was met), and the straight run before the last corner. A
+// round an obstacle), and the straight run before the last corner. A
 // straight run longer than any structure's wall that ends in an inner corner (turning away from
 // the wall) is a long wall meeting the world's edge: its gap is the other way.
 class WallCourse {
@@ -114,7 +114,9 @@ class WallCourse {
   }
 
   bool met_edge() const { return met_edge_; }
-  bool went_round() const { return std::abs(winding_) > 2 * kPi; }
+  // More than `turns` full turns of the tangent: a courtyard's three sides and its gate post turn
+  // it by 1.25 turns on the way in, so a round obstacle is only given up on some way past once.
+  bool went_round(double turns) const { return std::abs(winding_) > turns * 2 * kPi; }
 
  private:
   bool started_ = false;
@@ -258,7 +260,7 @@ class WallFollowerPolicy : public Policy {
       return;
     }
     const bool far_beyond = !switched_ && p.goal_distance > hit_distance_ + s_.switch_excess;
-    if (far_beyond || course_.met_edge() || course_.went_round() || follow_steps_ > budget_steps_) {
+    if (far_beyond || course_.met_edge() || course_.went_round(s_.round_turns) || follow_steps_ > budget_steps_) {
       // The same wall on the other hand: turn round along it.
       side_ = -side_;
       last_direction_ = base::wrap_angle(last_direction_ + kPi);
