@@ -79,7 +79,6 @@ const auto visit_wall_follower = [](auto& s, auto& v) {
   v("edge_run_length", s.edge_run_length, kPositiveMetres);
   v("corner_angle_deg", s.corner_angle_deg, kAngleDegrees);
   v("round_turns", s.round_turns, kPositive);
-  v("switch_excess", s.switch_excess, kPositiveMetres);
   v("follow_budget_steps", s.follow_budget_steps, SettingRange::at_least(1));
 };
 

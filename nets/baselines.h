@@ -70,27 +70,27 @@ struct WallFollowerSettings : ApfSettings {
   double max_correction_deg = 60.0;   // the most that distance error turns it off the wall's tangent
   double corridor_half_width = 20.0;  // m: a wall point nearer than this to a direction's line blocks it
   double front_clearance = 45.0;      // m a direction must be free ahead, else it turns away from the wall
-  double side_view_deg = -30.0;        // the followed wall's points lie at least this far round from ahead
+  double turn_step_deg = 15.0;        // the step of that turn
+  double side_view_deg = -30.0;       // the followed wall's points lie at least this far round from ahead
+                                      //   toward its side (negative: a little past ahead, where the wall met is)
   double opening_ratio = 1.5;         // a ray ahead on the wall's side reading this many times what the
                                       //   wall at its distance would give: the wall ends, fly corner_speed
-  double turn_step_deg = 15.0;        // the step of that turn
   int memory_steps = 8;               // steps a ray's hit point is remembered (its corner seen behind)
   // Leaving the wall (TangentBug): the farthest point seen free toward the goal (at most
-  // leave_clearance away) is closer to the goal by leave_margin than the UAV has been since the hit,
-  // and the way is free for leave_free_min at least (or up to the goal when nearer).
+  // leave_clearance away) is closer to the goal by leave_margin than any wall point seen since the
+  // hit, and the way is free for leave_free_min at least (or up to the goal when nearer).
   double leave_margin = 10.0;         // m
   double leave_clearance = 100.0;     // m
   double leave_free_min = 60.0;       // m
   // The wrong way round: a straight run of more than edge_run_length along the wall ending in an
   // inner corner (a long wall meeting the world's edge; a turn of corner_angle_deg is a corner),
-  // round_turns turns of the wall's tangent (round an obstacle and on), farther from the goal than
-  // where the wall was met by switch_excess, or longer than follow_budget_steps on one side (a
-  // budget that doubles at each switch).
+  // round_turns turns of the wall's tangent (round an obstacle and on), or longer than
+  // follow_budget_steps on one side (a budget that doubles at each switch). (How far it has gone
+  // from the goal says nothing: the way to a long wall's gap leads away from the goal too.)
   double edge_run_length = 450.0;     // m, longer than any structure's wall (walls.size_max 300 m)
   double corner_angle_deg = 60.0;
   double round_turns = 1.5;
-  double switch_excess = 1200.0;      // m
-  int follow_budget_steps = 120;
+  int follow_budget_steps = 200;
 };
 
 struct BaselineSettings {

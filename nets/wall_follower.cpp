@@ -3,13 +3,12 @@
 #include "nets/wall_follower.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/base/angles.h"
@@ -27,6 +26,8 @@ constexpr double kNothingSeen = 0.999;
 // end they see (m): the end in sight is the way out TangentBug takes.
 constexpr double kClosedSidePenalty = 1000.0;
 constexpr double kTurnAround = 120.0 * kDegree;
+// The rays that look for the followed wall's end: ahead on its side, this far round toward it (rad).
+constexpr std::pair<double, double> kOpeningView{15.0 * kDegree, 75.0 * kDegree};
 
 // The UAV in the goal's frame: the goal at the origin, the world's axes.
 struct Pose {
@@ -143,10 +144,6 @@ class WallFollowerPolicy : public Policy {
     } else if (mode_ == Mode::following) {
       follow_or_leave(p, pose);
     }
-    if (std::getenv("WF_DEBUG"))
-      std::fprintf(stderr, "DBG pos %.0f %.0f h %.2f d %.0f mode %d side %d hit %.0f closest %.0f reach %.0f wall %.0f\n",
-                   pose.position.x, pose.position.y, pose.heading, p.goal_distance, int(mode_), side_, hit_distance_,
-                   closest_followed_, reachable_distance(p, pose), wall_distance_.value_or(-1));
     // Until the field is first stuck this is apf's flight, action for action.
     if (mode_ == Mode::to_goal) return field_->act(observation);
     return follow(p, pose);
@@ -158,11 +155,9 @@ class WallFollowerPolicy : public Policy {
     mode_ = Mode::to_goal;
     restart_progress();
     side_ = 0;
-    hit_distance_ = kInfinity;
     closest_followed_ = kInfinity;
     follow_steps_ = 0;
     budget_steps_ = 0;
-    switched_ = false;
     last_direction_ = 0;
     wall_distance_.reset();
     course_.restart();
@@ -193,7 +188,6 @@ class WallFollowerPolicy : public Policy {
 
   void restart_progress() {
     progress_mark_ = kInfinity;
-    closest_ = kInfinity;
     steps_without_progress_ = 0;
   }
 
@@ -201,7 +195,6 @@ class WallFollowerPolicy : public Policy {
   // stuck_steps. The climb (no horizontal speed) and the descent onto the goal do not count.
   bool field_stuck(const envs::ObservationFields& p) {
     if (flight_.climbing(p) || flight_.final_approach(p)) return false;
-    closest_ = std::min(closest_, p.goal_distance);
     if (p.goal_distance < progress_mark_ - s_.progress_distance) {
       progress_mark_ = p.goal_distance;
       steps_without_progress_ = 0;
@@ -212,12 +205,10 @@ class WallFollowerPolicy : public Policy {
 
   void start_following(const envs::ObservationFields& p, const Pose& pose) {
     mode_ = Mode::following;
-    hit_distance_ = std::min(closest_, p.goal_distance);
     closest_followed_ = closest_wall_point();
     side_ = choose_side(p, pose);
     follow_steps_ = 0;
     budget_steps_ = s_.follow_budget_steps;
-    switched_ = false;
     last_direction_ = pose.heading;
     course_.restart();
   }
@@ -259,12 +250,10 @@ class WallFollowerPolicy : public Policy {
       restart_progress();
       return;
     }
-    const bool far_beyond = !switched_ && p.goal_distance > hit_distance_ + s_.switch_excess;
-    if (far_beyond || course_.met_edge() || course_.went_round(s_.round_turns) || follow_steps_ > budget_steps_) {
+    if (course_.met_edge() || course_.went_round(s_.round_turns) || follow_steps_ > budget_steps_) {
       // The same wall on the other hand: turn round along it.
       side_ = -side_;
       last_direction_ = base::wrap_angle(last_direction_ + kPi);
-      switched_ = true;
       budget_steps_ *= 2;
       follow_steps_ = 0;
       course_.restart();
@@ -355,7 +344,7 @@ class WallFollowerPolicy : public Policy {
   bool opening_ahead(const envs::ObservationFields& p, double wall_distance) const {
     for (int i = 0; i < envs::kRangeFinderCount; ++i) {
       const double toward_wall = -side_ * base::wrap_angle(env_.range_finder_angles[i]);
-      if (toward_wall < 15.0 * kDegree || toward_wall > 75.0 * kDegree) continue;
+      if (toward_wall < kOpeningView.first || toward_wall > kOpeningView.second) continue;
       if (p.ranges[i] > s_.opening_ratio * wall_distance / std::sin(toward_wall)) return true;
     }
     return false;
@@ -368,19 +357,15 @@ class WallFollowerPolicy : public Policy {
   WallMemory memory_;
 
   Mode mode_ = Mode::to_goal;
-  // To the goal: the goal distance of the last progress, the closest since the field took over,
-  // and the steps since the last progress.
+  // To the goal: the goal distance at the last progress and the steps since.
   double progress_mark_ = kInfinity;
-  double closest_ = kInfinity;
   int steps_without_progress_ = 0;
-  // Following: the side (+1 the wall on the right), the hit point's goal distance, the steps on
-  // this side and its budget, whether the side was switched, and the last direction flown (rad).
+  // Following: the side (+1 the wall on the right), the least goal distance of a wall point seen
+  // since the hit, the steps on this side and its budget, and the last direction flown (rad).
   int side_ = 0;
-  double hit_distance_ = kInfinity;
-  double closest_followed_ = kInfinity;  // m, TangentBug's d_followed: a wall point's least since the hit
+  double closest_followed_ = kInfinity;  // m, TangentBug's d_followed
   int follow_steps_ = 0;
   int budget_steps_ = 0;
-  bool switched_ = false;
   double last_direction_ = 0;
   std::optional<double> wall_distance_;  // m to the followed wall this step, when in memory
   WallCourse course_;

@@ -5,14 +5,18 @@
 //   to the goal   apf's flight, action for action, while its best goal distance keeps shrinking,
 //                 so where apf arrives (ENV-I..IV) this flies as apf does;
 //   stuck         no progress for stuck_steps (the field's local minimum in front of a wall):
-//                 remember the best goal distance so far (the hit point) and follow the wall on
-//                 the side whose end the rays see nearer the goal (TangentBug's choice);
+//                 follow the wall on the side whose end the rays see nearer the goal
+//                 (TangentBug's choice), remembering the least goal distance of a wall point seen
+//                 since (TangentBug's d_followed; Bug2's hit point);
 //   following     keep follow_distance from the nearest wall point (this step's hits and the
 //                 remembered ones of the last memory_steps, so a wall's end seen behind still
 //                 counts), turning away from the wall while the way ahead is short;
-//   leave         closer to the goal than at the hit point and the goal's way free: back to apf;
-//   wrong way     farther than switch_excess beyond the hit point's distance, or longer than the
-//                 side's step budget (doubled at each switch): follow the other way round.
+//   leave         the way toward the goal seen free (leave_free_min at least) to a point closer to
+//                 the goal than any wall point seen since the hit (TangentBug's d_reach <
+//                 d_followed): back to apf, fresh;
+//   wrong way     a straight wall longer than any structure's ending in an inner corner (a long
+//                 wall meeting the world's edge), 1.5 turns round one obstacle, or longer than the
+//                 side's step budget (doubled at each switch): follow the same wall the other way.
 //
 // No absolute position is needed: the UAV's position relative to the goal is computed each step
 // from the observation (goal distance, bearing and heading), and memory is kept in that frame.
