@@ -58,13 +58,14 @@ envs::Scene dead_end(const envs::EnvConfig& c) {
   return s;
 }
 
-// A long wall across most of the world with its way round 450 m off the line to the goal.
+// A long wall from the world's west edge to 200 m short of its east edge, the line to the goal
+// meeting it 800 m from either end: the way round is east, and west it meets the world's edge.
 envs::Scene long_wall(const envs::EnvConfig& c) {
   envs::Scene s = envs::empty_scene(c);
-  s.start = {900, 500, 60};
-  s.goal = {900, 1300, 60};
+  s.start = {800, 500, 60};
+  s.goal = {800, 1300, 60};
   s.start_heading = std::numbers::pi / 2;
-  s.obstacle_sets.push_back({0, {wall(750, 900, 1200, 0)}});
+  s.obstacle_sets.push_back({0, {wall(800, 900, 1600, 0)}});
   return s;
 }
 
@@ -78,13 +79,19 @@ TEST(WallFollower, ArrivesBehindADeadEndWhereApfIsStuck) {
   EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
 }
 
-TEST(WallFollower, GoesRoundALongWallWhereApfIsStuck) {
+TEST(WallFollower, GoesRoundALongWallWhereApfIsStuckWhicheverSideItTriesFirst) {
   const envs::EnvConfig c = empty_world();
   envs::UavEnv env(c);
-  const envs::Scene scene = long_wall(c);
   auto apf = make_baseline_policy("apf", c);
-  EXPECT_NE(fly(*apf, env, env.reset(scene)), envs::Outcome::success);
   auto follower = make_baseline_policy("wallfollow", c);
+  envs::Scene scene = long_wall(c);
+  EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);
+  EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+  // Its mirror image: the way round is west, and east it meets the world's edge.
+  for (envs::Obstacle& o : scene.obstacle_sets[0].obstacles) o.x = c.world_side() - o.x;
+  scene.start.x = c.world_side() - scene.start.x;
+  scene.goal.x = c.world_side() - scene.goal.x;
+  EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);
   EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
 }
 
