@@ -198,13 +198,19 @@ class Memory(unittest.TestCase):
 
 class Baselines(unittest.TestCase):
     def test_rows_are_independent_controllers(self):
-        """apf on a batch of n rows flies like n single-row apf policies, one per world."""
+        """A controller on a batch of n rows flies like n single-row controllers, one per world:
+        apf in ENV-I, and the wall-follower in WALLS-SPARSE, where its memory of walls matters."""
+        for name, world in (("apf", "ENV-I"), ("wallfollow", "WALLS-SPARSE")):
+            with self.subTest(policy=name):
+                self.rows_fly_like_single_controllers(name, world)
+
+    def rows_fly_like_single_controllers(self, name, world):
         n, steps = 4, 150
-        vec = sdnav.VectorEnv(n, "ENV-I", autoreset_mode=sdnav.AutoresetMode.SAME_STEP)
-        batch = sdnav.baseline_policy("apf", vec)
+        vec = sdnav.VectorEnv(n, world, autoreset_mode=sdnav.AutoresetMode.SAME_STEP)
+        batch = sdnav.baseline_policy(name, vec)
         self.assertTrue(batch.stateful)
-        envs = [sdnav.UavEnv("ENV-I") for _ in range(n)]
-        singles = [sdnav.baseline_policy("apf", env) for env in envs]
+        envs = [sdnav.UavEnv(world) for _ in range(n)]
+        singles = [sdnav.baseline_policy(name, env) for env in envs]
         obs, _ = vec.reset(seed=60)
         single_obs = [env.reset(seed=60 + i)[0] for i, env in enumerate(envs)]
         ended = 0
@@ -226,7 +232,8 @@ class Baselines(unittest.TestCase):
     def test_names_and_errors(self):
         env = sdnav.UavEnv()
         self.assertEqual(sdnav.baseline_policy("straight", env).series, "straight")
-        with self.assertRaisesRegex(ValueError, r"unknown policy 'pid' \(known: straight, apf\)"):
+        self.assertEqual(sdnav.baseline_policy("wallfollow", env).series, "wallfollow")
+        with self.assertRaisesRegex(ValueError, r"unknown policy 'pid' \(known: straight, apf, wallfollow\)"):
             sdnav.baseline_policy("pid", env)
         with self.assertRaisesRegex(ValueError, "needs the env"):
             sdnav.baseline_policy("apf", None)
