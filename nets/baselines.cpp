@@ -78,6 +78,7 @@ const auto visit_wall_follower = [](auto& s, auto& v) {
   v("leave_free_min", s.leave_free_min, kMetresAtLeastZero);
   v("edge_run_length", s.edge_run_length, kPositiveMetres);
   v("corner_angle_deg", s.corner_angle_deg, kAngleDegrees);
+  v("corner_leg_min", s.corner_leg_min, kMetresAtLeastZero);
   v("round_turns", s.round_turns, kPositive);
   v("follow_budget_steps", s.follow_budget_steps, SettingRange::at_least(1));
 };

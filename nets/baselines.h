@@ -82,13 +82,14 @@ struct WallFollowerSettings : ApfSettings {
   double leave_margin = 10.0;         // m
   double leave_clearance = 100.0;     // m
   double leave_free_min = 60.0;       // m
-  // The wrong way round: a straight run of more than edge_run_length along the wall ending in an
-  // inner corner (a long wall meeting the world's edge; a turn of corner_angle_deg is a corner),
+  // The wrong way round: an inner corner with a straight run of more than edge_run_length before
+  // or after it (a long wall meeting the world's edge; a turn of corner_angle_deg is a corner),
   // round_turns turns of the wall's tangent (round an obstacle and on), or longer than
   // follow_budget_steps on one side (a budget that doubles at each switch). (How far it has gone
   // from the goal says nothing: the way to a long wall's gap leads away from the goal too.)
   double edge_run_length = 450.0;     // m, longer than any structure's wall (walls.size_max 300 m)
   double corner_angle_deg = 60.0;
+  double corner_leg_min = 100.0;      // m of straight run before a corner (where the wall is met, none)
   double round_turns = 1.5;
   int follow_budget_steps = 200;
 };

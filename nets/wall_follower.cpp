@@ -88,15 +88,16 @@ class WallMemory {
 };
 
 // The course along the followed wall: how far its tangent has turned in all (a full turn is once
-// round an obstacle), and the straight run before the last corner. A
-// straight run longer than any structure's wall that ends in an inner corner (turning away from
-// the wall) is a long wall meeting the world's edge: its gap is the other way.
+// round an obstacle), and the straight runs between its corners. An inner corner (turning away
+// from the wall) with a straight run longer than any structure's wall before or after it is a
+// long wall meeting the world's edge: the long wall's gap is the other way, and the edge is
+// never the way.
 class WallCourse {
  public:
   void restart() { *this = WallCourse{}; }
 
   // The wall's tangent this step (rad), the side followed, and the distance flown since the last.
-  void add(double tangent, int side, double flown, double corner_angle, double edge_run) {
+  void add(double tangent, int side, double flown, double corner_angle, double edge_run, double leg_min) {
     if (!started_) {
       started_ = true;
       previous_ = run_direction_ = tangent;
@@ -107,9 +108,12 @@ class WallCourse {
     const double turn = base::wrap_angle(tangent - run_direction_);
     if (std::abs(turn) < corner_angle) {
       run_length_ += flown;
+      if (after_inner_corner_ && run_length_ > edge_run) met_edge_ = true;
       return;
     }
-    if (side * turn > 0 && run_length_ > edge_run) met_edge_ = true;
+    // Where the wall is met the tangent jumps: a corner needs a straight run of leg_min before it.
+    after_inner_corner_ = side * turn > 0 && run_length_ > leg_min;
+    if (after_inner_corner_ && run_length_ > edge_run) met_edge_ = true;
     run_direction_ = tangent;
     run_length_ = 0;
   }
@@ -125,6 +129,7 @@ class WallCourse {
   double winding_ = 0;        // rad, the tangent's turn in all
   double run_direction_ = 0;  // rad, the tangent at the start of this straight run
   double run_length_ = 0;     // m flown on it
+  bool after_inner_corner_ = false;  // the run began at an inner corner
   bool met_edge_ = false;
 };
 
@@ -158,6 +163,7 @@ class WallFollowerPolicy : public Policy {
     closest_followed_ = kInfinity;
     follow_steps_ = 0;
     budget_steps_ = 0;
+    switches_ = 0;
     last_direction_ = 0;
     wall_distance_.reset();
     course_.restart();
@@ -209,6 +215,7 @@ class WallFollowerPolicy : public Policy {
     side_ = choose_side(p, pose);
     follow_steps_ = 0;
     budget_steps_ = s_.follow_budget_steps;
+    switches_ = 0;
     last_direction_ = pose.heading;
     course_.restart();
   }
@@ -250,8 +257,12 @@ class WallFollowerPolicy : public Policy {
       restart_progress();
       return;
     }
-    if (course_.met_edge() || course_.went_round(s_.round_turns) || follow_steps_ > budget_steps_) {
+    // The edge only on the first side: on the way back the corner where the long wall meets the
+    // edge and the long wall itself would look like another.
+    const bool met_edge = switches_ == 0 && course_.met_edge();
+    if (met_edge || course_.went_round(s_.round_turns) || follow_steps_ > budget_steps_) {
       // The same wall on the other hand: turn round along it.
+      ++switches_;
       side_ = -side_;
       last_direction_ = base::wrap_angle(last_direction_ + kPi);
       budget_steps_ *= 2;
@@ -319,7 +330,7 @@ class WallFollowerPolicy : public Policy {
     if (wall) {
       wall_distance_ = wall->distance;
       const double tangent = angle_of(wall->point - pose.position) + side_ * kPi / 2;
-      course_.add(tangent, side_, p.speed, s_.corner_angle_deg * kDegree, s_.edge_run_length);
+      course_.add(tangent, side_, p.speed, s_.corner_angle_deg * kDegree, s_.edge_run_length, s_.corner_leg_min);
       const double error = (wall->distance - s_.follow_distance) / s_.follow_distance;
       const double limit = s_.max_correction_deg * kDegree;
       direction = tangent - side_ * std::clamp(s_.steering_gain * error, -limit, limit);
@@ -361,11 +372,13 @@ class WallFollowerPolicy : public Policy {
   double progress_mark_ = kInfinity;
   int steps_without_progress_ = 0;
   // Following: the side (+1 the wall on the right), the least goal distance of a wall point seen
-  // since the hit, the steps on this side and its budget, and the last direction flown (rad).
+  // since the hit, the steps on this side and its budget, the side switches, and the last
+  // direction flown (rad).
   int side_ = 0;
   double closest_followed_ = kInfinity;  // m, TangentBug's d_followed
   int follow_steps_ = 0;
   int budget_steps_ = 0;
+  int switches_ = 0;  // of side since the hit
   double last_direction_ = 0;
   std::optional<double> wall_distance_;  // m to the followed wall this step, when in memory
   WallCourse course_;

@@ -14,9 +14,10 @@
 //   leave         the way toward the goal seen free (leave_free_min at least) to a point closer to
 //                 the goal than any wall point seen since the hit (TangentBug's d_reach <
 //                 d_followed): back to apf, fresh;
-//   wrong way     a straight wall longer than any structure's ending in an inner corner (a long
-//                 wall meeting the world's edge), 1.5 turns round one obstacle, or longer than the
-//                 side's step budget (doubled at each switch): follow the same wall the other way.
+//   wrong way     an inner corner with a straight wall longer than any structure's before or
+//                 after it (a long wall meeting the world's edge), 1.5 turns round one obstacle,
+//                 or longer than the side's step budget (doubled at each switch): follow the same
+//                 wall the other way.
 //
 // No absolute position is needed: the UAV's position relative to the goal is computed each step
 // from the observation (goal distance, bearing and heading), and memory is kept in that frame.

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/rng.h"
@@ -93,6 +94,25 @@ TEST(WallFollower, GoesRoundALongWallWhereApfIsStuckWhicheverSideItTriesFirst) {
   scene.goal.x = c.world_side() - scene.goal.x;
   EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);
   EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+}
+
+// A long wall up from the world's south edge to 200 m short of its north edge, met 250 m from the
+// south edge: the way round is north, and south the wall meets the edge, along which the follower
+// must not go on (the edge is never the way), nor turn back at the corner on its way back.
+TEST(WallFollower, TurnsBackAtTheWorldsEdgeWhereALongWallMeetsIt) {
+  const envs::EnvConfig c = empty_world();
+  envs::UavEnv env(c);
+  auto apf = make_baseline_policy("apf", c);
+  auto follower = make_baseline_policy("wallfollow", c);
+  for (const auto& [start_x, goal_x] : {std::pair{1100.0, 700.0}, std::pair{700.0, 1100.0}}) {
+    envs::Scene s = envs::empty_scene(c);
+    s.start = {start_x, 250, 60};
+    s.goal = {goal_x, 250, 60};
+    s.start_heading = 0.0;
+    s.obstacle_sets.push_back({0, {wall(900, 800, 1600, std::numbers::pi / 2)}});
+    EXPECT_EQ(fly(*apf, env, env.reset(s)), envs::Outcome::stray) << "from x " << start_x;
+    EXPECT_EQ(fly(*follower, env, env.reset(s)), envs::Outcome::success) << "from x " << start_x;
+  }
 }
 
 // Where the field never stalls, the follower's memory never takes over: apf's flight, exactly.

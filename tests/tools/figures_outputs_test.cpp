@@ -100,7 +100,8 @@ class FiguresFixture : public ::testing::Test {
     for (const auto& env_name : kWallEnvironments) {
       const auto env = envs::EnvConfig::preset(env_name);
       for (const auto& [controller, name] :
-           std::vector<std::pair<std::string, std::string>>{{"straight", "sddpg_seed0"}, {"apf", "apf"}}) {
+           std::vector<std::pair<std::string, std::string>>{
+               {"straight", "sddpg_seed0"}, {"apf", "apf"}, {"wallfollow", "wallfollow"}}) {
         auto policy = nets::make_baseline_policy(controller, env);
         EvalProtocol walls;
         walls.scenes = 1;
@@ -255,6 +256,11 @@ TEST_F(FiguresFixture, TheWallsTableHasEveryWallsWorldAndTheFigureShowsApfFailin
   for (const auto& row : csv)
     if (row.size() > 1 && row[1] == "Success rate") worlds.push_back(row[0]);
   EXPECT_EQ(worlds, kWallEnvironments);
+  // The controllers flown in the walls worlds alone have their column there.
+  std::ifstream table(root_ / "out/tables/walls.md");
+  std::stringstream markdown;
+  markdown << table.rdbuf();
+  EXPECT_NE(markdown.str().find("Wall-follower"), std::string::npos);
   for (const auto& env : kWallEnvironments) {
     const int shown = shown_wall_mission(root_, env);
     const EvalResult apf = read_eval_json(eval_path(root_, env, "apf").string());
