@@ -116,7 +116,9 @@ class StraightPolicy : public Policy {
   void reset() override {}  // nothing carries over from one mission to the next
   std::string series() const override { return "straight"; }
   nlohmann::json describe() const override {
-    return {{"kind", "controller"}, {"name", "straight"}, {"settings", BaselineSettings{s_, {}, {}}.to_json()["straight"]}};
+    return {{"kind", "controller"},
+            {"name", "straight"},
+            {"settings", BaselineSettings{s_, {}, {}}.to_json()["straight"]}};
   }
 
  private:

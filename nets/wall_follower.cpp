@@ -317,7 +317,8 @@ class WallFollowerPolicy : public Policy {
     const double fast = std::max(s_.min_speed, s_.follow_speed);
     const double sharpness = std::min(1.0, std::abs(turn) / env_.max_heading_change);
     const double cap = fast + sharpness * (std::min(s_.corner_speed, fast) - fast);
-    return std::clamp(braking_rate(free, env_.max_speed_change * s_.braking_margin), s_.min_speed, std::max(s_.min_speed, cap));
+    const double stoppable = braking_rate(free, env_.max_speed_change * s_.braking_margin);
+    return std::clamp(stoppable, s_.min_speed, std::max(s_.min_speed, cap));
   }
 
   // Along the wall's tangent at its nearest point on the wall's side, turned toward the wall when

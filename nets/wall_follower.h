@@ -23,12 +23,14 @@
 // from the observation (goal distance, bearing and heading), and memory is kept in that frame.
 //
 // Where it is complete and where not (docs/results.md, "A wall-follower with memory"):
-//   - Static walls, flat at the cruise altitude: the follower goes round any obstacle the rays
-//     see, and the alternating, doubling budget eventually tries both ways round, so a
-//     reachable goal is reached given enough steps; within a 300-step mission the budget can run
-//     out on a long wall followed the wrong way first.
-//   - The world's edge is sensed as a wall and followed like one: the side switch is what brings
-//     the UAV back from following it away from the goal.
+//   - Static walls above the cruise altitude: it goes round any obstacle the rays see, leaves
+//     only for a point closer to the goal than any wall point seen, and the doubling budget tries
+//     both ways round, which is what makes the Bug family complete; not a proof here (rays 30
+//     degrees apart can miss a wall's end, a nearby obstacle can take the followed wall's place),
+//     and a 300-step mission can end on the long way round a long wall followed the wrong way first.
+//   - The world's edge is sensed as a wall; it is recognised by the walls layout's rule (a straight
+//     run longer than any structure's wall at an inner corner), not from a map, and the side switch
+//     brings the UAV back from it.
 //   - Moving obstacles (WALLS-DYNAMIC, ENV-IV) are not modelled: a re-drawn obstacle is followed
 //     as if it had always been there, and the hit point's memory may belong to a wall gone since;
 //     only the apf field and the short point memory react to the change.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -166,7 +167,8 @@ TEST(WallFollower, ActionsStayInTheUnitCubeForRandomObservations) {
       envs::Observation o;
       for (float& v : o) v = static_cast<float>(rng.uniform(-1.5, 1.5));
       o[envs::kGoalDistance] = static_cast<float>(rng.uniform(0.0, 3.0));
-      if (rng.uniform_int(50) == 0) o[rng.uniform_int(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
+      if (rng.uniform_int(50) == 0)
+        o[rng.uniform_int(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
       for (float a : policy->act(o)) {
         EXPECT_GE(a, -1.0f);
         EXPECT_LE(a, 1.0f);
@@ -199,6 +201,14 @@ TEST(WallFollower, SettingsErrorsNameTheKey) {
   EXPECT_THROW(make_wall_follower_policy(bad, envs::EnvConfig{}), std::runtime_error);
 }
 
+// Every key of the built-in defaults is in the shipped file with the same value (a key absent
+// there would load as the default and hide that the file is behind).
+TEST(WallFollower, TheSettingsFileHoldsExactlyTheBuiltInDefaults) {
+  std::ifstream in(std::string(SDNAV_SOURCE_DIR) + "/data/configs/baselines.json");
+  const nlohmann::json file = nlohmann::json::parse(in);
+  EXPECT_EQ(file.at("wallfollow"), BaselineSettings{}.to_json()["wallfollow"]);
+}
+
 TEST(WallFollower, SettingsRoundTripAndDescribeThemselves) {
   BaselineSettings s;
   s.wall_follower.follow_distance = 35;
@@ -208,7 +218,8 @@ TEST(WallFollower, SettingsRoundTripAndDescribeThemselves) {
   EXPECT_EQ(policy->series(), "wallfollow");
   EXPECT_EQ(policy->describe()["settings"], s.to_json()["wallfollow"]);
   // Its field is apf's, with apf's defaults.
-  EXPECT_EQ(BaselineSettings{}.to_json()["wallfollow"]["cruise_speed"], BaselineSettings{}.to_json()["apf"]["cruise_speed"]);
+  const nlohmann::json defaults = BaselineSettings{}.to_json();
+  EXPECT_EQ(defaults["wallfollow"]["cruise_speed"], defaults["apf"]["cruise_speed"]);
 }
 
 }  // namespace
