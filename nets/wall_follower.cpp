@@ -25,6 +25,8 @@ constexpr double kNothingSeen = 0.999;
 // A side whose wall the rays see all round (no end in sight) costs this much more than one whose
 // end they see (m): the end in sight is the way out TangentBug takes.
 constexpr double kClosedSidePenalty = 1000.0;
+// A turn wider than this (the way back along the wall after a side switch) goes round on the side
+// away from the wall (turn_away_from_wall).
 constexpr double kTurnAround = 120.0 * kDegree;
 // The rays that look for the followed wall's end: ahead on its side, this far round toward it (rad).
 constexpr std::pair<double, double> kOpeningView{15.0 * kDegree, 75.0 * kDegree};
