@@ -7,12 +7,13 @@
 namespace sdnav::tools {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 6> kKnownSeries{{{"sddpg", "SDDPG-NAV"},
+constexpr std::array<std::pair<std::string_view, std::string_view>, 7> kKnownSeries{{{"sddpg", "SDDPG-NAV"},
                                                                                    {"ddpg", "DDPG"},
                                                                                    {"td3", "TD3"},
                                                                                    {"sddpg-twin", "SDDPG-NAV + twin critics"},
                                                                                    {"straight", "Straight"},
-                                                                                   {"apf", "APF"}}};
+                                                                                   {"apf", "APF"},
+                                                                                   {"wallfollow", "Wall-follower"}}};
 
 }  // namespace
 
