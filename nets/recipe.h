@@ -1,9 +1,11 @@
 // The starting points of every run: `paper`, the paper's literal reading (Table II, eq. 1-13, as
 // docs/paper-notes.md resolves its gaps); `sdnav-1`, the first learning recipe (the ε floor);
-// `sdnav-2`, under which SDDPG-NAV learns the paper's task; and `sdnav-3`, under which no
-// algorithm is trapped in a hover by the reward and TD3 learns the task on every seed, while
-// SDDPG-NAV and DDPG still collapse late on some (docs/paper-notes.md, "Learning recipe"). sdnav-3
-// is the default; each recipe keeps the departures of the one before it.
+// `sdnav-2`, which moves the reward's balance and the speed command; `sdnav-3`, which takes the
+// hover out of the reward, shortens the replay window and trains in the denser world; and
+// `sdnav-4`, which fits the single critics by least squares near their targets at a lower rate and
+// clips the goal distance the networks see (docs/paper-notes.md, "Learning recipe", gives each
+// departure's measurement). sdnav-4 is the default; each recipe keeps the departures of the one
+// before it.
 //
 // Each departure of a recipe is its own setting elsewhere (envs::EnvConfig's reward terms,
 // AgentConfig, TrainSettings); this file only lists which settings the recipe moves and to what,
@@ -35,7 +37,7 @@ inline constexpr base::NameTable<Recipe, 5> kRecipeNames{{{"paper", Recipe::pape
                                                           {"sdnav-3", Recipe::sdnav3},
                                                           {"sdnav-4", Recipe::sdnav4}}};
 
-inline constexpr Recipe kDefaultRecipe = Recipe::sdnav3;
+inline constexpr Recipe kDefaultRecipe = Recipe::sdnav4;
 
 std::string_view to_string(Recipe recipe);
 Recipe recipe_from_string(std::string_view text);  // throws naming the known recipes
@@ -45,7 +47,7 @@ std::string recipe_choices();                        // "paper | sdnav-1 | ... |
 // and Python fly. Its geometry, vehicle and sensors are the preset's for every recipe.
 envs::EnvConfig recipe_world(Recipe recipe, std::string_view preset_name);
 // The world an agent of the recipe trains in when it is asked to train in `preset_name`:
-// recipe_world, with the recipe's training-world departures (sdnav-3: density 0.8).
+// recipe_world, with the recipe's training-world departures (sdnav-3 on: density 0.8).
 envs::EnvConfig recipe_training_world(Recipe recipe, std::string_view preset_name);
 // The agent defaults of `algorithm` under the recipe. DDPG and TD3 take the recipe's departures
 // too, and keep their own actor, critic loss and noise: the three ingredients the paper claims

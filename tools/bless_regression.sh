@@ -58,7 +58,7 @@ for level in $levels; do
   built=$("$build/tools/sdnav" --version | sed -n 's/^instruction-set level //p')
   [[ $built == "$level" ]] || { echo "bless_regression.sh: $build reports level '$built', not $level" >&2; exit 1; }
   mkdir -p "$root/data/regression/$level"
-  for algo in sddpg ddpg td3; do
+  for algo in sddpg ddpg td3 sddpg-twin; do
     cmake -DSDNAV="$build/tools/sdnav" -DALGO=$algo -DEPISODES="$episodes" -DSEED="$seed" \
           -DREFERENCE="$root/data/regression/$level/$algo.csv" -DWORK="$build/bless/$algo" -DBLESS=ON \
           -P "$root/tests/regression/check_curve.cmake"

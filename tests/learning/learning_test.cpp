@@ -2,7 +2,7 @@
 // the training never saw with the saved model (the deterministic policy) and count arrivals.
 //
 // The budget is 1000 episodes (about a minute on one core here, half the paper's 2000), with the
-// default recipe's settings for SDDPG-NAV (sdnav-3; its ε floor 0.05 is what the last goals near
+// default recipe's settings for SDDPG-NAV (sdnav-4; its ε floor 0.05 is what the last goals near
 // the boundary wall need: docs/results-history.md, "Learning evidence") and sdnav-1's for DDPG and
 // TD3 (below).
 //

@@ -109,6 +109,25 @@ TEST(RunConfig, Sdnav3MovesTheCollisionRewardAndOnlyItsTrainingWorldsDensity) {
   EXPECT_EQ(RunConfig::defaults("td3").env.density, 0.8);  // the default trains in the denser world
 }
 
+// sdnav-4 moves three agent settings of every algorithm and nothing of the worlds.
+TEST(RunConfig, Sdnav4MovesTheCriticsFitAndTheGoalDistanceLimitOnly) {
+  for (const std::string& algo : algorithm_words()) {
+    const AgentConfig sdnav3 = recipe_agent(Recipe::sdnav3, algo), sdnav4 = recipe_agent(Recipe::sdnav4, algo);
+    EXPECT_EQ(sdnav4.smooth_l1_beta, 100.0) << algo;
+    EXPECT_EQ(sdnav4.critic_lr, 1e-3) << algo;
+    EXPECT_EQ(sdnav4.goal_distance_limit, 1800.0) << algo;
+    nlohmann::json rest = sdnav4.to_json();
+    for (const char* key : {"smooth_l1_beta", "critic_lr", "goal_distance_limit"}) rest[key] = sdnav3.to_json()[key];
+    EXPECT_EQ(rest, sdnav3.to_json()) << algo << ": sdnav-4 moves another agent setting";
+  }
+  for (const char* preset : {"ENV-I", "ENV-III", "WALLS-SPARSE"}) {
+    EXPECT_EQ(recipe_world(Recipe::sdnav4, preset).to_json(), recipe_world(Recipe::sdnav3, preset).to_json()) << preset;
+    EXPECT_EQ(recipe_training_world(Recipe::sdnav4, preset).to_json(),
+              recipe_training_world(Recipe::sdnav3, preset).to_json())
+        << preset;
+  }
+}
+
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
   EXPECT_EQ(message_of({{"train", {{"seed", -1}}}}), "config key train.seed must be a whole number >= 0, got -1");
   EXPECT_EQ(message_of({{"agent", {{"batch_size", 12.5}}}}), "config key agent.batch_size must be a whole number, got 12.5");

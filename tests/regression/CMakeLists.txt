@@ -1,10 +1,10 @@
-# Seed-fixed reward curves: a short run per algorithm must reproduce
+# Seed-fixed reward curves: a short run per algorithm (and the variant) must reproduce
 # data/regression/<level>/<algo>.csv exactly (every column but wall_seconds), <level> being this
 # build's instruction-set level. Re-bless every level after an intended change with
 # tools/bless_regression.sh (docs/regression.md says what the comparison guarantees).
 set(SDNAV_REGRESSION_EPISODES 30)
 set(SDNAV_REGRESSION_SEED 7)
-foreach(algo sddpg ddpg td3)
+foreach(algo sddpg ddpg td3 sddpg-twin)
   add_test(NAME regression_${algo}
            COMMAND ${CMAKE_COMMAND}
              -DSDNAV=$<TARGET_FILE:sdnav> -DALGO=${algo}
