@@ -11,7 +11,8 @@ for a learning claim (docs/results.md). Re-running skips seeds already trained a
 so a candidate is judged in the dense world too; the default is the training world alone.
 --eval-env ENV-III flies every model in presets too (`sdnav eval --env`), e.g. the large world.
 --against DIR pairs the seeds with another seed set's (same seeds, same evaluation) and prints
-the mean paired difference of success and on how many seeds this set is higher.
+the mean paired difference of success and on how many seeds this set is higher. The last line is
+the seeds' mean training success (100-episode moving average): its peak, where, and its end.
 """
 import argparse
 import concurrent.futures as cf
@@ -115,7 +116,7 @@ def world_name(density):
     return 'training world' if density is None else f'density {density:g}'
 
 
-def main():
+def parse_args():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument('--sdnav', default=os.environ.get('SDNAV', 'build/tools/sdnav'))
     p.add_argument('--out', required=True)
@@ -135,8 +136,11 @@ def main():
     a = p.parse_args()
     a.eval_density = [float(x) for x in a.eval_density.split(',')] if a.eval_density else [None]
     a.eval_env = [x for x in a.eval_env.split(',') if x]
+    return a
 
-    os.makedirs(a.out, exist_ok=True)
+
+def write_config(a):
+    """The seed set's config.json (refused when the folder holds another), checked by sdnav config."""
     if a.base:
         config = json.load(open(a.base))
     else:
@@ -150,15 +154,25 @@ def main():
     with open(config_path, 'w') as f:
         f.write(text)
     subprocess.run([a.sdnav, 'config', '--config', config_path], check=True, stdout=subprocess.DEVNULL)
+    return config_path
 
-    seeds = parse_seeds(a.seeds)
-    rows = []
-    with cf.ThreadPoolExecutor(a.jobs) as pool:
-        for fut in cf.as_completed([pool.submit(one_seed, a, s, config_path) for s in seeds]):
-            rows.append(summarise(*fut.result()))
-    rows.sort(key=lambda r: r['seed'])
-    with open(os.path.join(a.out, 'summary.json'), 'w') as f:
-        json.dump([{**r, 'worlds': {world_name(k): v for k, v in r['worlds'].items()}} for r in rows], f, indent=1)
+
+def training_curve(a):
+    """The seeds' mean training success, 100-episode moving average: its peak, where, and its end."""
+    runs = []
+    for seed in parse_seeds(a.seeds):
+        with open(os.path.join(a.out, f'seed-{seed}', 'episodes.csv')) as f:
+            runs.append([row['outcome'] == 'success' for row in csv.DictReader(f)])
+    n = min(len(r) for r in runs)
+    mean = [sum(r[i] for r in runs) / len(runs) for i in range(n)]
+    window = min(100, n)
+    moving = [sum(mean[i - window + 1:i + 1]) / window for i in range(window - 1, n)]
+    peak = max(moving)
+    return (f"training success (seed mean, {window}-episode average): peak {100*peak:.1f} % at episode "
+            f"{moving.index(peak) + window}, last {100*moving[-1]:.1f} %")
+
+
+def report(a, rows):
     print(f"{a.out}: {a.algo}, {a.episodes} episodes, eval {a.eval_scenes}x{a.eval_missions} seed {a.eval_seed}")
     for density in a.eval_density + a.eval_env:
         print(f" {world_name(density)}:")
@@ -178,6 +192,21 @@ def main():
               f"{100*statistics.mean(c):.0f} / {100*statistics.mean(st):.0f}")
         if a.against:
             print(f"  against {a.against}: {paired_difference(rows, a.against, world_name(density))}")
+    print(' ' + training_curve(a))
+
+
+def main():
+    a = parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    config_path = write_config(a)
+    rows = []
+    with cf.ThreadPoolExecutor(a.jobs) as pool:
+        for fut in cf.as_completed([pool.submit(one_seed, a, s, config_path) for s in parse_seeds(a.seeds)]):
+            rows.append(summarise(*fut.result()))
+    rows.sort(key=lambda r: r['seed'])
+    with open(os.path.join(a.out, 'summary.json'), 'w') as f:
+        json.dump([{**r, 'worlds': {world_name(k): v for k, v in r['worlds'].items()}} for r in rows], f, indent=1)
+    report(a, rows)
 
 
 if __name__ == '__main__':
