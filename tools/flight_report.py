@@ -110,7 +110,7 @@ def draw(failures, series, args):
         raise OSError(f"{args.sdnav} figures failed: {done.stderr.strip()}")
 
 
-def main():
+def parse_args():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument('result', help='the JSON of sdnav eval --out')
     p.add_argument('trajectories', help='the folder of sdnav eval --trajectories')
@@ -124,40 +124,48 @@ def main():
     a = p.parse_args()
     if a.window < 1 or not a.stuck_radius > 0:
         p.error('--window must be >= 1 and --stuck-radius > 0')
-    try:
-        with open(a.result) as f:
-            result = json.load(f)
-        max_range = result['env']['range_finder_max_range']
-        kinds = {}
-        failures = []  # (folder, label) of every failed mission with a trajectory
-        for m in result['missions']:
-            if m['outcome'] == 'success':
-                continue
-            folder = os.path.join(a.trajectories, 'scene_%02d' % m['scene'], 'mission_%03d' % m['mission'])
-            path = os.path.join(folder, 'trajectory.csv')
-            if not os.path.exists(path):
-                continue  # beyond --trajectory-limit
-            rows = read_trajectory(path)
-            with open(os.path.join(folder, 'scene.json')) as f:
-                scene = json.load(f)
-            goal = scene['goal']
-            kind = classify(m, rows, max_range, a, scene)
-            kinds[kind] = kinds.get(kind, 0) + 1
-            failures.append((folder, f"scene {m['scene']} mission {m['mission']}: {kind}"))
-            if a.quiet:
-                continue
+    return a
+
+
+def classify_failures(result, a):
+    """Each failed mission with a trajectory, classified (and, unless --quiet, printed)."""
+    max_range = result['env']['range_finder_max_range']
+    kinds = {}
+    failures = []  # (folder, label) of every failed mission with a trajectory
+    for m in result['missions']:
+        if m['outcome'] == 'success':
+            continue
+        folder = os.path.join(a.trajectories, 'scene_%02d' % m['scene'], 'mission_%03d' % m['mission'])
+        path = os.path.join(folder, 'trajectory.csv')
+        if not os.path.exists(path):
+            continue  # beyond --trajectory-limit
+        rows = read_trajectory(path)
+        with open(os.path.join(folder, 'scene.json')) as f:
+            scene = json.load(f)
+        kind = classify(m, rows, max_range, a, scene)
+        kinds[kind] = kinds.get(kind, 0) + 1
+        failures.append((folder, f"scene {m['scene']} mission {m['mission']}: {kind}"))
+        if not a.quiet:
             last = rows[-1]
             nearest = [round(min(ranges(r))) for r in rows[-6:-1]]
             print(f"scene {m['scene']:2d} mission {m['mission']:3d}  {kind:32s} step {m['steps']:3d}  "
-                  f"z {float(last['z']):5.1f} m (goal {goal[2]:5.1f})  v {float(last['speed']):4.1f}  "
+                  f"z {float(last['z']):5.1f} m (goal {scene['goal'][2]:5.1f})  v {float(last['speed']):4.1f}  "
                   f"climb {float(last['climb']):5.1f}  to goal {m['final_distance']:6.1f} m  "
                   f"nearest reading, last 5 steps {nearest}")
+    return kinds, failures
+
+
+def main():
+    a = parse_args()
+    try:
+        with open(a.result) as f:
+            result = json.load(f)
+        kinds, failures = classify_failures(result, a)
         if a.draw and failures:
             draw(failures, result.get('series', 'uav'), a)
     except (OSError, KeyError, ValueError, IndexError) as e:
         sys.exit(f'flight_report.py: error: {e}')
-    failed = sum(kinds.values())
-    print(f"{failed} failed missions with trajectories of {len(result['missions'])}:")
+    print(f"{sum(kinds.values())} failed missions with trajectories of {len(result['missions'])}:")
     for kind, n in sorted(kinds.items(), key=lambda kv: -kv[1]):
         print(f"  {n:4d}  {kind}")
     if a.draw:

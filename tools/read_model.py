@@ -44,10 +44,8 @@ def no_duplicate_keys(pairs):
     return dict(pairs)
 
 
-def read_safetensors(path):
-    """Returns (metadata: dict of str, tensors: dict name -> float32 array, table: list of rows)."""
-    with open(path, "rb") as f:
-        data = f.read()
+def read_header(data):
+    """The safetensors header of the file's bytes, as JSON, and the data buffer after it."""
     if len(data) < 8:
         raise ModelFileError("file shorter than 8 bytes: %d bytes" % len(data))
     (n,) = struct.unpack("<Q", data[:8])
@@ -62,11 +60,11 @@ def read_safetensors(path):
         header = json.loads(text.decode("utf-8"), object_pairs_hook=no_duplicate_keys)
     except (UnicodeDecodeError, json.JSONDecodeError) as e:
         raise ModelFileError("header is not valid UTF-8 JSON: %s" % e)
-    buffer = data[8 + n:]
-    metadata = header.pop("__metadata__", None)
-    if not isinstance(metadata, dict) or not all(isinstance(v, str) for v in metadata.values()):
-        raise ModelFileError("metadata missing or malformed: __metadata__ must map strings to strings")
+    return header, data[8 + n:]
 
+
+def read_tensors(header, buffer):
+    """Every tensor of the header from the buffer, which they must cover exactly, in offset order."""
     entries = sorted(header.items(), key=lambda kv: tuple(kv[1]["data_offsets"]))
     cursor, tensors, table = 0, {}, []
     for name, info in entries:
@@ -88,6 +86,10 @@ def read_safetensors(path):
         cursor = end
     if cursor != len(buffer):
         raise ModelFileError("offsets do not cover the buffer exactly: %d of %d bytes" % (cursor, len(buffer)))
+    return tensors, table
+
+
+def check_checksums(metadata, buffer):
     if CHECKSUM_KEY in metadata:
         actual = CHECKSUM_PREFIX + "%016x" % fnv1a64(buffer)
         if metadata[CHECKSUM_KEY] != actual:
@@ -100,6 +102,18 @@ def read_safetensors(path):
         if metadata[METADATA_CHECKSUM_KEY] != actual:
             raise ModelFileError("metadata checksum mismatch: metadata_checksum says %s, the metadata hashes to %s"
                                  % (metadata[METADATA_CHECKSUM_KEY], actual))
+
+
+def read_safetensors(path):
+    """Returns (metadata: dict of str, tensors: dict name -> float32 array, table: list of rows)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    header, buffer = read_header(data)
+    metadata = header.pop("__metadata__", None)
+    if not isinstance(metadata, dict) or not all(isinstance(v, str) for v in metadata.values()):
+        raise ModelFileError("metadata missing or malformed: __metadata__ must map strings to strings")
+    tensors, table = read_tensors(header, buffer)
+    check_checksums(metadata, buffer)
     return metadata, tensors, table
 
 
