@@ -11,26 +11,13 @@
 #include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/uav_env.h"
+#include "tests/nets/fly_policy.h"
 
 namespace sdnav::nets {
 namespace {
 
-envs::EnvConfig empty_world() {
-  envs::EnvConfig c;
-  c.density = 0.0;
-  return c;
-}
-
-// Flies one episode to its end and returns how it ended.
-envs::Outcome fly(Policy& policy, envs::UavEnv& env, envs::ResetResult start) {
-  policy.reset();
-  envs::Observation o = start.observation;
-  for (;;) {
-    const envs::StepResult r = env.step(policy.act(o));
-    o = r.observation;
-    if (r.terminated || r.truncated) return r.info.outcome;
-  }
-}
+using testing_support::empty_world;
+using testing_support::fly;
 
 // One tall obstacle (above the ceiling, so it cannot be overflown) on the line start -> goal.
 envs::Scene blocked_line(const envs::EnvConfig& c, envs::Shape shape) {
@@ -51,7 +38,7 @@ envs::Scene blocked_line(const envs::EnvConfig& c, envs::Shape shape) {
 TEST(Baselines, ActionsStayInTheUnitCubeForRandomObservations) {
   const envs::EnvConfig c;
   base::Rng rng(7);
-  for (const char* name : {"straight", "apf"}) {
+  for (const char* name : {"straight", "apf", "wallfollow"}) {
     auto policy = make_baseline_policy(name, c);
     for (int episode = 0; episode < 20; ++episode) {
       policy->reset();

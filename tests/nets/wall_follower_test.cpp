@@ -6,34 +6,20 @@
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/uav_env.h"
+#include "tests/nets/fly_policy.h"
 
 namespace sdnav::nets {
 namespace {
 
-envs::EnvConfig empty_world() {
-  envs::EnvConfig c;
-  c.density = 0.0;
-  return c;
-}
-
-envs::Outcome fly(Policy& policy, envs::UavEnv& env, envs::ResetResult start) {
-  policy.reset();
-  envs::Observation o = start.observation;
-  for (;;) {
-    const envs::StepResult r = env.step(policy.act(o));
-    o = r.observation;
-    if (r.terminated || r.truncated) return r.info.outcome;
-  }
-}
+using testing_support::empty_world;
+using testing_support::fly;
 
 // A wall taller than the ceiling, centred at (x, y), `length` long along `yaw`, 20 m thick.
 envs::Obstacle wall(double x, double y, double length, double yaw) {
@@ -71,30 +57,27 @@ envs::Scene long_wall(const envs::EnvConfig& c) {
   return s;
 }
 
+// apf strays in `scene` (it holds the field's minimum) and the follower arrives.
+void expect_only_the_follower_arrives(const envs::EnvConfig& c, const envs::Scene& scene, const std::string& what = "") {
+  envs::UavEnv env(c);
+  EXPECT_EQ(fly(*make_baseline_policy("apf", c), env, env.reset(scene)), envs::Outcome::stray) << what;
+  EXPECT_EQ(fly(*make_baseline_policy("wallfollow", c), env, env.reset(scene)), envs::Outcome::success) << what;
+}
+
 TEST(WallFollower, ArrivesBehindADeadEndWhereApfIsStuck) {
   const envs::EnvConfig c = empty_world();
-  envs::UavEnv env(c);
-  const envs::Scene scene = dead_end(c);
-  auto apf = make_baseline_policy("apf", c);
-  EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);  // the scene holds apf's minimum
-  auto follower = make_baseline_policy("wallfollow", c);
-  EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+  expect_only_the_follower_arrives(c, dead_end(c));
 }
 
 TEST(WallFollower, GoesRoundALongWallWhereApfIsStuckWhicheverSideItTriesFirst) {
   const envs::EnvConfig c = empty_world();
-  envs::UavEnv env(c);
-  auto apf = make_baseline_policy("apf", c);
-  auto follower = make_baseline_policy("wallfollow", c);
   envs::Scene scene = long_wall(c);
-  EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);
-  EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+  expect_only_the_follower_arrives(c, scene, "east first");
   // Its mirror image: the way round is west, and east it meets the world's edge.
   for (envs::Obstacle& o : scene.obstacle_sets[0].obstacles) o.x = c.world_side() - o.x;
   scene.start.x = c.world_side() - scene.start.x;
   scene.goal.x = c.world_side() - scene.goal.x;
-  EXPECT_EQ(fly(*apf, env, env.reset(scene)), envs::Outcome::stray);
-  EXPECT_EQ(fly(*follower, env, env.reset(scene)), envs::Outcome::success);
+  expect_only_the_follower_arrives(c, scene, "mirrored");
 }
 
 // A long wall up from the world's south edge to 200 m short of its north edge, met 250 m from the
@@ -102,17 +85,13 @@ TEST(WallFollower, GoesRoundALongWallWhereApfIsStuckWhicheverSideItTriesFirst) {
 // must not go on (the edge is never the way), nor turn back at the corner on its way back.
 TEST(WallFollower, TurnsBackAtTheWorldsEdgeWhereALongWallMeetsIt) {
   const envs::EnvConfig c = empty_world();
-  envs::UavEnv env(c);
-  auto apf = make_baseline_policy("apf", c);
-  auto follower = make_baseline_policy("wallfollow", c);
   for (const auto& [start_x, goal_x] : {std::pair{1100.0, 700.0}, std::pair{700.0, 1100.0}}) {
     envs::Scene s = envs::empty_scene(c);
     s.start = {start_x, 250, 60};
     s.goal = {goal_x, 250, 60};
     s.start_heading = 0.0;
     s.obstacle_sets.push_back({0, {wall(900, 800, 1600, std::numbers::pi / 2)}});
-    EXPECT_EQ(fly(*apf, env, env.reset(s)), envs::Outcome::stray) << "from x " << start_x;
-    EXPECT_EQ(fly(*follower, env, env.reset(s)), envs::Outcome::success) << "from x " << start_x;
+    expect_only_the_follower_arrives(c, s, "from x " + std::to_string(start_x));
   }
 }
 
@@ -155,36 +134,6 @@ TEST(WallFollower, ResetForgetsTheWallMet) {
   ASSERT_GT(first.size(), 40u);  // long enough to have met the wall and followed it
   actions_in(long_wall(c));
   EXPECT_EQ(actions_in(dead_end(c)), first);
-}
-
-TEST(WallFollower, ActionsStayInTheUnitCubeForRandomObservations) {
-  const envs::EnvConfig c;
-  base::Rng rng(11);
-  auto policy = make_baseline_policy("wallfollow", c);
-  for (int episode = 0; episode < 20; ++episode) {
-    policy->reset();
-    for (int step = 0; step < 200; ++step) {
-      envs::Observation o;
-      for (float& v : o) v = static_cast<float>(rng.uniform(-1.5, 1.5));
-      o[envs::kGoalDistance] = static_cast<float>(rng.uniform(0.0, 3.0));
-      if (rng.uniform_int(50) == 0)
-        o[rng.uniform_int(envs::kObservationSize)] = std::numeric_limits<float>::quiet_NaN();
-      for (float a : policy->act(o)) {
-        EXPECT_GE(a, -1.0f);
-        EXPECT_LE(a, 1.0f);
-        EXPECT_FALSE(std::isnan(a));
-      }
-    }
-  }
-}
-
-std::string error_of(const char* settings_json) {
-  try {
-    BaselineSettings::from_json(nlohmann::json::parse(settings_json));
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 TEST(WallFollower, SettingsErrorsNameTheKey) {
