@@ -444,16 +444,19 @@ TEST(ShippedModels, EveryFileCarriesValidChecksumsAndLoads) {
   EXPECT_GE(files, 3);
 }
 
-// The seed-0 actors of the three algorithms: their metadata says what they are (layout, format).
+// The seed-0 actors of every algorithm: their metadata says what they are (layout, format, the
+// recipe's policy settings: sdnav-4's stoppable target speed and goal-distance limit).
 TEST(ShippedModels, LoadWithTheirMetadata) {
-  for (const char* algo : {"sddpg", "ddpg", "td3"}) {
+  for (const std::string& algo : algorithm_words()) {
     const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/models/" + algo + "-ENV-I-seed0.safetensors";
     const LoadedModel model = load_model(path);
     EXPECT_EQ(model.info.algorithm, algo);
     EXPECT_EQ(model.info.episodes, 2000);
-    EXPECT_EQ(model.network->spec().kind, std::string(algo) == "sddpg" ? NetworkKind::sddpg_actor : NetworkKind::mlp_actor);
-    EXPECT_FALSE(core::read_safetensors(path).metadata.count("actor_memory")) << "written before the memory was recorded";
+    const bool decomposed = algo == "sddpg" || algo == "sddpg-twin";
+    EXPECT_EQ(model.network->spec().kind, decomposed ? NetworkKind::sddpg_actor : NetworkKind::mlp_actor);
     EXPECT_EQ(model.info.actor_memory, ActorMemory::none) << path;
+    EXPECT_EQ(model.info.speed_action, SpeedAction::stoppable_target) << path;
+    EXPECT_EQ(model.info.goal_distance_limit, 1800.0) << path;
     EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset("ENV-I")), "") << path;
   }
 }
