@@ -14,6 +14,7 @@
 #include "core/isa.h"
 #include "core/no_grad.h"
 #include "envs/observation.h"
+#include "nets/agent_config.h"
 #include "nets/policy.h"
 
 namespace sdnav::nets {
