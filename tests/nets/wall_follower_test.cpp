@@ -136,6 +136,15 @@ TEST(WallFollower, ResetForgetsTheWallMet) {
   EXPECT_EQ(actions_in(dead_end(c)), first);
 }
 
+std::string error_of(const char* settings_json) {
+  try {
+    BaselineSettings::from_json(nlohmann::json::parse(settings_json));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(WallFollower, SettingsErrorsNameTheKey) {
   EXPECT_NE(error_of(R"({"wallfollow": {"folow_speed": 10}})").find("wallfollow.folow_speed"), std::string::npos);
   EXPECT_NE(error_of(R"({"wallfollow": {"follow_speed": -1}})").find("wallfollow.follow_speed"), std::string::npos);
