@@ -1,6 +1,8 @@
 #include "nets/run_config.h"
 
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include "core/base/json_file.h"
 #include "core/base/number_text.h"
@@ -29,7 +31,15 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("helper", c.helper, kTrainingHelperNames);
   v("helper_episodes", c.helper_episodes, SettingRange::at_least(0));
   v("helper_share", c.helper_share, SettingRange::closed(0, 1));
+  v("validate_every", c.validate_every, kValidateEveryRange);
+  v("validation_scenes", c.validation_scenes, SettingRange::closed(1, 1000).whole_numbers());
+  v("validation_missions", c.validation_missions, SettingRange::closed(1, 10000).whole_numbers());
+  v("validation_seed", c.validation_seed, base::kSeedRange);
 };
+
+// The evaluation protocol's seed and the tuning seed (docs/evaluation.md): a best model picked on
+// either would be judged or tuned on the tasks it was chosen by.
+constexpr uint64_t kProtocolSeed = 1000, kTuningSeed = 777;
 
 }  // namespace
 
@@ -41,7 +51,12 @@ TrainSettings TrainSettings::from_json(const nlohmann::json& j, const TrainSetti
   return t;  // validated with the whole config
 }
 
-void TrainSettings::validate() const { base::check_setting_ranges("train", *this, visit_settings); }
+void TrainSettings::validate() const {
+  base::check_setting_ranges("train", *this, visit_settings);
+  if (validation_seed == kProtocolSeed || validation_seed == kTuningSeed)
+    throw std::runtime_error("config key train.validation_seed must be neither the evaluation protocol's seed 1000 "
+                             "nor the tuning seed 777, got " + std::to_string(validation_seed));
+}
 
 nlohmann::json RunConfig::to_json() const {
   return {{"recipe", std::string(to_string(recipe))},

@@ -25,6 +25,7 @@ namespace sdnav::nets {
 inline constexpr base::SettingRange kEpisodesRange = base::SettingRange::above(0).whole_numbers();
 inline constexpr base::SettingRange kCheckpointEveryRange =
     base::SettingRange::at_least(0).whole_numbers().noting("0 = only at the end");
+inline constexpr base::SettingRange kValidateEveryRange = base::SettingRange::at_least(0).whole_numbers().noting("0 = none");
 
 enum class SavedActor { target, online };
 enum class TrainingHelper { none, apf };
@@ -49,6 +50,16 @@ struct TrainSettings {
   TrainingHelper helper = TrainingHelper::none;
   int helper_episodes = 0;
   double helper_share = 1.0;
+  // Validation during training, as Stable-Baselines3's EvalCallback does: every validate_every
+  // episodes the saved actor flies validation_scenes x validation_missions missions of
+  // validation_seed in the training world, greedily; the scores go to validation.csv and the best
+  // so far is kept as best.safetensors (nets/run_directory.h). 0 = none. The seed is never the
+  // evaluation protocol's (1000) nor the tuning seed (777), so a best model is not picked on the
+  // tasks it is judged or tuned on.
+  int validate_every = 0;
+  int validation_scenes = 2;
+  int validation_missions = 25;
+  uint64_t validation_seed = 4242;
 
   nlohmann::json to_json() const;
   // Keys absent from `j` keep `defaults`' value; an unknown key or a bad value throws naming it.

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/base/csv.h"
 #include "core/base/files.h"
 #include "core/base/number_text.h"
 #include "core/isa.h"
@@ -91,7 +93,9 @@ std::optional<std::string> RunDirectory::run_held() const {
 }
 
 void RunDirectory::remove_run() const {
-  for (const std::string& file : {config_path(), root_ + "/build.json", episodes_path(), model_path()}) fs::remove(file);
+  for (const std::string& file :
+       {config_path(), root_ + "/build.json", episodes_path(), model_path(), validation_path(), best_model_path()})
+    fs::remove(file);
   if (fs::is_directory(checkpoint_dir()))
     for (const fs::path& checkpoint : list_checkpoints(checkpoint_dir())) fs::remove(checkpoint);
 }
@@ -124,6 +128,45 @@ void RunDirectory::start_episodes() const { base::write_file_atomic(episodes_pat
 
 void RunDirectory::append_episode(const EpisodeRecord& record) const {
   base::append_to_file(episodes_path(), record.csv_row() + "\n");
+}
+
+namespace {
+
+constexpr const char* kValidationHeader = "episode,success,collision,stray";
+
+std::string validation_row(const RunDirectory::Validation& v) {
+  return std::to_string(v.episode) + "," + base::shortest_text(v.success) + "," + base::shortest_text(v.collision) +
+         "," + base::shortest_text(v.stray);
+}
+
+}  // namespace
+
+void RunDirectory::start_validation() const {
+  base::write_file_atomic(validation_path(), std::string(kValidationHeader) + "\n");
+}
+
+void RunDirectory::append_validation(const Validation& row) const {
+  base::append_to_file(validation_path(), validation_row(row) + "\n");
+}
+
+std::vector<RunDirectory::Validation> RunDirectory::validations() const {
+  if (!fs::exists(validation_path())) return {};
+  const std::vector<base::CsvLine> lines = base::csv_lines(base::read_file_bytes(validation_path()));
+  if (lines.empty() || base::split_fields(kValidationHeader) != lines.front().fields)
+    throw std::runtime_error(validation_path() + ": its header is not " + kValidationHeader);
+  std::vector<Validation> rows;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const auto& f = lines[i].fields;
+    const auto number = [&](size_t k) {
+      const std::optional<double> x = k < f.size() ? base::number_field(f[k]) : std::nullopt;
+      if (!x || f.size() != 4)
+        throw std::runtime_error(validation_path() + " line " + std::to_string(lines[i].number) +
+                                 ": not four numbers (" + kValidationHeader + ")");
+      return *x;
+    };
+    rows.push_back({static_cast<int>(number(0)), number(1), number(2), number(3)});
+  }
+  return rows;
 }
 
 int RunDirectory::episode_rows() const { return fs::exists(episodes_path()) ? episodes_csv_rows(episodes_path()) : 0; }
@@ -200,6 +243,12 @@ std::optional<RunDirectory::Resumed> RunDirectory::resume(const std::function<vo
     // (and the trainer being built) instead of moving on to an older one; the file is replaced
     // whole or not at all.
     base::write_file_atomic(episodes_path(), kept);
+    if (fs::exists(validation_path())) {
+      std::string validation = std::string(kValidationHeader) + "\n";
+      for (const Validation& v : validations())
+        if (v.episode <= resumed.episodes) validation += validation_row(v) + "\n";
+      base::write_file_atomic(validation_path(), validation);
+    }
     for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
     return resumed;
   }

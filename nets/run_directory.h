@@ -5,6 +5,10 @@
 //                                      (its columns and layouts: nets/episode_record.h)
 //   checkpoints/episode-NNNNNNN.ckpt   the newest train.keep_checkpoints states (safetensors)
 //   model.safetensors                  the saved actor, written at the end
+//   validation.csv                     with train.validate_every: episode,success,collision,stray
+//                                      of each validation of the saved actor, appended as it ends
+//   best.safetensors                   the saved actor of the best validation so far (the first
+//                                      of equal scores)
 //   sdnav.lock                         held by the one process writing the folder, with its
 //                                      owner record (core/base/folder_lock.h); empty otherwise
 // The trainer (nets/trainer.h) writes it; `sdnav reproduce` and `sdnav figures` read the same
@@ -42,6 +46,8 @@ class RunDirectory {
   std::string episodes_path() const { return root_ + "/episodes.csv"; }
   std::string model_path() const { return root_ + "/model.safetensors"; }
   std::string checkpoint_dir() const { return root_ + "/checkpoints"; }
+  std::string validation_path() const { return root_ + "/validation.csv"; }
+  std::string best_model_path() const { return root_ + "/best.safetensors"; }
   std::string checkpoint_path(int episodes) const;  // the checkpoint after `episodes` episodes
 
   // What the folder holds of a run ("a finished run of 400 episodes", "an interrupted run: 234
@@ -68,12 +74,23 @@ class RunDirectory {
   // entries (format, level, episodes.csv's checksum), and deletes all but the newest `keep`.
   void write_checkpoint(core::TensorFile state, int episodes, int keep) const;
 
+  // validation.csv: the header alone, a row per validation, and the rows back (none without a file).
+  struct Validation {
+    int episode = 0;
+    double success = 0, collision = 0, stray = 0;
+  };
+  void start_validation() const;
+  void append_validation(const Validation& row) const;
+  std::vector<Validation> validations() const;
+
   struct Resumed {
     int episodes = 0;                    // the checkpoint's episode
     std::vector<EpisodeRecord> records;  // episodes.csv's rows up to it
   };
   // The newest checkpoint that `restore` (the trainer's state, all of it or an exception) takes and
-  // whose episodes.csv rows are still the file's: episodes.csv is cut back to them. Damaged
+  // whose episodes.csv rows are still the file's: episodes.csv is cut back to them, and
+  // validation.csv to the validations up to its episode (those after it are flown again, to the
+  // same bits, and so is best.safetensors when one of them was the best). Damaged
   // checkpoints are skipped for older ones (each skip is reported on stderr); one of another
   // instruction-set level stops the resume. Nothing when there is no checkpoint; when none
   // restores, throws with the newest one's reason and leaves the folder as it was.

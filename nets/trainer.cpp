@@ -27,7 +27,7 @@ double now_seconds() {
 
 }  // namespace
 
-Trainer::Trainer(RunConfig config, std::string out_dir, Start start)
+Trainer::Trainer(RunConfig config, std::string out_dir, Start start, Validator validator)
     : config_(validated(std::move(config))),
       run_dir_(std::move(out_dir)),
       env_(config_.env, base::stream_seed(config_.train.seed, base::kWorldStream)),
@@ -35,7 +35,11 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start)
       mapping_(config_.agent.speed_action, config_.env),
       inputs_(config_.agent.goal_distance_limit, config_.env),
       replay_(config_.agent.replay_capacity, actor_input_width(config_.agent.actor_memory), envs::kActionSize),
-      replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)) {
+      replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)),
+      validator_(std::move(validator)) {
+  if (config_.train.validate_every > 0 && !validator_)
+    throw std::runtime_error("train.validate_every is " + std::to_string(config_.train.validate_every) +
+                             " but this trainer was given no way to fly validation missions");
   if (config_.train.helper != TrainingHelper::none && config_.train.helper_episodes > 0)
     helper_ = make_baseline_policy(std::string(base::name_of(kTrainingHelperNames, config_.train.helper)), config_.env);
   run_dir_.create();
@@ -53,9 +57,12 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start)
     // The progress line goes on from where the stopped run stood.
     const size_t from = resumed->records.size() - std::min(resumed->records.size(), kProgressWindow);
     recent_.assign(resumed->records.begin() + static_cast<std::ptrdiff_t>(from), resumed->records.end());
+    for (const RunDirectory::Validation& v : run_dir_.validations())
+      if (!best_success_ || v.success > *best_success_) best_success_ = v.success;
   } else {
     run_dir_.start_episodes();
   }
+  if (config_.train.validate_every > 0 && !resumed) run_dir_.start_validation();
   run_dir_.write_config(config_);
   run_dir_.write_build_info();
   process_start_ = now_seconds();
@@ -71,6 +78,7 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
     check_parameters_finite();
     ++episodes_done_;
     run_dir_.append_episode(record);
+    if (config_.train.validate_every > 0 && episodes_done_ % config_.train.validate_every == 0) validate();
     const bool periodic = every > 0 && episodes_done_ % every == 0 && episodes_done_ < episodes;
     if (periodic) run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
     if (progress) progress(record, progress_after(record));
@@ -79,14 +87,33 @@ bool Trainer::run(const ProgressFn& progress, const StopFn& stop) {
       return false;
     }
   }
-  const Network& saved = config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
+  save_model(run_dir_.model_path(), saved_actor(), saved_model_info());
+  run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
+  return true;
+}
+
+const Network& Trainer::saved_actor() const {
+  return config_.train.saved_actor == SavedActor::target ? agent_->actor_target() : agent_->actor();
+}
+
+ModelInfo Trainer::saved_model_info() const {
   ModelInfo info = model_info_for(config_.env, std::string(to_string(config_.agent.algorithm)),
                                   config_.agent.speed_action, config_.train.seed, episodes_done_);
   info.goal_distance_limit = config_.agent.goal_distance_limit;
   info.actor_memory = config_.agent.actor_memory;
-  save_model(run_dir_.model_path(), saved, info);
-  run_dir_.write_checkpoint(state(), episodes_done_, config_.train.keep_checkpoints);
-  return true;
+  return info;
+}
+
+void Trainer::validate() {
+  // The model file's image, read back: the validated policy is exactly what best.safetensors holds.
+  const ModelInfo info = saved_model_info();
+  std::unique_ptr<Policy> policy =
+      make_model_policy(run_dir_.best_model_path(), model_from_tensor_file(model_to_tensor_file(saved_actor(), info)));
+  const ValidationScore score = validator_(*policy, config_.train, config_.env);
+  run_dir_.append_validation({episodes_done_, score.success, score.collision, score.stray});
+  if (best_success_ && score.success <= *best_success_) return;
+  best_success_ = score.success;
+  save_model(run_dir_.best_model_path(), saved_actor(), info);
 }
 
 // One episode of Algorithm 1: act (the actor with noise, or the helper), step the world, store

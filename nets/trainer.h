@@ -40,9 +40,18 @@ class TrainingDiverged : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What one validation of the saved actor scored: the rates of its missions.
+struct ValidationScore {
+  double success = 0, collision = 0, stray = 0;
+};
+
 class Trainer {
  public:
   using ProgressFn = std::function<void(const EpisodeRecord&, const TrainProgress&)>;
+  // Flies a policy on train.validation_* missions of the training world and scores it. The
+  // trainer owns the schedule and the files (validation.csv, best.safetensors); the flying is the
+  // evaluation protocol's (tools/eval/missions.h), which `sdnav train` passes in.
+  using Validator = std::function<ValidationScore(Policy&, const TrainSettings&, const envs::EnvConfig&)>;
   // Asked after every episode; true stops the run early (a signal arrived: preemption, Ctrl-C).
   using StopFn = std::function<bool()>;
 
@@ -52,7 +61,8 @@ class Trainer {
   // started with; `overwrite` removes the run the folder holds and starts over.
   enum class Start { fresh, resume, overwrite };
   // The trainer owns out_dir while it lives: another process writing it is refused (base::FolderBusy).
-  Trainer(RunConfig config, std::string out_dir, Start start);
+  // A config with train.validate_every > 0 needs a validator.
+  Trainer(RunConfig config, std::string out_dir, Start start, Validator validator = {});
   ~Trainer();
 
   // Runs the remaining episodes, then writes model.safetensors and a final checkpoint; returns true.
@@ -80,6 +90,11 @@ class Trainer {
   void check_finite(double critic_loss, std::optional<float> actor_loss) const;
   void check_parameters_finite() const;
   TrainProgress progress_after(const EpisodeRecord& record);
+  ModelInfo saved_model_info() const;
+  const Network& saved_actor() const;
+  // Scores the saved actor into validation.csv, and keeps it as best.safetensors when it beats
+  // every validation before it.
+  void validate();
 
   RunConfig config_;
   RunDirectory run_dir_;
@@ -99,6 +114,8 @@ class Trainer {
   int64_t process_steps_ = 0;
   int process_start_episode_ = 0;
   std::vector<EpisodeRecord> recent_;  // the last 100, for the progress line
+  Validator validator_;
+  std::optional<double> best_success_;  // the best validation's so far (from validation.csv on a resume)
 };
 
 }  // namespace sdnav::nets

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,6 +16,7 @@
 #include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/model_file.h"
+#include "nets/policy.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
 
@@ -396,6 +398,77 @@ TEST(Trainer, WithMemoryResumeFromAMidRunCheckpointIsExact) {
     fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
     EXPECT_EQ(train(with_memory(tiny(algo, 6)), dir, /*resume=*/true), uncut) << algo;
     EXPECT_NE(uncut, train(tiny(algo, 6), fresh_dir(std::string("memoryless_") + algo))) << algo;
+  }
+}
+
+// A validator that scores a policy by its first output at one fixed observation (deterministic
+// in the network's bits), and remembers what it scored.
+struct FirstOutputValidator {
+  std::vector<double> scores;
+  Trainer::Validator fn() {
+    return [this](Policy& policy, const TrainSettings&, const envs::EnvConfig&) {
+      envs::Observation o{};
+      o[envs::kGoalDistance] = 0.5f;
+      policy.reset();
+      const double score = (policy.act(o)[0] + 1.0) / 2.0;
+      scores.push_back(score);
+      return ValidationScore{score, 1.0 - score, 0.0};
+    };
+  }
+};
+
+RunConfig validated(RunConfig c, int every) {
+  c.train.validate_every = every;
+  return c;
+}
+
+TEST(Trainer, ValidatesEveryKEpisodesAndKeepsTheBestSavedActor) {
+  const fs::path dir = fresh_dir("validated");
+  FirstOutputValidator v;
+  Trainer(validated(tiny("td3", 6), 2), dir.string(), Trainer::Start::fresh, v.fn()).run();
+  const std::vector<RunDirectory::Validation> rows = RunDirectory(dir.string()).validations();
+  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(v.scores.size(), 3u);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].episode, 2 * static_cast<int>(i + 1));
+    EXPECT_EQ(rows[i].success, v.scores[i]);
+  }
+  // best.safetensors scores what the best row did; the last model what the last row did.
+  const size_t best = static_cast<size_t>(std::max_element(v.scores.begin(), v.scores.end()) - v.scores.begin());
+  auto best_policy = load_model_policy((dir / "best.safetensors").string());
+  auto last_policy = load_model_policy((dir / "model.safetensors").string());
+  FirstOutputValidator again;
+  again.fn()(*best_policy, {}, {});
+  again.fn()(*last_policy, {}, {});
+  EXPECT_EQ(again.scores[0], v.scores[best]);
+  EXPECT_EQ(again.scores[1], v.scores.back());
+}
+
+TEST(Trainer, AResumedValidatedRunEndsWithTheUncutRunsValidationsAndBestModel) {
+  FirstOutputValidator uncut_v, cut_v, resumed_v;
+  const fs::path uncut = fresh_dir("validated_uncut"), cut = fresh_dir("validated_cut");
+  Trainer(validated(tiny("sddpg", 6), 2), uncut.string(), Trainer::Start::fresh, uncut_v.fn()).run();
+  Trainer(validated(tiny("sddpg", 6), 2), cut.string(), Trainer::Start::fresh, cut_v.fn()).run();
+  // As if killed after episode 5: the checkpoints of 6 and 4 never written, the row of 5 written.
+  fs::remove(cut / "checkpoints" / "episode-0000006.ckpt");
+  fs::remove(cut / "checkpoints" / "episode-0000004.ckpt");
+  fs::remove(cut / "model.safetensors");
+  Trainer(validated(tiny("sddpg", 6), 2), cut.string(), Trainer::Start::resume, resumed_v.fn()).run();
+  EXPECT_EQ(resumed_v.scores.size(), 2u);  // episodes 4 and 6 again
+  const auto bytes = [](const fs::path& p) { return base::read_file_bytes(p.string()); };
+  EXPECT_EQ(bytes(cut / "validation.csv"), bytes(uncut / "validation.csv"));
+  EXPECT_EQ(bytes(cut / "best.safetensors"), bytes(uncut / "best.safetensors"));
+  EXPECT_EQ(deterministic_columns(cut), deterministic_columns(uncut));
+}
+
+TEST(Trainer, ValidationNeedsAValidatorAndASeedOfItsOwn) {
+  EXPECT_THAT([&] { Trainer(validated(tiny("sddpg", 2), 1), fresh_dir("no_validator").string(), Trainer::Start::fresh); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("train.validate_every is 1")));
+  for (const uint64_t seed : {1000u, 777u}) {
+    RunConfig c = validated(tiny("sddpg", 2), 1);
+    c.train.validation_seed = seed;
+    EXPECT_THAT([&] { c.validate(); }, testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                                           "train.validation_seed must be neither the evaluation protocol's seed 1000")));
   }
 }
 

@@ -182,6 +182,28 @@ TEST_F(RunFolderOwner, APlainTrainIntoAKilledRunIsRefusedInOneLineAndTouchesNoth
   EXPECT_THAT(changed_files(before, folder_bytes(run)), testing::IsEmpty());
 }
 
+// --validate-every: validation.csv's rows every K episodes and best.safetensors, a model eval flies.
+TEST_F(RunFolderOwner, ValidationWritesItsRowsAndKeepsABestModelThatFlies) {
+  const fs::path run = work_ / "validated";
+  std::vector<std::string> args = train_args(run);
+  args.insert(args.end(), {"--validate-every", "4"});
+  const CliRun trained = run_sdnav(args);
+  ASSERT_EQ(trained.status, 0) << trained.err;
+  std::vector<std::string> rows;
+  std::stringstream in(slurp(run / "validation.csv"));
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u) << slurp(run / "validation.csv");
+  EXPECT_EQ(rows[0], "episode,success,collision,stray");
+  for (int i = 1; i <= 3; ++i) EXPECT_EQ(rows[i].rfind(std::to_string(4 * i) + ",", 0), 0u) << rows[i];
+  const CliRun best = run_sdnav({"eval", "--model", (run / "best.safetensors").string(), "--scenes", "1", "--missions",
+                                 "2", "--quiet"});
+  EXPECT_EQ(best.status, 0) << best.err;
+  // Validation flies on its own tasks: the curve is the unvalidated run's.
+  ASSERT_EQ(run_sdnav(train_args(work_ / "plain")).status, 0);
+  EXPECT_EQ(nets::testing_support::episodes_without_wall_seconds(run / "episodes.csv"),
+            nets::testing_support::episodes_without_wall_seconds(work_ / "plain" / "episodes.csv"));
+}
+
 TEST_F(RunFolderOwner, InALogFileProgressIsAFewWholeLines) {
   std::vector<std::string> args = train_args(work_ / "run");
   args.back() = "--episodes";  // progress on, and a longer run

@@ -20,6 +20,10 @@ void RunConfigFlags::add_to(CLI::App& cmd) {
   add_number(cmd, "--episodes", episodes, nets::kEpisodesRange, "episodes to train", "the config's train.episodes");
   add_number(cmd, "--checkpoint-every", checkpoint_every, nets::kCheckpointEveryRange,
              "episodes between checkpoints (0: only at the end)", "the config's train.checkpoint_every");
+  add_number(cmd, "--validate-every", validate_every, nets::kValidateEveryRange,
+             "episodes between validations of the saved actor into validation.csv, the best kept as best.safetensors "
+             "(0: none)",
+             "the config's train.validate_every");
 }
 
 nets::RunConfig RunConfigFlags::resolve() const {
@@ -38,6 +42,7 @@ nets::RunConfig RunConfigFlags::resolve() const {
   if (seed) c.train.seed = *seed;
   if (episodes) c.train.episodes = *episodes;
   if (checkpoint_every) c.train.checkpoint_every = *checkpoint_every;
+  if (validate_every) c.train.validate_every = *validate_every;
   c.validate();
   return c;
 }

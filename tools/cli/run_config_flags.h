@@ -22,6 +22,7 @@ struct RunConfigFlags {
   std::optional<std::uint64_t> seed;
   std::optional<int> episodes;
   std::optional<int> checkpoint_every;
+  std::optional<int> validate_every;
 
   void add_to(CLI::App& cmd);
   // Throws a runtime error for a bad config file, a UsageError for flags that contradict it.

@@ -5,6 +5,7 @@
 
 #include "core/base/progress_line.h"
 #include "nets/trainer.h"
+#include "tools/eval/missions.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_config_flags.h"
 
@@ -30,12 +31,22 @@ std::string progress_text(const nets::EpisodeRecord& r, const nets::TrainProgres
   return text;
 }
 
+// train.validate_every's missions: the evaluation protocol's flights, on the validation seed.
+nets::ValidationScore validate(nets::Policy& policy, const nets::TrainSettings& t, const envs::EnvConfig& world) {
+  tools::EvalProtocol protocol;
+  protocol.scenes = t.validation_scenes;
+  protocol.missions = t.validation_missions;
+  protocol.seed = t.validation_seed;
+  const tools::EvalSummary s = tools::run_missions(policy, world, protocol).summary;
+  return {s.success.rate, s.collision.rate, s.stray.rate};
+}
+
 void run(const TrainArgs& args) {
   catch_stop_signals();  // before the first episode: a signal during start-up also stops cleanly
   const auto start = args.resume      ? nets::Trainer::Start::resume
                      : args.overwrite ? nets::Trainer::Start::overwrite
                                       : nets::Trainer::Start::fresh;
-  nets::Trainer trainer(args.run.resolve(), args.out_dir, start);
+  nets::Trainer trainer(args.run.resolve(), args.out_dir, start, validate);
   if (args.resume && trainer.episodes_done() > 0)
     std::fprintf(stderr, "resuming %s after episode %d\n", args.out_dir.c_str(), trainer.episodes_done());
   base::ProgressLine line;  // ends its line before an error's, when training throws
