@@ -327,7 +327,7 @@ void run(const ReproduceArgs& a) {
 void add_reproduce_command(CLI::App& app) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Train, evaluate, sweep and draw everything into one folder with an index");
-  cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (2 x 1000 episodes, ~1 min on 2 cores) | paper (2000 episodes x 10 seeds)")
+  cmd->add_option("--budget", a->budget, "tiny (seconds, for tests) | quick (2 x 1000 episodes, about 2 min on 2 cores) | paper (2000 episodes x 10 seeds)")
       ->check(CLI::IsMember({"tiny", "quick", "paper"}));
   cmd->add_option("--out", a->out, "output folder (runs/, eval/, sweeps/, figures/, tables/, README.md)")->required();
   cmd->add_option("--recipe", a->recipe,
