@@ -78,13 +78,13 @@ ok "local tiny reproduction: $(($(date +%s) - start)) s"
 
 # --- submit, cancel the evaluation array mid-run, re-run ------------------------------------------
 out=$work/slurm
-# The tiny budget's evaluations: 6 models and 2 baselines, each in 4 worlds and 3 sweeps, and the
-# 3 seed-0 models on Fig. 11's dynamic task.
-evals=$(((6 + 2) * (4 + 3) + 3))
+# The tiny budget's evaluations: 8 models (4 algorithms x 2 seeds) and 2 baselines, each in 4
+# worlds and 3 sweeps, and the 4 seed-0 models on Fig. 11's dynamic task.
+evals=$(((8 + 2) * (4 + 3) + 4))
 start=$(date +%s)
 "$sdnav" reproduce --budget tiny --out "$out" --scheduler slurm --no-wait >"$work/submit.out" 2>&1 ||
   fail "--no-wait submission: $(cat "$work/submit.out")"
-grep -q "^submitted train [0-9]* (6 tasks)" "$work/submit.out" || fail "no training array: $(cat "$work/submit.out")"
+grep -q "^submitted train [0-9]* (8 tasks)" "$work/submit.out" || fail "no training array: $(cat "$work/submit.out")"
 eval_array=$(sed -n "s/^submitted evaluate \([0-9]*\) (${evals} tasks)\$/\1/p" "$work/submit.out")
 [ -n "$eval_array" ] || fail "no evaluation array of $evals tasks: $(cat "$work/submit.out")"
 grep -q "^submitted figures [0-9]* (1 task)" "$work/submit.out" || fail "no figures job: $(cat "$work/submit.out")"
@@ -110,21 +110,21 @@ grep -q "evaluate   done" "$work/rerun.err" || fail "no progress line: $(cat "$w
 grep -qF "$out/README.md" "$work/rerun.out" || fail "the re-run did not print the index: $(cat "$work/rerun.out")"
 ok "re-run submitted $resubmitted missing evaluation(s) and no training; slurm total $(($(date +%s) - start)) s"
 
-[ "$(sacct_count sdnav-train COMPLETED)" -eq 6 ] || fail "sacct: $(sacct_count sdnav-train COMPLETED) training tasks COMPLETED, not 6"
+[ "$(sacct_count sdnav-train COMPLETED)" -eq 8 ] || fail "sacct: $(sacct_count sdnav-train COMPLETED) training tasks COMPLETED, not 8"
 [ "$(sacct_count sdnav-evaluate COMPLETED)" -eq "$evals" ] || fail "sacct: $(sacct_count sdnav-evaluate COMPLETED) evaluations COMPLETED, not $evals"
 [ "$(sacct_count sdnav-figures COMPLETED)" -eq 1 ] || fail "sacct: the figures job did not complete"
-ok "sacct: 6 training, $evals evaluation and 1 figures jobs COMPLETED"
+ok "sacct: 8 training, $evals evaluation and 1 figures jobs COMPLETED"
 diff -r "$work/local/tables" "$out/tables" >"$work/tables.diff" || fail "tables differ from the local run's: $(head -n 20 "$work/tables.diff")"
 [ "$(ls "$out/tables" | wc -l)" -ge 5 ] || fail "too few tables: $(ls "$out/tables")"
 for f in "$work/local"/figures/*.png; do [ -s "$out/figures/$(basename "$f")" ] || fail "figure $(basename "$f") missing"; done
 for log in "$out"/logs/train_*.log; do grep -q "^== .*: job [0-9]*_[0-9]" "$log" || fail "$log has no job header"; done
-[ "$(ls "$out"/logs/train_*.log | wc -l)" -eq 6 ] || fail "not one log per training task"
+[ "$(ls "$out"/logs/train_*.log | wc -l)" -eq 8 ] || fail "not one log per training task"
 ok "tables equal the local run's byte for byte; per-task logs in logs/"
 
 # --- a finished folder submits nothing ------------------------------------------------------------
 "$sdnav" reproduce --budget tiny --out "$out" --scheduler slurm >"$work/again.out" 2>&1 || fail "second run: $(cat "$work/again.out")"
 ! grep -q "^submitted" "$work/again.out" || fail "a finished folder submitted: $(cat "$work/again.out")"
-[ "$(sacct_count sdnav-train COMPLETED)" -eq 6 ] || fail "the second run ran training"
+[ "$(sacct_count sdnav-train COMPLETED)" -eq 8 ] || fail "the second run ran training"
 ok "a second run submits nothing"
 
 # --- a failing task: named with its job id and log; then fixed and re-run --------------------------
