@@ -36,6 +36,7 @@ class ModelPolicy : public Policy {
             {"seed", model_.info.seed},
             {"episodes", model_.info.episodes},
             {"speed_action", base::name_of(kSpeedActionNames, model_.info.speed_action)},
+            {"goal_distance_limit", model_.info.goal_distance_limit},
             {"actor_memory", base::name_of(kActorMemoryNames, model_.info.actor_memory)},
             {"source_revision", model_.info.source_revision},
             {"isa_level", model_.info.isa_level.empty() ? "unknown" : model_.info.isa_level}};

@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <set>
 
 #include "core/base/files.h"
 #include "core/base/rng.h"
@@ -114,6 +115,24 @@ TEST_F(ModelFileTest, FileHoldsPyTorchShapesAndEveryDocumentedKey) {
   }
   EXPECT_EQ(file.meta("format"), "sdnav-model");
   EXPECT_EQ(file.meta("observation_layout"), R"({"internal":[0,4],"ranges":[4,16],"target":[16,20]})");
+}
+
+// What a results file says of a model (Policy::describe) names every entry of the model file's
+// own record of it: its provenance and policy settings, everything but the file's structure
+// (format, network, layouts, scales, the training world) and its checksums.
+TEST_F(ModelFileTest, APolicyDescribesEveryInfoEntryOfItsFile) {
+  save_model(path("m.safetensors"), actor_, sample_info());
+  const nlohmann::json described = load_model_policy(path("m.safetensors"))->describe();
+  const std::set<std::string> structure = {"format",       "format_version", "network",
+                                           "observation_layout", "action_scale", "env",
+                                           std::string(core::kChecksumKey), std::string(kMetadataChecksumKey)};
+  int entries = 0;
+  for (const auto& [key, value] : core::read_safetensors(path("m.safetensors")).metadata) {
+    if (structure.contains(key)) continue;
+    ++entries;
+    EXPECT_TRUE(described.contains(key)) << "describe() leaves out the model file's '" << key << "'";
+  }
+  EXPECT_GE(entries, 8);
 }
 
 TEST_F(ModelFileTest, EmptySourceRevisionBecomesTheBuildRevision) {

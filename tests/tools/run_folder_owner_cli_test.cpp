@@ -113,13 +113,16 @@ TEST_F(RunFolderOwner, ASecondReproduceIntoTheSameFolderIsRefused) {
 }
 
 // Every file of the run under `folder` with its bytes: what a refused command must leave as it
-// was. The lock file is the folder's owner record, not the run's (a killed owner's record is
-// cleared by the next process that takes the lock, refused or not).
+// was. Neither the lock file (the folder's owner record) nor a killed writer's half-written
+// temporary (`<file>.tmp.<pid>.<n>`) is the run's: the next process that takes the lock clears
+// both, refused or not.
 std::map<std::string, std::string> folder_bytes(const fs::path& folder) {
   std::map<std::string, std::string> out;
-  for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (entry.is_regular_file() && entry.path().filename() != base::FolderLock::kFileName)
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name != base::FolderLock::kFileName && name.find(".tmp.") == std::string::npos)
       out[fs::relative(entry.path(), folder).string()] = slurp(entry.path());
+  }
   return out;
 }
 
