@@ -117,6 +117,22 @@ const std::vector<double>& sweep_values(const Budget& b, tools::SweepKind k) {
   return k == tools::SweepKind::density ? b.density : k == tools::SweepKind::area ? b.area : b.refresh;
 }
 
+// The sweeps of one evaluee not yet in root/sweeps/.
+void add_sweep_jobs(const std::string& self, const fs::path& root, const Budget& b, const Evaluee& e,
+                    const std::vector<std::string>& protocol, std::vector<tools::Job>& jobs) {
+  for (tools::SweepKind k : tools::kSweeps) {
+    const fs::path out = tools::sweep_path(root, k, e.name);
+    if (fs::exists(out)) continue;
+    fs::create_directories(out.parent_path());
+    std::vector<std::string> argv = {self, "eval", "--env", "ENV-I", "--sweep", std::string(tools::to_string(k)),
+                                     "--values", joined(sweep_values(b, k)), "--out", out.string()};
+    argv.insert(argv.end(), e.source.begin(), e.source.end());
+    argv.insert(argv.end(), protocol.begin(), protocol.end());
+    const std::string label = std::string(tools::to_string(k)) + "_" + e.name;
+    jobs.push_back({"sweep " + label, argv, root / "logs" / ("sweep_" + label + ".log")});
+  }
+}
+
 std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root, const Budget& b) {
   std::vector<tools::Job> jobs;
   const std::vector<std::string> protocol = {"--scenes", std::to_string(b.scenes), "--missions", std::to_string(b.missions),
@@ -153,18 +169,7 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
         jobs.push_back({"eval " + e.name + " dynamic", argv, root / "logs" / ("eval_" + e.name + "_dynamic.log")});
       }
     }
-    for (tools::SweepKind k : tools::kSweeps) {
-      if (e.walls_only) break;  // the sweeps are the paper's ENV-I
-      const fs::path out = tools::sweep_path(root, k, e.name);
-      if (fs::exists(out)) continue;
-      fs::create_directories(out.parent_path());
-      std::vector<std::string> argv = {self, "eval", "--env", "ENV-I", "--sweep", std::string(tools::to_string(k)),
-                                       "--values", joined(sweep_values(b, k)), "--out", out.string()};
-      argv.insert(argv.end(), e.source.begin(), e.source.end());
-      argv.insert(argv.end(), protocol.begin(), protocol.end());
-      const std::string label = std::string(tools::to_string(k)) + "_" + e.name;
-      jobs.push_back({"sweep " + label, argv, root / "logs" / ("sweep_" + label + ".log")});
-    }
+    if (!e.walls_only) add_sweep_jobs(self, root, b, e, protocol, jobs);  // the sweeps are the paper's ENV-I
   }
   return jobs;
 }
