@@ -7,6 +7,7 @@
 #include "core/base/number_text.h"
 #include "core/base/random_streams.h"
 #include "core/base/rng.h"
+#include "core/safetensors.h"
 #include "core/state_reader.h"
 #include "nets/model_file.h"
 
@@ -106,14 +107,13 @@ ModelInfo Trainer::saved_model_info() const {
 
 void Trainer::validate() {
   // The model file's image, read back: the validated policy is exactly what best.safetensors holds.
-  const ModelInfo info = saved_model_info();
-  std::unique_ptr<Policy> policy =
-      make_model_policy(run_dir_.best_model_path(), model_from_tensor_file(model_to_tensor_file(saved_actor(), info)));
+  const core::TensorFile model = model_to_tensor_file(saved_actor(), saved_model_info());
+  std::unique_ptr<Policy> policy = make_model_policy(run_dir_.best_model_path(), model_from_tensor_file(model));
   const ValidationScore score = validator_(*policy, config_.train, config_.env);
   run_dir_.append_validation({episodes_done_, score.success, score.collision, score.stray});
   if (best_success_ && score.success <= *best_success_) return;
   best_success_ = score.success;
-  save_model(run_dir_.best_model_path(), saved_actor(), info);
+  core::write_safetensors_atomic(run_dir_.best_model_path(), model);
 }
 
 // One episode of Algorithm 1: act (the actor with noise, or the helper), step the world, store
