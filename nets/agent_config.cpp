@@ -15,6 +15,18 @@ std::vector<std::string> algorithm_words() {
   return words;
 }
 
+namespace {
+
+// TD3's critic side (Fujimoto et al. 2018): clipped double-Q, a delayed actor, target smoothing.
+void take_td3_critic_side(AgentConfig& c) {
+  c.twin_critics = true;
+  c.policy_delay = 2;
+  c.target_noise = 0.2;
+  c.target_noise_clip = 0.5;
+}
+
+}  // namespace
+
 AgentConfig AgentConfig::defaults(std::string_view algorithm) {
   const std::optional<Algorithm> named = base::mode_named(kAlgorithmNames, algorithm);
   if (!named)
@@ -23,11 +35,8 @@ AgentConfig AgentConfig::defaults(std::string_view algorithm) {
   AgentConfig c;
   c.algorithm = *named;
   if (c.algorithm == Algorithm::sddpg) return c;
-  if (c.algorithm == Algorithm::sddpg_twin) {  // TD3's critic side on SDDPG-NAV, Fujimoto et al. 2018
-    c.twin_critics = true;
-    c.policy_delay = 2;
-    c.target_noise = 0.2;
-    c.target_noise_clip = 0.5;
+  if (c.algorithm == Algorithm::sddpg_twin) {  // TD3's critic side on SDDPG-NAV
+    take_td3_critic_side(c);
     return c;
   }
   // The baselines share Table II's optimisation settings, so that the comparison isolates what
@@ -40,10 +49,7 @@ AgentConfig AgentConfig::defaults(std::string_view algorithm) {
   // TD3, Fujimoto et al. 2018.
   c.noise = ExplorationNoise::gaussian;
   c.gaussian_sigma = 0.1;
-  c.twin_critics = true;
-  c.policy_delay = 2;
-  c.target_noise = 0.2;
-  c.target_noise_clip = 0.5;
+  take_td3_critic_side(c);
   return c;
 }
 
