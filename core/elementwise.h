@@ -41,6 +41,9 @@ struct Exp {
 struct Log {
   template <class T> T operator()(const T& x) const { using std::log; return log(x); }
 };
+struct Rsqrt {  // 1 / sqrt(x): LayerNorm's inverse standard deviation
+  template <class T> T operator()(const T& x) const { using std::sqrt; return T(1) / sqrt(x); }
+};
 struct Square {
   template <class T> T operator()(const T& x) const { return x * x; }
 };

@@ -28,13 +28,13 @@ Linear::Linear(Index in, Index out, base::Rng& rng) {
   check_features(in, out);
   const double bound = 1.0 / std::sqrt(static_cast<double>(in));
   weight_ = register_parameter("weight", uniform_matrix(out, in, bound, rng));
-  bias_ = register_parameter("bias", uniform_matrix(1, out, bound, rng));
+  bias_ = register_parameter("bias", uniform_matrix(1, out, bound, rng), FileShape::vector);
 }
 
 Linear::Linear(Index in, Index out) {
   check_features(in, out);
   weight_ = register_parameter("weight", Matrix::Zero(out, in));
-  bias_ = register_parameter("bias", Matrix::Zero(1, out));
+  bias_ = register_parameter("bias", Matrix::Zero(1, out), FileShape::vector);
 }
 
 std::shared_ptr<Linear> Linear::zeros(Index in, Index out) { return std::shared_ptr<Linear>(new Linear(in, out)); }

@@ -1,5 +1,6 @@
 #include "core/module.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sdnav::core {
@@ -16,8 +17,14 @@ void Module::check_new_name(const std::string& name) const {
     if (existing == name) throw std::invalid_argument("Module: duplicate name \"" + name + "\"");
 }
 
-Tensor& Module::register_parameter(const std::string& name, Matrix init) {
+Tensor& Module::register_parameter(const std::string& name, Matrix init, FileShape shape) {
   check_new_name(name);
+  if (shape == FileShape::vector) {
+    if (init.rows() != 1)
+      throw std::invalid_argument("Module: vector parameter \"" + name + "\" must have one row, got " +
+                                  std::to_string(init.rows()));
+    vector_parameters_.push_back(name);
+  }
   parameters_.emplace_back(name, Tensor(std::move(init), true));
   return parameters_.back().second;
 }
@@ -37,6 +44,22 @@ std::vector<std::pair<std::string, Tensor>> Module::named_parameters() const {
   std::vector<std::pair<std::string, Tensor>> out;
   collect("", out);
   return out;
+}
+
+std::vector<int64_t> Module::file_shape(const std::string& dotted_name) const {
+  const size_t dot = dotted_name.find('.');
+  if (dot != std::string::npos) {
+    const std::string head = dotted_name.substr(0, dot);
+    for (const auto& [name, child] : children_)
+      if (name == head) return child->file_shape(dotted_name.substr(dot + 1));
+  }
+  for (const auto& [name, tensor] : parameters_) {
+    if (name != dotted_name) continue;
+    const bool vector = std::find(vector_parameters_.begin(), vector_parameters_.end(), name) != vector_parameters_.end();
+    if (vector) return {tensor.cols()};
+    return {tensor.rows(), tensor.cols()};
+  }
+  throw std::invalid_argument("Module: no parameter \"" + dotted_name + "\"");
 }
 
 std::vector<Tensor> Module::parameters() const {

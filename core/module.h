@@ -24,9 +24,15 @@ class Module {
   Module(const Module&) = delete;
   Module& operator=(const Module&) = delete;
 
+  // How a parameter is stored in a file: a matrix [rows, cols], or, for a one-row parameter such
+  // as a bias or a LayerNorm gain, PyTorch's vector [cols] (core/state_dict.h).
+  enum class FileShape { matrix, vector };
   // Adds a requires-grad leaf. Names are non-empty, contain no '.', and are unique among this
   // module's parameters and children; else std::invalid_argument. The reference stays valid.
-  Tensor& register_parameter(const std::string& name, Matrix init);
+  // A FileShape::vector parameter must have one row.
+  Tensor& register_parameter(const std::string& name, Matrix init, FileShape shape = FileShape::matrix);
+  // The stored shape of a parameter by its dotted name (named_parameters()), as registered.
+  std::vector<int64_t> file_shape(const std::string& dotted_name) const;
 
   template <class M>
   std::shared_ptr<M> register_module(const std::string& name, std::shared_ptr<M> module) {
@@ -55,6 +61,7 @@ class Module {
   void collect(const std::string& prefix, std::vector<std::pair<std::string, Tensor>>& out) const;
 
   std::deque<std::pair<std::string, Tensor>> parameters_;  // deque: references survive push_back
+  std::vector<std::string> vector_parameters_;             // the names registered FileShape::vector
   std::vector<std::pair<std::string, std::shared_ptr<Module>>> children_;
 };
 

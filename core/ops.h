@@ -42,6 +42,7 @@ Tensor tanh(const Tensor& x);
 Tensor sigmoid(const Tensor& x);
 Tensor exp(const Tensor& x);
 Tensor log(const Tensor& x);
+Tensor rsqrt(const Tensor& x);  // 1 / sqrt(x)
 Tensor square(const Tensor& x);
 Tensor abs(const Tensor& x);
 Tensor clamp(const Tensor& x, float lo, float hi);  // throws if lo > hi

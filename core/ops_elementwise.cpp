@@ -28,6 +28,7 @@ Tensor tanh(const Tensor& x) { return unary_op(x, fn::Tanh{}); }
 Tensor sigmoid(const Tensor& x) { return unary_op(x, fn::Sigmoid{}); }
 Tensor exp(const Tensor& x) { return unary_op(x, fn::Exp{}); }
 Tensor log(const Tensor& x) { return unary_op(x, fn::Log{}); }
+Tensor rsqrt(const Tensor& x) { return unary_op(x, fn::Rsqrt{}); }
 Tensor square(const Tensor& x) { return unary_op(x, fn::Square{}); }
 Tensor abs(const Tensor& x) { return unary_op(x, fn::Abs{}); }
 

@@ -9,12 +9,6 @@
 namespace sdnav::core {
 namespace {
 
-bool is_bias(const std::string& name) {
-  const std::string suffix = ".bias";
-  return name == "bias" ||
-         (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0);
-}
-
 void add_matrix(TensorFile& file, const std::string& name, std::vector<int64_t> shape, const Matrix& m) {
   file.tensors.push_back({name, std::move(shape), std::vector<float>(m.data(), m.data() + m.size())});
 }
@@ -34,23 +28,16 @@ std::vector<int64_t> matrix_shape(const Matrix& m) { return {m.rows(), m.cols()}
 
 }  // namespace
 
-std::vector<int64_t> parameter_file_shape(const std::string& name, const Matrix& value) {
-  if (is_bias(name) && value.rows() == 1) return {value.cols()};
-  return matrix_shape(value);
-}
-
 void save_state_dict(const Module& module, TensorFile& file, const std::string& prefix) {
   for (const auto& [name, t] : module.named_parameters())
-    add_matrix(file, prefix + name, parameter_file_shape(name, t.value()), t.value());
+    add_matrix(file, prefix + name, module.file_shape(name), t.value());
 }
 
 // Every entry is checked before the first is copied: a file that does not fit changes nothing.
 void load_state_dict(Module& module, const TensorFile& file, const std::string& prefix) {
   std::vector<std::pair<const TensorRecord*, Tensor>> reads;
-  for (auto& [name, t] : module.named_parameters()) {
-    const Matrix& value = t.value();
-    reads.emplace_back(&checked_tensor(file, prefix + name, {parameter_file_shape(name, value)}), t);
-  }
+  for (auto& [name, t] : module.named_parameters())
+    reads.emplace_back(&checked_tensor(file, prefix + name, {module.file_shape(name)}), t);
   for (auto& [record, t] : reads) copy_into(*record, t.mutable_value());
 }
 

@@ -4,10 +4,10 @@
 //   module     "<prefix><dotted parameter name>"   e.g. "agent.actor.global.0.weight"
 //   optimiser  metadata "<prefix>step", tensors "<prefix>slot.<i>" (Adam: m then v, per parameter)
 // Checkpoints and model files (nets/model_file.h) store parameters this one way, in PyTorch's
-// shapes: a weight [out, in], a bias [out] (core keeps a bias 1 x out in memory). Loading needs a
-// module or optimiser of the same shape: every entry must be present with the parameter's shape
-// (a bias stored [1, out], as early checkpoints held it, included), else the error names it and
-// nothing is loaded.
+// shapes, as each module registered them (Module::FileShape): a weight [out, in], a bias or a
+// LayerNorm gain [out] (core keeps them 1 x out in memory). Loading needs a module or optimiser of
+// the same shape: every entry must be present with the parameter's shape, else the error names it
+// and nothing is loaded.
 #pragma once
 
 #include <string>
@@ -18,9 +18,6 @@
 #include "core/safetensors.h"
 
 namespace sdnav::core {
-
-// The file shape of parameter `name`: [out] for a bias (a "*.bias" of one row), else [rows, cols].
-std::vector<int64_t> parameter_file_shape(const std::string& name, const Matrix& value);
 
 void save_state_dict(const Module& module, TensorFile& file, const std::string& prefix);
 void load_state_dict(Module& module, const TensorFile& file, const std::string& prefix);

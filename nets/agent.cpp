@@ -15,7 +15,8 @@ namespace {
 
 NetworkSpec actor_spec(const AgentConfig& c) {
   const int width = actor_input_width(c.actor_memory);
-  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor, width) : mlp_actor_spec(c.actor_hidden, width);
+  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor, width, c.actor_norm)
+                            : mlp_actor_spec(c.actor_hidden, width, c.actor_norm);
 }
 
 core::Tensor row_tensor(std::span<const float> input) {
@@ -69,7 +70,7 @@ Agent::Agent(AgentConfig config, uint64_t seed)
       epsilon_(config_.epsilon_start) {
   actor_ = make_learner(std::make_shared<Network>(actor_spec(config_), init_rng_), config_.actor_lr);
   const int n_critics = config_.twin_critics ? 2 : 1;
-  const NetworkSpec critic = critic_spec(config_.critic_hidden, actor_input_width(config_.actor_memory));
+  const NetworkSpec critic = critic_spec(config_.critic_hidden, actor_input_width(config_.actor_memory), config_.critic_norm);
   for (int i = 0; i < n_critics; ++i)
     critics_.push_back(make_learner(std::make_shared<Network>(critic, init_rng_), config_.critic_lr));
 }

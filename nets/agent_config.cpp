@@ -75,6 +75,8 @@ const auto visit_settings = [](auto& c, auto& v) {
   });
   v("actor_hidden", c.actor_hidden);
   v("critic_hidden", c.critic_hidden);
+  v("actor_norm", c.actor_norm, kHiddenNormNames);
+  v("critic_norm", c.critic_norm, kHiddenNormNames);
   v("speed_action", c.speed_action, kSpeedActionNames);
   v("goal_distance_limit", c.goal_distance_limit, kAtLeastZero);
   v("actor_memory", c.actor_memory, kActorMemoryNames);

@@ -63,6 +63,10 @@ struct AgentConfig {
   SddpgActorSizes sddpg_actor;
   std::vector<int> actor_hidden{64, 64};  // the single MLP actor when decomposed_actor is false
   std::vector<int> critic_hidden{64, 64};
+  // A LayerNorm after each hidden layer, before its activation (nets/network.h, HiddenNorm), in
+  // every block of the actor and in the critics: none in the paper.
+  HiddenNorm actor_norm = HiddenNorm::none;
+  HiddenNorm critic_norm = HiddenNorm::none;
   // What the actor's speed output commands (nets/action_mapping.h): "change", eq. (1)'s Δv (the
   // paper), or "target", a speed the mapping approaches. The world's action is eq. (1)'s either way.
   SpeedAction speed_action = SpeedAction::change;

@@ -106,17 +106,22 @@ void check_observation_layout(const NetworkSpec& spec, const json& layout, Actor
   }
 }
 
-// The parameters the spec implies, by the documented naming (<block>.<2i>.weight [out, in],
-// <block>.<2i>.bias [out]). Checked against the file BEFORE the network is built: a few bytes of
-// hostile metadata may claim layers of 65536 x 65536, and only a file that really holds that
-// much data may make the loader allocate it.
+// The parameters the spec implies, layer by layer (nets/network.h, block_layers: a Linear's
+// <block>.<i>.weight [out, in] and .bias [out], a LayerNorm's .weight and .bias [width]). Checked
+// against the file BEFORE the network is built: a few bytes of hostile metadata may claim layers
+// of 65536 x 65536, and only a file that really holds that much data may make the loader allocate it.
 std::vector<std::pair<std::string, std::vector<int64_t>>> expected_parameters(const NetworkSpec& spec) {
   std::vector<std::pair<std::string, std::vector<int64_t>>> out;
   for (const BlockSpec& block : spec.blocks) {
-    for (size_t i = 0; i + 1 < block.sizes.size(); ++i) {
-      const std::string prefix = block.name + "." + std::to_string(2 * i);
-      out.push_back({prefix + ".weight", {block.sizes[i + 1], block.sizes[i]}});
-      out.push_back({prefix + ".bias", {block.sizes[i + 1]}});
+    for (const LayerSpec& layer : block_layers(block)) {
+      const std::string prefix = block.name + "." + std::to_string(layer.index);
+      if (layer.kind == LayerSpec::Kind::linear) {
+        out.push_back({prefix + ".weight", {layer.width, layer.in_width}});
+        out.push_back({prefix + ".bias", {layer.width}});
+      } else if (layer.kind == LayerSpec::Kind::layer_norm) {
+        out.push_back({prefix + ".weight", {layer.width}});
+        out.push_back({prefix + ".bias", {layer.width}});
+      }
     }
   }
   return out;

@@ -6,6 +6,7 @@
 
 #include "core/activation.h"
 #include "core/base/settings_reader.h"
+#include "core/layer_norm.h"
 #include "core/linear.h"
 #include "core/ops.h"
 #include "envs/observation.h"
@@ -17,16 +18,33 @@ namespace {
 // spec before anything of this size is allocated: nets/model_file.cpp).
 constexpr int kMaxWidth = 1 << 16;
 
-// Linear, activation, Linear, activation, ... so parameter indices match nn.Sequential's.
-// The block's layers drawn from `rng`, or all zero without one.
+// block_layers() made into modules, so parameter indices match nn.Sequential's. Each Linear is
+// drawn from `rng`, or all zero without one; a Linear directly followed by its activation is one
+// fused step of the chain.
 std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rng) {
   auto seq = std::make_shared<core::Sequential>();
-  const size_t layers = block.sizes.size() - 1;
-  for (size_t i = 0; i < layers; ++i) {
-    const int in = block.sizes[i], out = block.sizes[i + 1];
-    const std::string& activation = i + 1 == layers ? block.output_activation : block.hidden_activation;
-    seq->push_back(rng ? std::make_shared<core::Linear>(in, out, *rng) : core::Linear::zeros(in, out),
-                   core::activation_named(activation));
+  const std::vector<LayerSpec> layers = block_layers(block);
+  for (size_t i = 0; i < layers.size(); ++i) {
+    const LayerSpec& layer = layers[i];
+    switch (layer.kind) {
+      case LayerSpec::Kind::linear: {
+        auto linear = rng ? std::make_shared<core::Linear>(layer.in_width, layer.width, *rng)
+                          : core::Linear::zeros(layer.in_width, layer.width);
+        const bool fuse = i + 1 < layers.size() && layers[i + 1].kind == LayerSpec::Kind::activation;
+        if (!fuse) {
+          seq->push_back(linear);
+          break;
+        }
+        seq->push_back(linear, core::activation_named(layers[++i].activation));
+        break;
+      }
+      case LayerSpec::Kind::layer_norm:
+        seq->push_back(rng ? std::make_shared<core::LayerNorm>(layer.width) : core::LayerNorm::zeros(layer.width));
+        break;
+      case LayerSpec::Kind::activation:
+        seq->push_back(std::make_shared<core::ActivationModule>(core::activation_named(layer.activation)));
+        break;
+    }
   }
   return seq;
 }
@@ -74,6 +92,7 @@ BlockSpec block_from_json(const nlohmann::json& j, const std::string& where) {
   block.sizes = required<std::vector<int>>(r, j, "sizes", where);
   block.hidden_activation = required<std::string>(r, j, "hidden_activation", where);
   block.output_activation = required<std::string>(r, j, "output_activation", where);
+  if (j.contains("hidden_norm")) r.read_choice("hidden_norm", block.hidden_norm, kHiddenNormNames);
   r.finish();
   return block;
 }
@@ -83,6 +102,22 @@ std::pair<int, int> columns(const envs::Block& b) { return {b.begin, b.end}; }
 }  // namespace
 
 std::string_view to_string(NetworkKind kind) { return base::name_of(kNetworkKindNames, kind); }
+
+std::vector<LayerSpec> block_layers(const BlockSpec& block) {
+  std::vector<LayerSpec> layers;
+  auto add = [&layers](LayerSpec::Kind kind, int in, int width, std::string activation = {}) {
+    layers.push_back({kind, static_cast<int>(layers.size()), in, width, std::move(activation)});
+  };
+  const size_t linears = block.sizes.size() - 1;
+  for (size_t i = 0; i < linears; ++i) {
+    const int in = block.sizes[i], out = block.sizes[i + 1];
+    const bool last = i + 1 == linears;
+    add(LayerSpec::Kind::linear, in, out);
+    if (!last && block.hidden_norm == HiddenNorm::layer_norm) add(LayerSpec::Kind::layer_norm, out, out);
+    add(LayerSpec::Kind::activation, out, out, last ? block.output_activation : block.hidden_activation);
+  }
+  return layers;
+}
 
 nlohmann::json NetworkSpec::to_json() const {
   nlohmann::json j;
@@ -99,11 +134,14 @@ nlohmann::json NetworkSpec::to_json() const {
       if (r.end >= 0) ref["end"] = r.end;
       refs.push_back(ref);
     }
-    j["blocks"].push_back({{"name", b.name},
-                           {"inputs", refs},
-                           {"sizes", b.sizes},
-                           {"hidden_activation", b.hidden_activation},
-                           {"output_activation", b.output_activation}});
+    nlohmann::json block = {{"name", b.name},
+                            {"inputs", refs},
+                            {"sizes", b.sizes},
+                            {"hidden_activation", b.hidden_activation},
+                            {"output_activation", b.output_activation}};
+    // Written only when there is one, so the specs of networks without it stay as they were.
+    if (b.hidden_norm != HiddenNorm::none) block["hidden_norm"] = base::name_of(kHiddenNormNames, b.hidden_norm);
+    j["blocks"].push_back(block);
   }
   return j;
 }
@@ -229,7 +267,7 @@ core::Tensor Network::forward(const std::vector<core::Tensor>& inputs) {
   return outputs.back();  // validate() guarantees the output block exists
 }
 
-NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width) {
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width, HiddenNorm norm) {
   const auto [r0, r1] = columns(envs::kRanges);
   const auto [t0, t1] = columns(envs::kTarget);
   const auto [i0, i1] = columns(envs::kInternal);
@@ -248,21 +286,24 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width) {
   const int global_in = 2 * sizes.branch_output + input_width;
   BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}},
                    mlp(global_in, sizes.global_hidden, envs::kActionSize)};
+  for (BlockSpec* b : {&obstacle, &target, &global}) b->hidden_norm = norm;
   return {NetworkKind::sddpg_actor, {{"obs", input_width}}, {obstacle, target, global}, "global"};
 }
 
-NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width) {
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm) {
   std::vector<int> sizes{input_width};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(envs::kActionSize);
-  return {NetworkKind::mlp_actor, {{"obs", input_width}}, {{"actor", {{"obs"}}, sizes}}, "actor"};
+  BlockSpec actor{"actor", {{"obs"}}, sizes};
+  actor.hidden_norm = norm;
+  return {NetworkKind::mlp_actor, {{"obs", input_width}}, {actor}, "actor"};
 }
 
-NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width) {
+NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm) {
   std::vector<int> sizes{input_width + envs::kActionSize};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(1);
-  BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity"};
+  BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity", norm};
   return {NetworkKind::critic, {{"obs", input_width}, {"action", envs::kActionSize}}, {q}, "q"};
 }
 

@@ -32,6 +32,12 @@ struct InputRef {
   int end = -1;
 };
 
+// The normalisation after each hidden Linear of a block, before its activation.
+enum class HiddenNorm { none, layer_norm };
+// The words of a spec's "hidden_norm" (absent in a spec means none: model files without it read as before).
+inline constexpr base::NameTable<HiddenNorm, 2> kHiddenNormNames{
+    {{"none", HiddenNorm::none}, {"layer_norm", HiddenNorm::layer_norm}}};
+
 // An MLP: sizes[0] is the width of the concatenated inputs, sizes.back() the output width.
 struct BlockSpec {
   std::string name;
@@ -39,7 +45,24 @@ struct BlockSpec {
   std::vector<int> sizes;
   std::string hidden_activation = "relu";  // relu | tanh | sigmoid | identity
   std::string output_activation = "tanh";
+  HiddenNorm hidden_norm = HiddenNorm::none;
 };
+
+// One layer of a block as nn.Sequential would hold it: its index is its state-dict name
+// ("<block>.<index>.weight"). A layer with parameters has a weight and a bias: a Linear's
+// [width, in_width], a LayerNorm's [width] each.
+struct LayerSpec {
+  enum class Kind { linear, layer_norm, activation };
+  Kind kind;
+  int index;
+  int in_width;
+  int width;
+  std::string activation;  // the activation's word (Kind::activation)
+};
+// The block's layers in order: Linear, [LayerNorm,] activation, ..., the last Linear and the output
+// activation. The one place that turns a block's description into layers: Network builds them,
+// the model-file check expects their parameters (tools/read_model.py mirrors it).
+std::vector<LayerSpec> block_layers(const BlockSpec& block);
 
 enum class NetworkKind { sddpg_actor, mlp_actor, critic };
 // The words a model file's "network.kind" uses (read and written only in network.cpp).
@@ -60,8 +83,8 @@ struct NetworkSpec {
   bool is_actor() const { return kind != NetworkKind::critic; }
 };
 
-// A NetworkSpec made into parameters. Parameter names follow PyTorch's nn.Sequential with the
-// activations interleaved: "<block>.0.weight", "<block>.0.bias", "<block>.2.weight", ...
+// A NetworkSpec made into parameters. Parameter names follow PyTorch's nn.Sequential of block_layers():
+// "<block>.0.weight", "<block>.0.bias", "<block>.2.weight", ... (a LayerNorm, where there is one, at 1, 4, ...).
 class Network : public core::Cloneable<Network> {
  public:
   Network(NetworkSpec spec, base::Rng& rng);
@@ -96,10 +119,13 @@ struct SddpgActorSizes {
 // a spec when it is built from one). Their input "obs" is `input_width` columns wide: the
 // observation, then what the policy remembers (nets/actor_memory.h), which the SDDPG-NAV actor's
 // global network reads and its sub-networks do not.
-NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width = envs::kObservationSize);
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width = envs::kObservationSize,
+                             HiddenNorm norm = HiddenNorm::none);
 // DDPG's and TD3's actor: one MLP on the whole state, tanh output.
-NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize);
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize,
+                           HiddenNorm norm = HiddenNorm::none);
 // Q(s, a): one MLP on [s, a] with the global network's structure, linear output.
-NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize);
+NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize,
+                        HiddenNorm norm = HiddenNorm::none);
 
 }  // namespace sdnav::nets

@@ -125,6 +125,32 @@ ACTIVATIONS = {
 }
 
 
+def block_layers(block):
+    """A block's layers as nn.Sequential holds them (nets/network.h, block_layers): (index, kind,
+    activation word) for Linear, [LayerNorm,] activation, ..., the last Linear, the output activation."""
+    layers, linears = [], len(block["sizes"]) - 1
+    for i in range(linears):
+        last = i == linears - 1
+        layers.append((len(layers), "linear", None))
+        if not last and block.get("hidden_norm", "none") == "layer_norm":
+            layers.append((len(layers), "layer_norm", None))
+        layers.append((len(layers), "activation", block["output_activation"] if last else block["hidden_activation"]))
+    return layers
+
+
+LAYER_NORM_EPS = 1e-5  # core/layer_norm.h, torch.nn.LayerNorm's default
+
+
+def run_layer(kind, activation, params, x):
+    if kind == "activation":
+        return ACTIVATIONS[activation](x)
+    w, b = (params(name).astype(np.float64) for name in ("weight", "bias"))
+    if kind == "linear":
+        return x @ w.T + b
+    centred = x - x.mean(axis=1, keepdims=True)
+    return centred / np.sqrt((centred * centred).mean(axis=1, keepdims=True) + LAYER_NORM_EPS) * w + b
+
+
 def forward(network, tensors, inputs):
     """network: the "network" metadata as a dict; inputs: name -> (batch, width) float arrays."""
     outputs = dict(inputs)
@@ -135,12 +161,8 @@ def forward(network, tensors, inputs):
             begin, end = ref.get("begin", -1), ref.get("end", -1)  # -1: from the first / to the last column
             parts.append(x[:, (0 if begin < 0 else begin):(x.shape[1] if end < 0 else end)])
         x = np.concatenate(parts, axis=1)
-        sizes = block["sizes"]
-        for i in range(len(sizes) - 1):
-            w = tensors["%s.%d.weight" % (block["name"], 2 * i)].astype(np.float64)
-            b = tensors["%s.%d.bias" % (block["name"], 2 * i)].astype(np.float64)
-            last = i == len(sizes) - 2
-            x = ACTIVATIONS[block["output_activation"] if last else block["hidden_activation"]](x @ w.T + b)
+        for index, kind, activation in block_layers(block):
+            x = run_layer(kind, activation, lambda name: tensors["%s.%d.%s" % (block["name"], index, name)], x)
         outputs[block["name"]] = x
     return outputs[network["output"]]
 

@@ -95,11 +95,13 @@ TEST_F(ModelFileTest, SaveLoadRebuildsTheSameNetworkFromTheFileAlone) {
 }
 
 TEST_F(ModelFileTest, EveryNetworkKindRoundTrips) {
-  for (const NetworkSpec& spec : {mlp_actor_spec({16, 8}), critic_spec({16, 8})}) {
+  for (const NetworkSpec& spec : {mlp_actor_spec({16, 8}), critic_spec({16, 8}),
+                                  sddpg_actor_spec({}, envs::kObservationSize, HiddenNorm::layer_norm)}) {
     Network net(spec, rng_);
     save_model(path(std::string(to_string(spec.kind))), net, sample_info());
     const LoadedModel loaded = load_model(path(std::string(to_string(spec.kind))));
     EXPECT_EQ(loaded.network->spec().kind, spec.kind);
+    EXPECT_EQ(loaded.network->spec().to_json(), spec.to_json());
     expect_same_parameters(net, *loaded.network);
   }
 }

@@ -99,6 +99,48 @@ TEST(Network, SpecSurvivesJsonAndRejectsBrokenOnes) {
   EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
 }
 
+// With a hidden LayerNorm each hidden layer is Linear, LayerNorm, activation, as nn.Sequential
+// numbers them; the output layer has none; the spec says so in its JSON, and only then.
+TEST(Network, LayerNormSitsBetweenEachHiddenLinearAndItsActivation) {
+  const NetworkSpec plain = critic_spec({8, 8});
+  EXPECT_FALSE(plain.to_json()["blocks"][0].contains("hidden_norm"));
+  const NetworkSpec spec = critic_spec({8, 8}, envs::kObservationSize, HiddenNorm::layer_norm);
+  EXPECT_EQ(spec.to_json()["blocks"][0]["hidden_norm"], "layer_norm");
+  EXPECT_EQ(NetworkSpec::from_json(spec.to_json()).to_json(), spec.to_json());
+  base::Rng rng(11);
+  Network critic(spec, rng);
+  std::vector<std::string> names;
+  for (const auto& [name, t] : critic.named_parameters()) names.push_back(name + ":" + t.shape_string());
+  const std::vector<std::string> expected = {"q.0.weight:8x23", "q.0.bias:1x8", "q.1.weight:1x8", "q.1.bias:1x8",
+                                             "q.3.weight:8x8",  "q.3.bias:1x8", "q.4.weight:1x8", "q.4.bias:1x8",
+                                             "q.6.weight:1x8",  "q.6.bias:1x1"};
+  EXPECT_EQ(names, expected);
+  // The forward pass is the layers written out: each hidden row normalised before its relu.
+  core::NoGradGuard no_grad;
+  const core::Tensor s = random_batch(4, envs::kObservationSize, 12), a = random_batch(4, 3, 13);
+  auto p = [&](const std::string& n) {
+    for (const auto& [name, t] : critic.named_parameters())
+      if (name == n) return t;
+    throw std::logic_error(n);
+  };
+  auto normalised = [](const core::Tensor& x) {
+    const core::Tensor centred = x - core::mean(x, 1);
+    return centred * core::rsqrt(core::mean(core::square(centred), 1) + 1e-5f);
+  };
+  core::Tensor x = core::concat({s, a});
+  x = core::relu(normalised(core::linear(x, p("q.0.weight"), p("q.0.bias"))));
+  x = core::relu(normalised(core::linear(x, p("q.3.weight"), p("q.3.bias"))));
+  const core::Tensor want = core::linear(x, p("q.6.weight"), p("q.6.bias"));
+  EXPECT_TRUE(critic.forward({s, a}).value().isApprox(want.value(), 1e-5f));
+  // Built from the same draws as the plain critic: a LayerNorm takes nothing from the generator.
+  base::Rng same(11);
+  Network plain_critic(plain, same);
+  EXPECT_EQ(plain_critic.named_parameters()[2].second.value(), critic.named_parameters()[4].second.value());
+  nlohmann::json j = spec.to_json();
+  j["blocks"][0]["hidden_norm"] = "batch_norm";
+  EXPECT_THROW(NetworkSpec::from_json(j), std::runtime_error);
+}
+
 TEST(Network, CloneIsDeepAndEqual) {
   base::Rng rng(8);
   Network actor(mlp_actor_spec({16, 16}), rng);

@@ -78,7 +78,7 @@ if [ -z "$python" ] || ! "$python" -c "import numpy" 2>/dev/null; then
   echo "skipped: no python3 with numpy (configure with -DSDNAV_NUMPY_PYTHON=/path/to/python3)"
   exit 77
 fi
-for kind in sddpg_actor mlp_actor mapped_actor memory_actor; do
+for kind in sddpg_actor mlp_actor mapped_actor memory_actor layer_norm_actor; do
   "$fixture" "$kind" "$work/$kind.safetensors" "$work/$kind-states.csv" 500 11
   "$sdnav" act --model "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-cli.csv"
   "$python" "$read_model" --quiet "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-py.csv"

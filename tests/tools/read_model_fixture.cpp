@@ -5,7 +5,8 @@
 // KIND: sddpg_actor | mlp_actor | critic | mapped_actor (an SDDPG-NAV actor whose file records a
 // stoppable target speed and a 900 m goal distance limit, so both mappings are compared) |
 // memory_actor (an SDDPG-NAV actor with actor_memory previous_action and a target speed: its states
-// carry a previous action in [-1, 1]^3 after the observation).
+// carry a previous action in [-1, 1]^3 after the observation) | layer_norm_actor (an SDDPG-NAV actor
+// with a LayerNorm after every hidden layer).
 // CEILING (m) writes the model as trained in a world of that ceiling: other observation scales.
 #include <cstdio>
 #include <cstdlib>
@@ -61,15 +62,16 @@ int main(int argc, char** argv) {
   try {
     const std::string kind = argv[1];
     if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic" && kind != "mapped_actor" &&
-        kind != "memory_actor")
+        kind != "memory_actor" && kind != "layer_norm_actor")
       throw std::runtime_error("unknown kind '" + kind + "'");
     const bool memory = kind == "memory_actor";
     const int input_width = nets::actor_input_width(memory ? nets::ActorMemory::previous_action : nets::ActorMemory::none);
     base::Rng rng(std::strtoull(argv[5], nullptr, 10));
     // A critic is a valid model file that no policy may fly: the refusal is tested.
+    const nets::HiddenNorm norm = kind == "layer_norm_actor" ? nets::HiddenNorm::layer_norm : nets::HiddenNorm::none;
     const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
                                    : kind == "critic"  ? nets::critic_spec({16, 16})
-                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{}, input_width);
+                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{}, input_width, norm);
     nets::Network network(spec, rng);
     envs::EnvConfig trained_in;
     if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/base/rng.h"
 #include "envs/uav_env.h"
@@ -34,6 +35,8 @@ struct UpdateBenchOptions {
   int updates = 2000;
   int warmup = 200;
   int64_t fill = 20000;  // --agent: transitions in the replay buffer
+  std::string actor_norm = "none";   // --agent: agent.actor_norm
+  std::string critic_norm = "none";  // --agent: agent.critic_norm
 };
 
 void check_options(const UpdateBenchOptions& options) {
@@ -51,6 +54,8 @@ nets::RunConfig agent_bench_config(const UpdateBenchOptions& options) {
     c.agent.critic_hidden = hidden;
   }
   if (options.batch_given) c.agent.batch_size = options.batch;
+  c.agent.actor_norm = *base::mode_named(nets::kHiddenNormNames, options.actor_norm);
+  c.agent.critic_norm = *base::mode_named(nets::kHiddenNormNames, options.critic_norm);
   c.validate();
   return c;
 }
@@ -90,10 +95,13 @@ void run_agent_update_bench(const UpdateBenchOptions& options) {
     sample_cpu += t1 - t0;
     update_wall += wall.count();
   }
-  char text[200];
-  std::snprintf(text, sizeof text, "engine=nets::Agent agent=%s batch=%d hidden=%d updates=%d warmup=%d fill=%lld",
-                options.agent.c_str(), config.agent.batch_size, config.agent.critic_hidden.front(), options.updates,
-                options.warmup, static_cast<long long>(options.fill));
+  char text[260];
+  std::snprintf(text, sizeof text,
+                "engine=nets::Agent agent=%s batch=%d hidden=%d actor_norm=%s critic_norm=%s updates=%d warmup=%d "
+                "fill=%lld",
+                options.agent.c_str(), config.agent.batch_size, config.agent.critic_hidden.front(),
+                options.actor_norm.c_str(), options.critic_norm.c_str(), options.updates, options.warmup,
+                static_cast<long long>(options.fill));
   std::printf("cpu_us_per_sample %.1f\n", 1e6 * sample_cpu / options.updates);
   print_update_results(agent.actor(), text, 1e6 * update_cpu, update_wall, options.updates);
 }
@@ -127,6 +135,12 @@ void add_bench_update(CLI::App& bench) {
   add_number(*cmd, "--warmup", options->warmup, base::SettingRange::at_least(0).whole_numbers(), "Untimed updates before timing");
   add_number(*cmd, "--fill", options->fill, base::SettingRange::at_least(1).whole_numbers(),
              "With --agent: transitions put in the replay buffer first");
+  std::vector<std::string> norms;
+  for (const auto& [word, norm] : nets::kHiddenNormNames) norms.emplace_back(word);
+  cmd->add_option("--actor-norm", options->actor_norm, "With --agent: agent.actor_norm (none | layer_norm)")
+      ->check(CLI::IsMember(norms));
+  cmd->add_option("--critic-norm", options->critic_norm, "With --agent: agent.critic_norm (none | layer_norm)")
+      ->check(CLI::IsMember(norms));
   cmd->callback([options, hidden, batch] {
     options->hidden_given = hidden->count() > 0;
     options->batch_given = batch->count() > 0;
