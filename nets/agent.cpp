@@ -1,6 +1,7 @@
 #include "nets/agent.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/base/random_streams.h"
@@ -113,7 +114,12 @@ core::Tensor Agent::q_target(const Batch& batch) {
   core::Tensor next_q = critics_[0].target->forward({next_obs, next_action});
   for (size_t i = 1; i < critics_.size(); ++i)  // clipped double-Q
     next_q = core::minimum(next_q, critics_[i].target->forward({next_obs, next_action}));
-  const core::Tensor discount(batch.not_terminated * static_cast<float>(config_.gamma));
+  const float gamma = static_cast<float>(config_.gamma);
+  // gamma^steps for n-step transitions; one-step ones (n_step 1: every one) as Algorithm 1 has it.
+  const core::Tensor discount(config_.n_step == 1
+                                  ? core::Matrix(batch.not_terminated * gamma)
+                                  : core::Matrix(batch.not_terminated.cwiseProduct(
+                                        batch.steps.unaryExpr([gamma](float m) { return std::pow(gamma, m); }))));
   return core::Tensor(batch.reward * static_cast<float>(config_.reward_scale)) + discount * next_q;
 }
 

@@ -85,6 +85,7 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("lr_schedule", c.lr_schedule, kLearningRateScheduleNames);
   v("lr_final_fraction", c.lr_final_fraction, SettingRange::closed(0, 1));
   v("gamma", c.gamma, kFraction);
+  v("n_step", c.n_step, SettingRange::closed(1, 100).whole_numbers());
   v("batch_size", c.batch_size, kPositive);
   v("replay_capacity", c.replay_capacity);
   v("tau", c.tau, SettingRange::left_open(0, 1));

@@ -83,6 +83,8 @@ struct AgentConfig {
   LearningRateSchedule lr_schedule = LearningRateSchedule::constant;
   double lr_final_fraction = 0.1;  // of actor_lr and critic_lr at the last episode, under "linear"
   double gamma = 0.99;
+  // Steps per stored transition (nets/n_step_returns.h): 1, the paper's one-step target.
+  int n_step = 1;
   int batch_size = 128;
   int64_t replay_capacity = 1'000'000;
   double tau = 1e-3;

@@ -22,6 +22,7 @@ void ReplayBuffer::reserve_for(int64_t rows) {
   action_.resize(grown * action_size_);
   reward_.resize(grown);
   terminated_.resize(grown);
+  steps_.resize(grown);
 }
 
 void ReplayBuffer::push(const Transition& t) {
@@ -31,6 +32,7 @@ void ReplayBuffer::push(const Transition& t) {
   std::copy_n(t.action, action_size_, action_.begin() + cursor_ * action_size_);
   reward_[cursor_] = t.reward;
   terminated_[cursor_] = t.terminated ? 1.0f : 0.0f;
+  steps_[cursor_] = static_cast<float>(t.steps);
   cursor_ = (cursor_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
 }
@@ -42,6 +44,7 @@ void ReplayBuffer::sample(int batch_size, base::Rng& rng, Batch& batch) const {
   batch.action.resize(batch_size, action_size_);
   batch.reward.resize(batch_size, 1);
   batch.not_terminated.resize(batch_size, 1);
+  batch.steps.resize(batch_size, 1);
   for (int row = 0; row < batch_size; ++row) {
     const int64_t i = static_cast<int64_t>(rng.uniform_int(static_cast<uint64_t>(size_)));
     std::copy_n(obs_.begin() + i * obs_size_, obs_size_, batch.observation.row(row).data());
@@ -49,6 +52,7 @@ void ReplayBuffer::sample(int batch_size, base::Rng& rng, Batch& batch) const {
     std::copy_n(action_.begin() + i * action_size_, action_size_, batch.action.row(row).data());
     batch.reward(row, 0) = reward_[i];
     batch.not_terminated(row, 0) = 1.0f - terminated_[i];
+    batch.steps(row, 0) = steps_[i];
   }
 }
 
@@ -61,6 +65,7 @@ ReplayBuffer::Contents ReplayBuffer::contents() const {
   c.actions.assign(action_.begin(), action_.begin() + size_ * action_size_);
   c.rewards.assign(reward_.begin(), reward_.begin() + size_);
   c.terminated.assign(terminated_.begin(), terminated_.begin() + size_);
+  c.steps.assign(steps_.begin(), steps_.begin() + size_);
   return c;
 }
 
@@ -69,7 +74,7 @@ void ReplayBuffer::restore(const Contents& c) {
   const bool fits = c.size >= 0 && c.size <= capacity_ && c.cursor >= 0 && c.cursor < capacity_ &&
                     (c.size == capacity_ || c.cursor == c.size) && c.observations.size() == n * obs_size_ &&
                     c.next_observations.size() == n * obs_size_ && c.actions.size() == n * action_size_ &&
-                    c.rewards.size() == n && c.terminated.size() == n;
+                    c.rewards.size() == n && c.terminated.size() == n && c.steps.size() == n;
   if (!fits)
     throw std::runtime_error("replay buffer contents do not fit: size " + std::to_string(c.size) + ", cursor " +
                              std::to_string(c.cursor) + ", capacity " + std::to_string(capacity_));
@@ -81,6 +86,7 @@ void ReplayBuffer::restore(const Contents& c) {
   std::copy(c.actions.begin(), c.actions.end(), filled.action_.begin());
   std::copy(c.rewards.begin(), c.rewards.end(), filled.reward_.begin());
   std::copy(c.terminated.begin(), c.terminated.end(), filled.terminated_.begin());
+  std::copy(c.steps.begin(), c.steps.end(), filled.steps_.begin());
   filled.size_ = c.size;
   filled.cursor_ = c.cursor;
   *this = std::move(filled);
@@ -98,6 +104,7 @@ void ReplayBuffer::save_state(core::TensorFile& file, const std::string& prefix)
   add("rewards", 1, c.rewards);
   add("next_observations", obs_size_, c.next_observations);
   add("terminated", 1, c.terminated);
+  add("steps", 1, c.steps);
 }
 
 void ReplayBuffer::load_state(const core::TensorFile& file, const std::string& prefix) {
@@ -110,6 +117,8 @@ void ReplayBuffer::load_state(const core::TensorFile& file, const std::string& p
   c.rewards = state.tensor("rewards").data;
   c.next_observations = state.tensor("next_observations").data;
   c.terminated = state.tensor("terminated").data;
+  c.steps = file.find(prefix + "steps") ? state.tensor("steps").data
+                                        : std::vector<float>(c.terminated.size(), 1.0f);  // one-step rows
   restore(c);
 }
 

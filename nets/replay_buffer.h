@@ -3,6 +3,9 @@
 // Transitions live in flat float arrays (one row each) so that a minibatch is a handful of row
 // copies into preallocated matrices. `terminated` is stored apart from time-limit truncation: a
 // truncated transition is stored with terminated = false, so its target still bootstraps.
+// A transition may span several steps (n-step returns, nets/n_step_returns.h): its reward is
+// their discounted sum, its next observation the one after the last, and `steps` how many there
+// were, so that the target discounts the bootstrap by gamma^steps.
 #pragma once
 
 #include <cstdint>
@@ -21,10 +24,11 @@ struct Transition {
   float reward;
   const float* next_observation;  // obs_size floats
   bool terminated;
+  int steps = 1;                  // the world steps the transition spans
 };
 
 struct Batch {
-  core::Matrix observation, action, reward, next_observation, not_terminated;  // reward etc.: B x 1
+  core::Matrix observation, action, reward, next_observation, not_terminated, steps;  // reward etc.: B x 1
 };
 
 class ReplayBuffer {
@@ -43,15 +47,16 @@ class ReplayBuffer {
 
   // Checkpointing, as state-dict entries under `prefix` (core/state_dict.h): metadata
   // "<prefix>size" and "<prefix>cursor", tensors "<prefix>observations", "<prefix>actions",
-  // "<prefix>rewards", "<prefix>next_observations", "<prefix>terminated" (one row per stored
-  // transition, in storage order). load_state throws when they do not fit this buffer, and then
+  // "<prefix>rewards", "<prefix>next_observations", "<prefix>terminated", "<prefix>steps" (one row
+  // per stored transition, in storage order; a file without "steps", from before n-step returns,
+  // holds one-step transitions). load_state throws when they do not fit this buffer, and then
   // leaves it as it was.
   void save_state(core::TensorFile& file, const std::string& prefix) const;
   void load_state(const core::TensorFile& file, const std::string& prefix);
 
   // The same state as plain arrays: the stored rows (oldest storage slot first) and the cursor.
   struct Contents {
-    std::vector<float> observations, actions, rewards, next_observations, terminated;
+    std::vector<float> observations, actions, rewards, next_observations, terminated, steps;
     int64_t size = 0, cursor = 0;
   };
   Contents contents() const;
@@ -64,7 +69,7 @@ class ReplayBuffer {
   int obs_size_, action_size_;
   int64_t size_ = 0, cursor_ = 0;
   // Grown on demand (doubling) up to capacity: a short run does not pay for 1e6 rows.
-  std::vector<float> obs_, action_, reward_, next_obs_, terminated_;
+  std::vector<float> obs_, action_, reward_, next_obs_, terminated_, steps_;
 };
 
 }  // namespace sdnav::nets

@@ -10,6 +10,7 @@
 #include "core/safetensors.h"
 #include "core/state_reader.h"
 #include "nets/model_file.h"
+#include "nets/n_step_returns.h"
 
 namespace sdnav::nets {
 namespace {
@@ -128,6 +129,7 @@ EpisodeRecord Trainer::run_episode() {
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
   FlightMemory memory(config_.agent.actor_memory);  // zeros at the episode's first step
+  NStepReturns returns(config_.agent.n_step, config_.agent.gamma);
   LossSums losses;
   // The row the agent sees; each step's next row is the following step's row, built once.
   std::vector<float> seen = memory.input_row(inputs_.to_actor(obs));
@@ -139,8 +141,7 @@ EpisodeRecord Trainer::run_episode() {
     const envs::StepResult result = env_.step(world_action);
     memory.remember(actor_action);
     std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
-    replay_.push({seen.data(), actor_action.data(), static_cast<float>(result.reward), seen_next.data(),
-                  result.terminated});
+    returns.step(seen, actor_action, result.reward, seen_next, result.terminated, result.truncated, replay_);
     ++total_steps_;
     ++process_steps_;
     if (replay_.size() >= config_.agent.learning_starts) learn(losses);

@@ -401,6 +401,21 @@ TEST(Trainer, WithMemoryResumeFromAMidRunCheckpointIsExact) {
   }
 }
 
+// n-step returns change what is learned from the same flights and resume as exactly as one-step.
+TEST(Trainer, WithNStepReturnsResumeFromAMidRunCheckpointIsExact) {
+  auto n_step = [](RunConfig c) {
+    c.agent.n_step = 3;
+    return c;
+  };
+  const std::string uncut = train(n_step(tiny("sddpg", 6)), fresh_dir("n_step_uncut"));
+  const fs::path dir = fresh_dir("n_step_cut");
+  train(n_step(tiny("sddpg", 6)), dir);
+  fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+  EXPECT_EQ(train(n_step(tiny("sddpg", 6)), dir, /*resume=*/true), uncut);
+  EXPECT_NE(uncut, train(tiny("sddpg", 6), fresh_dir("one_step")));
+}
+
 // A validator that scores a policy by its first output at one fixed observation (deterministic
 // in the network's bits), and remembers what it scored.
 struct FirstOutputValidator {
