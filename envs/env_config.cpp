@@ -9,6 +9,7 @@
 #include "core/base/number_text.h"
 #include "core/base/settings.h"
 #include "envs/free_space.h"
+#include "envs/layouts.h"
 #include "envs/scene_generator.h"
 #include "envs/spatial_grid.h"
 
@@ -27,7 +28,6 @@ constexpr base::NameTable<ObstacleReward, 2> kObstacleRewardNames{
     {{"paper", ObstacleReward::paper}, {"potential", ObstacleReward::potential}}};
 constexpr base::NameTable<ApproachGainLimit, 2> kApproachGainLimitNames{
     {{"none", ApproachGainLimit::none}, {"stopping", ApproachGainLimit::stopping}}};
-constexpr base::NameTable<Layout, 2> kLayoutNames{{{"grid", Layout::grid}, {"walls", Layout::walls}}};
 
 // exp(x) overflows a double past x = 709.78; the approach reward's exponent stays below this.
 constexpr double kLargestExpArgument = 700;
@@ -64,7 +64,7 @@ const auto visit_world_settings = [](auto& c, auto& v) {
   v("min_start_goal_distance", c.min_start_goal_distance);
   v("task_clearance", c.task_clearance, kMetresAtLeastZero);
   v("refresh_clearance", c.refresh_clearance, kMetresAtLeastZero);
-  v("layout", c.layout, kLayoutNames);
+  v("layout", c.layout);
 };
 
 // The walls layout's structures (the "walls" section).
@@ -141,40 +141,6 @@ void require(bool ok, std::string_view key, std::string_view rule, double value)
   base::require_setting(ok, "env." + std::string(key), rule, base::setting_value_text(value));
 }
 
-// The rules of the walls layout: its walls out of reach from above, its passages wide enough for
-// the check that a path exists (envs/free_space.h) to find them, start and goal in that check's free cells.
-void validate_walls(const EnvConfig& c) {
-  const WallSettings& w = c.walls;
-  const auto rule = [](bool ok, std::string_view key, std::string_view what, double value) {
-    require(ok, "walls." + std::string(key), what, value);
-  };
-  rule(w.size_max >= w.size_min, "size_max", ">= walls.size_min", w.size_max);
-  rule(w.height > c.ceiling, "height", "> ceiling (a wall the UAV could climb over is no wall)", w.height);
-  rule(w.site_distance_max >= w.site_distance_min, "site_distance_max", ">= walls.site_distance_min", w.site_distance_max);
-  const double passage = 2 * w.path_cell;
-  for (const auto& [key, width] : {std::pair<std::string_view, double>{"gate_width", w.gate_width},
-                                   {"canyon_width", w.canyon_width}, {"street_width", w.street_width}})
-    rule(width > passage, key, "> 2 * walls.path_cell (a passage the path check can see)", width);
-  rule(w.path_cell * std::numbers::sqrt2 <= c.task_clearance, "path_cell",
-       "<= task_clearance / sqrt(2) (start and goal lie in the path check's free cells)", w.path_cell);
-  rule(grid_cells(c.world_side(), c.world_side(), w.path_cell) <= kMaxPathCells, "path_cell",
-       "coarse enough for at most " + base::short_text(kMaxPathCells) + " cells in a " +
-           base::short_text(c.world_side()) + " m world",
-       w.path_cell);
-  rule(w.long_walls == 0 || (w.gap_reach >= w.gate_width / 2 + w.thickness && w.gap_reach <= c.world_side() / 4),
-       "gap_reach", "in [walls.gate_width / 2 + walls.thickness, world side / 4] (the gap lies in a quarter by one end)",
-       w.gap_reach);
-  rule(structure_count(c) <= kMaxStructures, "structures_per_km2",
-       "small enough for at most " + base::short_text(kMaxStructures) + " structures in a " +
-           base::short_text(c.world_side()) + " m world",
-       w.structures_per_km2);
-  const double kinds = w.dead_end_weight + w.courtyard_weight + w.canyon_weight;
-  rule(w.structures_per_km2 == 0 || kinds > 0, "dead_end_weight",
-       "+ walls.courtyard_weight + walls.canyon_weight > 0 when there are structures", kinds);
-  rule(w.structures_per_km2 > 0 || w.long_walls > 0, "structures_per_km2", "> 0 or walls.long_walls > 0 (tasks are drawn around them)",
-       w.structures_per_km2);
-}
-
 }  // namespace
 
 double EnvConfig::world_side() const { return area_side * std::sqrt(area_factor); }
@@ -192,14 +158,14 @@ EnvConfig EnvConfig::preset(std::string_view name) {
     c.density = 0.4;
     c.refresh_interval = 45;
   } else if (name == "WALLS-SPARSE") {
-    c.layout = Layout::walls;
+    c.layout = "walls";
     c.density = 0.1;
   } else if (name == "WALLS-DYNAMIC") {  // WALLS-SPARSE's walls around ENV-IV's moving obstacles
-    c.layout = Layout::walls;
+    c.layout = "walls";
     c.density = 0.4;
     c.refresh_interval = 45;
   } else if (name == "WALLS-DENSE") {
-    c.layout = Layout::walls;
+    c.layout = "walls";
     c.density = 0.2;
     c.walls.structures_per_km2 = 2.5;
     c.walls.long_walls = 2;
@@ -253,7 +219,9 @@ void EnvConfig::validate() const {
   require(stray_distance > arrival_radius, "stray_distance", "> arrival_radius", stray_distance);
   require(approach_exponent >= 0 && approach_exponent * max_speed * 2 < kLargestExpArgument, "approach_exponent",
           ">= 0 and keep exp(approach_exponent * 2 max_speed) finite", approach_exponent);
-  if (layout == Layout::walls) validate_walls(*this);
+  const LayoutKind* kind = find_layout(layout);
+  base::require_setting(kind != nullptr, "env.layout", "one of " + layout_choices(), "'" + layout + "'");
+  if (kind->validate) kind->validate(*this);
   require(episode_obstacle_bound(*this) <= kMaxEpisodeObstacles, "refresh_interval",
           "0 or rare enough for at most " + base::short_text(kMaxEpisodeObstacles) +
               " obstacles in an episode of max_steps " + std::to_string(max_steps),

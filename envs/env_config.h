@@ -38,10 +38,6 @@ constexpr std::array<double, kRangeFinderCount> default_range_finder_angles() {
   return angles;
 }
 
-// How a scene's obstacles are laid out: the paper's grid of cylinders and cubes, or wall
-// structures with the grid's obstacles between them (envs/wall_layout.h; beyond the paper).
-enum class Layout { grid, walls };
-
 // The worlds of §IV-D, in the paper's order: the ones Table III and Fig. 8 iterate.
 inline constexpr std::array<std::string_view, 4> kPaperEnvPresets{"ENV-I", "ENV-II", "ENV-III", "ENV-IV"};
 // Worlds built of walls, beyond the paper (docs/paper-notes.md, "Worlds of walls"): sparse, dense,
@@ -108,8 +104,9 @@ struct EnvConfig {
   double task_clearance = 20.0;     // m, start/goal to obstacle surfaces and to the world boundary
   double refresh_clearance = 10.0;  // m, a refreshed obstacle's surface to the UAV and to the goal: the
                                     //   paper redraws anywhere but on them (10 m = the arrival radius)
-  Layout layout = Layout::grid;     // walls: wall structures first, the grid's obstacles between them,
-                                    //   and every task drawn around a structure (beyond the paper)
+  std::string layout = "grid";      // a registered layout (envs/layouts.h): grid, the paper's; walls, wall
+                                    //   structures first, the grid's obstacles between them, and every
+                                    //   task drawn around a structure (beyond the paper)
   WallSettings walls;               // the walls layout's structures (unused by the grid layout)
   // --- UAV kinematics, eq. (1); per-step maxima scale the actions ---
   double max_speed = 50.0;          // m/step

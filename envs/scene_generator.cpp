@@ -170,23 +170,7 @@ std::vector<Obstacle> refreshed_obstacles(const EnvConfig& config, base::Rng& rn
   return walls;
 }
 
-Field generate_field(const EnvConfig& config, base::Rng& rng) {
-  Field field;
-  if (config.layout == Layout::grid) {
-    field.obstacles = generate_obstacles(config, rng);
-    return field;
-  }
-  WallStructures structures = generate_wall_structures(config, rng);
-  if (structures.sites.empty())
-    throw std::runtime_error("no wall structure fits in a " + base::short_text(config.world_side()) +
-                             " m world with these env.walls settings (size, street_width)");
-  field.obstacles = std::move(structures.walls);
-  const std::vector<Obstacle> between = generate_obstacles(config, rng, {}, field.obstacles);
-  field.obstacles.insert(field.obstacles.end(), between.begin(), between.end());
-  field.sites = std::move(structures.sites);
-  field.free_space.emplace(field.obstacles, config.world_side(), config.world_side(), config.walls.path_cell);
-  return field;
-}
+Field generate_field(const EnvConfig& config, base::Rng& rng) { return layout_named(config.layout).generate(config, rng); }
 
 double nearest_clearance(const std::vector<Obstacle>& obstacles, const SpatialGrid& grid, double x, double y,
                          double search_radius) {

@@ -22,6 +22,7 @@
 #include "envs/env_config.h"
 #include "envs/free_space.h"
 #include "envs/geometry.h"
+#include "envs/layouts.h"
 #include "envs/scene.h"
 #include "envs/scene_io.h"
 #include "envs/spatial_grid.h"
@@ -41,13 +42,14 @@ ObstacleGrid obstacle_grid(const EnvConfig& config);
 // without bound with max_steps. As many as a scene file may hold, so every episode the world makes
 // can be saved and replayed. EnvConfig::validate refuses settings beyond it.
 inline constexpr double kMaxEpisodeObstacles = static_cast<double>(kSceneObstacleLimit);
-// What the settings may ask for in one episode: round(density * cells) per set, plus the walls
-// layout's walls (a refreshed set keeps them), times the first set and one per refresh within
-// max_steps. Inline, so that EnvConfig::validate needs no more of envs/ than its header.
+// What the settings may ask for in one episode: round(density * cells) per set, plus the layout's
+// fixed obstacles (the walls layout's walls, which a refreshed set keeps), times the first set and
+// one per refresh within max_steps. config.layout must be registered.
 inline double episode_obstacle_bound(const EnvConfig& config) {
   const double per_axis = std::max(1.0, std::floor(config.world_side() / config.grid_period + 1e-9));  // as obstacle_grid()
   const double sets = 1.0 + (config.refresh_interval > 0 ? std::floor(double(config.max_steps) / config.refresh_interval) : 0.0);
-  return (std::round(config.density * per_axis * per_axis) + wall_count_bound(config)) * sets;
+  const double fixed = layout_named(config.layout).fixed_obstacle_bound(config);
+  return (std::round(config.density * per_axis * per_axis) + fixed) * sets;
 }
 
 // A point an obstacle's footprint must stay `clearance` away from (horizontally).
@@ -65,14 +67,8 @@ std::vector<Obstacle> generate_obstacles(const EnvConfig& config, base::Rng& rng
 std::vector<Obstacle> refreshed_obstacles(const EnvConfig& config, base::Rng& rng, const std::vector<KeepOut>& keep_outs,
                                           const std::vector<Obstacle>& current);
 
-// One static obstacle field and what its tasks are drawn from: anywhere (the grid layout), or at
-// its structures' sites where a path joins start and goal (the walls layout).
-struct Field {
-  std::vector<Obstacle> obstacles;
-  std::vector<TaskSite> sites;
-  std::optional<FreeSpace> free_space;  // the walls layout's
-};
-// Throws when a walls layout finds room for no structure (settings too large for the world).
+// The field of config.layout's kind (envs/layouts.h); throws when the settings leave no room for it
+// (a walls layout that finds room for no structure).
 Field generate_field(const EnvConfig& config, base::Rng& rng);
 
 struct Task {

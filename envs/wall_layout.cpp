@@ -3,6 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <numbers>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "core/base/number_text.h"
+#include "core/base/settings.h"
+#include "envs/free_space.h"
+#include "envs/spatial_grid.h"
 
 namespace sdnav::envs {
 namespace {
@@ -184,6 +192,40 @@ WallStructures generate_wall_structures(const EnvConfig& config, base::Rng& rng)
   add_long_walls(config, rng, out, occupied);
   add_structures(config, rng, out, occupied);
   return out;
+}
+
+// The rules of the walls layout: its walls out of reach from above, its passages wide enough for
+// the check that a path exists (envs/free_space.h) to find them, start and goal in that check's free cells.
+void validate_wall_settings(const EnvConfig& c) {
+  const WallSettings& w = c.walls;
+  const auto rule = [](bool ok, std::string_view key, std::string_view what, double value) {
+    base::require_setting(ok, "env.walls." + std::string(key), what, base::setting_value_text(value));
+  };
+  rule(w.size_max >= w.size_min, "size_max", ">= walls.size_min", w.size_max);
+  rule(w.height > c.ceiling, "height", "> ceiling (a wall the UAV could climb over is no wall)", w.height);
+  rule(w.site_distance_max >= w.site_distance_min, "site_distance_max", ">= walls.site_distance_min", w.site_distance_max);
+  const double passage = 2 * w.path_cell;
+  for (const auto& [key, width] : {std::pair<std::string_view, double>{"gate_width", w.gate_width},
+                                   {"canyon_width", w.canyon_width}, {"street_width", w.street_width}})
+    rule(width > passage, key, "> 2 * walls.path_cell (a passage the path check can see)", width);
+  rule(w.path_cell * std::numbers::sqrt2 <= c.task_clearance, "path_cell",
+       "<= task_clearance / sqrt(2) (start and goal lie in the path check's free cells)", w.path_cell);
+  rule(grid_cells(c.world_side(), c.world_side(), w.path_cell) <= kMaxPathCells, "path_cell",
+       "coarse enough for at most " + base::short_text(kMaxPathCells) + " cells in a " +
+           base::short_text(c.world_side()) + " m world",
+       w.path_cell);
+  rule(w.long_walls == 0 || (w.gap_reach >= w.gate_width / 2 + w.thickness && w.gap_reach <= c.world_side() / 4),
+       "gap_reach", "in [walls.gate_width / 2 + walls.thickness, world side / 4] (the gap lies in a quarter by one end)",
+       w.gap_reach);
+  rule(structure_count(c) <= kMaxStructures, "structures_per_km2",
+       "small enough for at most " + base::short_text(kMaxStructures) + " structures in a " +
+           base::short_text(c.world_side()) + " m world",
+       w.structures_per_km2);
+  const double kinds = w.dead_end_weight + w.courtyard_weight + w.canyon_weight;
+  rule(w.structures_per_km2 == 0 || kinds > 0, "dead_end_weight",
+       "+ walls.courtyard_weight + walls.canyon_weight > 0 when there are structures", kinds);
+  rule(w.structures_per_km2 > 0 || w.long_walls > 0, "structures_per_km2", "> 0 or walls.long_walls > 0 (tasks are drawn around them)",
+       w.structures_per_km2);
 }
 
 }  // namespace sdnav::envs

@@ -48,8 +48,11 @@ inline double structure_count(const EnvConfig& config) {
 // The most walls a scene of the layout holds: five per structure (a courtyard's gate splits one of
 // its four), two per long wall (its gap splits it).
 inline double wall_count_bound(const EnvConfig& config) {
-  return config.layout == Layout::walls ? 5 * structure_count(config) + 2.0 * config.walls.long_walls : 0.0;
+  return 5 * structure_count(config) + 2.0 * config.walls.long_walls;
 }
+
+// The rules of the walls layout's settings (env.walls.*), for EnvConfig::validate (envs/layouts.h).
+void validate_wall_settings(const EnvConfig& config);
 
 // The long walls, then the structures, drawn from `rng`.
 WallStructures generate_wall_structures(const EnvConfig& config, base::Rng& rng);

@@ -10,6 +10,7 @@
 #include "core/base/angles.h"
 #include "core/base/json_file.h"
 #include "core/base/settings.h"
+#include "nets/controller_registry.h"
 #include "nets/flight.h"
 #include "nets/wall_follower.h"
 
@@ -256,8 +257,22 @@ std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs
   throw std::runtime_error("unknown policy '" + name + "' (known: straight, apf, wallfollow)");
 }
 
+// The registry's built-in entries (nets/controller_registry.h), with the tuned settings that are
+// also data/configs/baselines.json's. Colours: Tableau-10 without its red and green (those mark
+// start and goal in figures), gold for the follower (none of the figures' fallback colours).
+std::vector<Controller> builtin_controllers() {
+  return {
+      {"straight", "Straight", 0x8C564B, [](const envs::EnvConfig& env) { return make_straight_policy({}, env); }},
+      {"apf", "APF", 0x17BECF, [](const envs::EnvConfig& env) { return make_apf_policy({}, env); }},
+      {"wallfollow", "Wall-follower", 0xE7BA52,
+       [](const envs::EnvConfig& env) { return make_wall_follower_policy({}, env); }},
+  };
+}
+
 std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env) {
-  return make_baseline_policy(name, env, BaselineSettings{});
+  const Controller* controller = find_controller(name);
+  if (!controller) throw std::runtime_error("unknown policy '" + name + "' (known: " + controller_choices() + ")");
+  return controller->make(env);
 }
 
 }  // namespace sdnav::nets

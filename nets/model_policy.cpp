@@ -131,7 +131,7 @@ std::unique_ptr<Policy> load_model_policy(const std::string& path, const envs::E
 std::unique_ptr<Policy> make_policy(const std::string& model_path, const std::string& policy_name,
                                     const envs::EnvConfig& env) {
   if (model_path.empty() == policy_name.empty())
-    throw std::runtime_error("give exactly one of --model FILE and --policy straight|apf|wallfollow");
+    throw std::runtime_error("give exactly one of --model FILE and --policy NAME");
   return model_path.empty() ? make_baseline_policy(policy_name, env) : load_model_policy(model_path, env);
 }
 

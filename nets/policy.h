@@ -67,9 +67,10 @@ void act_remembering(const LoadedModel& actor, const float* observations, std::s
 // (`sdnav act`, the Python module's controllers).
 void act_on_row(Policy& policy, const float* observation, float* action);
 
-// "straight", "apf" or "wallfollow" with their settings from data/configs/baselines.json (or built-in defaults)
-// for the world `env` (the controllers need its scales to read the normalised observation).
-// Defined with the controllers (nets/baselines.h).
+// A registered controller by name (nets/controller_registry.h: straight, apf, wallfollow and any a
+// program registers) with its built-in settings, data/configs/baselines.json's tuned ones, for the
+// world `env` (the controllers need its scales to read the normalised observation); an unknown
+// name throws listing the known ones. Defined with the controllers (nets/baselines.cpp).
 std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env);
 
 // --model FILE or --policy NAME, exactly one of them, as every command that runs a policy takes.

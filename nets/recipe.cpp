@@ -43,7 +43,7 @@ envs::EnvConfig recipe_training_world(Recipe recipe, std::string_view preset_nam
   if (!includes(recipe, Recipe::sdnav3)) return c;
   // paper 0.4: in ENV-I's clutter too few flights learn what dense clutter asks. The paper's family
   // only: a walls world's obstacles between its structures are its own preset's business.
-  if (c.layout == envs::Layout::grid) c.density = std::max(c.density, kSdnav3TrainingDensity);
+  if (c.layout == "grid") c.density = std::max(c.density, kSdnav3TrainingDensity);
   return c;
 }
 

@@ -7,15 +7,16 @@ list(FILTER SDNAV_TOOLS_SOURCES EXCLUDE REGEX "/cli/main\\.cpp$|/python/")
 # The drawing layer of tools/plot/ (canvas, axes, palette, charts, maps, flight views) on OpenCV's
 # core and imgproc alone, so that the Python module can draw a flight (render()) without CLI11,
 # the PNG codecs or the evaluation code. What needs those stays in sdnav_tools: figure.cpp (PNG
-# files) and paper_figures.cpp (evaluation statistics). The palette names its series through
-# tools/results/series.cpp (plain strings), which therefore comes along.
+# files) and paper_figures.cpp (evaluation statistics). The palette names and colours its series
+# through tools/results/series.cpp, which therefore comes along, with the algorithm words and the
+# controller registry of sdnav_nets it reads them from.
 set(SDNAV_PLOT_SOURCES ${SDNAV_TOOLS_SOURCES})
 list(FILTER SDNAV_PLOT_SOURCES INCLUDE REGEX "/plot/|/results/series\\.cpp$")
 list(FILTER SDNAV_PLOT_SOURCES EXCLUDE REGEX "/plot/(figure|paper_figures)\\.cpp$")
 list(REMOVE_ITEM SDNAV_TOOLS_SOURCES ${SDNAV_PLOT_SOURCES})
 add_library(sdnav_plot STATIC ${SDNAV_PLOT_SOURCES})
 target_include_directories(sdnav_plot PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sdnav_plot PUBLIC sdnav_envs opencv_core opencv_imgproc)
+target_link_libraries(sdnav_plot PUBLIC sdnav_nets sdnav_envs opencv_core opencv_imgproc)
 
 add_library(sdnav_tools STATIC ${SDNAV_TOOLS_SOURCES})
 target_include_directories(sdnav_tools PUBLIC ${PROJECT_SOURCE_DIR})

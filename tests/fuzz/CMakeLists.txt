@@ -89,9 +89,9 @@ sdnav_add_fuzzer(fuzz_safetensors SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_safet
 
 # The whole model loader: container + nets::model_from_tensor_file + a forward pass.
 sdnav_add_fuzzer(fuzz_model_file BUILT_BY_TEST SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model_file.cpp
-                 ${core_sources} ${base_sources} ${PROJECT_SOURCE_DIR}/envs/env_config.cpp
+                 ${core_sources} ${base_sources} ${envs_sources}
                  ${PROJECT_SOURCE_DIR}/nets/network.cpp ${PROJECT_SOURCE_DIR}/nets/model_file.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/action_mapping.cpp ${PROJECT_SOURCE_DIR}/envs/reward.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/action_mapping.cpp
                  ${PROJECT_SOURCE_DIR}/nets/observation_mapping.cpp ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp
                  CORPUS ${model_corpus} DICT ${model_dict} MAX_LEN 8192)
 
@@ -100,9 +100,10 @@ sdnav_add_fuzzer(fuzz_scene SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp $
                  CORPUS ${PROJECT_SOURCE_DIR}/tests/data/envs/fuzz_corpus DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                  MAX_LEN 16384)
 
-# The settings reader over every section of a config file (`--config`).
+# The settings reader over every section of a config file (`--config`); env.layout's check reads
+# the layout registry, which takes the scene generators along (envs_sources).
 sdnav_add_fuzzer(fuzz_settings SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_settings.cpp ${base_sources}
-                 ${PROJECT_SOURCE_DIR}/envs/env_config.cpp ${PROJECT_SOURCE_DIR}/nets/run_config.cpp
+                 ${envs_sources} ${PROJECT_SOURCE_DIR}/nets/run_config.cpp
                  ${PROJECT_SOURCE_DIR}/nets/agent_config.cpp ${PROJECT_SOURCE_DIR}/nets/recipe.cpp
                  CORPUS ${PROJECT_SOURCE_DIR}/data/configs DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                  MAX_LEN 8192)

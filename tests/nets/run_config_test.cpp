@@ -88,7 +88,7 @@ TEST(RunConfig, Sdnav3MovesTheCollisionRewardAndOnlyItsTrainingWorldsDensity) {
     }
     EXPECT_EQ(moved_in_world, std::vector<std::string>{"collision_reward"}) << preset;
     EXPECT_EQ(world.at("collision_reward"), -100.0) << preset;
-    const bool walls = envs::EnvConfig::preset(preset).layout == envs::Layout::walls;
+    const bool walls = envs::EnvConfig::preset(preset).layout == "walls";
     const double density = envs::EnvConfig::preset(preset).density;
     // ENV-II and ENV-IV fly at 0.8 already; a walls world trains as its preset flies.
     const bool denser = !walls && density < 0.8;

@@ -23,6 +23,7 @@
 #include "core/base/files.h"
 #include "core/tensor.h"
 #include "envs/observation.h"
+#include "nets/controller_registry.h"
 #include "nets/model_file.h"
 #include "nets/policy.h"
 #include "nets/run_config.h"
@@ -34,7 +35,7 @@ namespace {
 
 struct ActOptions {
   std::string model;
-  std::string policy;  // straight | apf | wallfollow instead of a model
+  std::string policy;  // a controller (nets/controller_registry.h) instead of a model
   // The world whose scales a controller reads the observation with, and a model must have been
   // trained with: a preset, or the env section of a config file.
   std::string env = "ENV-I";
@@ -139,7 +140,7 @@ core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states
 
 void run_act(const ActOptions& options) {
   if (options.model.empty() == options.policy.empty())
-    throw UsageError("give exactly one of --model FILE and --policy straight|apf|wallfollow");
+    throw UsageError("give exactly one of --model FILE and --policy NAME");
   const envs::EnvConfig world = options.config_path.empty() ? envs::EnvConfig::preset(options.env)
                                                             : nets::RunConfig::load(options.config_path).env;
   if (!options.policy.empty()) {
@@ -164,7 +165,7 @@ void add_act_command(CLI::App& app) {
   auto options = std::make_shared<ActOptions>();
   CLI::App* act = app.add_subcommand("act", "Actions of a model file's actor for a CSV of observations");
   act->add_option("--model", options->model, "model file (.safetensors) written by sdnav train");
-  act->add_option("--policy", options->policy, "a non-learning controller instead of a model: straight | apf | wallfollow")
+  act->add_option("--policy", options->policy, "a non-learning controller instead of a model: " + nets::controller_choices())
       ->check(baseline_policy_name());
   CLI::Option* env = act->add_option("--env", options->env,
                                      "the world preset whose scales the policy reads the states with (ENV-I); "

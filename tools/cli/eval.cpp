@@ -11,6 +11,7 @@
 
 #include "core/base/number_text.h"
 #include "core/base/progress_line.h"
+#include "nets/controller_registry.h"
 #include "nets/policy.h"
 #include "nets/run_config.h"
 #include "tools/cli/commands.h"
@@ -101,7 +102,7 @@ void print_summary(const tools::EvalSummary& s) {
 
 void run_single(const EvalArgs& a) {
   if (a.models.size() + a.policies.size() != 1)
-    throw UsageError("sdnav eval needs exactly one of --model FILE and --policy straight|apf|wallfollow (several only with --sweep)");
+    throw UsageError("sdnav eval needs exactly one of --model FILE and --policy NAME (several only with --sweep)");
   const World world = resolve_world(a);
   auto policies = load_policies(a, world.config);
   tools::EvalResult r = a.scene.empty()
@@ -140,7 +141,8 @@ void add_eval_command(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate policies: missions x scenes, rates with Wilson 95 % intervals, sweeps");
   cmd->add_option("--model", a->models, "model file (repeatable with --sweep)");
-  cmd->add_option("--policy", a->policies, "straight | apf | wallfollow (repeatable with --sweep)")->check(baseline_policy_name());
+  cmd->add_option("--policy", a->policies, "a controller: " + nets::controller_choices() + " (repeatable with --sweep)")
+      ->check(baseline_policy_name());
   CLI::Option* env = cmd->add_option("--env", a->env, "world preset: " + env_preset_choices() + " (default ENV-I; with --sweep the base world)")
                          ->check(env_preset_name());
   cmd->add_option("--config", a->config_path,

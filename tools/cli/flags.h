@@ -83,7 +83,7 @@ CLI::Validator checked_by(std::function<void(const std::string&)> check);
 CLI::Validator env_preset_name();
 // The preset names for --help: "ENV-I | ENV-II | ... | WALLS-DYNAMIC".
 std::string env_preset_choices();
-// Checks a non-learning controller's name (straight | apf | wallfollow) with nets::make_baseline_policy's rule.
+// Checks a non-learning controller's name (nets/controller_registry.h) with nets::make_baseline_policy's rule.
 CLI::Validator baseline_policy_name();
 // Checks a recipe's name (paper | sdnav-1 | ... | sdnav-4) with nets::recipe_from_string's rule.
 CLI::Validator recipe_name();

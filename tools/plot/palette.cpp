@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <utility>
 
 namespace sdnav::tools::plot {
@@ -11,22 +10,6 @@ namespace {
 
 cv::Scalar from_rgb_hex(std::uint32_t rgb) {
   return cv::Scalar(rgb & 0xFF, (rgb >> 8) & 0xFF, (rgb >> 16) & 0xFF);
-}
-
-// Tableau-10 colours without its red and green (those mark start and goal), per known series.
-std::optional<cv::Scalar> known_color(std::string_view key) {
-  static const std::array<std::pair<std::string_view, std::uint32_t>, 7> colors{{
-      {"sddpg", 0x1F77B4},       // blue
-      {"ddpg", 0xFF7F0E},        // orange
-      {"td3", 0x9467BD},         // purple
-      {"sddpg-twin", 0xE377C2},  // pink
-      {"straight", 0x8C564B},    // brown
-      {"apf", 0x17BECF},         // cyan
-      {"wallfollow", 0xE7BA52},  // gold (not one of the fallback colours)
-  }};
-  for (const auto& [k, rgb] : colors)
-    if (k == key) return from_rgb_hex(rgb);
-  return std::nullopt;
 }
 
 constexpr std::array<std::uint32_t, 4> kFallbackRgb = {0xBCBD22, 0x7F7F7F, 0x393B79, 0xAEC7E8};
@@ -43,9 +26,9 @@ std::uint64_t fnv1a(std::string_view s) {
 }  // namespace
 
 SeriesStyle series_style(std::string_view key) {
-  const std::optional<cv::Scalar> known = known_color(key);
-  const cv::Scalar color =
-      known ? *known : from_rgb_hex(kFallbackRgb[static_cast<std::size_t>(fnv1a(key) % kFallbackRgb.size())]);
+  const KnownSeries* known = find_series(key);
+  const cv::Scalar color = from_rgb_hex(known ? known->rgb
+                                              : kFallbackRgb[static_cast<std::size_t>(fnv1a(key) % kFallbackRgb.size())]);
   return {std::string(key), display_name(key), color};
 }
 

@@ -1,4 +1,4 @@
-// One colour per series key (tools/results/series.h), the same in every figure.
+// One colour per series key, the known ones' from tools/results/series.h, the same in every figure.
 //
 // Red and green are reserved for the start and goal markers of the scene views, so no
 // series uses them. An unknown key gets a fallback colour chosen by a portable hash of the key,

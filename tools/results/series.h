@@ -1,19 +1,32 @@
-// The series of the results: one key per policy ("sddpg", "ddpg", "td3" as --algo names them,
-// "straight", "apf", "wallfollow" as --policy does), its name in figures and tables, and the one order in which
-// every figure, table and the reproduce index lists them. Colours are tools/plot/palette.h's.
+// The series of the results: one key per policy (an algorithm word as --algo names it, a
+// controller's name as --policy does), its name in figures and tables, its colour, and the one
+// order in which every figure, table and the reproduce index lists them: the algorithms (this
+// file's table), then the registered controllers (nets/controller_registry.h).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace sdnav::tools {
 
+struct KnownSeries {
+  std::string key;           // "sddpg", "apf", ...
+  std::string display_name;  // "SDDPG-NAV", "APF", ...
+  std::uint32_t rgb;         // 0xRRGGBB (tools/plot/palette.h draws it)
+};
+
+// Every known series in canonical order.
+const std::vector<KnownSeries>& known_series();
+// The entry of `key`, or nullptr.
+const KnownSeries* find_series(std::string_view key);
+
 // "SDDPG-NAV", "TD3", ...; an unknown key is its own name.
 std::string display_name(std::string_view key);
 
 // The known keys in their canonical order.
-const std::vector<std::string>& known_series_keys();
+std::vector<std::string> known_series_keys();
 
 // Known keys first in canonical order, then the others as given.
 std::vector<std::string> canonical_order(const std::vector<std::string>& keys);

@@ -1,0 +1,73 @@
+#include "envs/layouts.h"
+
+#include <stdexcept>
+
+#include "core/base/number_text.h"
+#include "envs/scene_generator.h"
+
+namespace sdnav::envs {
+namespace {
+
+Field grid_field(const EnvConfig& config, base::Rng& rng) {
+  Field field;
+  field.obstacles = generate_obstacles(config, rng);
+  return field;
+}
+
+// The structures first, then the grid's obstacles between them, keeping walls.street_width.
+Field walls_field(const EnvConfig& config, base::Rng& rng) {
+  WallStructures structures = generate_wall_structures(config, rng);
+  if (structures.sites.empty())
+    throw std::runtime_error("no wall structure fits in a " + base::short_text(config.world_side()) +
+                             " m world with these env.walls settings (size, street_width)");
+  Field field;
+  field.obstacles = std::move(structures.walls);
+  const std::vector<Obstacle> between = generate_obstacles(config, rng, {}, field.obstacles);
+  field.obstacles.insert(field.obstacles.end(), between.begin(), between.end());
+  field.sites = std::move(structures.sites);
+  field.free_space.emplace(field.obstacles, config.world_side(), config.world_side(), config.walls.path_cell);
+  return field;
+}
+
+// Made on first use, so a LayoutRegistration in another file's static initialisation finds the
+// built-in ones already there.
+std::vector<LayoutKind>& registry() {
+  static std::vector<LayoutKind> layouts = builtin_layouts();
+  return layouts;
+}
+
+}  // namespace
+
+std::vector<LayoutKind> builtin_layouts() {
+  return {
+      {"grid", grid_field, [](const EnvConfig&) { return 0.0; }, {}},
+      {"walls", walls_field, wall_count_bound, validate_wall_settings},
+  };
+}
+
+void register_layout(LayoutKind layout) {
+  if (layout.name.empty()) throw std::invalid_argument("a layout needs a name");
+  if (!layout.generate || !layout.fixed_obstacle_bound)
+    throw std::invalid_argument("layout '" + layout.name + "' needs a field and an obstacle bound");
+  if (find_layout(layout.name)) throw std::invalid_argument("layout '" + layout.name + "' is registered twice");
+  registry().push_back(std::move(layout));
+}
+
+const LayoutKind* find_layout(std::string_view name) {
+  for (const LayoutKind& l : registry())
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+const LayoutKind& layout_named(std::string_view name) {
+  if (const LayoutKind* l = find_layout(name)) return *l;
+  throw std::runtime_error("unknown layout '" + std::string(name) + "' (known: " + layout_choices() + ")");
+}
+
+std::string layout_choices() {
+  std::string text;
+  for (const LayoutKind& l : registry()) text += (text.empty() ? "" : ", ") + l.name;
+  return text;
+}
+
+}  // namespace sdnav::envs
