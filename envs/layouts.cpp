@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/base/number_text.h"
+#include "core/base/registry.h"
 #include "envs/scene_generator.h"
 
 namespace sdnav::envs {
@@ -31,8 +32,8 @@ Field walls_field(const EnvConfig& config, base::Rng& rng) {
 
 // Made on first use, so a LayoutRegistration in another file's static initialisation finds the
 // built-in ones already there.
-std::vector<LayoutKind>& registry() {
-  static std::vector<LayoutKind> layouts = builtin_layouts();
+base::Registry<LayoutKind>& registry() {
+  static base::Registry<LayoutKind> layouts(builtin_layouts(), "layout");
   return layouts;
 }
 
@@ -46,28 +47,18 @@ std::vector<LayoutKind> builtin_layouts() {
 }
 
 void register_layout(LayoutKind layout) {
-  if (layout.name.empty()) throw std::invalid_argument("a layout needs a name");
   if (!layout.generate || !layout.fixed_obstacle_bound)
     throw std::invalid_argument("layout '" + layout.name + "' needs a field and an obstacle bound");
-  if (find_layout(layout.name)) throw std::invalid_argument("layout '" + layout.name + "' is registered twice");
-  registry().push_back(std::move(layout));
+  registry().add(std::move(layout));
 }
 
-const LayoutKind* find_layout(std::string_view name) {
-  for (const LayoutKind& l : registry())
-    if (l.name == name) return &l;
-  return nullptr;
-}
+const LayoutKind* find_layout(std::string_view name) { return registry().find(name); }
 
 const LayoutKind& layout_named(std::string_view name) {
-  if (const LayoutKind* l = find_layout(name)) return *l;
+  if (const LayoutKind* l = registry().find(name)) return *l;
   throw std::runtime_error("unknown layout '" + std::string(name) + "' (known: " + layout_choices() + ")");
 }
 
-std::string layout_choices() {
-  std::string text;
-  for (const LayoutKind& l : registry()) text += (text.empty() ? "" : ", ") + l.name;
-  return text;
-}
+std::string layout_choices() { return registry().choices(); }
 
 }  // namespace sdnav::envs

@@ -70,6 +70,11 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   // paper: none. ENV-I's tasks never show a goal farther than ~2.5 km, so an actor extrapolates one
   // in ENV-III (up to 7 km) and dives; clipped at the world's side it sees what it was trained on
   c.goal_distance_limit = 1800.0;
+  if (!includes(recipe, Recipe::sdnav5)) return c;
+  // paper: one-step targets (Algorithm 1). Three steps of real reward before the bootstrap: on
+  // seeds 70-79 SDDPG-NAV's ENV-III success +3.1 points (8 of 10 higher) and DDPG's lost seeds
+  // (0.5 to 50.5 % in ENV-I) gone, every seed 97.5 % or more
+  c.n_step = 3;
   return c;
 }
 

@@ -3,9 +3,10 @@
 // `sdnav-2`, which moves the reward's balance and the speed command; `sdnav-3`, which takes the
 // hover out of the reward, shortens the replay window and trains in the denser world; and
 // `sdnav-4`, which fits the single critics by least squares near their targets at a lower rate and
-// clips the goal distance the networks see (docs/paper-notes.md, "Learning recipe", gives each
-// departure's measurement). sdnav-4 is the default; each recipe keeps the departures of the one
-// before it.
+// clips the goal distance the networks see; and `sdnav-5`, which learns from 3-step returns
+// (docs/paper-notes.md, "Learning recipe", gives each departure's measurement). sdnav-4 is the
+// default (sdnav-5 waits for its paper budget to be shipped and the regression curves blessed);
+// each recipe keeps the departures of the one before it.
 //
 // Each departure of a recipe is its own setting elsewhere (envs::EnvConfig's reward terms,
 // AgentConfig, TrainSettings); this file only lists which settings the recipe moves and to what,
@@ -29,19 +30,20 @@
 
 namespace sdnav::nets {
 
-enum class Recipe { paper, sdnav1, sdnav2, sdnav3, sdnav4 };
+enum class Recipe { paper, sdnav1, sdnav2, sdnav3, sdnav4, sdnav5 };
 // The words of the config file's "recipe" and of --recipe.
-inline constexpr base::NameTable<Recipe, 5> kRecipeNames{{{"paper", Recipe::paper},
+inline constexpr base::NameTable<Recipe, 6> kRecipeNames{{{"paper", Recipe::paper},
                                                           {"sdnav-1", Recipe::sdnav1},
                                                           {"sdnav-2", Recipe::sdnav2},
                                                           {"sdnav-3", Recipe::sdnav3},
-                                                          {"sdnav-4", Recipe::sdnav4}}};
+                                                          {"sdnav-4", Recipe::sdnav4},
+                                                          {"sdnav-5", Recipe::sdnav5}}};
 
 inline constexpr Recipe kDefaultRecipe = Recipe::sdnav4;
 
 std::string_view to_string(Recipe recipe);
 Recipe recipe_from_string(std::string_view text);  // throws naming the known recipes
-std::string recipe_choices();                        // "paper | sdnav-1 | ... | sdnav-4"
+std::string recipe_choices();                        // "paper | sdnav-1 | ... | sdnav-5"
 
 // The world preset `name` (ENV-I..ENV-IV) with the recipe's reward: the world `sdnav eval --env`
 // and Python fly. Its geometry, vehicle and sensors are the preset's for every recipe.

@@ -48,7 +48,7 @@ TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
   // A file names its recipe; the absent keys take that recipe's defaults.
   const RunConfig from_file = RunConfig::from_json({{"recipe", "paper"}, {"agent", {{"algorithm", "td3"}}}});
   EXPECT_EQ(from_file.to_json(), RunConfig::defaults("td3", Recipe::paper).to_json());
-  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4)");
+  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4, sdnav-5)");
 }
 
 // sdnav-2 departs from the paper in the reward and in what the actor's speed output commands,
@@ -126,6 +126,22 @@ TEST(RunConfig, Sdnav4MovesTheCriticsFitAndTheGoalDistanceLimitOnly) {
               recipe_training_world(Recipe::sdnav3, preset).to_json())
         << preset;
   }
+}
+
+// sdnav-5 moves n_step of every algorithm and nothing else, of the agents or the worlds.
+TEST(RunConfig, Sdnav5MovesTheStepsPerTransitionOnly) {
+  for (const std::string& algo : algorithm_words()) {
+    const AgentConfig sdnav4 = recipe_agent(Recipe::sdnav4, algo), sdnav5 = recipe_agent(Recipe::sdnav5, algo);
+    EXPECT_EQ(sdnav4.n_step, 1) << algo;
+    EXPECT_EQ(sdnav5.n_step, 3) << algo;
+    nlohmann::json rest = sdnav5.to_json();
+    rest["n_step"] = sdnav4.n_step;
+    EXPECT_EQ(rest, sdnav4.to_json()) << algo << ": sdnav-5 moves another agent setting";
+  }
+  for (const char* preset : {"ENV-I", "ENV-III", "WALLS-SPARSE"})
+    EXPECT_EQ(recipe_training_world(Recipe::sdnav5, preset).to_json(),
+              recipe_training_world(Recipe::sdnav4, preset).to_json())
+        << preset;
 }
 
 TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
