@@ -2,31 +2,20 @@
 // by tests/data/make_layer_norm_reference.py) and its input gradient against central differences.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/layer_norm.h"
 #include "core/safetensors.h"
 #include "core/state_dict.h"
 #include "gradcheck.h"
+#include "torch_reference.h"
 
 namespace sdnav::core {
 namespace {
 
-Matrix rows_from_json(const nlohmann::json& j) {
-  const nlohmann::json rows = j.at(0).is_array() ? j : nlohmann::json::array({j});
-  Matrix m(static_cast<Index>(rows.size()), static_cast<Index>(rows.at(0).size()));
-  for (Index i = 0; i < m.rows(); ++i)
-    for (Index k = 0; k < m.cols(); ++k) m(i, k) = rows.at(i).at(k).get<float>();
-  return m;
-}
+using testing::matrix_from_json;
 
-nlohmann::json reference() {
-  std::ifstream in(std::string(SDNAV_TEST_DATA_DIR) + "/layer_norm_reference.json");
-  EXPECT_TRUE(in.good()) << "missing tests/data/layer_norm_reference.json";
-  return nlohmann::json::parse(in);
-}
+nlohmann::json reference() { return testing::load_torch_reference("layer_norm_reference.json"); }
 
 void expect_close(const Matrix& got, const Matrix& want, float tolerance, const char* what) {
   ASSERT_EQ(got.rows(), want.rows()) << what;
@@ -39,24 +28,24 @@ void expect_close(const Matrix& got, const Matrix& want, float tolerance, const 
 std::shared_ptr<LayerNorm> with_parameters(const nlohmann::json& ref) {
   auto norm = std::make_shared<LayerNorm>(static_cast<Index>(ref.at("weight").size()), ref.at("eps").get<float>());
   auto params = norm->named_parameters();
-  params[0].second.mutable_value() = rows_from_json(ref.at("weight"));
-  params[1].second.mutable_value() = rows_from_json(ref.at("bias"));
+  params[0].second.mutable_value() = matrix_from_json(ref.at("weight"));
+  params[1].second.mutable_value() = matrix_from_json(ref.at("bias"));
   return norm;
 }
 
 TEST(LayerNorm, OutputAndGradientsEqualTorch) {
   const nlohmann::json ref = reference();
   const auto norm = with_parameters(ref);
-  Tensor x(rows_from_json(ref.at("x")), true);
+  Tensor x(matrix_from_json(ref.at("x")), true);
   const Tensor y = norm->forward(x);
-  expect_close(y.value(), rows_from_json(ref.at("y")), 1e-5f, "y");
-  sum(y * Tensor(rows_from_json(ref.at("w_out")))).backward();
+  expect_close(y.value(), matrix_from_json(ref.at("y")), 1e-5f, "y");
+  sum(y * Tensor(matrix_from_json(ref.at("w_out")))).backward();
   // The third row is 1 +- 0.01: centring it in float leaves two digits fewer, and torch's fused
   // kernel sums in another order, so its input gradients (~7) agree to 2e-4, the others to 1e-5.
-  expect_close(x.grad(), rows_from_json(ref.at("grad_x")), 5e-4f, "grad x");
+  expect_close(x.grad(), matrix_from_json(ref.at("grad_x")), 5e-4f, "grad x");
   const auto params = norm->named_parameters();
-  expect_close(params[0].second.grad(), rows_from_json(ref.at("grad_weight")), 1e-5f, "grad weight");
-  expect_close(params[1].second.grad(), rows_from_json(ref.at("grad_bias")), 1e-5f, "grad bias");
+  expect_close(params[0].second.grad(), matrix_from_json(ref.at("grad_weight")), 1e-5f, "grad weight");
+  expect_close(params[1].second.grad(), matrix_from_json(ref.at("grad_bias")), 1e-5f, "grad bias");
 }
 
 TEST(LayerNorm, InputGradientMatchesFiniteDifferences) {

@@ -10,22 +10,14 @@
 #include "core/loss.h"
 #include "core/optim.h"
 #include "core/sequential.h"
+#include "torch_reference.h"
 
 namespace sdnav::core {
 namespace {
 
-Matrix matrix_from_json(const nlohmann::json& rows) {
-  Matrix m(static_cast<Index>(rows.size()), static_cast<Index>(rows.at(0).size()));
-  for (Index i = 0; i < m.rows(); ++i)
-    for (Index j = 0; j < m.cols(); ++j) m(i, j) = rows.at(i).at(j).get<float>();
-  return m;
-}
+using testing::matrix_from_json;
 
-nlohmann::json load_reference() {
-  std::ifstream in(std::string(SDNAV_TEST_DATA_DIR) + "/adam_reference.json");
-  EXPECT_TRUE(in.good()) << "missing tests/data/adam_reference.json";
-  return nlohmann::json::parse(in);
-}
+nlohmann::json load_reference() { return testing::load_torch_reference("adam_reference.json"); }
 
 // The script's network: 3 -> 8 (relu) -> 8 (tanh) -> 2, parameters overwritten from the file.
 std::shared_ptr<Sequential> build_network(const nlohmann::json& params) {
