@@ -1,6 +1,7 @@
 #include "envs/env_config.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -145,36 +146,61 @@ void require(bool ok, std::string_view key, std::string_view rule, double value)
 
 double EnvConfig::world_side() const { return area_side * std::sqrt(area_factor); }
 
+namespace {
+
+// Each preset: its name and what it changes of the paper's defaults (EnvConfig{}), in
+// kEnvPresets' order (checked below). A preset is one row here and its name there.
+struct Preset {
+  std::string_view name;
+  void (*apply)(EnvConfig& c);
+};
+constexpr std::array<Preset, kEnvPresets.size()> kPresets{{
+    {"ENV-I", [](EnvConfig& c) { c.density = 0.4; }},
+    {"ENV-II", [](EnvConfig& c) { c.density = 0.8; }},
+    {"ENV-III", [](EnvConfig& c) {
+       c.density = 0.6;
+       c.area_factor = 8.0;
+     }},
+    {"ENV-IV", [](EnvConfig& c) {
+       c.density = 0.4;
+       c.refresh_interval = 45;
+     }},
+    {"WALLS-SPARSE", [](EnvConfig& c) {
+       c.layout = "walls";
+       c.density = 0.1;
+     }},
+    {"WALLS-DENSE", [](EnvConfig& c) {
+       c.layout = "walls";
+       c.density = 0.2;
+       c.walls.structures_per_km2 = 2.5;
+       c.walls.long_walls = 2;
+     }},
+    // WALLS-SPARSE's walls around ENV-IV's moving obstacles
+    {"WALLS-DYNAMIC", [](EnvConfig& c) {
+       c.layout = "walls";
+       c.density = 0.4;
+       c.refresh_interval = 45;
+     }},
+}};
+constexpr bool presets_in_order() {
+  for (std::size_t i = 0; i < kPresets.size(); ++i)
+    if (kPresets[i].name != kEnvPresets[i]) return false;
+  return true;
+}
+static_assert(presets_in_order(), "one row of kPresets per name of kEnvPresets, in its order");
+
+}  // namespace
+
 EnvConfig EnvConfig::preset(std::string_view name) {
-  EnvConfig c;
-  if (name == "ENV-I") {
-    c.density = 0.4;
-  } else if (name == "ENV-II") {
-    c.density = 0.8;
-  } else if (name == "ENV-III") {
-    c.density = 0.6;
-    c.area_factor = 8.0;
-  } else if (name == "ENV-IV") {
-    c.density = 0.4;
-    c.refresh_interval = 45;
-  } else if (name == "WALLS-SPARSE") {
-    c.layout = "walls";
-    c.density = 0.1;
-  } else if (name == "WALLS-DYNAMIC") {  // WALLS-SPARSE's walls around ENV-IV's moving obstacles
-    c.layout = "walls";
-    c.density = 0.4;
-    c.refresh_interval = 45;
-  } else if (name == "WALLS-DENSE") {
-    c.layout = "walls";
-    c.density = 0.2;
-    c.walls.structures_per_km2 = 2.5;
-    c.walls.long_walls = 2;
-  } else {
-    std::string known;
-    for (std::string_view p : kEnvPresets) known += (known.empty() ? "" : ", ") + std::string(p);
-    throw std::runtime_error("unknown environment preset '" + std::string(name) + "' (known: " + known + ")");
+  for (const Preset& p : kPresets) {
+    if (p.name != name) continue;
+    EnvConfig c;
+    p.apply(c);
+    return c;
   }
-  return c;
+  std::string known;
+  for (std::string_view p : kEnvPresets) known += (known.empty() ? "" : ", ") + std::string(p);
+  throw std::runtime_error("unknown environment preset '" + std::string(name) + "' (known: " + known + ")");
 }
 
 nlohmann::json EnvConfig::to_json() const { return base::settings_to_json(*this, visit_settings); }
