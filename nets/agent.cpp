@@ -74,6 +74,9 @@ Agent::Agent(AgentConfig config, uint64_t seed)
   const NetworkSpec critic = critic_spec(config_.critic_hidden, actor_input_width(config_.actor_memory), config_.critic_norm);
   for (int i = 0; i < n_critics; ++i)
     critics_.push_back(make_learner(std::make_shared<Network>(critic, init_rng_), config_.critic_lr));
+  // In float, as the target is computed: gamma^1 is exactly the float gamma of a one-step target.
+  const float gamma = static_cast<float>(config_.gamma);
+  for (int m = 0; m <= config_.n_step; ++m) bootstrap_discount_.push_back(std::pow(gamma, static_cast<float>(m)));
 }
 
 envs::Action Agent::act(std::span<const float> input) const {
@@ -114,13 +117,10 @@ core::Tensor Agent::q_target(const Batch& batch) {
   core::Tensor next_q = critics_[0].target->forward({next_obs, next_action});
   for (size_t i = 1; i < critics_.size(); ++i)  // clipped double-Q
     next_q = core::minimum(next_q, critics_[i].target->forward({next_obs, next_action}));
-  const float gamma = static_cast<float>(config_.gamma);
-  // gamma^steps for n-step transitions; one-step ones (n_step 1: every one) as Algorithm 1 has it.
-  const core::Tensor discount(config_.n_step == 1
-                                  ? core::Matrix(batch.not_terminated * gamma)
-                                  : core::Matrix(batch.not_terminated.cwiseProduct(
-                                        batch.steps.unaryExpr([gamma](float m) { return std::pow(gamma, m); }))));
-  return core::Tensor(batch.reward * static_cast<float>(config_.reward_scale)) + discount * next_q;
+  core::Matrix discount(batch.not_terminated.rows(), 1);
+  for (Eigen::Index i = 0; i < discount.rows(); ++i)
+    discount(i, 0) = batch.not_terminated(i, 0) * bootstrap_discount_.at(static_cast<size_t>(batch.steps(i, 0)));
+  return core::Tensor(batch.reward * static_cast<float>(config_.reward_scale)) + core::Tensor(std::move(discount)) * next_q;
 }
 
 float Agent::critic_step(const Batch& batch, const core::Tensor& target) {

@@ -79,6 +79,8 @@ class Agent {
   OuNoise ou_;
   double epsilon_;
   int64_t updates_ = 0;
+  // gamma^m for a transition spanning m steps, m = 0..n_step (nets/n_step_returns.h).
+  std::vector<float> bootstrap_discount_;
 };
 
 }  // namespace sdnav::nets

@@ -9,11 +9,7 @@ namespace sdnav::nets {
 
 std::string_view to_string(Algorithm algorithm) { return base::name_of(kAlgorithmNames, algorithm); }
 
-std::vector<std::string> algorithm_words() {
-  std::vector<std::string> words;
-  for (const auto& [word, algorithm] : kAlgorithmNames) words.emplace_back(word);
-  return words;
-}
+std::vector<std::string> algorithm_words() { return base::words_of(kAlgorithmNames); }
 
 namespace {
 

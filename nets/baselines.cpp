@@ -249,14 +249,6 @@ std::unique_ptr<Policy> make_apf_policy(const ApfSettings& settings, const envs:
   return std::make_unique<ApfPolicy>(settings, env);
 }
 
-std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env,
-                                             const BaselineSettings& settings) {
-  if (name == "straight") return make_straight_policy(settings.straight, env);
-  if (name == "apf") return make_apf_policy(settings.apf, env);
-  if (name == "wallfollow") return make_wall_follower_policy(settings.wall_follower, env);
-  throw std::runtime_error("unknown policy '" + name + "' (known: straight, apf, wallfollow)");
-}
-
 // The registry's built-in entries (nets/controller_registry.h), with the tuned settings that are
 // also data/configs/baselines.json's. Colours: Tableau-10 without its red and green (those mark
 // start and goal in figures), gold for the follower (none of the figures' fallback colours).

@@ -114,8 +114,5 @@ BaselineSettings read_baseline_settings(const std::string& path);
 
 std::unique_ptr<Policy> make_straight_policy(const StraightSettings& settings, const envs::EnvConfig& env);
 std::unique_ptr<Policy> make_apf_policy(const ApfSettings& settings, const envs::EnvConfig& env);
-// "straight", "apf" or "wallfollow" with the given settings; an unknown name throws naming it.
-std::unique_ptr<Policy> make_baseline_policy(const std::string& name, const envs::EnvConfig& env,
-                                             const BaselineSettings& settings);
 
 }  // namespace sdnav::nets

@@ -25,10 +25,6 @@ void NStepReturns::push_oldest(const std::vector<float>& seen_next, bool termina
 void NStepReturns::step(const std::vector<float>& seen, const envs::Action& action, double reward,
                         const std::vector<float>& seen_next, bool terminated, bool episode_over,
                         ReplayBuffer& replay) {
-  if (n_ == 1) {  // as Algorithm 1 stores it, the reward rounded to float once
-    replay.push({seen.data(), action.data(), static_cast<float>(reward), seen_next.data(), terminated});
-    return;
-  }
   pending_.push_back({seen, action});
   rewards_.push_back(reward);
   if (terminated || episode_over) {

@@ -3,8 +3,8 @@
 // r_{t+m-1} and next observation s_{t+m}, m = n, or fewer at the episode's end, where every
 // pending step goes in with the steps that are left (a collision or an arrival ends them all
 // terminated; a time limit ends them bootstrapping from the last observation). The target then
-// discounts the bootstrap by γ^m (nets/agent.cpp). With n = 1 each step goes in as it is, the
-// paper's Algorithm 1. Nothing is pending between episodes, so checkpoints (at episode ends)
+// discounts the bootstrap by γ^m (nets/agent.cpp). With n = 1 each step goes in as it is (its
+// reward rounded to float once), the paper's Algorithm 1. Nothing is pending between episodes, so checkpoints (at episode ends)
 // need not hold the window.
 #pragma once
 

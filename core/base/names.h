@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace sdnav::base {
 
@@ -30,6 +31,14 @@ std::optional<Mode> mode_named(const NameTable<Mode, N>& names, std::string_view
   for (const auto& [name, m] : names)
     if (name == text) return m;
   return std::nullopt;
+}
+
+// Every word, in the table's order (for CLI11's IsMember and loops over the modes).
+template <class Mode, std::size_t N>
+std::vector<std::string> words_of(const NameTable<Mode, N>& names) {
+  std::vector<std::string> out;
+  for (const auto& [name, m] : names) out.emplace_back(name);
+  return out;
 }
 
 // Every word, each in `quote`s, between `separator`s and `last` before the final one:

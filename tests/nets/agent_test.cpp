@@ -38,6 +38,7 @@ Batch random_batch(uint64_t seed, int rows = 8) {
   fill(b.action, envs::kActionSize, -1, 1);
   fill(b.reward, 1, -5, 5);
   b.not_terminated = core::Matrix::Ones(rows, 1);
+  b.steps = core::Matrix::Ones(rows, 1);  // one-step transitions, as the replay buffer gives them at n_step 1
   return b;
 }
 

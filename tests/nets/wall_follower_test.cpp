@@ -172,7 +172,7 @@ TEST(WallFollower, SettingsRoundTripAndDescribeThemselves) {
   s.wall_follower.follow_distance = 35;
   s.wall_follower.influence_distance = 45;
   EXPECT_EQ(BaselineSettings::from_json(s.to_json()).to_json(), s.to_json());
-  auto policy = make_baseline_policy("wallfollow", envs::EnvConfig{}, s);
+  auto policy = make_wall_follower_policy(s.wall_follower, envs::EnvConfig{});
   EXPECT_EQ(policy->series(), "wallfollow");
   EXPECT_EQ(policy->describe()["settings"], s.to_json()["wallfollow"]);
   // Its field is apf's, with apf's defaults.

@@ -135,8 +135,7 @@ void add_bench_update(CLI::App& bench) {
   add_number(*cmd, "--warmup", options->warmup, base::SettingRange::at_least(0).whole_numbers(), "Untimed updates before timing");
   add_number(*cmd, "--fill", options->fill, base::SettingRange::at_least(1).whole_numbers(),
              "With --agent: transitions put in the replay buffer first");
-  std::vector<std::string> norms;
-  for (const auto& [word, norm] : nets::kHiddenNormNames) norms.emplace_back(word);
+  const std::vector<std::string> norms = base::words_of(nets::kHiddenNormNames);
   cmd->add_option("--actor-norm", options->actor_norm, "With --agent: agent.actor_norm (none | layer_norm)")
       ->check(CLI::IsMember(norms));
   cmd->add_option("--critic-norm", options->critic_norm, "With --agent: agent.critic_norm (none | layer_norm)")
