@@ -75,6 +75,12 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   // seeds 70-79 SDDPG-NAV's ENV-III success +3.1 points (8 of 10 higher) and DDPG's lost seeds
   // (0.5 to 50.5 % in ENV-I) gone, every seed 97.5 % or more
   c.n_step = 3;
+  if (!includes(recipe, Recipe::sdnav6) || !c.decomposed_actor) return c;
+  // paper 32-16 (Fig. 4): in the dense world (density 0.8) the decomposed actor trailed DDPG's and
+  // TD3's plain MLPs; both sub-networks 64-64 wide, on seeds 70-79, +2.2 points there and +1.8 in
+  // ENV-III, and the obstacle branch widened alone did nothing
+  c.sddpg_actor.obstacle_hidden = {64, 64};
+  c.sddpg_actor.target_hidden = {64, 64};
   return c;
 }
 

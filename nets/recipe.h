@@ -30,20 +30,21 @@
 
 namespace sdnav::nets {
 
-enum class Recipe { paper, sdnav1, sdnav2, sdnav3, sdnav4, sdnav5 };
+enum class Recipe { paper, sdnav1, sdnav2, sdnav3, sdnav4, sdnav5, sdnav6 };
 // The words of the config file's "recipe" and of --recipe.
-inline constexpr base::NameTable<Recipe, 6> kRecipeNames{{{"paper", Recipe::paper},
+inline constexpr base::NameTable<Recipe, 7> kRecipeNames{{{"paper", Recipe::paper},
                                                           {"sdnav-1", Recipe::sdnav1},
                                                           {"sdnav-2", Recipe::sdnav2},
                                                           {"sdnav-3", Recipe::sdnav3},
                                                           {"sdnav-4", Recipe::sdnav4},
-                                                          {"sdnav-5", Recipe::sdnav5}}};
+                                                          {"sdnav-5", Recipe::sdnav5},
+                                                          {"sdnav-6", Recipe::sdnav6}}};
 
-inline constexpr Recipe kDefaultRecipe = Recipe::sdnav4;
+inline constexpr Recipe kDefaultRecipe = Recipe::sdnav6;
 
 std::string_view to_string(Recipe recipe);
 Recipe recipe_from_string(std::string_view text);  // throws naming the known recipes
-std::string recipe_choices();                        // "paper | sdnav-1 | ... | sdnav-5"
+std::string recipe_choices();                        // "paper | sdnav-1 | ... | sdnav-6"
 
 // The world preset `name` (ENV-I..ENV-IV) with the recipe's reward: the world `sdnav eval --env`
 // and Python fly. Its geometry, vehicle and sensors are the preset's for every recipe.

@@ -2,9 +2,9 @@
 // the training never saw with the saved model (the deterministic policy) and count arrivals.
 //
 // The budget is 1000 episodes (about a minute on one core here, half the paper's 2000), with the
-// default recipe's settings for SDDPG-NAV (sdnav-4; its ε floor 0.05 is what the last goals near
-// the boundary wall need: docs/results-history.md, "Learning evidence") and sdnav-1's for DDPG and
-// TD3 (below).
+// default recipe's settings for SDDPG-NAV (kDefaultRecipe; its ε floor 0.05, from sdnav-1 on, is
+// what the last goals near the boundary wall need: docs/results-history.md, "Learning evidence")
+// and sdnav-1's for DDPG and TD3 (below).
 //
 // Each test asks whether one of seeds 3, 4, 5 learns, trying them in turn. One fixed seed was not
 // enough: a run is chaotic in its bits, so another instruction-set level or compiler draws another

@@ -48,7 +48,7 @@ TEST(RunConfig, ThePaperRecipeKeepsEveryPaperValueAndTheDefaultRecipeDeparts) {
   // A file names its recipe; the absent keys take that recipe's defaults.
   const RunConfig from_file = RunConfig::from_json({{"recipe", "paper"}, {"agent", {{"algorithm", "td3"}}}});
   EXPECT_EQ(from_file.to_json(), RunConfig::defaults("td3", Recipe::paper).to_json());
-  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4, sdnav-5)");
+  EXPECT_EQ(message_of({{"recipe", "tuned"}}), "unknown recipe 'tuned' (known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4, sdnav-5, sdnav-6)");
 }
 
 // sdnav-2 departs from the paper in the reward and in what the actor's speed output commands,
@@ -141,6 +141,28 @@ TEST(RunConfig, Sdnav5MovesTheStepsPerTransitionOnly) {
   for (const char* preset : {"ENV-I", "ENV-III", "WALLS-SPARSE"})
     EXPECT_EQ(recipe_training_world(Recipe::sdnav5, preset).to_json(),
               recipe_training_world(Recipe::sdnav4, preset).to_json())
+        << preset;
+}
+
+// sdnav-6 widens the decomposed actor's two sub-networks and moves nothing else; DDPG's and TD3's
+// plain actors are not decomposed, so their settings stay sdnav-5's.
+TEST(RunConfig, Sdnav6WidensTheDecomposedActorsSubNetworksOnly) {
+  for (const std::string& algo : algorithm_words()) {
+    const AgentConfig sdnav5 = recipe_agent(Recipe::sdnav5, algo), sdnav6 = recipe_agent(Recipe::sdnav6, algo);
+    nlohmann::json rest = sdnav6.to_json();
+    if (sdnav6.decomposed_actor) {
+      EXPECT_EQ(sdnav6.sddpg_actor.obstacle_hidden, (std::vector<int>{64, 64})) << algo;
+      EXPECT_EQ(sdnav6.sddpg_actor.target_hidden, (std::vector<int>{64, 64})) << algo;
+      EXPECT_EQ(sdnav5.sddpg_actor.target_hidden, (std::vector<int>{32, 16})) << algo;
+      rest["sddpg_actor"] = sdnav5.to_json()["sddpg_actor"];
+    }
+    EXPECT_EQ(rest, sdnav5.to_json()) << algo << ": sdnav-6 moves another agent setting";
+  }
+  EXPECT_TRUE(recipe_agent(Recipe::sdnav6, "sddpg").decomposed_actor);
+  EXPECT_FALSE(recipe_agent(Recipe::sdnav6, "td3").decomposed_actor);
+  for (const char* preset : {"ENV-I", "ENV-III", "WALLS-SPARSE"})
+    EXPECT_EQ(recipe_training_world(Recipe::sdnav6, preset).to_json(),
+              recipe_training_world(Recipe::sdnav5, preset).to_json())
         << preset;
 }
 

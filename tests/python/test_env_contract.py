@@ -199,15 +199,15 @@ class Configs(unittest.TestCase):
         self.assertEqual(env.config["area_factor"], 8.0)
 
     def test_a_preset_is_the_world_the_cli_flies_under_its_recipe(self):
-        # `sdnav config --env` prints the world a run trains in: the preset's, except that sdnav-3
-        # and sdnav-4 (the default) train the paper's family at ENV-II's density 0.8 at least.
-        for recipe in (None, "paper", "sdnav-1", "sdnav-2", "sdnav-3", "sdnav-4"):
+        # `sdnav config --env` prints the world a run trains in: the preset's, except that sdnav-3 and the recipes
+        # on (sdnav-6 the default) train the paper's family at ENV-II's density 0.8 at least.
+        for recipe in (None, "paper", "sdnav-1", "sdnav-2", "sdnav-3", "sdnav-4", "sdnav-5", "sdnav-6"):
             with self.subTest(recipe=recipe):
                 flags = ["--recipe", recipe] if recipe else []
                 printed = subprocess.run([support.SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-III", *flags],
                                          check=True, capture_output=True, text=True).stdout
                 training = json.loads(printed)["env"]
-                self.assertEqual(training["density"], 0.8 if recipe in (None, "sdnav-3", "sdnav-4") else 0.6)
+                self.assertEqual(training["density"], 0.6 if recipe in ("paper", "sdnav-1", "sdnav-2") else 0.8)
                 training["density"] = 0.6  # ENV-III's, the world the preset flies
                 self.assertEqual(sdnav.UavEnv("ENV-III", recipe=recipe).config, training)
                 self.assertEqual(sdnav.VectorEnv(2, "ENV-III", recipe=recipe).config, training)

@@ -112,7 +112,7 @@ class ErrorTypes(unittest.TestCase):
         self.assert_error(ValueError, "unknown config key env.densty", sdnav.VectorEnv, 2, densty=0.5)
         self.assert_error(ValueError, "unknown environment preset 'ENV-V'", sdnav.UavEnv, "ENV-V")
         self.assert_error(TypeError, "preset must be a name such as 'ENV-I' \\(a str\\), got 5", sdnav.UavEnv, 5)
-        self.assert_error(ValueError, r"unknown recipe 'sdnav-9' \(known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4, sdnav-5\)", sdnav.UavEnv, recipe="sdnav-9")
+        self.assert_error(ValueError, r"unknown recipe 'sdnav-9' \(known: paper, sdnav-1, sdnav-2, sdnav-3, sdnav-4, sdnav-5, sdnav-6\)", sdnav.UavEnv, recipe="sdnav-9")
         self.assert_error(TypeError, "recipe must be a name such as 'paper' \\(a str\\), got 2", sdnav.VectorEnv, 2, recipe=2)
         self.assert_error(ValueError, "config key env.grid_period must be coarse enough for at most 500000 grid cells",
                           sdnav.UavEnv, grid_period=1.0, min_spacing=1.0, cylinder_radius=0.2, box_half_size=0.2)

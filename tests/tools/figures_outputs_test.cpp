@@ -282,6 +282,52 @@ TEST_F(FiguresFixture, TableFourHasOneRowPerRefreshInterval) {
   EXPECT_DOUBLE_EQ(std::stod(csv[2][1]), s.entries[1].result.summary.success.rate);
 }
 
+// The best-kept models' Table III is drawn from best/eval/ alone: its numbers are the best models'
+// missions, never pooled with the final models' of eval/; the validation table names the first
+// best validation, as the trainer keeps it.
+TEST(BestModelOutputs, TableThreeOfTheBestModelsCarriesOnlyTheirMissionsAndTheValidationTableTheFirstBest) {
+  const fs::path root = fs::temp_directory_path() / ("sdnav_best_outputs_test_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  EXPECT_TRUE(write_best_model_outputs(root, root / "out").empty());  // nothing validated: no tables
+  for (const auto& env_name : kPaperEnvironments) {
+    const auto env = envs::EnvConfig::preset(env_name);
+    const EvalResult best = flown("apf", "sddpg", env_name, env, "");
+    const EvalResult final_model = flown("straight", "sddpg", env_name, env, "");
+    fs::create_directories(eval_path(best_models_root(root), env_name, "x").parent_path());
+    fs::create_directories(eval_path(root, env_name, "x").parent_path());
+    write_eval_json(eval_path(best_models_root(root), env_name, "sddpg_seed0").string(), best);
+    write_eval_json(eval_path(root, env_name, "sddpg_seed0").string(), final_model);
+  }
+  const nets::RunDirectory run((fs::create_directories(run_dir(root, "sddpg", 0)), run_dir(root, "sddpg", 0)).string());
+  run.start_validation();
+  for (const nets::RunDirectory::Validation& v : {nets::RunDirectory::Validation{100, 0.5, 0.5, 0},
+                                                  nets::RunDirectory::Validation{200, 0.9, 0.1, 0},
+                                                  nets::RunDirectory::Validation{300, 0.9, 0.1, 0},
+                                                  nets::RunDirectory::Validation{400, 0.7, 0.3, 0}})
+    run.append_validation(v);
+
+  const std::vector<IndexEntry> entries = write_best_model_outputs(root, root / "out");
+  ASSERT_EQ(entries.size(), 4u);  // Table III (MD, CSV), the seed table, the validation table
+  EXPECT_EQ(entries[1].file, "tables/table3_best.csv");
+  const EvalSummary best_ii = pooled_summary({read_eval_json(eval_path(best_models_root(root), "ENV-II", "sddpg_seed0").string())});
+  const EvalSummary final_ii = pooled_summary({read_eval_json(eval_path(root, "ENV-II", "sddpg_seed0").string())});
+  ASSERT_NE(best_ii.success.rate, final_ii.success.rate) << "the fixture cannot tell the two apart";
+  const auto csv = read_csv(root / "out/tables/table3_best.csv");
+  const auto col = std::find(csv.at(0).begin(), csv.at(0).end(), "SDDPG-NAV") - csv.at(0).begin();
+  bool found = false;
+  for (const auto& row : csv)
+    if (row.size() > 2 && row[0] == "ENV-II" && row[1] == "Success rate") {
+      found = true;
+      EXPECT_DOUBLE_EQ(std::stod(row.at(col)), best_ii.success.rate);
+    }
+  EXPECT_TRUE(found);
+  std::ifstream in(root / "out/tables/validation.md");
+  std::stringstream validation;
+  validation << in.rdbuf();
+  EXPECT_NE(validation.str().find("| SDDPG-NAV | 1 | 90.0 | 200 [200, 200] | 70.0 |"), std::string::npos) << validation.str();
+  fs::remove_all(root);
+}
+
 TEST(FiguresConversions, PathViewMarksTheOutcomeOnlyWhenTheFlightEnded) {
   std::vector<envs::TrajectoryRow> rows(3);
   rows[2].event = envs::Outcome::collision;

@@ -30,6 +30,11 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+int csv_rows(const fs::path& csv) {
+  const std::string text = read(csv);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;  // the header
+}
+
 TEST(ReproduceTiny, WritesEveryIndexedFileAndSkipsFinishedWorkOnRerun) {
   const fs::path dir = fs::temp_directory_path() / ("sdnav_reproduce_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -43,11 +48,16 @@ TEST(ReproduceTiny, WritesEveryIndexedFileAndSkipsFinishedWorkOnRerun) {
   int links = 0;
   for (auto it = std::sregex_iterator(index.begin(), index.end(), link); it != std::sregex_iterator(); ++it, ++links)
     EXPECT_TRUE(fs::exists(dir / (*it)[1].str())) << (*it)[1].str();
-  EXPECT_EQ(links, 12);  // 7 figures, Tables III/IV (MD + CSV), seed table
+  EXPECT_EQ(links, 16);  // 7 figures, Tables III/IV (MD + CSV), seed table; the best-kept models' Table III, seeds, validation
   for (const char* f : {"fig5_convergence", "fig6_trajectories", "fig7_metrics", "fig8_environments", "fig9_density",
                         "fig10_area", "fig11_dynamic"})
     EXPECT_TRUE(fs::exists(dir / "figures" / (std::string(f) + ".png"))) << f;
   EXPECT_TRUE(fs::exists(dir / "runs/td3/seed_1/model.safetensors"));
+  // tiny validates once, at its last episode: every run keeps a best model, flown in ENV-I..IV
+  EXPECT_TRUE(fs::exists(dir / "runs/td3/seed_1/best.safetensors"));
+  EXPECT_EQ(csv_rows(dir / "runs/sddpg/seed_0/validation.csv"), 1);
+  EXPECT_TRUE(fs::exists(dir / "best/eval/ENV-IV/sddpg_seed1.json"));
+  EXPECT_FALSE(fs::exists(dir / "best/eval/WALLS-SPARSE"));
   EXPECT_TRUE(fs::exists(dir / "sweeps/area/apf.csv"));
 
   const auto trained = fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv");
@@ -84,11 +94,6 @@ TEST(ReproduceRecipe, TrainsUnderTheNamedRecipeAndRefusesToMixRecipesInOneFolder
   EXPECT_EQ(fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv"), trained);  // nothing was touched
   fs::remove_all(dir);
   fs::remove(log);
-}
-
-int csv_rows(const fs::path& csv) {
-  const std::string text = read(csv);
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;  // the header
 }
 
 TEST(ReproduceInterrupt, SigintStopsTrainingChildrenWithCheckpointsAndExits130) {

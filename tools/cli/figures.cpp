@@ -65,6 +65,7 @@ void run(const FiguresArgs& a) {
   o.render.scale = a.scale;
   o.smoothing_window = a.smoothing;
   auto entries = tools::write_paper_outputs(a.runs, a.out, o);
+  for (tools::IndexEntry& e : tools::write_best_model_outputs(a.runs, a.out)) entries.push_back(std::move(e));
   for (tools::IndexEntry& e : tools::write_wall_outputs(a.runs, a.out, o)) entries.push_back(std::move(e));
   tools::write_index(a.out, entries, "# Figures and tables\n\nDrawn by `sdnav figures --runs " + a.runs + "`.\n\n");
   for (const auto& e : entries)

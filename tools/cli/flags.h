@@ -85,7 +85,7 @@ CLI::Validator env_preset_name();
 std::string env_preset_choices();
 // Checks a non-learning controller's name (nets/controller_registry.h) with nets::make_baseline_policy's rule.
 CLI::Validator baseline_policy_name();
-// Checks a recipe's name (paper | sdnav-1 | ... | sdnav-4) with nets::recipe_from_string's rule.
+// Checks a recipe's name (paper | sdnav-1 | ... | sdnav-6) with nets::recipe_from_string's rule.
 CLI::Validator recipe_name();
 
 }  // namespace sdnav::cli

@@ -35,17 +35,20 @@ struct Budget {
   int scenes, missions;  // per evaluation
   std::vector<double> density, area, refresh;
   bool walls = false;  // also evaluate every model and baseline in the walls worlds (beyond the paper)
+  // Episodes between validations of each run (train.validate_every); its best-kept model is then
+  // evaluated in ENV-I..IV too, for a second Table III. 0: none.
+  int validate_every = 0;
 };
 
 Budget budget_named(const std::string& name) {
-  if (name == "tiny") return {"tiny", 2, 3, 0, 1, 2, {0.2, 0.8}, {1, 2}, {10, 50}};
+  if (name == "tiny") return {"tiny", 2, 3, 0, 1, 2, {0.2, 0.8}, {1, 2}, {10, 50}, false, 3};
   // 1000 episodes: where sdnav-2's SDDPG-NAV has learned ENV-I (docs/results.md; at 400 it flies
   // about two thirds, level with straight). 6 runs on 2 cores take a few minutes (docs/evaluation.md).
-  if (name == "quick") return {"quick", 2, 1000, 100, 5, 20, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}};
+  if (name == "quick") return {"quick", 2, 1000, 100, 5, 20, {0.2, 0.4, 0.6, 0.8}, {1, 2, 4, 8}, {10, 30, 50}, false, 100};
   if (name == "paper")
     return {"paper", 10, 2000, 100, 10, 100, tools::default_sweep_values(tools::SweepKind::density),
             tools::default_sweep_values(tools::SweepKind::area), tools::default_sweep_values(tools::SweepKind::refresh),
-            true};
+            true, 100};
   throw std::runtime_error("budget must be tiny|quick|paper, got '" + name + "'");
 }
 
@@ -76,8 +79,8 @@ std::vector<tools::Job> training_jobs(const std::string& self, const fs::path& r
       if (training_finished(dir, b.episodes)) continue;
       jobs.push_back({"train " + tools::run_name(algo, seed),
                       {self, "train", "--algo", algo, "--recipe", recipe, "--env", "ENV-I", "--seed", std::to_string(seed), "--episodes",
-                       std::to_string(b.episodes), "--checkpoint-every", std::to_string(b.checkpoint_every), "--out",
-                       dir.string(), "--resume"},
+                       std::to_string(b.episodes), "--checkpoint-every", std::to_string(b.checkpoint_every),
+                       "--validate-every", std::to_string(b.validate_every), "--out", dir.string(), "--resume"},
                       root / "logs" / ("train_" + tools::run_name(algo, seed) + ".log")});
     }
   return jobs;
@@ -89,6 +92,7 @@ struct Evaluee {
   bool keeps_trajectories;          // seed 0 and the baselines draw the map figures
   bool flies_dynamic_task;          // the learned seed-0 models also fly Fig. 11's task
   bool walls_only = false;          // a controller flown in the walls worlds alone (tools::kWallBaselines)
+  bool best_kept = false;           // a run's best.safetensors: ENV-I..IV alone, filed under best/ (layout.h)
 };
 
 std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
@@ -97,6 +101,11 @@ std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
     for (const auto& algo : tools::kLearnedAlgorithms)
       out.push_back({tools::run_name(algo, seed), {"--model", (tools::run_dir(root, algo, seed) / "model.safetensors").string()},
                      seed == 0, seed == 0});
+  if (b.validate_every > 0)
+    for (int seed = 0; seed < b.seeds; ++seed)
+      for (const auto& algo : tools::kLearnedAlgorithms)
+        out.push_back({tools::run_name(algo, seed), {"--model", (tools::run_dir(root, algo, seed) / "best.safetensors").string()},
+                       false, false, false, true});
   for (const auto& p : tools::kBaselines) out.push_back({p, {"--policy", p}, true, false});
   if (b.walls)
     for (const auto& p : tools::kWallBaselines) out.push_back({p, {"--policy", p}, true, false, true});
@@ -140,9 +149,11 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
   std::vector<std::string> worlds = tools::kPaperEnvironments;
   if (b.walls) worlds.insert(worlds.end(), tools::kWallEnvironments.begin(), tools::kWallEnvironments.end());
   for (const Evaluee& e : evaluees(root, b)) {
+    const fs::path results = e.best_kept ? tools::best_models_root(root) : root;
     for (const auto& env : worlds) {
       if (e.walls_only && !tools::is_wall_environment(env)) continue;
-      const fs::path out = tools::eval_path(root, env, e.name);
+      if (e.best_kept && tools::is_wall_environment(env)) continue;
+      const fs::path out = tools::eval_path(results, env, e.name);
       if (fs::exists(out)) continue;
       std::vector<std::string> argv = {self, "eval", "--env", env, "--out", out.string()};
       argv.insert(argv.end(), e.source.begin(), e.source.end());
@@ -154,7 +165,8 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
                                      std::string("--trajectory-limit"), kept})
           argv.push_back(a);
       }
-      jobs.push_back({"eval " + e.name + " " + env, argv, root / "logs" / ("eval_" + e.name + "_" + env + ".log")});
+      const std::string label = (e.best_kept ? "best_" : "") + e.name + "_" + env;
+      jobs.push_back({"eval " + label, argv, root / "logs" / ("eval_" + label + ".log")});
     }
     if (e.flies_dynamic_task) {
       const fs::path out = tools::eval_path(root, tools::kDynamicFlights, e.name);
@@ -169,7 +181,7 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
         jobs.push_back({"eval " + e.name + " dynamic", argv, root / "logs" / ("eval_" + e.name + "_dynamic.log")});
       }
     }
-    if (!e.walls_only) add_sweep_jobs(self, root, b, e, protocol, jobs);  // the sweeps are the paper's ENV-I
+    if (!e.walls_only && !e.best_kept) add_sweep_jobs(self, root, b, e, protocol, jobs);  // the sweeps are the paper's ENV-I
   }
   return jobs;
 }
@@ -209,27 +221,35 @@ void run_phase(const std::vector<tools::Job>& jobs, int parallel, const std::str
 std::string preamble(const Budget& b, const std::string& recipe, const std::string& out) {
   // A recipe may train ENV-I's task in a denser world than ENV-I (nets::recipe_training_world).
   const double training_density = nets::recipe_training_world(nets::recipe_from_string(recipe), "ENV-I").density;
-  char buf[1000];
+  const std::string validation =
+      b.validate_every > 0
+          ? " Every " + std::to_string(b.validate_every) +
+                " episodes each run validates its saved actor (validation.csv) and keeps the best as best.safetensors; "
+                "Table III is the final models' (the paper's way), and the best-kept models have a Table III of their own."
+          : "";
+  char buf[1400];
   std::snprintf(buf, sizeof buf,
                 "# Reproduction (budget: %s, recipe: %s)\n\n"
                 "`sdnav reproduce --budget %s --recipe %s --out %s`: SDDPG-NAV, DDPG and TD3 trained on ENV-I's task "
                 "at density %g under recipe %s "
                 "(docs/paper-notes.md, \"Learning recipe\"), %d seeds x %d episodes; "
                 "each model and the straight/apf baselines evaluated with %d scenes x %d missions (seed 1000); "
-                "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I%s. Learned algorithms pool the missions of their seeds; "
+                "sweeps over x_d {%s}, x_a {%s}, x_f {%s} on ENV-I%s.%s Learned algorithms pool the missions of their seeds; "
                 "intervals are Wilson 95 %% (rates) and bootstrap 95 %% (path length, IQM). See docs/evaluation.md.\n\n",
                 b.name.c_str(), recipe.c_str(), b.name.c_str(), recipe.c_str(), out.c_str(), training_density,
                 recipe.c_str(), b.seeds,
                 b.episodes, b.scenes, b.missions,
                 joined(b.density).c_str(), joined(b.area).c_str(), joined(b.refresh).c_str(),
                 b.walls ? "; every model and baseline also flies the walls worlds (beyond the paper), "
-                         "and so does the wall-follower (there only)" : "");
+                         "and so does the wall-follower (there only)" : "",
+                validation.c_str());
   return buf;
 }
 
 // `out` as the user gave it, for the index's command line.
 void draw(const Budget& b, const std::string& recipe, const fs::path& root, const std::string& out) {
   auto entries = tools::write_paper_outputs(root, root);
+  for (tools::IndexEntry& e : tools::write_best_model_outputs(root, root)) entries.push_back(std::move(e));
   for (tools::IndexEntry& e : tools::write_wall_outputs(root, root)) entries.push_back(std::move(e));
   tools::write_index(root, entries, preamble(b, recipe, out));
   std::printf("%s\n", (root / "README.md").string().c_str());

@@ -1,8 +1,6 @@
 // Paths of the reproduce layout and the loaders that read it back.
 #include "tools/reproduce/layout.h"
 
-#include "nets/run_directory.h"
-
 #include <algorithm>
 #include <stdexcept>
 
@@ -28,6 +26,8 @@ fs::path sweep_path(const fs::path& root, SweepKind kind, const std::string& nam
   return root / "sweeps" / std::string(to_string(kind)) / (name + ".json");
 }
 
+fs::path best_models_root(const fs::path& root) { return root / "best"; }
+
 namespace {
 
 std::vector<fs::path> sorted_entries(const fs::path& dir) {
@@ -48,6 +48,15 @@ std::map<std::string, std::vector<std::vector<double>>> load_training_curves(con
         std::vector<double>& returns = out[algo.filename().string()].emplace_back();
         for (const nets::EpisodeRecord& r : nets::RunDirectory(seed.string()).episodes()) returns.push_back(r.episode_return);
       }
+  return out;
+}
+
+std::map<std::string, std::vector<std::vector<nets::RunDirectory::Validation>>> load_validations(const fs::path& root) {
+  std::map<std::string, std::vector<std::vector<nets::RunDirectory::Validation>>> out;
+  for (const fs::path& algo : sorted_entries(root / "runs"))
+    for (const fs::path& seed : sorted_entries(algo))
+      if (fs::exists(seed / "validation.csv"))
+        out[algo.filename().string()].push_back(nets::RunDirectory(seed.string()).validations());
   return out;
 }
 

@@ -6,6 +6,9 @@
 //   trajectories/dynamic/<name>/...  Fig. 11's flights: seed-0 models in ENV-I with x_f = 20
 //   eval/dynamic/<name>.json          their eval result (the numbers are Table IV's business)
 //   sweeps/<kind>/<name>.json|.csv   sdnav eval --sweep for one policy
+//   best/eval/<ENV>/<name>.json      (budgets that validate) each run's best-kept model, best.safetensors,
+//                                    in ENV-I..IV: the same layout under best/, so its Table III is drawn as the
+//                                    final models' is, and its results never join the final models' series
 // Learned algorithms pool the missions of all their seeds in one MetricPoint (the seed spread is
 // reported separately, as mean +/- std and IQM with bootstrap intervals).
 #pragma once
@@ -18,6 +21,7 @@
 
 #include "envs/env_config.h"
 #include "nets/agent_config.h"
+#include "nets/run_directory.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
 #include "tools/results/series.h"
@@ -53,9 +57,14 @@ std::filesystem::path run_dir(const std::filesystem::path& root, const std::stri
 std::filesystem::path eval_path(const std::filesystem::path& root, const std::string& env, const std::string& name);
 std::filesystem::path trajectory_dir(const std::filesystem::path& root, const std::string& env, const std::string& name);
 std::filesystem::path sweep_path(const std::filesystem::path& root, SweepKind kind, const std::string& name);
+std::filesystem::path best_models_root(const std::filesystem::path& root);  // root/best
 
 // Every seed's episode returns per algorithm, from runs/<algo>/seed_*/episodes.csv (rows in file order).
 std::map<std::string, std::vector<std::vector<double>>> load_training_curves(const std::filesystem::path& root);
+
+// Every run's validation.csv rows per algorithm, one list per seed that has the file.
+std::map<std::string, std::vector<std::vector<nets::RunDirectory::Validation>>> load_validations(
+    const std::filesystem::path& root);
 
 // Every eval result of one environment, grouped by series (one per seed or baseline).
 std::map<std::string, std::vector<EvalResult>> load_env_results(const std::filesystem::path& root, const std::string& env);

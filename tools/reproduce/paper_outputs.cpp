@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <sstream>
 
 #include "core/base/files.h"
@@ -147,18 +148,20 @@ void write_table(const fs::path& out, const std::string& stem, const std::string
   base::write_file_atomic((out / ("tables/" + stem + ".csv")).string(), csv);
 }
 
-std::vector<IndexEntry> table3(const fs::path& root, const fs::path& out) {
-  const std::string caption = "Table III: the four worlds";
+// Table III from the eval results under `results` (a reproduce folder, or its best/ for the best-kept
+// models), written as tables/<stem>.md and .csv.
+std::vector<IndexEntry> table3(const fs::path& results, const fs::path& out, const std::string& stem,
+                               const std::string& caption) {
   std::vector<std::string> labels;
   std::vector<std::map<std::string, std::vector<EvalResult>>> blocks;
   for (const auto& env : kPaperEnvironments) {
-    auto r = load_env_results(root, env);
+    auto r = load_env_results(results, env);
     if (!r.empty()) labels.push_back(env), blocks.push_back(std::move(r));
   }
   if (blocks.empty()) return {skipped(caption, "no eval/ENV-*/*.json")};
   const tables::ComparisonTable t = tables::metric_table("Environment", labels, metrics_over(blocks));
-  write_table(out, "table3", tables::markdown_metric_rows(t), tables::csv_metric_rows(t));
-  return {{caption + " (Markdown)", "tables/table3.md", ""}, {caption + " (CSV)", "tables/table3.csv", ""}};
+  write_table(out, stem, tables::markdown_metric_rows(t), tables::csv_metric_rows(t));
+  return {{caption + " (Markdown)", "tables/" + stem + ".md", ""}, {caption + " (CSV)", "tables/" + stem + ".csv", ""}};
 }
 
 // The blocks of a sweep, one per x value, series present at every x.
@@ -257,10 +260,51 @@ std::vector<IndexEntry> write_paper_outputs(const fs::path& root, const fs::path
   e.push_back(sweep_figure(root, out, o, SweepKind::density, "Fig. 9", "fig9_density"));
   e.push_back(sweep_figure(root, out, o, SweepKind::area, "Fig. 10", "fig10_area"));
   e.push_back(fig11(root, out, o));
-  for (auto& t : table3(root, out)) e.push_back(t);
+  for (auto& t : table3(root, out, "table3", "Table III: the four worlds (final models)")) e.push_back(t);
   for (auto& t : table4(root, out)) e.push_back(t);
   base::write_file_atomic((out / "tables/seeds.md").string(), seed_table_markdown(root));
   e.push_back({"Success rate across training seeds (mean +/- std, IQM with bootstrap 95 % CI)", "tables/seeds.md", ""});
+  return e;
+}
+
+std::string validation_table_markdown(const fs::path& root) {
+  std::string md =
+      "| Algorithm | Seeds | Best validation success, mean (%) | Episode of the best, median [min, max] | "
+      "Last validation success, mean (%) |\n| --- | --- | --- | --- | --- |\n";
+  for (const auto& [algo, seeds] : load_validations(root)) {
+    std::vector<double> best, last, episode;
+    for (const auto& rows : seeds) {
+      if (rows.empty()) continue;
+      // The first best, as the trainer keeps it (a later tie does not replace it).
+      const auto kept = std::max_element(rows.begin(), rows.end(),
+                                         [](const auto& a, const auto& b) { return a.success < b.success; });
+      best.push_back(kept->success), episode.push_back(kept->episode), last.push_back(rows.back().success);
+    }
+    if (best.empty()) continue;
+    const auto mean = [](const std::vector<double>& xs) { return std::accumulate(xs.begin(), xs.end(), 0.0) / xs.size(); };
+    std::vector<double> sorted = episode;
+    std::sort(sorted.begin(), sorted.end());
+    const size_t n = sorted.size();
+    const double median = n % 2 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+    md += "| " + display_name(algo) + " | " + std::to_string(n) + " | " + fmt("%.1f", 100 * mean(best)) + " | " +
+          fmt("%g [%g, %g]", median, sorted.front(), sorted.back()) + " | " + fmt("%.1f", 100 * mean(last)) + " |\n";
+  }
+  return md;
+}
+
+std::vector<IndexEntry> write_best_model_outputs(const fs::path& root, const fs::path& out) {
+  const fs::path best = best_models_root(root);
+  bool any = false;
+  for (const auto& env : kPaperEnvironments) any = any || !load_env_results(best, env).empty();
+  if (!any) return {};
+  fs::create_directories(out / "tables");
+  std::vector<IndexEntry> e =
+      table3(best, out, "table3_best", "Table III of the best-kept models (each run's best validation, best.safetensors)");
+  base::write_file_atomic((out / "tables/seeds_best.md").string(), seed_table_markdown(best));
+  e.push_back({"Success rate of the best-kept models across training seeds", "tables/seeds_best.md", ""});
+  base::write_file_atomic((out / "tables/validation.md").string(), validation_table_markdown(root));
+  e.push_back({"Validation during training: the best and the last validation of each run", "tables/validation.md",
+               "the greedy saved actor on the validation seed's missions in the training world (validation.csv)"});
   return e;
 }
 

@@ -10,6 +10,10 @@
 //   fig11_dynamic.png      Fig. 11 four snapshots of a dynamic (ENV-IV) flight
 //   table3.md|csv          Table III (environments), table4.md|csv Table IV (refresh intervals)
 //   seeds.md               per learned algorithm and environment: success rate across seeds
+// and, when the folder holds best/eval/ (a budget that validates), write_best_model_outputs:
+//   table3_best.md|csv     Table III of each run's best-kept model (best.safetensors)
+//   seeds_best.md          their success rate across seeds
+//   validation.md          per algorithm: the best and the last validation success, the best's episode
 #pragma once
 
 #include <filesystem>
@@ -44,6 +48,9 @@ struct OutputOptions {
 std::vector<IndexEntry> write_paper_outputs(const std::filesystem::path& root, const std::filesystem::path& out,
                                             const OutputOptions& options = {});
 
+// The best-kept models' tables into `out` (tables/ under it); none when `root` holds no best/eval/.
+std::vector<IndexEntry> write_best_model_outputs(const std::filesystem::path& root, const std::filesystem::path& out);
+
 // out/README.md: one line per entry, figures embedded, tables linked. `preamble` goes first.
 void write_index(const std::filesystem::path& out, const std::vector<IndexEntry>& entries, const std::string& preamble);
 
@@ -55,5 +62,7 @@ using plot::scene_view;
 std::vector<AlgorithmMetrics> metrics_over(const std::vector<std::map<std::string, std::vector<EvalResult>>>& blocks);
 // The seed table (mean +/- std, IQM [bootstrap 95 %]) of success rates per env and algorithm.
 std::string seed_table_markdown(const std::filesystem::path& root);
+// Per algorithm of root/runs: the mean best and last validation success, the best's episodes.
+std::string validation_table_markdown(const std::filesystem::path& root);
 
 }  // namespace sdnav::tools

@@ -24,7 +24,7 @@ def _plain(key, value):
 
 
 def world_config_json(preset=None, config=None, overrides=None, recipe=None):
-    """The EnvConfig JSON text of preset (default "ENV-I") under recipe (paper | sdnav-1 | sdnav-2 | sdnav-3 | sdnav-4;
+    """The EnvConfig JSON text of preset (default "ENV-I") under recipe (paper | sdnav-1 | ... | sdnav-6;
     None: the default recipe, the world `sdnav eval --env` flies) or of the world of run config file
     `config` (data/configs/*.json, `sdnav config`), with the EnvConfig fields of `overrides`."""
     if preset is not None and config is not None:

@@ -32,7 +32,7 @@ def action_space():
 class UavEnv(SeededRandom, RemadeWhenCopied, _EnvBase):
     """UavEnv(preset="ENV-I", render_mode=None, recipe=None, **overrides) or UavEnv(config="run.json", ...).
 
-    A preset's reward is its recipe's (recipe="paper" | "sdnav-1" | "sdnav-2" | "sdnav-3" | "sdnav-4"; None: the default, the
+    A preset's reward is its recipe's (recipe="paper" | "sdnav-1" | ... | "sdnav-6"; None: the default, the
     world `sdnav eval --env` flies). overrides are EnvConfig fields (docs/configuration.md), e.g.
     UavEnv("ENV-II", max_steps=500).
     reset(seed) draws a new scene and task; reset() without a seed continues the world's random
