@@ -26,7 +26,8 @@ Recipe recipe_from_string(std::string_view text) {
                            base::joined_names(kRecipeNames, ", ", ", ") + ")");
 }
 
-// docs/paper-notes.md, "Learning recipe", gives the measurement behind each line below.
+// docs/paper-notes.md, "Learning recipe", gives the measurement behind each line below; the
+// comments say why, the measurements live there (they change with every screen).
 envs::EnvConfig recipe_world(Recipe recipe, std::string_view preset_name) {
   envs::EnvConfig c = envs::EnvConfig::preset(preset_name);
   if (!includes(recipe, Recipe::sdnav2)) return c;  // sdnav-1 moves no world setting
@@ -56,10 +57,9 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   if (!includes(recipe, Recipe::sdnav3)) return c;
   // sdnav-2's target: up to 50 m/step, faster than braking can stop within the 100 m the sensors see
   c.speed_action = SpeedAction::stoppable_target;
-  // paper 10^6, more than the ~80,000 steps of 2000 episodes, so nothing is ever forgotten:
-  // SDDPG-NAV's critic keeps fitting its first, worst flights, its estimate drifts upward and
-  // success collapses on 2 seeds of 10; a 50,000-step window keeps it on recent flights (it stopped
-  // those collapses, not every late collapse of the single-critic algorithms)
+  // paper 10^6, more than the ~80,000 steps of 2000 episodes, so nothing is ever forgotten: the
+  // single critic keeps fitting its first, worst flights and its estimate drifts upward; a
+  // 50,000-step window keeps it on recent flights
   c.replay_capacity = 50'000;
   if (!includes(recipe, Recipe::sdnav4)) return c;
   // paper β = 1 (eq. 9): with TD errors in the hundreds at this reward scale smooth L1 is an L1
@@ -71,14 +71,12 @@ AgentConfig recipe_agent(Recipe recipe, const std::string& algorithm) {
   // in ENV-III (up to 7 km) and dives; clipped at the world's side it sees what it was trained on
   c.goal_distance_limit = 1800.0;
   if (!includes(recipe, Recipe::sdnav5)) return c;
-  // paper: one-step targets (Algorithm 1). Three steps of real reward before the bootstrap: on
-  // seeds 70-79 SDDPG-NAV's ENV-III success +3.1 points (8 of 10 higher) and DDPG's lost seeds
-  // (0.5 to 50.5 % in ENV-I) gone, every seed 97.5 % or more
+  // paper: one-step targets (Algorithm 1). Three steps of real reward before the bootstrap: less
+  // of each target is the single critic's own estimate, so it has less of itself to climb on
   c.n_step = 3;
   if (!includes(recipe, Recipe::sdnav6) || !c.decomposed_actor) return c;
-  // paper 32-16 (Fig. 4): in the dense world (density 0.8) the decomposed actor trailed DDPG's and
-  // TD3's plain MLPs; both sub-networks 64-64 wide, on seeds 70-79, +2.2 points there and +1.8 in
-  // ENV-III, and the obstacle branch widened alone did nothing
+  // paper 32-16 (Fig. 4): the decomposed actor trailed DDPG's and TD3's 64-64 MLPs in the dense
+  // world; both sub-networks as wide as theirs (the obstacle branch alone moved nothing)
   c.sddpg_actor.obstacle_hidden = {64, 64};
   c.sddpg_actor.target_hidden = {64, 64};
   return c;

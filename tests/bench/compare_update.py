@@ -64,8 +64,9 @@ def measure_libtorch(binary, h, b, n):
 
 def measure_sdnav(binary, h, b, n, agent=None):
     cmd = [binary, "bench", "update", "--hidden", str(h), "--batch", str(b), "--updates", str(n)]
-    if agent:
-        cmd += ["--agent", agent]
+    if agent:  # "sddpg" or "sddpg --critic-norm layer_norm": the agent word, then its own flags
+        word, *flags = agent.split()
+        cmd += ["--agent", word, *flags]
     _, out = run(cmd)
     return last_value(out, "cpu_us_per_update"), last_value(out, "us_per_update")
 
@@ -85,7 +86,8 @@ def main():
     ap.add_argument("--updates", type=int, default=1000)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--agents", default="",
-                    help="also time nets::Agent::update (sdnav bench update --agent X) for these, comma separated")
+                    help="also time nets::Agent::update (sdnav bench update --agent X) for these, comma separated; "
+                         "an entry may carry bench flags after its word: 'sddpg --critic-norm layer_norm'")
     args = ap.parse_args()
     if args.updates < 2:
         ap.error("--updates must be at least 2 (LibTorch's CPU time is the difference of 1 and N updates)")

@@ -358,7 +358,8 @@ std::vector<int> episode_steps(const fs::path& dir) {
 // policy sent at the step before, zeros at an episode's first step; its next row carries the
 // action of the row itself.
 TEST(Trainer, WithMemoryTheAgentSeesTheActionOfTheStepBeforeAndZerosAtAnEpisodesStart) {
-  const RunConfig c = with_memory(tiny("sddpg", 4));
+  RunConfig c = with_memory(tiny("sddpg", 4));
+  c.agent.n_step = 1;  // one-step rows: a row's next observation is the following step's
   const fs::path dir = fresh_dir("memory_rows");
   train(c, dir);
   ReplayBuffer buffer(c.agent.replay_capacity, actor_input_width(ActorMemory::previous_action), envs::kActionSize);
@@ -403,8 +404,8 @@ TEST(Trainer, WithMemoryResumeFromAMidRunCheckpointIsExact) {
 
 // n-step returns change what is learned from the same flights and resume as exactly as one-step.
 TEST(Trainer, WithNStepReturnsResumeFromAMidRunCheckpointIsExact) {
-  auto n_step = [](RunConfig c) {
-    c.agent.n_step = 3;
+  auto n_step = [](RunConfig c, int n = 3) {
+    c.agent.n_step = n;
     return c;
   };
   const std::string uncut = train(n_step(tiny("sddpg", 6)), fresh_dir("n_step_uncut"));
@@ -413,7 +414,7 @@ TEST(Trainer, WithNStepReturnsResumeFromAMidRunCheckpointIsExact) {
   fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
   fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
   EXPECT_EQ(train(n_step(tiny("sddpg", 6)), dir, /*resume=*/true), uncut);
-  EXPECT_NE(uncut, train(tiny("sddpg", 6), fresh_dir("one_step")));
+  EXPECT_NE(uncut, train(n_step(tiny("sddpg", 6), 1), fresh_dir("one_step")));
 }
 
 // A validator that scores a policy by its first output at one fixed observation (deterministic

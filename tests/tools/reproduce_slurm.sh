@@ -79,8 +79,9 @@ ok "local tiny reproduction: $(($(date +%s) - start)) s"
 # --- submit, cancel the evaluation array mid-run, re-run ------------------------------------------
 out=$work/slurm
 # The tiny budget's evaluations: 8 models (4 algorithms x 2 seeds) and 2 baselines, each in 4
-# worlds and 3 sweeps, and the 4 seed-0 models on Fig. 11's dynamic task.
-evals=$(((8 + 2) * (4 + 3) + 4))
+# worlds and 3 sweeps, the 4 seed-0 models on Fig. 11's dynamic task, and the 8 runs' best-kept
+# models in the 4 worlds.
+evals=$(((8 + 2) * (4 + 3) + 4 + 8 * 4))
 start=$(date +%s)
 "$sdnav" reproduce --budget tiny --out "$out" --scheduler slurm --no-wait >"$work/submit.out" 2>&1 ||
   fail "--no-wait submission: $(cat "$work/submit.out")"

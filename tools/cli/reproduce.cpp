@@ -143,7 +143,7 @@ void add_sweep_jobs(const std::string& self, const fs::path& root, const Budget&
 }
 
 std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root, const Budget& b) {
-  std::vector<tools::Job> jobs;
+  std::vector<tools::Job> jobs, sweeps;
   const std::vector<std::string> protocol = {"--scenes", std::to_string(b.scenes), "--missions", std::to_string(b.missions),
                                              "--seed", "1000", "--quiet"};
   std::vector<std::string> worlds = tools::kPaperEnvironments;
@@ -165,8 +165,9 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
                                      std::string("--trajectory-limit"), kept})
           argv.push_back(a);
       }
-      const std::string label = (e.best_kept ? "best_" : "") + e.name + "_" + env;
-      jobs.push_back({"eval " + label, argv, root / "logs" / ("eval_" + label + ".log")});
+      const std::string best = e.best_kept ? "best " : "";  // the same name's best-kept model
+      jobs.push_back({"eval " + best + e.name + " " + env, argv,
+                      root / "logs" / (std::string("eval_") + (e.best_kept ? "best_" : "") + e.name + "_" + env + ".log")});
     }
     if (e.flies_dynamic_task) {
       const fs::path out = tools::eval_path(root, tools::kDynamicFlights, e.name);
@@ -181,9 +182,12 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
         jobs.push_back({"eval " + e.name + " dynamic", argv, root / "logs" / ("eval_" + e.name + "_dynamic.log")});
       }
     }
-    if (!e.walls_only && !e.best_kept) add_sweep_jobs(self, root, b, e, protocol, jobs);  // the sweeps are the paper's ENV-I
+    if (!e.walls_only && !e.best_kept) add_sweep_jobs(self, root, b, e, protocol, sweeps);  // the sweeps are the paper's ENV-I
   }
-  return jobs;
+  // The longest jobs first (a sweep flies 5-7 worlds' missions, an evaluation one world's), so
+  // the phase does not end with one long sweep running alone while the other cores idle.
+  sweeps.insert(sweeps.end(), jobs.begin(), jobs.end());
+  return sweeps;
 }
 
 // Episodes trained so far over all runs of the budget, as a fraction of all episodes.
