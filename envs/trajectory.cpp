@@ -1,7 +1,6 @@
 #include "envs/trajectory.h"
 
 #include <cstdio>
-#include <optional>
 #include <stdexcept>
 
 #include "core/base/csv.h"
@@ -14,9 +13,46 @@ TrajectoryRow row_of(const StepInfo& info, double reward) {
   return {info.step, info.uav, info.ranges, reward, info.outcome};
 }
 
-constexpr int kColumns = 7 + kRangeFinderCount + 2;
+// Ten significant digits: a trajectory is for drawing and reports, not for reproducing a run.
+std::string ten_digits(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
+}
+
+using Row = TrajectoryRow;
+
+// A number of the row, reached through `at` (a member, a coordinate, a range reading), which
+// takes the row const for writing and not for reading.
+template <class Field>
+base::Column<Row> number(std::string name, Field at) {
+  return {std::move(name), [at](const Row& r) { return ten_digits(at(r)); },
+          [at](const std::string& text, Row& r) { at(r) = base::number_in(text); }};
+}
+
+base::RecordTable<Row> make_table() {
+  std::vector<base::Column<Row>> columns = {
+      base::whole_column("step", &Row::step),
+      number("x", [](auto& r) -> auto& { return r.uav.position.x; }),
+      number("y", [](auto& r) -> auto& { return r.uav.position.y; }),
+      number("z", [](auto& r) -> auto& { return r.uav.position.z; }),
+      number("heading", [](auto& r) -> auto& { return r.uav.heading; }),
+      number("speed", [](auto& r) -> auto& { return r.uav.speed; }),
+      number("climb", [](auto& r) -> auto& { return r.uav.climb; })};
+  for (int i = 0; i < kRangeFinderCount; ++i)
+    columns.push_back(number("range_" + std::to_string(i), [i](auto& r) -> auto& { return r.ranges[i]; }));
+  columns.push_back(number("reward", [](auto& r) -> auto& { return r.reward; }));
+  columns.push_back({"event", [](const Row& r) { return std::string(to_string(r.event)); },
+                     [](const std::string& text, Row& r) { r.event = outcome_from_string(text); }});
+  return base::RecordTable<Row>(std::move(columns));
+}
 
 }  // namespace
+
+const base::RecordTable<TrajectoryRow>& trajectory_table() {
+  static const base::RecordTable<TrajectoryRow> table = make_table();
+  return table;
+}
 
 void EpisodeRecorder::start(const ResetResult& reset) {
   rows_.clear();
@@ -40,63 +76,16 @@ double EpisodeRecorder::total_reward() const {
   return total;
 }
 
-std::string trajectory_csv_header() {
-  std::string h = "step,x,y,z,heading,speed,climb";
-  for (int i = 0; i < kRangeFinderCount; ++i) h += ",range_" + std::to_string(i);
-  return h + ",reward,event\n";
-}
+std::string trajectory_csv_header() { return trajectory_table().header() + "\n"; }
 
-std::string trajectory_to_csv(const std::vector<TrajectoryRow>& rows) {
-  std::string out = trajectory_csv_header();
-  char buf[64];
-  auto put = [&](double v) {
-    std::snprintf(buf, sizeof buf, ",%.10g", v);
-    out += buf;
-  };
-  for (const TrajectoryRow& r : rows) {
-    out += std::to_string(r.step);
-    for (double v : {r.uav.position.x, r.uav.position.y, r.uav.position.z, r.uav.heading, r.uav.speed, r.uav.climb})
-      put(v);
-    for (double v : r.ranges) put(v);
-    put(r.reward);
-    out += ",";
-    out += to_string(r.event);
-    out += "\n";
-  }
-  return out;
-}
+std::string trajectory_to_csv(const std::vector<TrajectoryRow>& rows) { return trajectory_table().text(rows); }
 
 void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryRow>& rows) {
   base::write_file_atomic(path, trajectory_to_csv(rows));
 }
 
 std::vector<TrajectoryRow> read_trajectory_csv(const std::string& path) {
-  const std::vector<base::CsvLine> lines = base::csv_lines(base::read_file_bytes(path));
-  const std::vector<std::string> header = base::split_fields(trajectory_csv_header().substr(0, trajectory_csv_header().size() - 1));
-  if (lines.empty() || lines.front().number != 1 || lines.front().fields != header)
-    throw std::runtime_error("trajectory.csv '" + path + "': header must be " + trajectory_csv_header());
-  std::vector<TrajectoryRow> rows;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string>& cells = lines[i].fields;
-    const std::string where = "trajectory.csv '" + path + "' line " + std::to_string(lines[i].number);
-    if (static_cast<int>(cells.size()) != kColumns)
-      throw std::runtime_error(where + ": must have " + std::to_string(kColumns) + " columns, got " +
-                               std::to_string(cells.size()));
-    std::vector<double> v(kColumns - 1);
-    for (int c = 0; c < kColumns - 1; ++c) {
-      const std::optional<double> number = base::number_field(cells[c]);
-      if (!number) throw std::runtime_error(where + " column " + std::to_string(c + 1) + ": not a number: '" + cells[c] + "'");
-      v[c] = *number;
-    }
-    TrajectoryRow r;
-    r.step = static_cast<int>(v[0]);
-    r.uav = {{v[1], v[2], v[3]}, v[4], v[5], v[6]};
-    for (int k = 0; k < kRangeFinderCount; ++k) r.ranges[k] = v[7 + k];
-    r.reward = v[7 + kRangeFinderCount];
-    r.event = outcome_from_string(cells.back());
-    rows.push_back(r);
-  }
-  return rows;
+  return trajectory_table().read_rows(base::csv_lines(base::read_file_bytes(path)), "trajectory.csv '" + path + "'");
 }
 
 }  // namespace sdnav::envs

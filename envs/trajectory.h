@@ -1,13 +1,16 @@
 // trajectory.csv: one row per state of an episode, row 0 the start:
 //   step,x,y,z,heading,speed,climb,range_0,...,range_11,reward,event
 // ranges in metres, heading in radians, reward the step's total (0 at row 0),
-// event none | success | collision | stray (the outcome the step ended with).
+// event none | success | collision | stray (the outcome the step ended with). The columns are one
+// table, trajectory_table(): the writer, the reader (which finds columns by the header's names) and
+// the tests go through it.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
+#include "core/base/record_table.h"
 #include "envs/uav_env.h"
 
 namespace sdnav::envs {
@@ -33,10 +36,11 @@ class EpisodeRecorder {
   std::vector<TrajectoryRow> rows_;
 };
 
-std::string trajectory_csv_header();
+const base::RecordTable<TrajectoryRow>& trajectory_table();
+std::string trajectory_csv_header();  // with its newline
 std::string trajectory_to_csv(const std::vector<TrajectoryRow>& rows);
 void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryRow>& rows);  // atomic
-// Throws naming the line and column of a malformed row.
+// Throws naming the line and column of a malformed row, or the column the header lacks.
 std::vector<TrajectoryRow> read_trajectory_csv(const std::string& path);
 
 }  // namespace sdnav::envs

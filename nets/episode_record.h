@@ -1,8 +1,9 @@
 // One finished training episode, and episodes.csv, the file of them a run folder keeps
 // (nets/run_directory.h).
 //
-// The file's columns are one table, episode_columns(): the header, the writer, the reader and the
-// tests all go through it, so a column is added in one place. Two layouts are read:
+// The file's columns are one table, episode_table() (core/base/record_table.h): the header, the
+// writer, the reader and the tests all go through it, so a column is added in one place. Two
+// layouts are read:
 //   layout 2 (written now)  every column of episode_columns()
 //   layout 1                without the return_<term> columns (runs trained before the return was
 //                           split into its reward terms); those terms read as 0
@@ -10,8 +11,9 @@
 #pragma once
 
 #include <string>
-#include <variant>
 #include <vector>
+
+#include "core/base/record_table.h"
 
 #include "envs/outcome.h"
 #include "envs/reward.h"
@@ -36,22 +38,12 @@ struct EpisodeRecord {
   static EpisodeRecord from_csv_row(const std::string& row);
 };
 
-// One column of episodes.csv: its header name and the record's field it holds.
-struct EpisodeColumn {
-  // A whole number, a number, an outcome's word, or a term of return_terms (absent in layout 1).
-  using Field = std::variant<int EpisodeRecord::*, double EpisodeRecord::*, envs::Outcome EpisodeRecord::*,
-                             double envs::RewardTerms::*>;
-  enum class Text { exact, milliseconds };  // shortest text that reads back the same number; three decimals
-
-  std::string name;
-  Field field;
-  Text text = Text::exact;
-};
-
-// In file order: episode, return, steps, outcome, final_distance, epsilon, critic_loss, actor_loss,
-// return_<term> per envs::kRewardTerms, wall_seconds (milliseconds: the one column that differs
-// between two runs of the same seed).
-const std::vector<EpisodeColumn>& episode_columns();
+// The columns of episodes.csv, in file order: episode, return, steps, outcome, final_distance,
+// epsilon, critic_loss, actor_loss, return_<term> per envs::kRewardTerms (absent in layout 1),
+// wall_seconds (three decimals: the one column that differs between two runs of the same seed).
+using EpisodeColumn = base::Column<EpisodeRecord>;
+const base::RecordTable<EpisodeRecord>& episode_table();
+inline const std::vector<EpisodeColumn>& episode_columns() { return episode_table().columns(); }
 
 // Every row of an episodes.csv (either layout); throws naming the file and line of a bad row. A
 // last line without its newline is a row being appended (or one a crash cut) and is not read.

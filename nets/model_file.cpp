@@ -189,6 +189,48 @@ envs::EnvConfig speed_scales(const json& env) {
 
 }  // namespace
 
+const std::vector<ModelInfoKey>& model_info_keys() {
+  using I = ModelInfo;
+  using F = core::TensorFile;
+  static const std::vector<ModelInfoKey> keys = {
+      {"action_scale", [](const I& i) { return i.action_scale.dump(); },
+       [](const F& f, I& i) { i.action_scale = json_object_entry(f, "action_scale"); }, {}},
+      {"env", [](const I& i) { return i.env.dump(); }, [](const F& f, I& i) { i.env = json_object_entry(f, "env"); }, {}},
+      {"algorithm", [](const I& i) { return i.algorithm; }, [](const F& f, I& i) { i.algorithm = f.meta("algorithm"); },
+       [](const I& i) { return json(i.algorithm); }},
+      {"speed_action", [](const I& i) { return std::string(base::name_of(kSpeedActionNames, i.speed_action)); },
+       [](const F& f, I& i) { i.speed_action = speed_action_entry(f, i.env); },
+       [](const I& i) { return json(base::name_of(kSpeedActionNames, i.speed_action)); }},
+      {"goal_distance_limit", [](const I& i) { return base::json_text(i.goal_distance_limit); },
+       [](const F& f, I& i) { i.goal_distance_limit = goal_distance_limit_entry(f); },
+       [](const I& i) { return json(i.goal_distance_limit); }},
+      {"actor_memory", [](const I& i) { return std::string(base::name_of(kActorMemoryNames, i.actor_memory)); },
+       [](const F& f, I& i) { i.actor_memory = actor_memory_entry(f); },
+       [](const I& i) { return json(base::name_of(kActorMemoryNames, i.actor_memory)); }},
+      {"seed", [](const I& i) { return std::to_string(i.seed); },
+       [](const F& f, I& i) { i.seed = integer_entry<uint64_t>(f, "seed"); }, [](const I& i) { return json(i.seed); }},
+      {"episodes", [](const I& i) { return std::to_string(i.episodes); },
+       [](const F& f, I& i) { i.episodes = integer_entry<int64_t>(f, "episodes"); },
+       [](const I& i) { return json(i.episodes); }},
+      {"source_revision", [](const I& i) { return i.source_revision.empty() ? source_revision() : i.source_revision; },
+       [](const F& f, I& i) { i.source_revision = f.meta("source_revision"); },
+       [](const I& i) { return json(i.source_revision); }},
+      {"isa_level", [](const I& i) { return i.isa_level.empty() ? core::isa_level() : i.isa_level; },
+       [](const F& f, I& i) {
+         if (f.metadata.count("isa_level")) i.isa_level = f.meta("isa_level");  // written before levels were recorded: ""
+       },
+       [](const I& i) { return json(i.isa_level.empty() ? "unknown" : i.isa_level); }},
+  };
+  return keys;
+}
+
+nlohmann::json describe_model_info(const ModelInfo& info) {
+  json j = json::object();
+  for (const ModelInfoKey& k : model_info_keys())
+    if (k.describe) j[k.key] = k.describe(info);
+  return j;
+}
+
 std::string metadata_checksum(const std::map<std::string, std::string>& metadata) {
   std::string covered;
   for (const auto& [key, value] : metadata) {  // a std::map: in byte order of the keys
@@ -253,17 +295,8 @@ core::TensorFile model_to_tensor_file(const Network& network, const ModelInfo& i
       {"format_version", std::to_string(kModelFormatVersion)},
       {"network", network.spec().to_json().dump()},
       {"observation_layout", observation_layout_json().dump()},
-      {"action_scale", info.action_scale.dump()},
-      {"env", info.env.dump()},
-      {"algorithm", info.algorithm},
-      {"speed_action", std::string(base::name_of(kSpeedActionNames, info.speed_action))},
-      {"goal_distance_limit", base::json_text(info.goal_distance_limit)},
-      {"actor_memory", std::string(base::name_of(kActorMemoryNames, info.actor_memory))},
-      {"seed", std::to_string(info.seed)},
-      {"episodes", std::to_string(info.episodes)},
-      {"source_revision", info.source_revision.empty() ? source_revision() : info.source_revision},
-      {"isa_level", info.isa_level.empty() ? core::isa_level() : info.isa_level},
   };
+  for (const ModelInfoKey& k : model_info_keys()) file.metadata[k.key] = k.write(info);
   file.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(file.metadata);
   core::save_state_dict(network, file, "");
   return file;
@@ -273,18 +306,10 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
   check_format(file);
   LoadedModel model;
   NetworkSpec spec = network_entry(file);
-  model.info.actor_memory = actor_memory_entry(file);
+  model.info.actor_memory = actor_memory_entry(file);  // read first: the layout check needs it
   model.observation_layout = json_object_entry(file, "observation_layout");
   check_observation_layout(spec, model.observation_layout, model.info.actor_memory);
-  model.info.action_scale = json_object_entry(file, "action_scale");
-  model.info.env = json_object_entry(file, "env");
-  model.info.algorithm = file.meta("algorithm");
-  model.info.speed_action = speed_action_entry(file, model.info.env);
-  model.info.goal_distance_limit = goal_distance_limit_entry(file);
-  model.info.seed = integer_entry<uint64_t>(file, "seed");
-  model.info.episodes = integer_entry<int64_t>(file, "episodes");
-  model.info.source_revision = file.meta("source_revision");
-  if (file.metadata.count("isa_level")) model.info.isa_level = file.meta("isa_level");
+  for (const ModelInfoKey& k : model_info_keys()) k.read(file, model.info);
   check_tensors_match(file, spec);
   try {
     model.network = Network::zeros(std::move(spec));  // filled by load_parameters below

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -56,6 +57,21 @@ struct ModelInfo {
   // loads and flies on any level; only bit-identical replays need the same one.
   std::string isa_level;
 };
+
+// One metadata key of a model file that ModelInfo holds, named once: model_to_tensor_file writes
+// it, model_from_tensor_file reads it (with the value a file written before the key was recorded
+// means) and, when `describe` is set, a model policy's describe() shows it (sdnav eval's "policy").
+// A test checks that every key is written, read back and either described or named as too large to be.
+struct ModelInfoKey {
+  std::string key;
+  std::function<std::string(const ModelInfo&)> write;
+  std::function<void(const core::TensorFile&, ModelInfo&)> read;  // throws core::FormatError naming the key
+  std::function<nlohmann::json(const ModelInfo&)> describe;       // empty: not described (env, action_scale)
+};
+// In the order they are read (env before speed_action, whose old files' value the env gives).
+const std::vector<ModelInfoKey>& model_info_keys();
+// Every described key of `info`, as a policy's describe() shows it.
+nlohmann::json describe_model_info(const ModelInfo& info);
 
 // action_scale and env filled from the env config trained on.
 ModelInfo model_info_for(const envs::EnvConfig& env, std::string algorithm, SpeedAction speed_action, uint64_t seed,

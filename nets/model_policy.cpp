@@ -30,16 +30,10 @@ class ModelPolicy : public Policy {
   std::string series() const override { return model_.info.algorithm; }
 
   nlohmann::json describe() const override {
-    return {{"kind", "model"},
-            {"path", path_},
-            {"algorithm", model_.info.algorithm},
-            {"seed", model_.info.seed},
-            {"episodes", model_.info.episodes},
-            {"speed_action", base::name_of(kSpeedActionNames, model_.info.speed_action)},
-            {"goal_distance_limit", model_.info.goal_distance_limit},
-            {"actor_memory", base::name_of(kActorMemoryNames, model_.info.actor_memory)},
-            {"source_revision", model_.info.source_revision},
-            {"isa_level", model_.info.isa_level.empty() ? "unknown" : model_.info.isa_level}};
+    nlohmann::json j = describe_model_info(model_.info);  // every key nets/model_file.h describes
+    j["kind"] = "model";
+    j["path"] = path_;
+    return j;
   }
 
  private:

@@ -9,6 +9,7 @@
 #include "core/base/csv.h"
 #include "core/base/files.h"
 #include "core/base/number_text.h"
+#include "core/base/record_table.h"
 #include "core/isa.h"
 #include "core/state_reader.h"
 #include "nets/model_file.h"
@@ -132,41 +133,34 @@ void RunDirectory::append_episode(const EpisodeRecord& record) const {
 
 namespace {
 
-constexpr const char* kValidationHeader = "episode,success,collision,stray";
-
-std::string validation_row(const RunDirectory::Validation& v) {
-  return std::to_string(v.episode) + "," + base::shortest_text(v.success) + "," + base::shortest_text(v.collision) +
-         "," + base::shortest_text(v.stray);
+// validation.csv's columns: episode, success, collision, stray (the rates as std::to_chars writes them).
+const base::RecordTable<RunDirectory::Validation>& validation_table() {
+  using V = RunDirectory::Validation;
+  const auto rate = [](const char* name, double V::*field) {
+    return base::Column<V>{name, [field](const V& v) { return base::shortest_text(v.*field); },
+                           [field](const std::string& text, V& v) { v.*field = base::number_in(text); }};
+  };
+  static const base::RecordTable<V> table(
+      {base::whole_column("episode", &V::episode), rate("success", &V::success), rate("collision", &V::collision),
+       rate("stray", &V::stray)});
+  return table;
 }
 
 }  // namespace
 
 void RunDirectory::start_validation() const {
-  base::write_file_atomic(validation_path(), std::string(kValidationHeader) + "\n");
+  base::write_file_atomic(validation_path(), validation_table().header() + "\n");
 }
 
 void RunDirectory::append_validation(const Validation& row) const {
-  base::append_to_file(validation_path(), validation_row(row) + "\n");
+  base::append_to_file(validation_path(), validation_table().row(row) + "\n");
 }
 
 std::vector<RunDirectory::Validation> RunDirectory::validations() const {
   if (!fs::exists(validation_path())) return {};
   const std::vector<base::CsvLine> lines = base::csv_lines(base::read_file_bytes(validation_path()));
-  if (lines.empty() || base::split_fields(kValidationHeader) != lines.front().fields)
-    throw std::runtime_error(validation_path() + ": its header is not " + kValidationHeader);
-  std::vector<Validation> rows;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const auto& f = lines[i].fields;
-    const auto number = [&](size_t k) {
-      const std::optional<double> x = k < f.size() ? base::number_field(f[k]) : std::nullopt;
-      if (!x || f.size() != 4)
-        throw std::runtime_error(validation_path() + " line " + std::to_string(lines[i].number) +
-                                 ": not four numbers (" + kValidationHeader + ")");
-      return *x;
-    };
-    rows.push_back({static_cast<int>(number(0)), number(1), number(2), number(3)});
-  }
-  return rows;
+  if (lines.empty()) throw std::runtime_error(validation_path() + ": no header (" + validation_table().header() + ")");
+  return validation_table().read_rows(lines, validation_path());
 }
 
 int RunDirectory::episode_rows() const { return fs::exists(episodes_path()) ? episodes_csv_rows(episodes_path()) : 0; }
@@ -244,10 +238,9 @@ std::optional<RunDirectory::Resumed> RunDirectory::resume(const std::function<vo
     // whole or not at all.
     base::write_file_atomic(episodes_path(), kept);
     if (fs::exists(validation_path())) {
-      std::string validation = std::string(kValidationHeader) + "\n";
-      for (const Validation& v : validations())
-        if (v.episode <= resumed.episodes) validation += validation_row(v) + "\n";
-      base::write_file_atomic(validation_path(), validation);
+      std::vector<Validation> validated = validations();
+      std::erase_if(validated, [&](const Validation& v) { return v.episode > resumed.episodes; });
+      base::write_file_atomic(validation_path(), validation_table().text(validated));
     }
     for (const std::string& s : skipped) std::fprintf(stderr, "sdnav: skipped checkpoint %s\n", s.c_str());
     return resumed;

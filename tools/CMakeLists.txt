@@ -10,9 +10,12 @@ list(FILTER SDNAV_TOOLS_SOURCES EXCLUDE REGEX "/cli/main\\.cpp$|/python/")
 # files) and paper_figures.cpp (evaluation statistics). The palette names and colours its series
 # through tools/results/series.cpp, which therefore comes along, with the algorithm words and the
 # controller registry of sdnav_nets it reads them from.
-set(SDNAV_PLOT_SOURCES ${SDNAV_TOOLS_SOURCES})
-list(FILTER SDNAV_PLOT_SOURCES INCLUDE REGEX "/plot/|/results/series\\.cpp$")
-list(FILTER SDNAV_PLOT_SOURCES EXCLUDE REGEX "/plot/(figure|paper_figures)\\.cpp$")
+# A new drawing file is listed here by hand; any other tools file goes to sdnav_tools by the glob.
+set(SDNAV_PLOT_SOURCES)
+foreach(file plot/axes plot/bar_chart plot/canvas plot/flight_view plot/legend plot/line_chart plot/oblique_view
+             plot/palette plot/scene plot/scene_marks plot/ticks plot/top_view results/series)
+  list(APPEND SDNAV_PLOT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${file}.cpp)
+endforeach()
 list(REMOVE_ITEM SDNAV_TOOLS_SOURCES ${SDNAV_PLOT_SOURCES})
 add_library(sdnav_plot STATIC ${SDNAV_PLOT_SOURCES})
 target_include_directories(sdnav_plot PUBLIC ${PROJECT_SOURCE_DIR})

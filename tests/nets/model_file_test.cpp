@@ -94,6 +94,31 @@ TEST_F(ModelFileTest, SaveLoadRebuildsTheSameNetworkFromTheFileAlone) {
   EXPECT_EQ(loaded.observation_layout, observation_layout_json());
 }
 
+// The info keys are one table: each is written, read back to the value it was written from, and
+// either shown by a model policy's describe() or named here as too large to show.
+TEST_F(ModelFileTest, EveryInfoKeyIsWrittenReadBackAndDescribedOrTooLargeToBe) {
+  ModelInfo info = sample_info();
+  info.speed_action = SpeedAction::stoppable_target;
+  info.goal_distance_limit = 1800;
+  info.isa_level = "x86-64-v2";
+  const core::TensorFile file = model_to_tensor_file(actor_, info);
+  const LoadedModel loaded = model_from_tensor_file(file);
+  const std::set<std::string> too_large = {"env", "action_scale"};
+  std::set<std::string> described;
+  for (const ModelInfoKey& k : model_info_keys()) {
+    ASSERT_TRUE(file.metadata.count(k.key)) << k.key << " is not written";
+    EXPECT_EQ(k.write(loaded.info), file.meta(k.key)) << k.key << " does not read back to what was written";
+    if (k.describe) described.insert(k.key);
+    else EXPECT_TRUE(too_large.count(k.key)) << k.key << " is neither described nor too large to be";
+  }
+  EXPECT_EQ(described.size() + too_large.size(), model_info_keys().size());
+  const nlohmann::json shown = make_model_policy("m.safetensors", loaded)->describe();
+  for (const std::string& key : described) EXPECT_TRUE(shown.contains(key)) << key << " is not in describe()";
+  EXPECT_EQ(shown.at("goal_distance_limit"), 1800.0);
+  EXPECT_EQ(shown.at("speed_action"), "stoppable_target");
+  EXPECT_EQ(shown.at("isa_level"), "x86-64-v2");
+}
+
 TEST_F(ModelFileTest, EveryNetworkKindRoundTrips) {
   for (const NetworkSpec& spec : {mlp_actor_spec({16, 8}), critic_spec({16, 8}),
                                   sddpg_actor_spec({}, envs::kObservationSize, HiddenNorm::layer_norm)}) {
@@ -467,7 +492,7 @@ TEST(ShippedModels, EveryFileCarriesValidChecksumsAndLoads) {
 }
 
 // The seed-0 actors of every algorithm: their metadata says what they are (layout, format, the
-// recipe's policy settings: sdnav-4's stoppable target speed and goal-distance limit).
+// recipe's policy settings: the stoppable target speed and goal-distance limit of sdnav-4 on).
 TEST(ShippedModels, LoadWithTheirMetadata) {
   for (const std::string& algo : algorithm_words()) {
     const std::string path = std::string(SDNAV_SOURCE_DIR) + "/data/models/" + algo + "-ENV-I-seed0.safetensors";

@@ -90,7 +90,7 @@ TEST(RunDirectory, ABadRowIsNamedByFileAndLine) {
   const std::string csv = (dir / "episodes.csv").string();
   base::write_file_atomic(csv, EpisodeRecord::csv_header() + "\n" + record(1).csv_row() + "\n\n" + "2,abc" + "\n");
   EXPECT_THAT([&] { RunDirectory(dir.string()).episodes(); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(csv + " line 4: episodes.csv row has 2 fields")));
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(csv + " line 4: the row has 2 fields")));
   base::write_file_atomic(csv, "episode,steps\n1,2\n");
   EXPECT_THAT([&] { RunDirectory(dir.string()).episodes(); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("line 1: no 'return' column in the header")));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 
 #include "core/base/files.h"
@@ -191,32 +192,47 @@ nlohmann::json proportion_json(const Proportion& p) {
 // JSON has no NaN: a missing value is null.
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
+// A mission row's keys in result.json, named once: the writer and the reader go through them.
+struct MissionKey {
+  const char* key;
+  std::function<nlohmann::json(const MissionRow&)> write;
+  std::function<void(const nlohmann::json&, MissionRow&)> read;  // nlohmann's type errors name the key's value
+};
+
+template <class Field>
+MissionKey member_key(const char* key, Field MissionRow::*field) {
+  return {key, [field](const MissionRow& r) { return nlohmann::json(r.*field); },
+          [field](const nlohmann::json& j, MissionRow& r) { r.*field = j.get<Field>(); }};
+}
+
+const std::vector<MissionKey>& mission_keys() {
+  static const std::vector<MissionKey> keys = {
+      member_key("scene", &MissionRow::scene),
+      member_key("mission", &MissionRow::mission),
+      {"outcome", [](const MissionRow& r) { return nlohmann::json(envs::to_string(r.outcome)); },
+       [](const nlohmann::json& j, MissionRow& r) { r.outcome = required_outcome(j.get<std::string>()); }},
+      {"contact", [](const MissionRow& r) { return nlohmann::json(envs::to_string(r.contact)); },
+       [](const nlohmann::json& j, MissionRow& r) { r.contact = envs::contact_from_string(j.get<std::string>()); }},
+      member_key("steps", &MissionRow::steps),
+      member_key("path_length", &MissionRow::path_length),
+      member_key("straight_distance", &MissionRow::straight_distance),
+      member_key("final_distance", &MissionRow::final_distance),
+      member_key("total_reward", &MissionRow::total_reward)};
+  return keys;
+}
+
 nlohmann::json row_json(const MissionRow& r) {
-  return {{"scene", r.scene},
-          {"mission", r.mission},
-          {"outcome", std::string(envs::to_string(r.outcome))},
-          {"contact", std::string(envs::to_string(r.contact))},
-          {"steps", r.steps},
-          {"path_length", r.path_length},
-          {"straight_distance", r.straight_distance},
-          {"final_distance", r.final_distance},
-          {"total_reward", r.total_reward}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const MissionKey& k : mission_keys()) j[k.key] = k.write(r);
+  return j;
 }
 
 MissionRow row_from_json(const nlohmann::json& j) {
   MissionRow r;
-  r.scene = j.at("scene").get<int>();
-  r.mission = j.at("mission").get<int>();
-  r.outcome = required_outcome(j.at("outcome").get<std::string>());
-  r.contact = envs::contact_from_string(j.at("contact").get<std::string>());
+  for (const MissionKey& k : mission_keys()) k.read(j.at(k.key), r);
   if (r.contact != envs::Contact::none && r.outcome != envs::Outcome::collision)
     throw std::runtime_error("mission contact '" + std::string(envs::to_string(r.contact)) + "' does not fit outcome '" +
                              std::string(envs::to_string(r.outcome)) + "'");
-  r.steps = j.at("steps").get<int>();
-  r.path_length = j.at("path_length").get<double>();
-  r.straight_distance = j.at("straight_distance").get<double>();
-  r.final_distance = j.at("final_distance").get<double>();
-  r.total_reward = j.at("total_reward").get<double>();
   return r;
 }
 

@@ -3,13 +3,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
+#include <utility>
 #include <stdexcept>
 
 #include "core/base/files.h"
 #include "core/base/json_file.h"
 #include "core/base/names.h"
 #include "core/base/number_text.h"
+#include "core/base/record_table.h"
 
 namespace sdnav::tools {
 
@@ -107,27 +108,44 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
 
 namespace {
 
-void proportion_cells(std::ostringstream& s, const Proportion& p) {
-  s << ',' << base::digits17_text(p.rate) << ',' << base::digits17_text(p.ci.lo) << ',' << base::digits17_text(p.ci.hi);
+// The sweep CSV's columns (written for spreadsheets and plots, never read back), 17 digits each.
+base::RecordTable<SweepEntry> make_csv_table() {
+  using E = SweepEntry;
+  const auto digits = [](std::string name, auto value) {
+    return base::Column<E>{std::move(name), [value](const E& e) { return base::digits17_text(value(e.result.summary)); }, {}};
+  };
+  std::vector<base::Column<E>> columns = {
+      {"series", [](const E& e) { return e.result.series; }, {}},
+      {"policy", [](const E& e) { return e.result.policy.value("path", e.result.policy.value("name", e.result.series)); }, {}},
+      {"x", [](const E& e) { return base::digits17_text(e.x); }, {}},
+      {"missions", [](const E& e) { return std::to_string(e.result.summary.missions); }, {}}};
+  for (const auto& proportion : {std::pair{"success", &EvalSummary::success}, {"collision", &EvalSummary::collision},
+                                 {"stray", &EvalSummary::stray}}) {
+    const std::string name = proportion.first;
+    const auto rate = proportion.second;
+    columns.push_back(digits(name, [rate](const EvalSummary& m) { return (m.*rate).rate; }));
+    columns.push_back(digits(name + "_lo", [rate](const EvalSummary& m) { return (m.*rate).ci.lo; }));
+    columns.push_back(digits(name + "_hi", [rate](const EvalSummary& m) { return (m.*rate).ci.hi; }));
+  }
+  columns.push_back(digits("mean_path_length", [](const EvalSummary& m) { return m.mean_path_length; }));
+  // No interval without two successful flights: an empty cell.
+  columns.push_back({"path_length_lo", [](const E& e) {
+                       const auto& ci = e.result.summary.path_length_ci;
+                       return ci ? base::digits17_text(ci->lo) : std::string();
+                     }, {}});
+  columns.push_back({"path_length_hi", [](const E& e) {
+                       const auto& ci = e.result.summary.path_length_ci;
+                       return ci ? base::digits17_text(ci->hi) : std::string();
+                     }, {}});
+  columns.push_back(digits("mean_straight_distance", [](const EvalSummary& m) { return m.mean_straight_distance; }));
+  return base::RecordTable<SweepEntry>(std::move(columns));
 }
 
 }  // namespace
 
 std::string sweep_csv(const SweepResult& sweep) {
-  std::ostringstream s;
-  s << "series,policy,x,missions,success,success_lo,success_hi,collision,collision_lo,collision_hi,"
-       "stray,stray_lo,stray_hi,mean_path_length,path_length_lo,path_length_hi,mean_straight_distance\n";
-  for (const SweepEntry& e : sweep.entries) {
-    const EvalSummary& m = e.result.summary;
-    s << e.result.series << ',' << e.result.policy.value("path", e.result.policy.value("name", e.result.series)) << ','
-      << base::digits17_text(e.x) << ',' << m.missions;
-    proportion_cells(s, m.success);
-    proportion_cells(s, m.collision);
-    proportion_cells(s, m.stray);
-    s << ',' << base::digits17_text(m.mean_path_length) << ',' << (m.path_length_ci ? base::digits17_text(m.path_length_ci->lo) : "") << ','
-      << (m.path_length_ci ? base::digits17_text(m.path_length_ci->hi) : "") << ',' << base::digits17_text(m.mean_straight_distance) << '\n';
-  }
-  return s.str();
+  static const base::RecordTable<SweepEntry> table = make_csv_table();
+  return table.text(sweep.entries);
 }
 
 void write_sweep_files(const std::string& json_path, const SweepResult& sweep) {
