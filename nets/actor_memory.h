@@ -1,52 +1,89 @@
-// What a policy carries from one step to the next that the world does not have to.
+// What a policy carries from one step to the next that the world does not have to: the seam for
+// policies with state.
 //
 // A memoryless actor sees only the present observation; in a dead end it may turn one way and then
-// back, step after step. With `previous_action` the actor's input (and the critic's) is the
-// observation as the actor sees it (nets/observation_mapping.h) followed by the action the policy
-// sent at the previous step: the actor's own output in [-1, 1]^3 (before the action mapping), zeros
-// at a mission's first step. In the SDDPG-NAV actor the two sub-networks read their observation
-// blocks as before and the global network reads the whole input row, so the previous action
-// enters where the branches' outputs are combined (docs/paper-notes.md, "Learning recipe").
+// back, step after step. A memory kind adds `width` columns after the observation to the actor's
+// input (and the critic's): what one flight's Memory holds, reset at the mission's start and told
+// every step's observation and the action sent. In the SDDPG-NAV actor the two sub-networks read
+// their observation blocks as before and the global network reads the whole input row, so the
+// memory enters where the branches' outputs are combined (docs/paper-notes.md, "Learning recipe").
+//
+// The kinds by name: "none" and "previous_action" (the actor's own output in [-1, 1]^3 at the
+// previous step, zeros at a mission's first) are the library's; another is one file that defines
+// its Memory and a MemoryKind, and one MemoryKindRegistration object (tests/tools/toy_memory.cpp).
 //
 // Like ActionMapping it is the policy's, not the world's: the trainer builds the rows the agent
 // sees (the replay buffer holds them, so the critic and its target see them too), the model file
-// records it (`actor_memory` metadata), eval and Python keep one per flight and reset it at each
-// mission's start, and `sdnav act` and tools/read_model.py, which keep nothing between rows, read
-// it as the row's last columns; the world's observation stays the paper's.
+// records the kind and its width (`actor_memory`, `actor_memory_width`; a kind this build does not
+// know is refused in one line), eval, `sdnav act --episode-column` and Python keep one memory per
+// flight and reset it at each mission's start; the world's observation stays the paper's.
 #pragma once
 
-#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
-#include "core/base/names.h"
 #include "envs/observation.h"
 
 namespace sdnav::nets {
 
-enum class ActorMemory { none, previous_action };
-// The words a config file and a model file use (agent.actor_memory, the `actor_memory` metadata).
-inline constexpr base::NameTable<ActorMemory, 2> kActorMemoryNames{
-    {{"none", ActorMemory::none}, {"previous_action", ActorMemory::previous_action}}};
+// One flight's memory.
+class Memory {
+ public:
+  virtual ~Memory() = default;
+  virtual void reset() = 0;  // a mission's start
+  // Appends its columns (the kind's width) to the actor's input row.
+  virtual void append_to(std::vector<float>& row) const = 0;
+  // This step's world observation and the actor's output sent on it (in [-1, 1]^3).
+  virtual void remember(const envs::Observation& observation, const envs::Action& action) = 0;
+  virtual std::unique_ptr<Memory> clone() const = 0;
+};
 
-// The columns an actor's input row has: the observation's, then the memory's.
-int actor_input_width(ActorMemory memory);
+struct MemoryKind {
+  std::string name;  // agent.actor_memory and the model file's actor_memory
+  int width = 0;     // columns after the observation
+  std::function<std::unique_ptr<Memory>()> make;  // empty for "none"
+};
 
-// One flight's memory: reset at a mission's start, told every action the policy sends.
+// The library's own: none, previous_action.
+std::vector<MemoryKind> builtin_memory_kinds();
+// Adds a kind after the built-in ones; throws naming it when the name is taken or empty.
+void register_memory_kind(MemoryKind kind);
+const MemoryKind* find_memory_kind(std::string_view name);  // nullptr when unknown
+// "none, previous_action": for messages that list what is known.
+std::string memory_kind_choices();
+
+// The columns an actor's input row has: the observation's, then the memory's. Throws naming the
+// known kinds for an unknown one.
+int actor_input_width(std::string_view memory);
+
+// Registers a memory kind when a program starts: one object at namespace scope in its file.
+struct MemoryKindRegistration {
+  explicit MemoryKindRegistration(MemoryKind kind) { register_memory_kind(std::move(kind)); }
+};
+
+// One flight's memory of a kind, by value: copies remember independently.
 class FlightMemory {
  public:
-  explicit FlightMemory(ActorMemory kind = ActorMemory::none) : kind_(kind) {}
+  explicit FlightMemory(std::string_view kind = "none");
+  FlightMemory(const FlightMemory& other);
+  FlightMemory& operator=(const FlightMemory& other);
+  FlightMemory(FlightMemory&&) noexcept = default;
+  FlightMemory& operator=(FlightMemory&&) noexcept = default;
 
-  ActorMemory kind() const { return kind_; }
-  int input_width() const { return actor_input_width(kind_); }
-  void reset() { previous_action_ = {}; }
+  const std::string& kind() const { return kind_.name; }
+  int input_width() const { return envs::kObservationSize + kind_.width; }
+  void reset();
   // The actor's input row: `seen` (the observation as the actor sees it), then what is remembered.
   std::vector<float> input_row(const envs::Observation& seen) const;
-  // `action` (the actor's output in [-1, 1]^3) was sent this step.
-  void remember(const envs::Action& action) { previous_action_ = action; }
+  // This step's world observation, and `action` (the actor's output in [-1, 1]^3) sent on it.
+  void remember(const envs::Observation& observation, const envs::Action& action);
 
  private:
-  ActorMemory kind_;
-  envs::Action previous_action_{};
+  MemoryKind kind_;                 // a copy: the registry's list may grow
+  std::unique_ptr<Memory> memory_;  // null for "none"
 };
 
 }  // namespace sdnav::nets

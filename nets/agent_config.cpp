@@ -75,7 +75,7 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("critic_norm", c.critic_norm, kHiddenNormNames);
   v("speed_action", c.speed_action, kSpeedActionNames);
   v("goal_distance_limit", c.goal_distance_limit, kAtLeastZero);
-  v("actor_memory", c.actor_memory, kActorMemoryNames);
+  v("actor_memory", c.actor_memory);  // a registered memory kind (validate)
   v("actor_lr", c.actor_lr, kPositive);
   v("critic_lr", c.critic_lr, kPositive);
   v("lr_schedule", c.lr_schedule, kLearningRateScheduleNames);
@@ -140,6 +140,8 @@ void AgentConfig::validate() const {
                         std::to_string(learning_starts));
   base::require_setting(epsilon_min >= 0 && epsilon_min <= epsilon_start, "agent.epsilon_min", "in [0, epsilon_start]",
                         base::setting_value_text(epsilon_min));
+  base::require_setting(find_memory_kind(actor_memory) != nullptr, "agent.actor_memory", "one of " + memory_kind_choices(),
+                        "'" + actor_memory + "'");
 }
 
 }  // namespace sdnav::nets

@@ -75,7 +75,7 @@ struct AgentConfig {
   double goal_distance_limit = 0;
   // What the actor and critic see besides the observation (nets/actor_memory.h): "none" (the
   // paper) or "previous_action", the action the policy sent at the previous step.
-  ActorMemory actor_memory = ActorMemory::none;
+  std::string actor_memory = "none";
 
   // Optimisation (Table II).
   double actor_lr = 4e-4;

@@ -97,7 +97,7 @@ NetworkSpec network_entry(const core::TensorFile& file) {
 
 // A network on the observation must have been laid out on the same blocks as this build's env,
 // or its column slices would feed it the wrong features without any error.
-void check_observation_layout(const NetworkSpec& spec, const json& layout, ActorMemory memory) {
+void check_observation_layout(const NetworkSpec& spec, const json& layout, const std::string& memory) {
   const bool reads_observation = std::any_of(spec.inputs.begin(), spec.inputs.end(), [memory](const auto& in) {
     return in.second == actor_input_width(memory);
   });
@@ -154,12 +154,19 @@ SpeedAction speed_action_entry(const core::TensorFile& file, const json& env) {
        word.substr(0, 40) + "'");
 }
 
-ActorMemory actor_memory_entry(const core::TensorFile& file) {
-  if (!file.metadata.count("actor_memory")) return ActorMemory::none;  // written before it was recorded
+// The memory kind, known to this build, and as wide as the file says (a file written before the
+// width was recorded says nothing; one before the kind was, none).
+std::string actor_memory_entry(const core::TensorFile& file) {
+  if (!file.metadata.count("actor_memory")) return "none";
   const std::string& word = file.meta("actor_memory");
-  if (const auto memory = base::mode_named(kActorMemoryNames, word)) return *memory;
-  fail("metadata malformed: 'actor_memory' must be " + base::joined_names(kActorMemoryNames, ", ", " or ") + ", got '" +
-       word.substr(0, 40) + "'");
+  const MemoryKind* kind = find_memory_kind(word);
+  if (!kind)
+    fail("metadata 'actor_memory' is '" + word.substr(0, 40) + "', a memory kind this build does not know (it knows " +
+         memory_kind_choices() + ")");
+  if (file.metadata.count("actor_memory_width") && integer_entry<int64_t>(file, "actor_memory_width") != kind->width)
+    fail("metadata 'actor_memory_width' is " + file.meta("actor_memory_width").substr(0, 20) + ", but this build's '" +
+         word + "' memory is " + std::to_string(kind->width) + " columns wide");
+  return word;
 }
 
 double goal_distance_limit_entry(const core::TensorFile& file) {
@@ -204,9 +211,12 @@ const std::vector<ModelInfoKey>& model_info_keys() {
       {"goal_distance_limit", [](const I& i) { return base::json_text(i.goal_distance_limit); },
        [](const F& f, I& i) { i.goal_distance_limit = goal_distance_limit_entry(f); },
        [](const I& i) { return json(i.goal_distance_limit); }},
-      {"actor_memory", [](const I& i) { return std::string(base::name_of(kActorMemoryNames, i.actor_memory)); },
-       [](const F& f, I& i) { i.actor_memory = actor_memory_entry(f); },
-       [](const I& i) { return json(base::name_of(kActorMemoryNames, i.actor_memory)); }},
+      {"actor_memory", [](const I& i) { return i.actor_memory; },
+       [](const F& f, I& i) { i.actor_memory = actor_memory_entry(f); }, [](const I& i) { return json(i.actor_memory); }},
+      {"actor_memory_width",  // read with actor_memory, which it must fit
+       [](const I& i) { return std::to_string(actor_input_width(i.actor_memory) - envs::kObservationSize); },
+       [](const F&, I&) {},
+       [](const I& i) { return json(actor_input_width(i.actor_memory) - envs::kObservationSize); }},
       {"seed", [](const I& i) { return std::to_string(i.seed); },
        [](const F& f, I& i) { i.seed = integer_entry<uint64_t>(f, "seed"); }, [](const I& i) { return json(i.seed); }},
       {"episodes", [](const I& i) { return std::to_string(i.episodes); },

@@ -46,9 +46,9 @@ struct ModelInfo {
   // m, the goal distance the actor saw clipped at (agent.goal_distance_limit); 0 = none, also in
   // files written before it was recorded.
   double goal_distance_limit = 0;
-  // What the actor reads besides the observation (agent.actor_memory); "none" also in files
-  // written before it was recorded.
-  ActorMemory actor_memory = ActorMemory::none;
+  // What the actor reads besides the observation (agent.actor_memory, a kind of
+  // nets/actor_memory.h); "none" also in files written before it was recorded.
+  std::string actor_memory = "none";
   uint64_t seed = 0;
   int64_t episodes = 0;                                    // episodes trained
   std::string source_revision;  // empty: save_model writes this build's git revision

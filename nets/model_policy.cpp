@@ -62,7 +62,7 @@ LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& pa
   if (spec.inputs.size() != 1 || spec.inputs[0].second != width || spec.output_size() != envs::kActionSize)
     throw std::runtime_error(path + ": the actor must map one input of " + std::to_string(width) +
                              " columns (the observation, then actor_memory " +
-                             std::string(base::name_of(kActorMemoryNames, model.info.actor_memory)) + ") to " +
+                             model.info.actor_memory + ") to " +
                              std::to_string(envs::kActionSize) + " actions");
   return model;
 }
@@ -98,7 +98,9 @@ void act_remembering(const LoadedModel& actor, const float* observations, std::s
   for (int r = 0; r < rows; ++r) {
     envs::Action sent;
     std::copy_n(actions + r * envs::kActionSize, envs::kActionSize, sent.begin());
-    memories[r].remember(sent);
+    envs::Observation o;
+    std::copy_n(observations + r * envs::kObservationSize, envs::kObservationSize, o.begin());
+    memories[r].remember(o, sent);
     actor.mapping.to_world(observations + r * envs::kObservationSize, actions + r * envs::kActionSize);
   }
 }

@@ -139,7 +139,7 @@ EpisodeRecord Trainer::run_episode() {
     const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env_.step(world_action);
-    memory.remember(actor_action);
+    memory.remember(obs, actor_action);
     std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
     returns.step(seen, actor_action, result.reward, seen_next, result.terminated, result.truncated, replay_);
     ++total_steps_;

@@ -188,7 +188,12 @@ def actor_input_width(metadata, network_width):
     (previous_action: the actor's output at the previous step, zeros at a mission's first step)."""
     memory = metadata.get("actor_memory", "none")
     if memory not in ACTOR_MEMORY_WIDTHS:
-        raise ModelFileError("metadata malformed: 'actor_memory' must be none or previous_action, got %r" % memory)
+        raise ModelFileError("metadata 'actor_memory' is %r, a memory kind this reader does not know (it knows %s)"
+                             % (memory, ", ".join(ACTOR_MEMORY_WIDTHS)))
+    recorded = metadata.get("actor_memory_width")
+    if recorded is not None and recorded != str(ACTOR_MEMORY_WIDTHS[memory]):
+        raise ModelFileError("metadata 'actor_memory_width' is %s, but a '%s' memory is %d columns wide"
+                             % (recorded, memory, ACTOR_MEMORY_WIDTHS[memory]))
     width = OBSERVATION_SIZE + ACTOR_MEMORY_WIDTHS[memory]
     if network_width != width:
         raise ModelFileError("the actor reads %d columns, but the observation and actor_memory %s make %d"
@@ -241,6 +246,23 @@ def read_states(path, width):
     return np.array(rows, dtype=np.float64).reshape(len(rows), width)
 
 
+def episode_actions(metadata, network, tensors, rows):
+    """--episodes: rows of [episode number, observation...] in flight order. The memory is kept
+    here as a flight keeps it (previous_action: the actor's output at the episode's previous row,
+    zeros at its first), so a row holds no memory columns; the world's actions, one row each."""
+    name, _ = network["inputs"][0]
+    width = ACTOR_MEMORY_WIDTHS[metadata.get("actor_memory", "none")]
+    actions, previous = [], np.zeros(width)
+    for i, row in enumerate(rows):
+        if i == 0 or row[0] != rows[i - 1][0]:
+            previous = np.zeros(width)  # a new episode
+        state = np.concatenate([row[1:], previous])[None, :]
+        output = np.clip(forward(network, tensors, {name: actor_inputs(metadata, state)}), -1.0, 1.0)
+        previous = output[0, :width]
+        actions.append(to_world_actions(metadata, state, output)[0])
+    return np.array(actions)
+
+
 def write_atomic(path, text):
     """Temporary file in the same folder, flushed and fsync'ed, then renamed over `path`."""
     tmp = "%s.tmp.%d" % (path, os.getpid())
@@ -268,6 +290,8 @@ def main(argv=None):
     parser.add_argument("--input", help="CSV of states, one row each; for a model with actor_memory "
                         "previous_action, the observation then the previous action (docs/model-format.md)")
     parser.add_argument("--output", help="CSV of actions to write (needs --input)")
+    parser.add_argument("--episodes", action="store_true", help="the rows are missions' steps in order, each "
+                        "first numbering its episode: the memory is kept through an episode (as sdnav act --episodes)")
     parser.add_argument("--quiet", action="store_true", help="do not print the metadata and tensor table")
     args = parser.parse_args(argv)
     if args.output and not args.input:
@@ -285,8 +309,12 @@ def main(argv=None):
             if len(network["inputs"]) != 1:
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")
             name, width = network["inputs"][0]
-            states = read_states(args.input, actor_input_width(metadata, width))
-            actions = to_world_actions(metadata, states, forward(network, tensors, {name: actor_inputs(metadata, states)}))
+            width = actor_input_width(metadata, width)
+            if args.episodes:
+                actions = episode_actions(metadata, network, tensors, read_states(args.input, 1 + OBSERVATION_SIZE))
+            else:
+                states = read_states(args.input, width)
+                actions = to_world_actions(metadata, states, forward(network, tensors, {name: actor_inputs(metadata, states)}))
             header = ",".join(ACTION_NAMES if actions.shape[1] == len(ACTION_NAMES)
                               else ["a%d" % i for i in range(actions.shape[1])])
             text = header + "\n" + "".join(",".join("%.9g" % v for v in row) + "\n" for row in actions)

@@ -101,9 +101,11 @@ sdnav_add_fuzzer(fuzz_scene SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp $
                  MAX_LEN 16384)
 
 # The settings reader over every section of a config file (`--config`); env.layout's check reads
-# the layout registry, which takes the scene generators along (envs_sources).
+# the layout registry, which takes the scene generators along (envs_sources), and
+# agent.actor_memory's the memory kinds' (nets/actor_memory.cpp).
 sdnav_add_fuzzer(fuzz_settings SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_settings.cpp ${base_sources}
                  ${envs_sources} ${PROJECT_SOURCE_DIR}/nets/run_config.cpp
                  ${PROJECT_SOURCE_DIR}/nets/agent_config.cpp ${PROJECT_SOURCE_DIR}/nets/recipe.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp
                  CORPUS ${PROJECT_SOURCE_DIR}/data/configs DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                  MAX_LEN 8192)

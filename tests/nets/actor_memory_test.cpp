@@ -33,19 +33,19 @@ std::vector<float> with_previous(const envs::Observation& o, const envs::Action&
 
 TEST(FlightMemory, WithoutMemoryTheRowIsTheObservation) {
   FlightMemory memory;
-  memory.remember({0.5f, -0.5f, 1.0f});
+  memory.remember(observation(0), {0.5f, -0.5f, 1.0f});
   const envs::Observation o = observation(1);
   EXPECT_EQ(memory.input_row(o), std::vector<float>(o.begin(), o.end()));
-  EXPECT_EQ(actor_input_width(ActorMemory::none), envs::kObservationSize);
+  EXPECT_EQ(actor_input_width("none"), envs::kObservationSize);
 }
 
 TEST(FlightMemory, ThePreviousActionFollowsTheObservationAndAResetClearsIt) {
-  FlightMemory memory(ActorMemory::previous_action);
+  FlightMemory memory("previous_action");
   EXPECT_EQ(memory.input_width(), envs::kObservationSize + envs::kActionSize);
   EXPECT_EQ(memory.input_row(observation(1)), with_previous(observation(1), {0, 0, 0}));  // a mission's first step
-  memory.remember({0.25f, -1.0f, 0.75f});
+  memory.remember(observation(0), {0.25f, -1.0f, 0.75f});
   EXPECT_EQ(memory.input_row(observation(2)), with_previous(observation(2), {0.25f, -1.0f, 0.75f}));
-  memory.remember({-0.5f, 0.0f, 1.0f});
+  memory.remember(observation(0), {-0.5f, 0.0f, 1.0f});
   EXPECT_EQ(memory.input_row(observation(3)), with_previous(observation(3), {-0.5f, 0.0f, 1.0f}));
   memory.reset();
   EXPECT_EQ(memory.input_row(observation(3)), with_previous(observation(3), {0, 0, 0}));
@@ -59,11 +59,11 @@ class ModelWithMemory : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     base::Rng rng(5);
-    Network actor(sddpg_actor_spec(SddpgActorSizes{}, actor_input_width(ActorMemory::previous_action)), rng);
+    Network actor(sddpg_actor_spec(SddpgActorSizes{}, actor_input_width("previous_action")), rng);
     // A target speed: the world's action differs from the actor's, so the test sees which one
     // the memory holds.
     ModelInfo info = model_info_for(world_, "sddpg", SpeedAction::target, 1, 1);
-    info.actor_memory = ActorMemory::previous_action;
+    info.actor_memory = "previous_action";
     save_model(path(), actor, info);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -89,7 +89,7 @@ class ModelWithMemory : public ::testing::Test {
 // reset starts the next mission with zeros.
 TEST_F(ModelWithMemory, APolicyFeedsTheActorItsPreviousOutputAndForgetsItAtReset) {
   const LoadedModel model = load_model(path());
-  EXPECT_EQ(model.info.actor_memory, ActorMemory::previous_action);
+  EXPECT_EQ(model.info.actor_memory, "previous_action");
   const std::unique_ptr<Policy> policy = load_model_policy(path(), world_);
   policy->reset();
   envs::Action previous{};
@@ -112,8 +112,8 @@ TEST_F(ModelWithMemory, APolicyFeedsTheActorItsPreviousOutputAndForgetsItAtReset
 // Several flights at once keep one memory each.
 TEST_F(ModelWithMemory, EachFlightOfABatchRemembersItsOwnAction) {
   const LoadedModel model = load_model(path());
-  std::vector<FlightMemory> memories(2, FlightMemory(ActorMemory::previous_action));
-  std::vector<FlightMemory> alone(2, FlightMemory(ActorMemory::previous_action));
+  std::vector<FlightMemory> memories(2, FlightMemory("previous_action"));
+  std::vector<FlightMemory> alone(2, FlightMemory("previous_action"));
   for (int t = 0; t < 3; ++t) {
     std::vector<float> observations;
     for (int r = 0; r < 2; ++r) {
@@ -140,15 +140,25 @@ TEST_F(ModelWithMemory, TheFileRecordsTheMemoryAndAFileWithoutTheWordHasNone) {
   EXPECT_EQ(old.meta("actor_memory"), "none");
   old.metadata.erase("actor_memory");  // a file written before the memory was recorded
   old.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(old.metadata);
-  EXPECT_EQ(model_from_tensor_file(old).info.actor_memory, ActorMemory::none);
+  EXPECT_EQ(model_from_tensor_file(old).info.actor_memory, "none");
 }
 
 TEST_F(ModelWithMemory, AWrongWordOrAWidthThatDoesNotFitTheMemoryIsRefused) {
   core::TensorFile file = core::read_safetensors(path());
   file.metadata["actor_memory"] = "stack4";
   EXPECT_THAT([&] { model_from_tensor_file(file); },
-              ThrowsMessage<core::FormatError>(HasSubstr("'actor_memory' must be none or previous_action, got 'stack4'")));
-  // The network reads 23 columns, but the file says it remembers nothing.
+              ThrowsMessage<core::FormatError>(HasSubstr(
+                  "metadata 'actor_memory' is 'stack4', a memory kind this build does not know (it knows none, "
+                  "previous_action")));
+  EXPECT_EQ(file.meta("actor_memory_width"), "3");
+  file.metadata["actor_memory"] = "previous_action";
+  file.metadata["actor_memory_width"] = "5";
+  EXPECT_THAT([&] { model_from_tensor_file(file); },
+              ThrowsMessage<core::FormatError>(HasSubstr(
+                  "metadata 'actor_memory_width' is 5, but this build's 'previous_action' memory is 3 columns wide")));
+  // The network reads 23 columns, but the file (of a build that recorded no width) says it
+  // remembers nothing.
+  file.metadata.erase("actor_memory_width");
   file.metadata["actor_memory"] = "none";
   file.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(file.metadata);
   const std::string edited = (dir_ / "edited.safetensors").string();

@@ -294,7 +294,7 @@ TEST(ModelFileFixture, LoadsTheModelWrittenByPython) {
   EXPECT_EQ(loaded.network->named_parameters().size(), 18u);
   EXPECT_EQ(loaded.info.speed_action, SpeedAction::change);
   EXPECT_EQ(loaded.info.goal_distance_limit, 0);
-  EXPECT_EQ(loaded.info.actor_memory, ActorMemory::none);
+  EXPECT_EQ(loaded.info.actor_memory, "none");
   EXPECT_EQ(loaded.info.isa_level, "");
   EXPECT_EQ(observation_scale_mismatch(loaded.info, envs::EnvConfig{}), "");  // its absent settings: the paper's
 }
@@ -440,6 +440,7 @@ TEST_F(ModelFileRules, EveryOtherEntryIsCoveredToo) {
                           : key == std::string("actor_memory") ? "previous_action"
                           : key == std::string("env") || key == std::string("action_scale") ? "{}"
                                                                                             : "edited";
+    if (key == std::string("actor_memory")) file_.metadata["actor_memory_width"] = "3";  // a consistent edit
     expect_rejected("metadata checksum mismatch");
   }
   file_ = saved;
@@ -501,7 +502,7 @@ TEST(ShippedModels, LoadWithTheirMetadata) {
     EXPECT_EQ(model.info.episodes, 2000);
     const bool decomposed = algo == "sddpg" || algo == "sddpg-twin";
     EXPECT_EQ(model.network->spec().kind, decomposed ? NetworkKind::sddpg_actor : NetworkKind::mlp_actor);
-    EXPECT_EQ(model.info.actor_memory, ActorMemory::none) << path;
+    EXPECT_EQ(model.info.actor_memory, "none") << path;
     EXPECT_EQ(model.info.speed_action, SpeedAction::stoppable_target) << path;
     EXPECT_EQ(model.info.goal_distance_limit, 1800.0) << path;
     EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset("ENV-I")), "") << path;

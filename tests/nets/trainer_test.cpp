@@ -341,7 +341,7 @@ TEST(Trainer, DivergenceStopsWithTheEpisodeAndKeepsTheCheckpoint) {
 }
 
 RunConfig with_memory(RunConfig c) {
-  c.agent.actor_memory = ActorMemory::previous_action;
+  c.agent.actor_memory = "previous_action";
   return c;
 }
 
@@ -362,7 +362,7 @@ TEST(Trainer, WithMemoryTheAgentSeesTheActionOfTheStepBeforeAndZerosAtAnEpisodes
   c.agent.n_step = 1;  // one-step rows: a row's next observation is the following step's
   const fs::path dir = fresh_dir("memory_rows");
   train(c, dir);
-  ReplayBuffer buffer(c.agent.replay_capacity, actor_input_width(ActorMemory::previous_action), envs::kActionSize);
+  ReplayBuffer buffer(c.agent.replay_capacity, actor_input_width("previous_action"), envs::kActionSize);
   buffer.load_state(core::read_safetensors((dir / "checkpoints" / "episode-0000004.ckpt").string()), "replay.");
   const ReplayBuffer::Contents rows = buffer.contents();
   const int width = envs::kObservationSize + envs::kActionSize, act = envs::kActionSize;
@@ -386,7 +386,7 @@ TEST(Trainer, WithMemoryTheAgentSeesTheActionOfTheStepBeforeAndZerosAtAnEpisodes
   EXPECT_TRUE(some_memory_nonzero);
   // The saved actor reads the observation and the previous action, and its file says so.
   const LoadedModel model = load_model((dir / "model.safetensors").string());
-  EXPECT_EQ(model.info.actor_memory, ActorMemory::previous_action);
+  EXPECT_EQ(model.info.actor_memory, "previous_action");
   EXPECT_EQ(model.network->spec().inputs.at(0).second, width);
 }
 

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         kind != "memory_actor" && kind != "layer_norm_actor")
       throw std::runtime_error("unknown kind '" + kind + "'");
     const bool memory = kind == "memory_actor";
-    const int input_width = nets::actor_input_width(memory ? nets::ActorMemory::previous_action : nets::ActorMemory::none);
+    const int input_width = nets::actor_input_width(memory ? "previous_action" : "none");
     base::Rng rng(std::strtoull(argv[5], nullptr, 10));
     // A critic is a valid model file that no policy may fly: the refusal is tested.
     const nets::HiddenNorm norm = kind == "layer_norm_actor" ? nets::HiddenNorm::layer_norm : nets::HiddenNorm::none;
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
                                              : nets::SpeedAction::change;
     nets::ModelInfo info = nets::model_info_for(trained_in, "none (random init)", speed, 0, 0);
     if (mapped) info.goal_distance_limit = 900;  // half of target_distance_scale: most states are clipped
-    if (memory) info.actor_memory = nets::ActorMemory::previous_action;
+    if (memory) info.actor_memory = "previous_action";
     nets::save_model(argv[2], network, info);
     base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4]), memory));
   } catch (const std::exception& e) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# CTest driver: a controller and a world layout, each registered in one file of its own
-# (tests/tools/toy_controller.cpp, toy_layout.cpp), fly through `sdnav eval` as built-in ones do,
-# and an unknown name of either is refused listing the toy among the known.
+# CTest driver: a controller, a world layout and a memory kind, each registered in one file of its
+# own (tests/tools/toy_controller.cpp, toy_layout.cpp, toy_memory.cpp), fly through `sdnav eval`
+# (the memory also through `train` and `act --episodes`) as built-in ones do, and an unknown name
+# of each is refused listing the toy among the known.
 #   toys_test.sh SDNAV_WITH_TOYS WORK
 set -euo pipefail
 sdnav=$1 work=$2
@@ -48,4 +49,56 @@ rc=0
 [ "$rc" -ne 0 ] || fail "an unknown layout was flown"
 [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "an unknown layout: stderr is not one line: $(cat "$work/stderr")"
 grep -qF "env.layout must be one of grid, walls, open" "$work/stderr" || fail "the refusal does not list the toy layout: $(cat "$work/stderr")"
-echo "ok: hover flew 3 missions, all at the step limit; straight arrived 20 of 20 in the open layout; unknown names list the toys"
+# The step_count memory: an agent trains with it, its model file records it, eval flies it, and
+# `act --episodes` keeps it through each episode's rows: its actions equal stateless act's on rows
+# that spell the memory's column out (a quarter per step, restarting with each episode).
+"$sdnav" config --algo td3 >"$work/memory.json"
+python3 - "$work/memory.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+c["agent"]["actor_memory"] = "step_count"
+c["agent"]["batch_size"] = c["agent"]["learning_starts"] = 16
+json.dump(c, open(sys.argv[1], "w"))
+PY
+"$sdnav" train --config "$work/memory.json" --episodes 2 --out "$work/memory-run" --quiet >/dev/null
+model=$work/memory-run/model.safetensors
+"$sdnav" eval --model "$model" --env ENV-I --scenes 1 --missions 2 --out "$work/memory-eval.json" >/dev/null
+python3 - "$work/memory-eval.json" "$work/episodes.csv" "$work/stateless.csv" <<'PY' || fail "the memory's model was not flown as recorded"
+import json, random, sys
+r = json.load(open(sys.argv[1]))
+assert r["policy"]["actor_memory"] == "step_count" and r["policy"]["actor_memory_width"] == 1, r["policy"]
+assert r["summary"]["missions"] == 2, r["summary"]
+random.seed(3)
+with open(sys.argv[2], "w") as episodes, open(sys.argv[3], "w") as stateless:
+    for episode, steps in ((7, 3), (8, 2)):
+        for t in range(steps):
+            obs = ["%.6f" % random.uniform(0.05, 0.95) for _ in range(20)]
+            episodes.write(",".join([str(episode)] + obs) + "\n")
+            stateless.write(",".join(obs + [repr(0.25 * t)]) + "\n")
+PY
+"$sdnav" act --model "$model" --input "$work/episodes.csv" --episodes --output "$work/episode-actions.csv"
+"$sdnav" act --model "$model" --input "$work/stateless.csv" --output "$work/stateless-actions.csv"
+sed 's/,[0-9.]*$/,0/' "$work/stateless.csv" >"$work/forgetful.csv"  # the same rows, the count at 0
+"$sdnav" act --model "$model" --input "$work/forgetful.csv" --output "$work/forgetful-actions.csv"
+# One row at a time (--episodes) and a batch differ in the last bits only (float32 summation order).
+python3 - "$work/episode-actions.csv" "$work/stateless-actions.csv" "$work/forgetful-actions.csv" <<'PY' || fail "act --episodes did not keep the memory through the episodes"
+import sys
+rows = [[[float(v) for v in line.split(",")] for line in open(p).read().splitlines()[1:]] for p in sys.argv[1:4]]
+episodes, stateless, forgetful = rows
+gap = lambda a, b: max(abs(x - y) for r, s in zip(a, b) for x, y in zip(r, s))
+assert len(episodes) == len(stateless) == 5, (len(episodes), len(stateless))
+assert gap(episodes, stateless) <= 1e-5, gap(episodes, stateless)
+assert gap(stateless, forgetful) > 1e-4, "the memory's column made no difference"
+PY
+python3 - "$model" <<'PY' || fail "the model file does not record the memory"
+import json, struct, sys
+data = open(sys.argv[1], "rb").read()
+meta = json.loads(data[8:8 + struct.unpack("<Q", data[:8])[0]])["__metadata__"]
+assert meta["actor_memory"] == "step_count" and meta["actor_memory_width"] == "1", meta
+PY
+sed 's/"actor_memory": *"step_count"/"actor_memory": "nosuch"/' "$work/memory.json" >"$work/nosuch.json"
+rc=0
+"$sdnav" train --config "$work/nosuch.json" --episodes 1 --out "$work/nosuch-run" 2>"$work/stderr" >/dev/null || rc=$?
+[ "$rc" -ne 0 ] || fail "an unknown memory kind was trained"
+grep -qF "one of none, previous_action, step_count" "$work/stderr" || fail "the refusal does not list the toy memory: $(cat "$work/stderr")"
+echo "ok: hover flew 3 missions, all at the step limit; straight arrived 20 of 20 in the open layout; step_count trained, flew and kept its count through act --episodes; unknown names list the toys"

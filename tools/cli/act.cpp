@@ -1,14 +1,19 @@
-// sdnav act --model FILE --input states.csv --output actions.csv
+// sdnav act --model FILE --input states.csv --output actions.csv [--episodes]
 //
 // Batch inference with a model file and nothing else: one observation per CSV row (20 numbers in
 // envs/observation.h's order), one action row out (3 numbers in [-1, 1], header
-// speed_change,heading_change,climb_rate_change). The input may start with a header line of 20
+// speed_change,heading_change,climb_rate_change). The input may start with a header line of
 // column names (each a word, none a number or nan/inf); it is skipped. Blank lines are skipped.
 // Any other bad row, a first row of data with a bad value included, is an error naming the file,
-// line and column. A model with a memory (its `actor_memory` metadata, nets/actor_memory.h) keeps
-// none between rows: each row is its whole input, the observation followed by what it remembers
-// (23 numbers for previous_action: the actor's output at the previous step, zeros at a mission's
-// first step). See docs/model-format.md.
+// line and column.
+//
+// Rows are independent states by default: a controller starts afresh at each, and a model with a
+// memory (its `actor_memory` metadata, nets/actor_memory.h) keeps none between rows, so each row
+// is its whole input, the observation followed by what it remembers (23 numbers for
+// previous_action). With --episodes the rows are the steps of missions in order, each starting
+// with its episode's number: the policy goes through the seam every flight does (reset where the
+// number changes, its memory kept between an episode's rows), so a row is the number and the
+// observation alone, whatever the memory. See docs/model-format.md.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -42,6 +47,7 @@ struct ActOptions {
   std::string config_path;
   std::string input;
   std::string output;
+  bool episodes = false;  // the first column numbers the episode; the policy keeps its state through one
 };
 
 std::string trim(const std::string& s) {
@@ -138,11 +144,39 @@ core::Matrix controller_actions(nets::Policy& policy, const core::Matrix& states
   return actions;
 }
 
+// --episodes: each row's first column is its episode's number, a whole number; the policy is
+// reset where it changes and acts on the rest of the row, as a flight's steps in order.
+core::Matrix episode_actions(nets::Policy& policy, const core::Matrix& rows, const std::string& path) {
+  core::Matrix actions(rows.rows(), envs::kActionSize);
+  for (core::Index r = 0; r < rows.rows(); ++r) {
+    const float episode = rows(r, 0);
+    if (episode != std::floor(episode))
+      throw std::runtime_error(path + ": row " + std::to_string(r + 1) + "'s episode number " + std::to_string(episode) +
+                               " is not a whole number");
+    if (r == 0 || episode != rows(r - 1, 0)) policy.reset();
+    nets::act_on_row(policy, rows.row(r).data() + 1, actions.row(r).data());
+  }
+  return actions;
+}
+
 void run_act(const ActOptions& options) {
   if (options.model.empty() == options.policy.empty())
     throw UsageError("give exactly one of --model FILE and --policy NAME");
   const envs::EnvConfig world = options.config_path.empty() ? envs::EnvConfig::preset(options.env)
                                                             : nets::RunConfig::load(options.config_path).env;
+  if (options.episodes) {  // a model or a controller, through the Policy seam
+    std::unique_ptr<nets::Policy> policy;
+    if (options.policy.empty()) {
+      nets::LoadedModel model = nets::load_actor_model(options.model, &world);
+      check_tanh_output(options.model, model.network->spec());
+      policy = nets::make_model_policy(options.model, std::move(model));
+    } else {
+      policy = nets::make_policy(options.model, options.policy, world);
+    }
+    const core::Matrix rows = read_states_csv(options.input, 1 + envs::kObservationSize);
+    base::write_file_atomic(options.output, actions_csv(episode_actions(*policy, rows, options.input)));
+    return;
+  }
   if (!options.policy.empty()) {
     auto policy = nets::make_policy(options.model, options.policy, world);
     const core::Matrix states = read_states_csv(options.input, envs::kObservationSize);
@@ -178,6 +212,10 @@ void add_act_command(CLI::App& app) {
                   "observation then the previous action), optional header line")
       ->required();
   act->add_option("--output", options->output, "CSV of actions to write (3 columns, with header)")->required();
+  act->add_flag("--episodes", options->episodes,
+                "the rows are missions' steps in order, each first numbering its episode (21 columns): the policy "
+                "keeps its state (a model's memory, a controller's) through an episode and starts afresh where the "
+                "number changes");
   act->callback([options] { run_act(*options); });
 }
 

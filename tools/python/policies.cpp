@@ -114,7 +114,7 @@ class BatchPolicy {
     });
   }
 
-  bool stateful() const { return !model_ || model_->info.actor_memory != nets::ActorMemory::none; }
+  bool stateful() const { return !model_ || model_->info.actor_memory != "none"; }
   py::bytes model_bytes() const { return py::bytes(model_bytes_); }  // empty for a baseline
   const std::string& series() const { return series_; }
   std::string description() const { return describe_.dump(); }
