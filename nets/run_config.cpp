@@ -28,7 +28,7 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("checkpoint_every", c.checkpoint_every, kCheckpointEveryRange);
   v("keep_checkpoints", c.keep_checkpoints, SettingRange::at_least(1));
   v("saved_actor", c.saved_actor, kSavedActorNames);
-  v("helper", c.helper, kTrainingHelperNames);
+  v("helper", c.helper);
   v("helper_episodes", c.helper_episodes, SettingRange::at_least(0));
   v("helper_share", c.helper_share, SettingRange::closed(0, 1));
   v("validate_every", c.validate_every, kValidateEveryRange);

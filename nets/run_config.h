@@ -28,12 +28,9 @@ inline constexpr base::SettingRange kCheckpointEveryRange =
 inline constexpr base::SettingRange kValidateEveryRange = base::SettingRange::at_least(0).whole_numbers().noting("0 = none");
 
 enum class SavedActor { target, online };
-enum class TrainingHelper { none, apf };
 // The words a config file uses for them.
 inline constexpr base::NameTable<SavedActor, 2> kSavedActorNames{
     {{"target", SavedActor::target}, {"online", SavedActor::online}}};
-inline constexpr base::NameTable<TrainingHelper, 2> kTrainingHelperNames{
-    {{"none", TrainingHelper::none}, {"apf", TrainingHelper::apf}}};
 
 struct TrainSettings {
   int episodes = 2000;        // E in Algorithm 1 (§IV-A)
@@ -44,10 +41,11 @@ struct TrainSettings {
   // does not say; frozen, the target actor flew better (docs/paper-notes.md, "Saved actor").
   SavedActor saved_actor = SavedActor::target;
   // A non-expert helper (the paper's [25] is "DRL with non-expert helpers"): in episode e the
-  // world's own controller `helper` ("none" or "apf") flies instead of the actor with probability
-  // helper_share * (1 - (e - 1) / helper_episodes), so its share decays to 0 after helper_episodes.
+  // controller `helper` ("none", or any controller's name: apf, wallfollow, ...) flies instead of
+  // the actor with probability helper_share * (1 - (e - 1) / helper_episodes), so its share decays
+  // to 0 after helper_episodes.
   // Its transitions train the agent like any other; the saved actor always flies alone.
-  TrainingHelper helper = TrainingHelper::none;
+  std::string helper = "none";  // the name is checked by the trainer, which links the controllers
   int helper_episodes = 0;
   double helper_share = 1.0;
   // Validation during training, as Stable-Baselines3's EvalCallback does: every validate_every

@@ -96,7 +96,7 @@ TEST(Trainer, TheHelperFliesTheEarlyEpisodesAndItsShareDecays) {
   RunConfig c = tiny("sddpg", 6);
   c.env.density = 0;
   c.env.max_steps = 300;
-  c.train.helper = TrainingHelper::apf;
+  c.train.helper = "apf";
   c.train.helper_episodes = 3;  // share 1, 2/3, 1/3, then never
   const fs::path dir = fresh_dir("helper");
   train(c, dir);
@@ -109,6 +109,24 @@ TEST(Trainer, TheHelperFliesTheEarlyEpisodesAndItsShareDecays) {
   EXPECT_EQ(outcomes[0], "s");  // share 1: the helper always flies the first episode
   EXPECT_EQ(outcomes[3] + outcomes[4] + outcomes[5], "fff");  // past helper_episodes the actor flies alone
   EXPECT_EQ(train(c, fresh_dir("helper_again")), deterministic_columns(dir));
+}
+
+// Any controller may help: the wall-follower flies the first episode in an empty world as apf
+// would (it is apf until it is stuck) and arrives; a name no controller has is refused in one line.
+TEST(Trainer, AnyControllerMayHelpAndAnUnknownHelperIsRefused) {
+  RunConfig c = tiny("sddpg", 1);
+  c.env.density = 0;
+  c.env.max_steps = 300;
+  c.train.helper = "wallfollow";
+  c.train.helper_episodes = 1;  // share 1 in episode 1
+  const fs::path dir = fresh_dir("helper_wallfollow");
+  train(c, dir);
+  EXPECT_EQ(RunDirectory(dir.string()).episodes().at(0).outcome, envs::Outcome::success);
+  c.train.helper = "nosuch";
+  c.train.helper_episodes = 0;  // checked even when it would never fly
+  EXPECT_THAT([&] { train(c, fresh_dir("helper_nosuch")); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                  "config key train.helper must be none or one of straight, apf, wallfollow, got 'nosuch'")));
 }
 
 TEST(Trainer, SameSeedSameCurveBitForBit) {
