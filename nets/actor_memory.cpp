@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/base/registry.h"
+#include "nets/local_map_memory.h"
 
 namespace sdnav::nets {
 namespace {
@@ -37,7 +38,9 @@ const MemoryKind& known_kind(std::string_view name) {
 
 std::vector<MemoryKind> builtin_memory_kinds() {
   return {{"none", 0, {}},
-          {"previous_action", envs::kActionSize, [] { return std::make_unique<PreviousAction>(); }}};
+          {"previous_action", envs::kActionSize,
+           [](const envs::EnvConfig&) { return std::make_unique<PreviousAction>(); }},
+          local_map_kind()};
 }
 
 void register_memory_kind(MemoryKind kind) {
@@ -52,8 +55,8 @@ std::string memory_kind_choices() { return registry().choices(); }
 
 int actor_input_width(std::string_view memory) { return envs::kObservationSize + known_kind(memory).width; }
 
-FlightMemory::FlightMemory(std::string_view kind)
-    : kind_(known_kind(kind)), memory_(kind_.make ? kind_.make() : nullptr) {}
+FlightMemory::FlightMemory(std::string_view kind, const envs::EnvConfig& world)
+    : kind_(known_kind(kind)), memory_(kind_.make ? kind_.make(world) : nullptr) {}
 
 FlightMemory::FlightMemory(const FlightMemory& other)
     : kind_(other.kind_), memory_(other.memory_ ? other.memory_->clone() : nullptr) {}

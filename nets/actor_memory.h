@@ -8,8 +8,9 @@
 // their observation blocks as before and the global network reads the whole input row, so the
 // memory enters where the branches' outputs are combined (docs/paper-notes.md, "Learning recipe").
 //
-// The kinds by name: "none" and "previous_action" (the actor's own output in [-1, 1]^3 at the
-// previous step, zeros at a mission's first) are the library's; another is one file that defines
+// The kinds by name: "none", "previous_action" (the actor's own output in [-1, 1]^3 at the
+// previous step, zeros at a mission's first) and "local_map" (nets/local_map_memory.h: occupied
+// and visited cells around the UAV) are the library's; another is one file that defines
 // its Memory and a MemoryKind, and one MemoryKindRegistration object (tests/tools/toy_memory.cpp).
 //
 // Like ActionMapping it is the policy's, not the world's: the trainer builds the rows the agent
@@ -25,6 +26,7 @@
 #include <string_view>
 #include <vector>
 
+#include "envs/env_config.h"
 #include "envs/observation.h"
 
 namespace sdnav::nets {
@@ -44,10 +46,12 @@ class Memory {
 struct MemoryKind {
   std::string name;  // agent.actor_memory and the model file's actor_memory
   int width = 0;     // columns after the observation
-  std::function<std::unique_ptr<Memory>()> make;  // empty for "none"
+  // A flight's memory for a world of these scales (an observation's meaning in metres and
+  // radians); empty for "none".
+  std::function<std::unique_ptr<Memory>(const envs::EnvConfig& world)> make;
 };
 
-// The library's own: none, previous_action.
+// The library's own: none, previous_action, local_map.
 std::vector<MemoryKind> builtin_memory_kinds();
 // Adds a kind after the built-in ones; throws naming it when the name is taken or empty.
 void register_memory_kind(MemoryKind kind);
@@ -67,7 +71,8 @@ struct MemoryKindRegistration {
 // One flight's memory of a kind, by value: copies remember independently.
 class FlightMemory {
  public:
-  explicit FlightMemory(std::string_view kind = "none");
+  // `world`: the scales its observations have (the trained world's, for a model's memory).
+  explicit FlightMemory(std::string_view kind = "none", const envs::EnvConfig& world = {});
   FlightMemory(const FlightMemory& other);
   FlightMemory& operator=(const FlightMemory& other);
   FlightMemory(FlightMemory&&) noexcept = default;

@@ -177,19 +177,31 @@ double goal_distance_limit_entry(const core::TensorFile& file) {
   return limit.get<double>();
 }
 
-// The world's speed settings the model was trained with (the paper's where the file has none),
-// read one key at a time: a file's env may hold keys of another build.
+// The world's scales the model was trained with (the paper's where the file has none), read one
+// key at a time: a file's env may hold keys of another build. The action mapping reads the
+// speeds, the observation mapping the goal distance's scale, a memory (nets/actor_memory.h) the
+// rest that decodes an observation.
 envs::EnvConfig speed_scales(const json& env) {
   envs::EnvConfig c;
   for (auto [key, field] : {std::pair{"max_speed", &c.max_speed}, {"min_speed", &c.min_speed},
                             {"max_speed_change", &c.max_speed_change},
                             {"range_finder_max_range", &c.range_finder_max_range},
-                            {"target_distance_scale", &c.target_distance_scale}}) {
+                            {"target_distance_scale", &c.target_distance_scale}, {"ceiling", &c.ceiling},
+                            {"max_climb_rate", &c.max_climb_rate}}) {
     const auto it = env.find(key);
     if (it == env.end()) continue;
     if (!it->is_number() || !std::isfinite(it->get<double>()))
       fail(std::string("metadata malformed: env.") + key + " must be a number, got " + it->dump());
     *field = it->get<double>();
+  }
+  if (const auto angles = env.find("range_finder_angles"); angles != env.end()) {
+    if (!angles->is_array() || angles->size() != c.range_finder_angles.size())
+      fail("metadata malformed: env.range_finder_angles must be " + std::to_string(c.range_finder_angles.size()) +
+           " numbers");
+    for (size_t i = 0; i < c.range_finder_angles.size(); ++i) {
+      if (!(*angles)[i].is_number()) fail("metadata malformed: env.range_finder_angles must be numbers");
+      c.range_finder_angles[i] = (*angles)[i].get<double>();
+    }
   }
   return c;
 }
@@ -327,9 +339,9 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
     fail(std::string("metadata malformed: 'network': ") + e.what());
   }
   core::load_state_dict(*model.network, file, "");  // the tensors are exactly its parameters (checked above)
-  const envs::EnvConfig scales = speed_scales(model.info.env);
-  model.mapping = ActionMapping(model.info.speed_action, scales);
-  model.inputs = ObservationMapping(model.info.goal_distance_limit, scales);
+  model.scales = speed_scales(model.info.env);
+  model.mapping = ActionMapping(model.info.speed_action, model.scales);
+  model.inputs = ObservationMapping(model.info.goal_distance_limit, model.scales);
   verify_metadata_checksum(file);
   return model;
 }

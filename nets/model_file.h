@@ -96,6 +96,9 @@ struct LoadedModel {
   ActionMapping mapping;
   // The world's observation -> what the actor sees (its recorded goal_distance_limit).
   ObservationMapping inputs;
+  // The scales of the world it was trained in (the paper's where the file has none), with which
+  // its memory decodes an observation (nets/actor_memory.h).
+  envs::EnvConfig scales;
 };
 
 // The container image of a model, and back. from_tensor_file checks every metadata key and that

@@ -17,7 +17,7 @@ namespace {
 class ModelPolicy : public Policy {
  public:
   ModelPolicy(std::string path, LoadedModel model)
-      : path_(std::move(path)), model_(std::move(model)), memory_(model_.info.actor_memory) {}
+      : path_(std::move(path)), model_(std::move(model)), memory_(model_.info.actor_memory, model_.scales) {}
 
   envs::Action act(const envs::Observation& observation) override {
     envs::Action action;

@@ -133,7 +133,7 @@ EpisodeRecord Trainer::run_episode() {
   agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
-  FlightMemory memory(config_.agent.actor_memory);  // zeros at the episode's first step
+  FlightMemory memory(config_.agent.actor_memory, config_.env);  // zeros at the episode's first step
   NStepReturns returns(config_.agent.n_step, config_.agent.gamma);
   LossSums losses;
   // The row the agent sees; each step's next row is the following step's row, built once.

@@ -93,6 +93,7 @@ sdnav_add_fuzzer(fuzz_model_file BUILT_BY_TEST SOURCES ${CMAKE_CURRENT_SOURCE_DI
                  ${PROJECT_SOURCE_DIR}/nets/network.cpp ${PROJECT_SOURCE_DIR}/nets/model_file.cpp
                  ${PROJECT_SOURCE_DIR}/nets/action_mapping.cpp
                  ${PROJECT_SOURCE_DIR}/nets/observation_mapping.cpp ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/local_map_memory.cpp
                  CORPUS ${model_corpus} DICT ${model_dict} MAX_LEN 8192)
 
 # The scene loader and a replay of what it accepts (`sdnav eval --scene`).
@@ -106,6 +107,6 @@ sdnav_add_fuzzer(fuzz_scene SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp $
 sdnav_add_fuzzer(fuzz_settings SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_settings.cpp ${base_sources}
                  ${envs_sources} ${PROJECT_SOURCE_DIR}/nets/run_config.cpp
                  ${PROJECT_SOURCE_DIR}/nets/agent_config.cpp ${PROJECT_SOURCE_DIR}/nets/recipe.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp ${PROJECT_SOURCE_DIR}/nets/local_map_memory.cpp
                  CORPUS ${PROJECT_SOURCE_DIR}/data/configs DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                  MAX_LEN 8192)

@@ -24,7 +24,7 @@ class StepCount final : public nets::Memory {
   int steps_ = 0;
 };
 
-const nets::MemoryKindRegistration kStepCount({"step_count", 1, [] {
+const nets::MemoryKindRegistration kStepCount({"step_count", 1, [](const envs::EnvConfig&) {
                                                  return std::unique_ptr<nets::Memory>(std::make_unique<StepCount>());
                                                }});
 

@@ -100,5 +100,5 @@ sed 's/"actor_memory": *"step_count"/"actor_memory": "nosuch"/' "$work/memory.js
 rc=0
 "$sdnav" train --config "$work/nosuch.json" --episodes 1 --out "$work/nosuch-run" 2>"$work/stderr" >/dev/null || rc=$?
 [ "$rc" -ne 0 ] || fail "an unknown memory kind was trained"
-grep -qF "one of none, previous_action, step_count" "$work/stderr" || fail "the refusal does not list the toy memory: $(cat "$work/stderr")"
+grep -qF "one of none, previous_action, local_map, step_count" "$work/stderr" || fail "the refusal does not list the toy memory: $(cat "$work/stderr")"
 echo "ok: hover flew 3 missions, all at the step limit; straight arrived 20 of 20 in the open layout; step_count trained, flew and kept its count through act --episodes; unknown names list the toys"

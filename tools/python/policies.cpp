@@ -132,7 +132,7 @@ class BatchPolicy {
 
   // A batch of another size means other UAVs: every row starts with an empty memory.
   void resize_memories(size_t rows) {
-    if (memories_.size() != rows) memories_.assign(rows, nets::FlightMemory(model_->info.actor_memory));
+    if (memories_.size() != rows) memories_.assign(rows, nets::FlightMemory(model_->info.actor_memory, model_->scales));
   }
 
   std::mutex mutex_;  // guards the controllers and memories (a model's forward pass is serialised too)

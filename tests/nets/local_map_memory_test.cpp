@@ -1,0 +1,75 @@
+// The local_map memory kind: hand-placed readings land in the cells they should, in the UAV's own
+// frame, the path flown marks its cells, a reset forgets both, and the map moves with the UAV.
+#include "nets/local_map_memory.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "envs/env_config.h"
+
+namespace sdnav::nets {
+namespace {
+
+constexpr int kCells = kMapCells * kMapCells;
+
+// The observation of a UAV `goal_distance` m from the goal, heading `heading`, the goal at
+// `bearing` from its heading, with ray 0 (straight ahead) reading `ahead` m and the rest nothing.
+envs::Observation seen(const envs::EnvConfig& world, double goal_distance, double heading, double bearing, double ahead) {
+  envs::ObservationFields f;
+  f.heading = heading;
+  f.altitude = 100;
+  f.goal_distance = goal_distance;
+  f.goal_bearing = bearing;
+  f.ranges.fill(world.range_finder_max_range);
+  f.ranges[0] = ahead;
+  return envs::encode(f, world.observation_scales());
+}
+
+std::vector<float> map_of(const FlightMemory& memory) {
+  const envs::Observation nothing{};
+  std::vector<float> row = memory.input_row(nothing);
+  return {row.begin() + envs::kObservationSize, row.end()};
+}
+
+TEST(LocalMap, ARayHitAheadAndThePathLandInTheirCellsAndAResetForgetsThem) {
+  const envs::EnvConfig world;
+  ASSERT_EQ(world.range_finder_angles[0], 0.0) << "the test assumes ray 0 looks straight ahead";
+  FlightMemory memory("local_map", world);
+  EXPECT_EQ(memory.input_width(), envs::kObservationSize + 2 * kCells);
+  EXPECT_EQ(map_of(memory), std::vector<float>(2 * kCells, 0.0f));  // a mission's first step
+  // 500 m from the goal, heading +y, the goal ahead; a wall 70 m ahead.
+  memory.remember(seen(world, 500, M_PI / 2, 0, 70), {});
+  std::vector<float> map = map_of(memory);
+  const int centre = kMapCells / 2;
+  const int ahead_row = static_cast<int>(std::floor(70 / kMapCell + 0.5 * kMapCells));
+  EXPECT_EQ(map[ahead_row * kMapCells + centre], 1.0f);
+  EXPECT_EQ(map[kCells + centre * kMapCells + centre], 1.0f);  // where the UAV is: visited
+  int occupied = 0;
+  for (int k = 0; k < kCells; ++k) occupied += map[k] != 0.0f;
+  EXPECT_EQ(occupied, 1);
+  // 120 m on toward the goal, the same wall now 10 m behind the UAV: it moved two cells back.
+  memory.remember(seen(world, 380, M_PI / 2, 0, world.range_finder_max_range), {});
+  map = map_of(memory);
+  const int behind_row = static_cast<int>(std::floor(-50 / kMapCell + 0.5 * kMapCells));
+  EXPECT_EQ(map[behind_row * kMapCells + centre], 1.0f);
+  EXPECT_EQ(map[ahead_row * kMapCells + centre], 0.0f);
+  memory.reset();
+  EXPECT_EQ(map_of(memory), std::vector<float>(2 * kCells, 0.0f));
+}
+
+// The map turns with the UAV: the same wall, the UAV turned to face the other way, is behind it.
+TEST(LocalMap, TheMapIsInTheUavsFrame) {
+  const envs::EnvConfig world;
+  FlightMemory memory("local_map", world);
+  memory.remember(seen(world, 500, 0.0, 0.0, 70), {});  // heading +x, goal ahead, wall ahead
+  // Turned round on the spot: heading -x, the goal behind (bearing pi).
+  memory.remember(seen(world, 500, M_PI, M_PI, world.range_finder_max_range), {});
+  const std::vector<float> map = map_of(memory);
+  const int centre = kMapCells / 2;
+  const int behind_row = static_cast<int>(std::floor(-70 / kMapCell + 0.5 * kMapCells));
+  EXPECT_EQ(map[behind_row * kMapCells + centre], 1.0f);
+}
+
+}  // namespace
+}  // namespace sdnav::nets
