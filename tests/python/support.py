@@ -53,17 +53,17 @@ def scripted_actions(steps, n):
     return [np.stack([scheduled_action(t + 7 * i) for i in range(n)]) for t in range(steps)]
 
 
-def train_memory_model(folder):
-    """A model with actor_memory previous_action, trained by `sdnav train` for a few short episodes
-    in ENV-I (speed_action change, so the action it remembers is the one the world is sent)."""
+def train_memory_model(folder, memory="previous_action"):
+    """A model with actor_memory `memory`, trained by `sdnav train` for a few short episodes in
+    ENV-I (speed_action change, so the action it remembers is the one the world is sent)."""
     config = json.loads(subprocess.run([SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-I"], check=True,
                                        capture_output=True, text=True).stdout)
-    config["agent"].update(actor_memory="previous_action", speed_action="change", batch_size=16, learning_starts=16,
+    config["agent"].update(actor_memory=memory, speed_action="change", batch_size=16, learning_starts=16,
                            critic_hidden=[16, 16])
     config["agent"]["sddpg_actor"]["global_hidden"] = [16, 16]
     config["env"]["max_steps"] = 60
     config["train"].update(episodes=3, checkpoint_every=0)
-    config_path, run = os.path.join(folder, "memory-config.json"), os.path.join(folder, "memory-run")
+    config_path, run = os.path.join(folder, memory + "-config.json"), os.path.join(folder, memory + "-run")
     with open(config_path, "w") as f:
         json.dump(config, f)
     subprocess.run([SDNAV_BINARY, "train", "--config", config_path, "--out", run, "--quiet"], check=True,

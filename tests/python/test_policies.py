@@ -196,6 +196,38 @@ class Memory(unittest.TestCase):
         np.testing.assert_array_equal(twin(observations), first)
 
 
+class LocalMapMemory(unittest.TestCase):
+    """A memory of what the rays saw (actor_memory local_map) goes through the same seam in Python
+    as in `sdnav act --episodes`: one flight's actions agree, row by row."""
+
+    def test_a_flight_acts_as_sdnav_act_with_episodes(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            model = support.train_memory_model(tmp, "local_map")
+            env = sdnav.UavEnv("ENV-II")
+            policy = sdnav.load_policy(model, env)
+            self.assertEqual(policy.description["actor_memory"], "local_map")
+            rows, actions = [], []
+            for episode, seed in enumerate((5, 6)):
+                obs, _ = env.reset(seed=seed)
+                policy.reset()
+                for _ in range(40):
+                    action = policy(obs)
+                    rows.append([episode] + list(obs))
+                    actions.append(action)
+                    obs, _, terminated, truncated, _ = env.step(action)
+                    if terminated or truncated:
+                        break
+            states, out = os.path.join(tmp, "states.csv"), os.path.join(tmp, "actions.csv")
+            with open(states, "w") as f:
+                f.writelines(",".join("%.9g" % v for v in row) + "\n" for row in rows)
+            subprocess.run([support.SDNAV_BINARY, "act", "--model", model, "--env", "ENV-II", "--input", states,
+                            "--episodes", "--output", out], check=True, capture_output=True)
+            np.testing.assert_allclose(np.loadtxt(out, delimiter=",", skiprows=1), np.array(actions), atol=1e-5)
+            # The map matters: the same rows acted on one by one, each a fresh flight, differ.
+            forgetful = np.stack([(policy.reset(), policy(np.array(r[1:], dtype=np.float32)))[1] for r in rows])
+            self.assertGreater(np.max(np.abs(forgetful - np.array(actions))), 1e-4)
+
+
 class Baselines(unittest.TestCase):
     def test_rows_are_independent_controllers(self):
         """A controller on a batch of n rows flies like n single-row controllers, one per world:
