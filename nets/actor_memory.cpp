@@ -53,7 +53,9 @@ const MemoryKind* find_memory_kind(std::string_view name) { return registry().fi
 
 std::string memory_kind_choices() { return registry().choices(); }
 
-int actor_input_width(std::string_view memory) { return envs::kObservationSize + known_kind(memory).width; }
+int memory_width(std::string_view memory) { return known_kind(memory).width; }
+
+int actor_input_width(std::string_view memory) { return envs::kObservationSize + memory_width(memory); }
 
 FlightMemory::FlightMemory(std::string_view kind, const envs::EnvConfig& world)
     : kind_(known_kind(kind)), memory_(kind_.make ? kind_.make(world) : nullptr) {}

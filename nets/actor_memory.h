@@ -16,7 +16,7 @@
 // Like ActionMapping it is the policy's, not the world's: the trainer builds the rows the agent
 // sees (the replay buffer holds them, so the critic and its target see them too), the model file
 // records the kind and its width (`actor_memory`, `actor_memory_width`; a kind this build does not
-// know is refused in one line), eval, `sdnav act --episode-column` and Python keep one memory per
+// know is refused in one line), eval, `sdnav act --episodes` and Python keep one memory per
 // flight and reset it at each mission's start; the world's observation stays the paper's.
 #pragma once
 
@@ -59,8 +59,9 @@ const MemoryKind* find_memory_kind(std::string_view name);  // nullptr when unkn
 // "none, previous_action": for messages that list what is known.
 std::string memory_kind_choices();
 
-// The columns an actor's input row has: the observation's, then the memory's. Throws naming the
-// known kinds for an unknown one.
+// The columns a memory kind adds, and those an actor's input row has (the observation's, then the
+// memory's). Both throw naming the known kinds for an unknown one.
+int memory_width(std::string_view memory);
 int actor_input_width(std::string_view memory);
 
 // Registers a memory kind when a program starts: one object at namespace scope in its file.

@@ -181,7 +181,7 @@ double goal_distance_limit_entry(const core::TensorFile& file) {
 // key at a time: a file's env may hold keys of another build. The action mapping reads the
 // speeds, the observation mapping the goal distance's scale, a memory (nets/actor_memory.h) the
 // rest that decodes an observation.
-envs::EnvConfig speed_scales(const json& env) {
+envs::EnvConfig trained_scales(const json& env) {
   envs::EnvConfig c;
   for (auto [key, field] : {std::pair{"max_speed", &c.max_speed}, {"min_speed", &c.min_speed},
                             {"max_speed_change", &c.max_speed_change},
@@ -226,9 +226,8 @@ const std::vector<ModelInfoKey>& model_info_keys() {
       {"actor_memory", [](const I& i) { return i.actor_memory; },
        [](const F& f, I& i) { i.actor_memory = actor_memory_entry(f); }, [](const I& i) { return json(i.actor_memory); }},
       {"actor_memory_width",  // read with actor_memory, which it must fit
-       [](const I& i) { return std::to_string(actor_input_width(i.actor_memory) - envs::kObservationSize); },
-       [](const F&, I&) {},
-       [](const I& i) { return json(actor_input_width(i.actor_memory) - envs::kObservationSize); }},
+       [](const I& i) { return std::to_string(memory_width(i.actor_memory)); }, [](const F&, I&) {},
+       [](const I& i) { return json(memory_width(i.actor_memory)); }},
       {"seed", [](const I& i) { return std::to_string(i.seed); },
        [](const F& f, I& i) { i.seed = integer_entry<uint64_t>(f, "seed"); }, [](const I& i) { return json(i.seed); }},
       {"episodes", [](const I& i) { return std::to_string(i.episodes); },
@@ -339,7 +338,7 @@ LoadedModel model_from_tensor_file(const core::TensorFile& file) {
     fail(std::string("metadata malformed: 'network': ") + e.what());
   }
   core::load_state_dict(*model.network, file, "");  // the tensors are exactly its parameters (checked above)
-  model.scales = speed_scales(model.info.env);
+  model.scales = trained_scales(model.info.env);
   model.mapping = ActionMapping(model.info.speed_action, model.scales);
   model.inputs = ObservationMapping(model.info.goal_distance_limit, model.scales);
   verify_metadata_checksum(file);

@@ -87,20 +87,18 @@ void act_rows(const LoadedModel& actor, const float* inputs, int rows, float* ac
 void act_remembering(const LoadedModel& actor, const float* observations, std::span<FlightMemory> memories,
                      float* actions) {
   const int rows = static_cast<int>(memories.size());
+  std::vector<envs::Observation> seen(rows);
   std::vector<float> inputs;
   for (int r = 0; r < rows; ++r) {
-    envs::Observation o;
-    std::copy_n(observations + r * envs::kObservationSize, envs::kObservationSize, o.begin());
-    const std::vector<float> row = memories[r].input_row(o);
+    std::copy_n(observations + r * envs::kObservationSize, envs::kObservationSize, seen[r].begin());
+    const std::vector<float> row = memories[r].input_row(seen[r]);
     inputs.insert(inputs.end(), row.begin(), row.end());
   }
   actor_outputs(actor, inputs.data(), rows, actions);
   for (int r = 0; r < rows; ++r) {
     envs::Action sent;
     std::copy_n(actions + r * envs::kActionSize, envs::kActionSize, sent.begin());
-    envs::Observation o;
-    std::copy_n(observations + r * envs::kObservationSize, envs::kObservationSize, o.begin());
-    memories[r].remember(o, sent);
+    memories[r].remember(seen[r], sent);
     actor.mapping.to_world(observations + r * envs::kObservationSize, actions + r * envs::kActionSize);
   }
 }

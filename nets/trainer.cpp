@@ -44,11 +44,12 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start, Validator v
     throw std::runtime_error("train.validate_every is " + std::to_string(config_.train.validate_every) +
                              " but this trainer was given no way to fly validation missions");
   // Any controller may help (apf, wallfollow, ...); the name is checked even when it never flies.
-  if (config_.train.helper != "none" && !find_controller(config_.train.helper))
-    throw std::runtime_error("config key train.helper must be none or one of " + controller_choices() + ", got '" +
-                             config_.train.helper + "'");
-  if (config_.train.helper != "none" && config_.train.helper_episodes > 0)
-    helper_ = make_baseline_policy(config_.train.helper, config_.env);
+  if (config_.train.helper != "none") {
+    if (!find_controller(config_.train.helper))
+      throw std::runtime_error("config key train.helper must be none or one of " + controller_choices() + ", got '" +
+                               config_.train.helper + "'");
+    if (config_.train.helper_episodes > 0) helper_ = make_baseline_policy(config_.train.helper, config_.env);
+  }
   run_dir_.create();
   lock_ = run_dir_.lock_for_writing();  // before anything in the folder changes
   if (start == Start::fresh)

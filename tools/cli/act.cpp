@@ -159,20 +159,23 @@ core::Matrix episode_actions(nets::Policy& policy, const core::Matrix& rows, con
   return actions;
 }
 
+// The model act flies: refused, as eval refuses it, when trained with other observation or action
+// scales (it would read these states as something else), and when its output is not tanh.
+nets::LoadedModel actor_model(const ActOptions& options, const envs::EnvConfig& world) {
+  nets::LoadedModel model = nets::load_actor_model(options.model, &world);
+  check_tanh_output(options.model, model.network->spec());
+  return model;
+}
+
 void run_act(const ActOptions& options) {
   if (options.model.empty() == options.policy.empty())
     throw UsageError("give exactly one of --model FILE and --policy NAME");
   const envs::EnvConfig world = options.config_path.empty() ? envs::EnvConfig::preset(options.env)
                                                             : nets::RunConfig::load(options.config_path).env;
   if (options.episodes) {  // a model or a controller, through the Policy seam
-    std::unique_ptr<nets::Policy> policy;
-    if (options.policy.empty()) {
-      nets::LoadedModel model = nets::load_actor_model(options.model, &world);
-      check_tanh_output(options.model, model.network->spec());
-      policy = nets::make_model_policy(options.model, std::move(model));
-    } else {
-      policy = nets::make_policy(options.model, options.policy, world);
-    }
+    const std::unique_ptr<nets::Policy> policy =
+        options.policy.empty() ? nets::make_model_policy(options.model, actor_model(options, world))
+                               : nets::make_policy(options.model, options.policy, world);
     const core::Matrix rows = read_states_csv(options.input, 1 + envs::kObservationSize);
     base::write_file_atomic(options.output, actions_csv(episode_actions(*policy, rows, options.input)));
     return;
@@ -183,9 +186,7 @@ void run_act(const ActOptions& options) {
     base::write_file_atomic(options.output, actions_csv(controller_actions(*policy, states)));
     return;
   }
-  // A model trained with other observation or action scales would read these states as something else.
-  const nets::LoadedModel model = nets::load_actor_model(options.model, &world);
-  check_tanh_output(options.model, model.network->spec());
+  const nets::LoadedModel model = actor_model(options, world);
   const core::Matrix states = read_states_csv(options.input, nets::actor_input_width(model.info.actor_memory));
   // The world actions, as eval flies them: the actor's outputs through its action mapping.
   core::Matrix actions(states.rows(), envs::kActionSize);

@@ -294,9 +294,15 @@ std::string validation_table_markdown(const fs::path& root) {
 
 std::vector<IndexEntry> write_best_model_outputs(const fs::path& root, const fs::path& out) {
   const fs::path best = best_models_root(root);
-  bool any = false;
-  for (const auto& env : kPaperEnvironments) any = any || !load_env_results(best, env).empty();
-  if (!any) return {};
+  // Whether there is anything to draw, without reading the results twice: one result file is enough.
+  const auto has_result = [&](const std::string& env) {
+    const fs::path dir = eval_path(best, env, "any").parent_path();
+    if (!fs::is_directory(dir)) return false;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".json") return true;
+    return false;
+  };
+  if (std::none_of(kPaperEnvironments.begin(), kPaperEnvironments.end(), has_result)) return {};
   fs::create_directories(out / "tables");
   std::vector<IndexEntry> e =
       table3(best, out, "table3_best", "Table III of the best-kept models (each run's best validation, best.safetensors)");
