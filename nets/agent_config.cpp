@@ -68,6 +68,8 @@ const auto visit_settings = [](auto& c, auto& v) {
     s("branch_output", c.sddpg_actor.branch_output, kPositive);
     s("global_hidden", c.sddpg_actor.global_hidden);
     s("target_branch_sees_internal", c.sddpg_actor.target_branch_sees_internal);
+    s("memory_hidden", c.sddpg_actor.memory_hidden);
+    s("memory_output", c.sddpg_actor.memory_output, kPositive);
   });
   v("actor_hidden", c.actor_hidden);
   v("critic_hidden", c.critic_hidden);
@@ -142,6 +144,12 @@ void AgentConfig::validate() const {
                         base::setting_value_text(epsilon_min));
   base::require_setting(find_memory_kind(actor_memory) != nullptr, "agent.actor_memory", "one of " + memory_kind_choices(),
                         "'" + actor_memory + "'");
+  if (!sddpg_actor.memory_hidden.empty()) {
+    require_sizes(sddpg_actor.memory_hidden, "sddpg_actor.memory_hidden");
+    base::require_setting(decomposed_actor && memory_width(actor_memory) > 0, "agent.sddpg_actor.memory_hidden",
+                          "[] unless the decomposed actor has a memory (agent.actor_memory)",
+                          "a memory sub-network with actor_memory '" + actor_memory + "'");
+  }
 }
 
 }  // namespace sdnav::nets

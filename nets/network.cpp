@@ -283,11 +283,20 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width, Hidd
     target.inputs.insert(target.inputs.begin(), InputRef{"obs", i0, i1});
     target.sizes.front() += i1 - i0;
   }
-  const int global_in = 2 * sizes.branch_output + input_width;
-  BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}},
-                   mlp(global_in, sizes.global_hidden, envs::kActionSize)};
-  for (BlockSpec* b : {&obstacle, &target, &global}) b->hidden_norm = norm;
-  return {NetworkKind::sddpg_actor, {{"obs", input_width}}, {obstacle, target, global}, "global"};
+  std::vector<BlockSpec> blocks{obstacle, target};
+  BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}}, {}};
+  int global_in = 2 * sizes.branch_output + input_width;
+  if (!sizes.memory_hidden.empty() && input_width > envs::kObservationSize) {
+    const int memory_in = input_width - envs::kObservationSize;
+    blocks.push_back({"sub_memory", {{"obs", envs::kObservationSize, input_width}},
+                      mlp(memory_in, sizes.memory_hidden, sizes.memory_output)});
+    global.inputs = {{"sub_obstacle"}, {"sub_target"}, {"sub_memory"}, {"obs", 0, envs::kObservationSize}};
+    global_in += sizes.memory_output - memory_in;
+  }
+  global.sizes = mlp(global_in, sizes.global_hidden, envs::kActionSize);
+  blocks.push_back(global);
+  for (BlockSpec& b : blocks) b.hidden_norm = norm;
+  return {NetworkKind::sddpg_actor, {{"obs", input_width}}, blocks, "global"};
 }
 
 NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm) {

@@ -114,11 +114,17 @@ struct SddpgActorSizes {
   int branch_output = 3;
   std::vector<int> global_hidden{64, 64};
   bool target_branch_sees_internal = false;
+  // A third sub-network on what the policy remembers (nets/actor_memory.h), beside the paper's
+  // two: the global network then reads [a_o, a_g, a_m, s] instead of [a_o, a_g, s, memory]. Empty
+  // (the default, and the only choice without a memory): the memory's columns enter the global
+  // network as they are.
+  std::vector<int> memory_hidden{};
+  int memory_output = 8;
 };
 // The specs below are laid out on envs/observation.h's blocks and action size (Network validates
 // a spec when it is built from one). Their input "obs" is `input_width` columns wide: the
 // observation, then what the policy remembers (nets/actor_memory.h), which the SDDPG-NAV actor's
-// global network reads and its sub-networks do not.
+// global network reads, or its memory sub-network when SddpgActorSizes::memory_hidden is set.
 NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width = envs::kObservationSize,
                              HiddenNorm norm = HiddenNorm::none);
 // DDPG's and TD3's actor: one MLP on the whole state, tanh output.

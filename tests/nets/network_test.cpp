@@ -69,6 +69,32 @@ TEST(Network, TargetBranchCanSeeTheInternalState) {
   EXPECT_EQ(actor.forward({random_batch(2, envs::kObservationSize, 4)}).cols(), envs::kActionSize);
 }
 
+// With a memory sub-network the global network reads the three branches and the observation, and
+// the memory's columns reach the action only through the memory branch.
+TEST(Network, MemorySubNetworkIsTheOnlyWayTheMemoryReachesTheGlobalNetwork) {
+  SddpgActorSizes sizes;
+  sizes.memory_hidden = {16};
+  sizes.memory_output = 5;
+  const int width = envs::kObservationSize + 7;
+  const NetworkSpec spec = sddpg_actor_spec(sizes, width);
+  ASSERT_EQ(spec.blocks.size(), 4u);
+  EXPECT_EQ(spec.blocks[2].name, "sub_memory");
+  EXPECT_EQ(spec.blocks[2].sizes, (std::vector<int>{7, 16, 5}));
+  EXPECT_EQ(spec.blocks[3].sizes.front(), 2 * sizes.branch_output + 5 + envs::kObservationSize);
+  EXPECT_EQ(NetworkSpec::from_json(spec.to_json()).to_json(), spec.to_json());
+
+  base::Rng rng(8);
+  Network actor(spec, rng);
+  core::NoGradGuard no_grad;
+  const core::Tensor s = random_batch(4, width, 9);
+  core::Matrix other = s.value();
+  other.rightCols(7).setConstant(0.5f);  // another memory, the same observation
+  const core::Tensor a = actor.forward({s}), b = actor.forward({core::Tensor(other)});
+  EXPECT_FALSE(a.value().isApprox(b.value(), 1e-4f));
+  // Without a memory the setting changes nothing: the paper's three blocks.
+  EXPECT_EQ(sddpg_actor_spec(sizes).to_json(), sddpg_actor_spec({}).to_json());
+}
+
 TEST(Network, CriticReadsStateAndAction) {
   base::Rng rng(5);
   Network critic(critic_spec({64, 64}), rng);

@@ -178,6 +178,20 @@ TEST(RunConfig, WholeNumberSettingsRefuseFractionsAndNegativeSeeds) {
   EXPECT_EQ(message_of(nlohmann::json::parse(R"({"train": {"seed": 3}, "agent": {"batch_size": 64}})")), "");
 }
 
+// A memory sub-network needs a memory to read: refused in one line naming the setting otherwise.
+TEST(RunConfig, AMemorySubNetworkNeedsAMemory) {
+  const nlohmann::json branch = {{"sddpg_actor", {{"memory_hidden", {32}}}}};
+  EXPECT_EQ(message_of({{"agent", branch}}),
+            "config key agent.sddpg_actor.memory_hidden must be [] unless the decomposed actor has a memory "
+            "(agent.actor_memory), got a memory sub-network with actor_memory 'none'");
+  nlohmann::json with_map = branch;
+  with_map["actor_memory"] = "local_map";
+  EXPECT_EQ(message_of({{"agent", with_map}}), "");
+  with_map["sddpg_actor"]["memory_hidden"] = {0};
+  EXPECT_EQ(message_of({{"agent", with_map}}),
+            "config key agent.sddpg_actor.memory_hidden must be layer sizes in 1..4096, got 0");
+}
+
 TEST(RunConfig, TableTwoValuesAreTheSddpgDefaultsOfThePaperRecipe) {
   const RunConfig c = RunConfig::defaults("sddpg", Recipe::paper);
   EXPECT_EQ(c.agent.actor_lr, 4e-4);
