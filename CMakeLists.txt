@@ -96,7 +96,7 @@ add_subdirectory(tools)
 # The layers the Python module links are position-independent code whether or not the module is
 # built, so that a tree configured before pybind11 was installed (setup.sh run, then test)
 # recompiles none of them once it is.
-set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(sdnav_base sdnav_core sdnav_envs ${SDNAV_NETS_LIBRARIES} sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(SDNAV_BUILD_TESTS)
   enable_testing()

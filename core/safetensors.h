@@ -6,7 +6,7 @@
 // Files must stay readable by numpy alone (docs/model-format.md), so this layer adds nothing but
 // one metadata entry: a checksum of the data buffer.
 //
-// This file knows nothing of networks; nets/model_file.h gives the metadata its meaning.
+// This file knows nothing of networks; nets/policies/model_file.h gives the metadata its meaning.
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 // tensors say what they are:
 //   module     "<prefix><dotted parameter name>"   e.g. "agent.actor.global.0.weight"
 //   optimiser  metadata "<prefix>step", tensors "<prefix>slot.<i>" (Adam: m then v, per parameter)
-// Checkpoints and model files (nets/model_file.h) store parameters this one way, in PyTorch's
+// Checkpoints and model files (nets/policies/model_file.h) store parameters this one way, in PyTorch's
 // shapes, as each module registered them (Module::FileShape): a weight [out, in], a bias or a
 // LayerNorm gain [out] (core keeps them 1 x out in memory). Loading needs a module or optimiser of
 // the same shape: every entry must be present with the parameter's shape, else the error names it

@@ -126,7 +126,7 @@ ACTIVATIONS = {
 
 
 def block_layers(block):
-    """A block's layers as nn.Sequential holds them (nets/network.h, block_layers): (index, kind,
+    """A block's layers as nn.Sequential holds them (nets/agent/network.h, block_layers): (index, kind,
     activation word) for Linear, [LayerNorm,] activation, ..., the last Linear, the output activation."""
     layers, linears = [], len(block["sizes"]) - 1
     for i in range(linears):
@@ -168,7 +168,7 @@ def forward(network, tensors, inputs):
 
 
 def actor_inputs(metadata, states):
-    """What the actor sees of the states (nets/observation_mapping.h): the goal distance, column
+    """What the actor sees of the states (nets/agent/observation_mapping.h): the goal distance, column
     16 (v/vmax, heading, climb, z, 12 ranges, then d^h), clipped at goal_distance_limit metres."""
     limit = float(metadata.get("goal_distance_limit", "0"))
     if limit <= 0:
@@ -180,7 +180,7 @@ def actor_inputs(metadata, states):
 
 
 OBSERVATION_SIZE = 20
-ACTOR_MEMORY_WIDTHS = {"none": 0, "previous_action": 3}  # nets/actor_memory.h
+ACTOR_MEMORY_WIDTHS = {"none": 0, "previous_action": 3}  # nets/memory/actor_memory.h
 
 
 def actor_input_width(metadata, network_width):
@@ -202,7 +202,7 @@ def actor_input_width(metadata, network_width):
 
 
 def to_world_actions(metadata, states, actions):
-    """The world's actions for an actor's outputs (nets/action_mapping.h): a "target" speed output
+    """The world's actions for an actor's outputs (nets/agent/action_mapping.h): a "target" speed output
     names a speed in [min_speed, max_speed], a "stoppable_target" one a speed in [min_speed, the
     speed from which braking stops the UAV within the range finders' range]; either is sent as the
     change toward it from the observed speed."""

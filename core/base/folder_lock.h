@@ -3,7 +3,7 @@
 // (command, host, pid, start time), so a second writer is refused at once in one line naming
 // who has the folder. Readers (eval of a model, figures of a run) take no lock: every file is
 // written whole by base::write_file_atomic, and an episodes.csv row counts once its newline is
-// there (nets/run_directory.h).
+// there (nets/training/run_directory.h).
 //
 // The lock is a Linux open file description lock (fcntl F_OFD_SETLK) on the whole file: the
 // kernel drops it when the process ends in any way (kill -9 included), so a record left behind by

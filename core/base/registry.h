@@ -1,5 +1,5 @@
 // A list of named kinds that a program may extend when it starts: the world layouts
-// (envs/layouts.h) and the controllers (nets/controller_registry.h). The library's own entries come
+// (envs/layouts.h) and the controllers (nets/controllers/controller_registry.h). The library's own entries come
 // first, in the order they are given; an entry registered later (by a registration object in its
 // own file) goes after them. An Entry has a std::string `name`.
 #pragma once

@@ -31,7 +31,7 @@ file(GLOB base_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/base/*.cpp)
 file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 file(GLOB envs_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/envs/*.cpp)
 file(GLOB all_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/base/*.h ${PROJECT_SOURCE_DIR}/core/*.h
-     ${PROJECT_SOURCE_DIR}/envs/*.h ${PROJECT_SOURCE_DIR}/nets/*.h)
+     ${PROJECT_SOURCE_DIR}/envs/*.h ${PROJECT_SOURCE_DIR}/nets/*/*.h)
 set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
 file(MAKE_DIRECTORY ${artifacts})
 
@@ -90,10 +90,10 @@ sdnav_add_fuzzer(fuzz_safetensors SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_safet
 # The whole model loader: container + nets::model_from_tensor_file + a forward pass.
 sdnav_add_fuzzer(fuzz_model_file BUILT_BY_TEST SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model_file.cpp
                  ${core_sources} ${base_sources} ${envs_sources}
-                 ${PROJECT_SOURCE_DIR}/nets/network.cpp ${PROJECT_SOURCE_DIR}/nets/model_file.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/action_mapping.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/observation_mapping.cpp ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/local_map_memory.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/agent/network.cpp ${PROJECT_SOURCE_DIR}/nets/policies/model_file.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/agent/action_mapping.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/agent/observation_mapping.cpp ${PROJECT_SOURCE_DIR}/nets/memory/actor_memory.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/memory/local_map_memory.cpp
                  CORPUS ${model_corpus} DICT ${model_dict} MAX_LEN 8192)
 
 # The scene loader and a replay of what it accepts (`sdnav eval --scene`).
@@ -103,10 +103,10 @@ sdnav_add_fuzzer(fuzz_scene SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp $
 
 # The settings reader over every section of a config file (`--config`); env.layout's check reads
 # the layout registry, which takes the scene generators along (envs_sources), and
-# agent.actor_memory's the memory kinds' (nets/actor_memory.cpp).
+# agent.actor_memory's the memory kinds' (nets/memory/actor_memory.cpp).
 sdnav_add_fuzzer(fuzz_settings SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_settings.cpp ${base_sources}
-                 ${envs_sources} ${PROJECT_SOURCE_DIR}/nets/run_config.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/agent_config.cpp ${PROJECT_SOURCE_DIR}/nets/recipe.cpp
-                 ${PROJECT_SOURCE_DIR}/nets/actor_memory.cpp ${PROJECT_SOURCE_DIR}/nets/local_map_memory.cpp
+                 ${envs_sources} ${PROJECT_SOURCE_DIR}/nets/training/run_config.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/agent/agent_config.cpp ${PROJECT_SOURCE_DIR}/nets/agent/recipe.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/memory/actor_memory.cpp ${PROJECT_SOURCE_DIR}/nets/memory/local_map_memory.cpp
                  CORPUS ${PROJECT_SOURCE_DIR}/data/configs DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                  MAX_LEN 8192)

@@ -8,7 +8,7 @@
 #include "core/safetensors.h"
 #include "core/tensor.h"
 #include "envs/env_config.h"
-#include "nets/model_file.h"
+#include "nets/policies/model_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sdnav;

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "core/base/json_file.h"
-#include "nets/run_config.h"
+#include "nets/training/run_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sdnav;

@@ -25,10 +25,10 @@
 #include <memory>
 
 #include "envs/uav_env.h"
-#include "nets/action_mapping.h"
-#include "nets/policy.h"
-#include "nets/recipe.h"
-#include "nets/trainer.h"
+#include "nets/agent/action_mapping.h"
+#include "nets/policies/policy.h"
+#include "nets/agent/recipe.h"
+#include "nets/training/trainer.h"
 
 namespace sdnav::nets {
 namespace {

@@ -1,6 +1,6 @@
 // The actor's speed output as a change of speed (the paper's, the identity) or a target speed,
 // carried out through the world's own eq. (1).
-#include "nets/action_mapping.h"
+#include "nets/agent/action_mapping.h"
 
 #include <gtest/gtest.h>
 

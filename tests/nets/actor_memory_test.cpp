@@ -1,6 +1,6 @@
 // What a policy carries between steps: the previous action it sent, fed after the observation by
 // every policy made from a model file that records it, reset at a mission's start.
-#include "nets/actor_memory.h"
+#include "nets/memory/actor_memory.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "core/base/rng.h"
-#include "nets/model_file.h"
-#include "nets/policy.h"
+#include "nets/policies/model_file.h"
+#include "nets/policies/policy.h"
 
 namespace sdnav::nets {
 namespace {
@@ -107,6 +107,8 @@ TEST_F(ModelWithMemory, APolicyFeedsTheActorItsPreviousOutputAndForgetsItAtReset
   policy->reset();
   EXPECT_EQ(policy->act(observation(20)), world_action(model, with_previous(observation(20), {0, 0, 0})));
   EXPECT_EQ(policy->describe().at("actor_memory"), "previous_action");
+  // Its own series: a model with a memory never joins the memoryless algorithm's rows.
+  EXPECT_EQ(policy->series(), "sddpg+previous_action");
 }
 
 // Several flights at once keep one memory each.
@@ -141,6 +143,7 @@ TEST_F(ModelWithMemory, TheFileRecordsTheMemoryAndAFileWithoutTheWordHasNone) {
   old.metadata.erase("actor_memory");  // a file written before the memory was recorded
   old.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(old.metadata);
   EXPECT_EQ(model_from_tensor_file(old).info.actor_memory, "none");
+  EXPECT_EQ(make_model_policy("old", model_from_tensor_file(old))->series(), "sddpg");
 }
 
 TEST_F(ModelWithMemory, AWrongWordOrAWidthThatDoesNotFitTheMemoryIsRefused) {

@@ -1,4 +1,4 @@
-#include "nets/agent.h"
+#include "nets/agent/agent.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The non-learning controllers: bounded actions, the flights they must manage, and their settings
 // file.
-#include "nets/baselines.h"
+#include "nets/controllers/baselines.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include "core/base/rng.h"
 #include "envs/scene_generator.h"
 #include "envs/uav_env.h"
+#include "nets/controllers/controller_registry.h"
 #include "tests/nets/fly_policy.h"
 
 namespace sdnav::nets {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "nets/episode_record.h"
+#include "nets/training/episode_record.h"
 
 namespace sdnav::nets::testing_support {
 

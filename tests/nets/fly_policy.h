@@ -3,7 +3,7 @@
 
 #include "envs/env_config.h"
 #include "envs/uav_env.h"
-#include "nets/policy.h"
+#include "nets/policies/policy.h"
 
 namespace sdnav::nets::testing_support {
 

@@ -1,6 +1,6 @@
 // The local_map memory kind: hand-placed readings land in the cells they should, in the UAV's own
 // frame, the path flown marks its cells, a reset forgets both, and the map moves with the UAV.
-#include "nets/local_map_memory.h"
+#include "nets/memory/local_map_memory.h"
 
 #include <gtest/gtest.h>
 

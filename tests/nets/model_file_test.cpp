@@ -1,6 +1,6 @@
 // Model files: a saved network comes back bit for bit from the file alone, and every way the
 // metadata or the tensors can disagree with the architecture is refused by name.
-#include "nets/model_file.h"
+#include "nets/policies/model_file.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,8 +15,8 @@
 #include "core/isa.h"
 #include "core/no_grad.h"
 #include "envs/observation.h"
-#include "nets/agent_config.h"
-#include "nets/policy.h"
+#include "nets/agent/agent_config.h"
+#include "nets/policies/policy.h"
 
 namespace sdnav::nets {
 namespace {

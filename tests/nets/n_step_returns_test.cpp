@@ -1,5 +1,5 @@
 // n-step transitions from an episode's steps, checked by hand, and the one-step path unchanged.
-#include "nets/n_step_returns.h"
+#include "nets/agent/n_step_returns.h"
 
 #include <gtest/gtest.h>
 

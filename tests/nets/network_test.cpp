@@ -1,4 +1,4 @@
-#include "nets/network.h"
+#include "nets/agent/network.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // What an actor sees of the world's observation: the identity, or the goal distance clipped.
-#include "nets/observation_mapping.h"
+#include "nets/agent/observation_mapping.h"
 
 #include <gtest/gtest.h>
 

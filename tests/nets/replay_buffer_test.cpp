@@ -1,4 +1,4 @@
-#include "nets/replay_buffer.h"
+#include "nets/agent/replay_buffer.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

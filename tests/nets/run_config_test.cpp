@@ -1,4 +1,4 @@
-#include "nets/run_config.h"
+#include "nets/training/run_config.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

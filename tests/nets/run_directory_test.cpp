@@ -1,7 +1,7 @@
-// The run folder (nets/run_directory.h): episodes.csv written and read back through one column
-// table (nets/episode_record.h), layout 1 read from its fixture, checkpoints kept and pruned. The
+// The run folder (nets/training/run_directory.h): episodes.csv written and read back through one column
+// table (nets/training/episode_record.h), layout 1 read from its fixture, checkpoints kept and pruned. The
 // resume itself is exercised through the trainer (trainer_test.cpp, train_kill_resume_test.cpp).
-#include "nets/run_directory.h"
+#include "nets/training/run_directory.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

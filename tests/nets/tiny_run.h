@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "nets/run_config.h"
+#include "nets/training/run_config.h"
 
 namespace sdnav::nets::testing_support {
 

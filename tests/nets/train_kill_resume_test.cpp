@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "core/safetensors.h"
-#include "nets/run_config.h"
-#include "nets/run_directory.h"
-#include "nets/trainer.h"
+#include "nets/training/run_config.h"
+#include "nets/training/run_directory.h"
+#include "nets/training/trainer.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
 #include "tests/tools/stepped_child.h"

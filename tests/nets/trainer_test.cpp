@@ -1,4 +1,4 @@
-#include "nets/trainer.h"
+#include "nets/training/trainer.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,8 +15,8 @@
 #include "core/base/folder_lock.h"
 #include "core/isa.h"
 #include "core/safetensors.h"
-#include "nets/model_file.h"
-#include "nets/policy.h"
+#include "nets/policies/model_file.h"
+#include "nets/policies/policy.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
 

@@ -1,6 +1,6 @@
 // The wallfollow controller: it leaves the local minimum apf stays in, flies as apf does where the
 // field makes progress, forgets its memory at reset, and names its settings' errors.
-#include "nets/wall_follower.h"
+#include "nets/controllers/wall_follower.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 
 #include "envs/scene_generator.h"
 #include "envs/uav_env.h"
+#include "nets/controllers/controller_registry.h"
 #include "tests/nets/fly_policy.h"
 
 namespace sdnav::nets {

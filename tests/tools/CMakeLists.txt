@@ -8,11 +8,12 @@ if(Python3_Interpreter_FOUND)  # tools/flight_report.py on a real evaluation's t
                    ${PROJECT_SOURCE_DIR}/tools/flight_report.py ${CMAKE_CURRENT_BINARY_DIR}/flight_report)
 endif()
 
-# sdnav plus three files: a toy controller, a toy world layout and a toy memory kind, each
-# registered as any is (tests/tools/toy_controller.cpp, toy_layout.cpp, toy_memory.cpp), flown
-# through `sdnav train`, `eval` and `act`.
+# sdnav plus four files: a toy controller, a toy world layout, a toy memory kind and a toy algorithm,
+# each registered as any is (tests/tools/toy_controller.cpp, toy_layout.cpp, toy_memory.cpp,
+# toy_algorithm.cpp), flown through `sdnav train`, `eval` and `act`.
 add_executable(sdnav_with_toys ${PROJECT_SOURCE_DIR}/tools/cli/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/toy_controller.cpp
-                               ${CMAKE_CURRENT_SOURCE_DIR}/toy_layout.cpp ${CMAKE_CURRENT_SOURCE_DIR}/toy_memory.cpp)
+                               ${CMAKE_CURRENT_SOURCE_DIR}/toy_layout.cpp ${CMAKE_CURRENT_SOURCE_DIR}/toy_memory.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/toy_algorithm.cpp)
 target_link_libraries(sdnav_with_toys PRIVATE sdnav_tools)
 add_test(NAME toys_fly_through_sdnav_eval
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/toys_test.sh $<TARGET_FILE:sdnav_with_toys> ${CMAKE_CURRENT_BINARY_DIR}/toys)

@@ -11,7 +11,7 @@
 
 #include "envs/env_config.h"
 #include "core/base/setting_range.h"
-#include "nets/run_config.h"
+#include "nets/training/run_config.h"
 #include "tests/tools/cli_run.h"
 #include "tools/scheduling/job_pool.h"
 #include "tools/eval/missions.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "nets/run_config.h"
+#include "nets/training/run_config.h"
 #include "tests/tools/cli_run.h"
 #include "tools/eval/missions.h"
 

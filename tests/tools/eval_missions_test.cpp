@@ -7,7 +7,8 @@
 #include <functional>
 
 #include "envs/trajectory.h"
-#include "nets/policy.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/policy.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
 

@@ -14,8 +14,9 @@
 
 #include "envs/scene_io.h"
 #include "envs/trajectory.h"
-#include "nets/policy.h"
-#include "nets/run_directory.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/policy.h"
+#include "nets/training/run_directory.h"
 #include "tools/reproduce/paper_outputs.h"
 #include "tools/reproduce/layout.h"
 #include "tools/reproduce/wall_outputs.h"

@@ -15,7 +15,7 @@
 
 #include "core/base/files.h"
 #include "core/safetensors.h"
-#include "nets/run_directory.h"
+#include "nets/training/run_directory.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/tools/cli_run.h"
 #include "tests/tools/tmpfs.h"

@@ -27,7 +27,7 @@
 
 #include "core/base/folder_lock.h"
 #include "core/base/rng.h"
-#include "nets/run_directory.h"
+#include "nets/training/run_directory.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
 #include "tests/tools/cli_run.h"

@@ -175,6 +175,9 @@ TEST(Palette, KnownSeriesHaveDistinctColoursAndNames) {
   EXPECT_EQ(series_style("my-variant").display_name, "my-variant");
   EXPECT_EQ(series_style("my-variant").color, series_style("my-variant").color);
   EXPECT_EQ(canonical_order({"x", "td3", "sddpg"}), (std::vector<std::string>{"sddpg", "td3", "x"}));
+  // A model with a memory is its algorithm's variant, named after both.
+  EXPECT_EQ(series_style("sddpg+local_map").display_name, "SDDPG-NAV + local map");
+  EXPECT_EQ(series_style("td3+previous_action").display_name, "TD3 + previous action");
 }
 
 // ---- line chart -------------------------------------------------------------------------

@@ -19,8 +19,8 @@
 #include "core/safetensors.h"
 #include "envs/env_config.h"
 #include "envs/observation.h"
-#include "nets/model_file.h"
-#include "nets/network.h"
+#include "nets/policies/model_file.h"
+#include "nets/agent/network.h"
 
 namespace {
 

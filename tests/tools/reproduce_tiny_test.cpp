@@ -17,7 +17,7 @@
 #include <regex>
 #include <sstream>
 
-#include "nets/run_directory.h"
+#include "nets/training/run_directory.h"
 
 namespace {
 

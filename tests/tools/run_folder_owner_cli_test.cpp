@@ -21,7 +21,7 @@
 
 #include "core/base/folder_lock.h"
 #include "core/base/progress_line.h"
-#include "nets/run_directory.h"
+#include "nets/training/run_directory.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/tools/cli_run.h"
 #include "tests/tools/stepped_child.h"

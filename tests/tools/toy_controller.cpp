@@ -6,8 +6,8 @@
 // hits anything, so every mission ends at the step limit: the test can tell it flew.
 #include <memory>
 
-#include "nets/controller_registry.h"
-#include "nets/policy.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/policy.h"
 
 namespace {
 

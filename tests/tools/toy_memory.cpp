@@ -7,7 +7,7 @@
 // float, so a states CSV can spell the same column): one column, 0 at a mission's first step.
 #include <memory>
 
-#include "nets/actor_memory.h"
+#include "nets/memory/actor_memory.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# CTest driver: a controller, a world layout and a memory kind, each registered in one file of its
-# own (tests/tools/toy_controller.cpp, toy_layout.cpp, toy_memory.cpp), fly through `sdnav eval`
-# (the memory also through `train` and `act --episodes`) as built-in ones do, and an unknown name
-# of each is refused listing the toy among the known.
+# CTest driver: a controller, a world layout, a memory kind and an algorithm, each registered in one
+# file of its own (tests/tools/toy_controller.cpp, toy_layout.cpp, toy_memory.cpp, toy_algorithm.cpp),
+# fly through `sdnav eval` (the memory and the algorithm also through `train`, the memory through
+# `act --episodes`) as built-in ones do, and an unknown name of each is refused listing the toy.
 #   toys_test.sh SDNAV_WITH_TOYS WORK
 set -euo pipefail
 sdnav=$1 work=$2
@@ -101,4 +101,30 @@ rc=0
 "$sdnav" train --config "$work/nosuch.json" --episodes 1 --out "$work/nosuch-run" 2>"$work/stderr" >/dev/null || rc=$?
 [ "$rc" -ne 0 ] || fail "an unknown memory kind was trained"
 grep -qF "one of none, previous_action, local_map, step_count" "$work/stderr" || fail "the refusal does not list the toy memory: $(cat "$work/stderr")"
-echo "ok: hover flew 3 missions, all at the step limit; straight arrived 20 of 20 in the open layout; step_count trained, flew and kept its count through act --episodes; unknown names list the toys"
+# The td3-ou algorithm: its config is TD3's with OU noise and nothing else, it trains, its model
+# file and eval result name it, and an unknown algorithm is refused listing it.
+"$sdnav" config --algo td3-ou >"$work/td3-ou.json"
+"$sdnav" config --algo td3 >"$work/td3.json"
+python3 - "$work/td3-ou.json" "$work/td3.json" <<'PY' || fail "td3-ou's config is not TD3's with OU noise"
+import json, sys
+toy, td3 = (json.load(open(p)) for p in sys.argv[1:3])
+assert (toy["agent"]["algorithm"], td3["agent"]["algorithm"]) == ("td3-ou", "td3")
+assert (toy["agent"]["noise"], td3["agent"]["noise"]) == ("ou", "gaussian")
+differ = {k for k in toy["agent"] if toy["agent"][k] != td3["agent"][k]}
+assert differ == {"algorithm", "noise"} and {**toy, "agent": None} == {**td3, "agent": None}, differ
+toy["agent"]["batch_size"] = toy["agent"]["learning_starts"] = 16
+json.dump(toy, open(sys.argv[1], "w"))
+PY
+"$sdnav" train --config "$work/td3-ou.json" --episodes 2 --out "$work/td3-ou-run" --quiet >/dev/null
+"$sdnav" eval --model "$work/td3-ou-run/model.safetensors" --env ENV-I --scenes 1 --missions 2 --out "$work/td3-ou-eval.json" >/dev/null
+python3 - "$work/td3-ou-eval.json" <<'PY' || fail "the toy algorithm's model was not flown under its name"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["series"] == "td3-ou", r["series"]
+assert r["policy"]["algorithm"] == "td3-ou", r["policy"]
+PY
+rc=0
+"$sdnav" train --algo nosuch --episodes 1 --out "$work/nosuch-algo" 2>"$work/stderr" >/dev/null || rc=$?
+[ "$rc" -ne 0 ] || fail "an unknown algorithm was trained"
+grep -qF "td3-ou" "$work/stderr" || fail "the refusal does not list the toy algorithm: $(cat "$work/stderr")"
+echo "ok: hover flew 3 missions, all at the step limit; straight arrived 20 of 20 in the open layout; step_count trained, flew and kept its count through act --episodes; td3-ou trained and flew under its name; unknown names list the toys"

@@ -8,7 +8,7 @@
 // line and column.
 //
 // Rows are independent states by default: a controller starts afresh at each, and a model with a
-// memory (its `actor_memory` metadata, nets/actor_memory.h) keeps none between rows, so each row
+// memory (its `actor_memory` metadata, nets/memory/actor_memory.h) keeps none between rows, so each row
 // is its whole input, the observation followed by what it remembers (23 numbers for
 // previous_action). With --episodes the rows are the steps of missions in order, each starting
 // with its episode's number: the policy goes through the seam every flight does (reset where the
@@ -28,10 +28,10 @@
 #include "core/base/files.h"
 #include "core/tensor.h"
 #include "envs/observation.h"
-#include "nets/controller_registry.h"
-#include "nets/model_file.h"
-#include "nets/policy.h"
-#include "nets/run_config.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/model_file.h"
+#include "nets/policies/policy.h"
+#include "nets/training/run_config.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 
@@ -40,7 +40,7 @@ namespace {
 
 struct ActOptions {
   std::string model;
-  std::string policy;  // a controller (nets/controller_registry.h) instead of a model
+  std::string policy;  // a controller (nets/controllers/controller_registry.h) instead of a model
   // The world whose scales a controller reads the observation with, and a model must have been
   // trained with: a preset, or the env section of a config file.
   std::string env = "ENV-I";

@@ -18,7 +18,7 @@
 #include "core/no_grad.h"
 #include "core/ops.h"
 #include "core/optim.h"
-#include "nets/network.h"
+#include "nets/agent/network.h"
 #include "tools/cli/bench.h"
 
 namespace sdnav::cli {

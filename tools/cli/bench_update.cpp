@@ -16,9 +16,9 @@
 
 #include "core/base/rng.h"
 #include "envs/uav_env.h"
-#include "nets/agent.h"
-#include "nets/replay_buffer.h"
-#include "nets/run_config.h"
+#include "nets/agent/agent.h"
+#include "nets/agent/replay_buffer.h"
+#include "nets/training/run_config.h"
 #include "tools/cli/bench.h"
 #include "tools/cli/flags.h"
 
@@ -122,7 +122,7 @@ void add_bench_update(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "update", "Time one training update: the anchors' networks, or nets::Agent::update with --agent");
   cmd->add_option("--agent", options->agent,
-                  base::joined_names(nets::kAlgorithmNames, " | ", " | ") + ": time nets::Agent::update with that default config")
+                  algorithm_choices_text() + ": time nets::Agent::update with that default config")
       ->check(CLI::IsMember(nets::algorithm_words()));
   // Widths as the agent config allows them; batches as large.
   const base::SettingRange width = nets::kLayerWidthRange;

@@ -11,9 +11,9 @@
 
 #include "core/base/number_text.h"
 #include "core/base/progress_line.h"
-#include "nets/controller_registry.h"
-#include "nets/policy.h"
-#include "nets/run_config.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/policy.h"
+#include "nets/training/run_config.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 #include "tools/eval/missions.h"

@@ -3,8 +3,9 @@
 #include <cstdio>
 
 #include "envs/env_config.h"
-#include "nets/policy.h"
-#include "nets/recipe.h"
+#include "nets/agent/recipe.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/policy.h"
 
 namespace sdnav::cli {
 
@@ -36,6 +37,12 @@ CLI::Validator env_preset_name() {
 std::string env_preset_choices() {
   std::string names;
   for (const std::string_view p : envs::kEnvPresets) names += (names.empty() ? "" : " | ") + std::string(p);
+  return names;
+}
+
+std::string algorithm_choices_text() {
+  std::string names;
+  for (const std::string& a : nets::algorithm_words()) names += (names.empty() ? "" : " | ") + a;
   return names;
 }
 

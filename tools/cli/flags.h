@@ -83,7 +83,9 @@ CLI::Validator checked_by(std::function<void(const std::string&)> check);
 CLI::Validator env_preset_name();
 // The preset names for --help: "ENV-I | ENV-II | ... | WALLS-DYNAMIC".
 std::string env_preset_choices();
-// Checks a non-learning controller's name (nets/controller_registry.h) with nets::make_baseline_policy's rule.
+// The registered algorithms for --help: "sddpg | ddpg | td3 | sddpg-twin" (nets/agent/algorithm.h).
+std::string algorithm_choices_text();
+// Checks a non-learning controller's name (nets/controllers/controller_registry.h) with nets::make_baseline_policy's rule.
 CLI::Validator baseline_policy_name();
 // Checks a recipe's name (paper | sdnav-1 | ... | sdnav-6) with nets::recipe_from_string's rule.
 CLI::Validator recipe_name();

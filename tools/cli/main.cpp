@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/isa.h"
-#include "nets/model_file.h"
+#include "nets/policies/model_file.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 

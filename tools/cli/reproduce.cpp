@@ -13,9 +13,9 @@
 
 #include "core/base/files.h"
 #include "core/base/folder_lock.h"
-#include "nets/recipe.h"
-#include "nets/run_config.h"
-#include "nets/run_directory.h"
+#include "nets/agent/recipe.h"
+#include "nets/training/run_config.h"
+#include "nets/training/run_directory.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/flags.h"
 #include "tools/scheduling/job_pool.h"

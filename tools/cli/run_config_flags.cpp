@@ -6,7 +6,7 @@ namespace sdnav::cli {
 
 void RunConfigFlags::add_to(CLI::App& cmd) {
   cmd.add_option("--algo", algorithm,
-                 base::joined_names(nets::kAlgorithmNames, " | ", " | ") + " (default: the config's, or sddpg)")
+                 algorithm_choices_text() + " (default: the config's, or sddpg)")
       ->check(CLI::IsMember(nets::algorithm_words()));
   cmd.add_option("--recipe", recipe,
                  nets::recipe_choices() + " (default: the config's, or " + std::string(nets::to_string(nets::kDefaultRecipe)) +
@@ -30,9 +30,9 @@ nets::RunConfig RunConfigFlags::resolve() const {
   const nets::Recipe chosen = recipe ? nets::recipe_from_string(*recipe) : nets::kDefaultRecipe;
   nets::RunConfig c = config_path.empty() ? nets::RunConfig::defaults(algorithm.value_or("sddpg"), chosen)
                                           : nets::RunConfig::load(config_path);
-  if (algorithm && nets::to_string(c.agent.algorithm) != *algorithm)
+  if (algorithm && c.agent.algorithm != *algorithm)
     throw UsageError("--algo " + *algorithm + " but " + config_path + " configures " +
-                     std::string(nets::to_string(c.agent.algorithm)));
+                     c.agent.algorithm);
   if (recipe && c.recipe != chosen)
     throw UsageError("--recipe " + *recipe + " but " + config_path + " is recipe " + std::string(nets::to_string(c.recipe)));
   if (env) {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/base/progress_line.h"
-#include "nets/trainer.h"
+#include "nets/training/trainer.h"
 #include "tools/eval/missions.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_config_flags.h"

@@ -20,7 +20,7 @@
 #include "envs/env_config.h"
 #include "core/base/setting_range.h"
 #include "envs/uav_env.h"
-#include "nets/policy.h"
+#include "nets/policies/policy.h"
 #include "tools/results/stats.h"
 
 namespace sdnav::tools {

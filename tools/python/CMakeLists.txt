@@ -18,7 +18,7 @@ message(STATUS "sdnav Python module: for ${Python_EXECUTABLE} (Python ${Python_V
 # A shared module links the static layers, which must therefore be position-independent code.
 # sdnav_plot (tools/plot's drawing on OpenCV core and imgproc) draws UavEnv.render(); the rest of
 # tools/ (CLI11, PNG codecs, evaluation) stays out of the module.
-set_target_properties(sdnav_base sdnav_core sdnav_envs sdnav_nets sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(sdnav_base sdnav_core sdnav_envs ${SDNAV_NETS_LIBRARIES} sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/sdnav)
 file(GLOB SDNAV_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -8,8 +8,8 @@
 
 #include "core/base/json_file.h"
 #include "envs/uav_env.h"
-#include "nets/recipe.h"
-#include "nets/run_config.h"
+#include "nets/agent/recipe.h"
+#include "nets/training/run_config.h"
 #include "tools/python/bindings.h"
 #include "tools/python/render.h"
 

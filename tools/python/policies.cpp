@@ -1,6 +1,6 @@
 // sdnav._sdnav.Policy: a model file's actor or a baseline controller, called on a batch of
 // observations (one row per UAV). A model is one batched forward pass; a controller, and a model
-// with a memory (nets/actor_memory.h), keep state between steps, so the policy holds one
+// with a memory (nets/memory/actor_memory.h), keep state between steps, so the policy holds one
 // controller or memory per row, and reset(rows) restarts them.
 // Every call runs under the policy's own lock (bindings.h, locked): the controllers a call resizes
 // are the ones it then uses, whatever other threads call the same policy. A model keeps its
@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "core/base/files.h"
-#include "nets/policy.h"
+#include "nets/controllers/controller_registry.h"
+#include "nets/policies/policy.h"
 #include "tools/python/bindings.h"
 
 namespace sdnav::python {

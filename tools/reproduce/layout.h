@@ -20,15 +20,21 @@
 #include <vector>
 
 #include "envs/env_config.h"
-#include "nets/agent_config.h"
-#include "nets/run_directory.h"
+#include "nets/agent/agent_config.h"
+#include "nets/training/run_directory.h"
 #include "tools/eval/missions.h"
 #include "tools/eval/sweep.h"
 #include "tools/results/series.h"
 
 namespace sdnav::tools {
 
-inline const std::vector<std::string> kLearnedAlgorithms = nets::algorithm_words();
+// The library's own algorithms, which a budget trains (an algorithm a program registers is not
+// part of the paper's budget).
+inline const std::vector<std::string> kLearnedAlgorithms = [] {
+  std::vector<std::string> names;
+  for (const nets::Algorithm& a : nets::builtin_algorithms()) names.push_back(a.name);
+  return names;
+}();
 inline const std::vector<std::string> kBaselines = {"straight", "apf"};
 // The paper's worlds: what Table III, Fig. 8 and the seed table iterate.
 inline const std::vector<std::string> kPaperEnvironments(envs::kPaperEnvPresets.begin(), envs::kPaperEnvPresets.end());

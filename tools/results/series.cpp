@@ -1,30 +1,18 @@
 #include "tools/results/series.h"
 
 #include <algorithm>
-#include <array>
-#include <tuple>
-
-#include "core/base/names.h"
-#include "nets/agent_config.h"
-#include "nets/controller_registry.h"
+#include "nets/agent/algorithm.h"
+#include "nets/controllers/controller_registry.h"
 
 namespace sdnav::tools {
 namespace {
 
-// Each algorithm's display name and colour (Tableau-10 without its red and green, which mark
-// start and goal): one row per word of nets::kAlgorithmNames, in their order.
-constexpr std::array<std::tuple<nets::Algorithm, std::string_view, std::uint32_t>, 4> kAlgorithmSeries{{
-    {nets::Algorithm::sddpg, "SDDPG-NAV", 0x1F77B4},                  // blue
-    {nets::Algorithm::ddpg, "DDPG", 0xFF7F0E},                        // orange
-    {nets::Algorithm::td3, "TD3", 0x9467BD},                          // purple
-    {nets::Algorithm::sddpg_twin, "SDDPG-NAV + twin critics", 0xE377C2},  // pink
-}};
-static_assert(kAlgorithmSeries.size() == nets::kAlgorithmNames.size(), "one series row per algorithm word");
-
 std::vector<KnownSeries> make_known_series() {
   std::vector<KnownSeries> out;
-  for (const auto& [algorithm, name, rgb] : kAlgorithmSeries)
-    out.push_back({std::string(nets::to_string(algorithm)), std::string(name), rgb});
+  for (const std::string& algorithm : nets::algorithm_words()) {
+    const nets::Algorithm& a = *nets::find_algorithm(algorithm);
+    out.push_back({a.name, a.display_name, a.colour});
+  }
   for (const std::string& controller : nets::controller_names()) {
     const nets::Controller& c = *nets::find_controller(controller);
     out.push_back({c.name, c.display_name, c.colour});
@@ -34,7 +22,7 @@ std::vector<KnownSeries> make_known_series() {
 
 }  // namespace
 
-// Made on first use: after every controller a program registers at start-up.
+// Made on first use: after every algorithm and controller a program registers at start-up.
 const std::vector<KnownSeries>& known_series() {
   static const std::vector<KnownSeries> series = make_known_series();
   return series;
@@ -47,8 +35,12 @@ const KnownSeries* find_series(std::string_view key) {
 }
 
 std::string display_name(std::string_view key) {
-  const KnownSeries* s = find_series(key);
-  return s ? s->display_name : std::string(key);
+  if (const KnownSeries* s = find_series(key)) return s->display_name;
+  const auto plus = key.find('+');
+  if (plus == std::string_view::npos) return std::string(key);
+  std::string memory(key.substr(plus + 1));  // a model with a memory: "sddpg+local_map"
+  std::replace(memory.begin(), memory.end(), '_', ' ');
+  return display_name(key.substr(0, plus)) + " + " + memory;
 }
 
 std::vector<std::string> known_series_keys() {

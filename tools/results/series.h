@@ -1,7 +1,8 @@
-// The series of the results: one key per policy (an algorithm word as --algo names it, a
-// controller's name as --policy does), its name in figures and tables, its colour, and the one
-// order in which every figure, table and the reproduce index lists them: the algorithms (this
-// file's table), then the registered controllers (nets/controller_registry.h).
+// The series of the results: one key per policy (an algorithm's name as --algo names it, with
+// "+<memory kind>" for a model with a memory, a controller's name as --policy does), its name in
+// figures and tables, its colour, and the one order in which every figure, table and the
+// reproduce index lists them: the registered algorithms (nets/agent/algorithm.h), then the
+// registered controllers (nets/controllers/controller_registry.h).
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,7 @@ const std::vector<KnownSeries>& known_series();
 // The entry of `key`, or nullptr.
 const KnownSeries* find_series(std::string_view key);
 
-// "SDDPG-NAV", "TD3", ...; an unknown key is its own name.
+// "SDDPG-NAV", "TD3", "SDDPG-NAV + local map" (sddpg+local_map), ...; an unknown key is its own name.
 std::string display_name(std::string_view key);
 
 // The known keys in their canonical order.

@@ -90,7 +90,7 @@ def load_policy(path, env=None):
 
 
 def baseline_policy(name, env):
-    """A registered controller by name ("straight", "apf", "wallfollow": nets/controller_registry.h)
+    """A registered controller by name ("straight", "apf", "wallfollow": nets/controllers/controller_registry.h)
     with its tuned settings, for env's world scales."""
     if env is None:
         raise ValueError("baseline_policy needs the env it flies in (the controllers read its scales)")

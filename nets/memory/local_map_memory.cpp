@@ -1,0 +1,79 @@
+#include "nets/memory/local_map_memory.h"
+
+#include <array>
+#include <cmath>
+#include <deque>
+
+namespace sdnav::nets {
+namespace {
+
+struct Point {
+  double x = 0, y = 0;  // m, relative to the goal, the world's axes
+};
+
+class LocalMap final : public Memory {
+ public:
+  explicit LocalMap(const envs::EnvConfig& world)
+      : scales_(world.observation_scales()), angles_(world.range_finder_angles) {}
+
+  void reset() override {
+    hits_.clear();
+    visited_.clear();
+    grid_.fill(0.0f);
+  }
+
+  void append_to(std::vector<float>& row) const override { row.insert(row.end(), grid_.begin(), grid_.end()); }
+
+  void remember(const envs::Observation& observation, const envs::Action&) override {
+    const envs::ObservationFields f = envs::decode(observation, scales_);
+    const double toward_goal = f.heading + f.goal_bearing;
+    const Point uav{-f.goal_distance * std::cos(toward_goal), -f.goal_distance * std::sin(toward_goal)};
+    for (size_t i = 0; i < f.ranges.size(); ++i) {
+      if (f.ranges[i] >= 0.999 * scales_.max_range) continue;  // nothing within range
+      const double a = f.heading + angles_[i];
+      keep(hits_, {uav.x + f.ranges[i] * std::cos(a), uav.y + f.ranges[i] * std::sin(a)}, kRememberedHits);
+    }
+    keep(visited_, uav, kRememberedSteps);
+    draw(uav, f.heading);
+  }
+
+  std::unique_ptr<Memory> clone() const override { return std::make_unique<LocalMap>(*this); }
+
+ private:
+  static void keep(std::deque<Point>& points, Point p, int limit) {
+    points.push_back(p);
+    if (static_cast<int>(points.size()) > limit) points.pop_front();
+  }
+
+  // The cell of `p` in the UAV's frame (ahead, left), or -1 outside the grid.
+  static int cell_of(Point p, Point uav, double cos_h, double sin_h) {
+    const double dx = p.x - uav.x, dy = p.y - uav.y;
+    const double ahead = cos_h * dx + sin_h * dy, left = -sin_h * dx + cos_h * dy;
+    const int r = static_cast<int>(std::floor(ahead / kMapCell + 0.5 * kMapCells));
+    const int c = static_cast<int>(std::floor(left / kMapCell + 0.5 * kMapCells));
+    return r >= 0 && r < kMapCells && c >= 0 && c < kMapCells ? r * kMapCells + c : -1;
+  }
+
+  void draw(Point uav, double heading) {
+    grid_.fill(0.0f);
+    const double cos_h = std::cos(heading), sin_h = std::sin(heading);
+    for (const Point& p : hits_)
+      if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[k] = 1.0f;
+    for (const Point& p : visited_)
+      if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[kMapCells * kMapCells + k] = 1.0f;
+  }
+
+  envs::ObservationScales scales_;
+  std::array<double, envs::kRangeFinderCount> angles_;
+  std::deque<Point> hits_, visited_;
+  std::array<float, 2 * kMapCells * kMapCells> grid_{};
+};
+
+}  // namespace
+
+MemoryKind local_map_kind() {
+  return {"local_map", 2 * kMapCells * kMapCells,
+          [](const envs::EnvConfig& world) { return std::make_unique<LocalMap>(world); }};
+}
+
+}  // namespace sdnav::nets
