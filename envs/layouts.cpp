@@ -30,12 +30,7 @@ Field walls_field(const EnvConfig& config, base::Rng& rng) {
   return field;
 }
 
-// Made on first use, so a LayoutRegistration in another file's static initialisation finds the
-// built-in ones already there.
-base::Registry<LayoutKind>& registry() {
-  static base::Registry<LayoutKind> layouts(builtin_layouts(), "layout");
-  return layouts;
-}
+base::Registry<LayoutKind>& registry() { return base::program_registry(builtin_layouts, "layout"); }
 
 }  // namespace
 

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
 #include "core/base/files.h"
 #include "core/base/json_file.h"
+#include "core/base/names.h"
 
 namespace sdnav::envs {
 namespace {
@@ -49,18 +51,13 @@ Vec3 point(const json& j, const char* key) {
   return p;
 }
 
-std::string_view shape_name(Shape shape) {
-  switch (shape) {
-    case Shape::cylinder: return "cylinder";
-    case Shape::box: return "box";
-    case Shape::wall: return "wall";
-  }
-  return "";
-}
+// The words of a scene file's "shape".
+constexpr base::NameTable<Shape, 3> kShapeNames{
+    {{"cylinder", Shape::cylinder}, {"box", Shape::box}, {"wall", Shape::wall}}};
 
 json obstacle_to_json(const Obstacle& o) {
   json j;
-  j["shape"] = shape_name(o.shape);
+  j["shape"] = base::name_of(kShapeNames, o.shape);
   j["x"] = o.x;
   j["y"] = o.y;
   if (o.shape == Shape::wall) {
@@ -84,11 +81,12 @@ double footprint_size(const json& j, const std::string& where, const char* key) 
 Obstacle obstacle_from_json(const json& j, const std::string& where) {
   Obstacle o;
   const json& shape = member(j, where, "shape");
-  if (shape == "cylinder") {
-    o.shape = Shape::cylinder;
+  const auto named = shape.is_string() ? base::mode_named(kShapeNames, shape.get<std::string>()) : std::nullopt;
+  if (!named) bad(where + ".shape", "must be " + base::joined_names(kShapeNames, ", ", " or ", "\""), shape);
+  o.shape = *named;
+  if (o.shape == Shape::cylinder) {
     o.size = footprint_size(j, where, "radius");
-  } else if (shape == "box" || shape == "wall") {
-    o.shape = shape == "box" ? Shape::box : Shape::wall;
+  } else {
     if (o.shape == Shape::box) {
       o.size = footprint_size(j, where, "half_size");
     } else {
@@ -96,8 +94,6 @@ Obstacle obstacle_from_json(const json& j, const std::string& where) {
       o.half_width = footprint_size(j, where, "half_width");
     }
     if (j.contains("yaw")) o.yaw = number(j, where, "yaw");
-  } else {
-    bad(where + ".shape", "must be \"cylinder\", \"box\" or \"wall\"", shape);
   }
   o.x = number(j, where, "x");
   o.y = number(j, where, "y");

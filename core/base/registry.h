@@ -1,5 +1,6 @@
 // A list of named kinds that a program may extend when it starts: the world layouts
-// (envs/layouts.h) and the controllers (nets/controllers/controller_registry.h). The library's own entries come
+// (envs/layouts.h), the controllers (nets/controllers/controller_registry.h), the memory kinds
+// (nets/memory/actor_memory.h) and the algorithms (nets/agent/algorithm.h). The library's own entries come
 // first, in the order they are given; an entry registered later (by a registration object in its
 // own file) goes after them. An Entry has a std::string `name`.
 #pragma once
@@ -48,5 +49,14 @@ class Registry {
   std::string kind_;
   std::vector<Entry> entries_;
 };
+
+// The program's one registry of `Entry`, made on its first use from `builtin()`, so that a
+// registration object in another file's static initialisation finds the library's entries already
+// there, whatever order the program initialises its files in.
+template <class Entry>
+Registry<Entry>& program_registry(std::vector<Entry> (*builtin)(), std::string_view kind) {
+  static Registry<Entry> entries(builtin(), std::string(kind));
+  return entries;
+}
 
 }  // namespace sdnav::base

@@ -9,7 +9,7 @@ namespace sdnav::nets {
 AgentConfig AgentConfig::defaults(std::string_view algorithm) {
   const Algorithm* named = find_algorithm(algorithm);
   if (!named)
-    throw std::runtime_error("unknown algorithm \"" + std::string(algorithm) + "\" (known: " + algorithm_choices() + ")");
+    throw std::runtime_error("unknown algorithm \"" + std::string(algorithm) + "\" (known: " + algorithms().choices() + ")");
   AgentConfig c;
   c.algorithm = named->name;
   named->configure(c);
@@ -109,7 +109,7 @@ void AgentConfig::validate() const {
                         std::to_string(learning_starts));
   base::require_setting(epsilon_min >= 0 && epsilon_min <= epsilon_start, "agent.epsilon_min", "in [0, epsilon_start]",
                         base::setting_value_text(epsilon_min));
-  base::require_setting(find_algorithm(algorithm) != nullptr, "agent.algorithm", "one of " + algorithm_choices(),
+  base::require_setting(find_algorithm(algorithm) != nullptr, "agent.algorithm", "one of " + algorithms().choices(),
                         "'" + algorithm + "'");
   base::require_setting(find_memory_kind(actor_memory) != nullptr, "agent.actor_memory", "one of " + memory_kind_choices(),
                         "'" + actor_memory + "'");

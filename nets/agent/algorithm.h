@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/base/registry.h"
+
 namespace sdnav::nets {
 
 struct AgentConfig;
@@ -29,19 +31,16 @@ struct Algorithm {
 // The library's own, in the order tables and figures list them: sddpg, ddpg, td3, sddpg-twin.
 std::vector<Algorithm> builtin_algorithms();
 
-// Adds an algorithm after the built-in ones; throws naming it when the name is taken or empty.
-void register_algorithm(Algorithm algorithm);
-// The entry of `name`, or nullptr.
-const Algorithm* find_algorithm(std::string_view name);
-// Every registered name, built-in ones first: what --algo accepts.
-std::vector<std::string> algorithm_words();
-// "sddpg, ddpg, td3, sddpg-twin": for messages that list what is known.
-std::string algorithm_choices();
+// Every registered algorithm, the built-in ones first: find(name), names() (what --algo accepts)
+// and choices() ("sddpg, ddpg, td3, sddpg-twin", for messages that list what is known).
+const base::Registry<Algorithm>& algorithms();
+inline const Algorithm* find_algorithm(std::string_view name) { return algorithms().find(name); }
+inline std::vector<std::string> algorithm_words() { return algorithms().names(); }
 
 // Registers an algorithm when a program starts: one object at namespace scope in the file that
-// defines it.
+// defines it. Throws naming it when its name is taken or empty, or it configures nothing.
 struct AlgorithmRegistration {
-  explicit AlgorithmRegistration(Algorithm algorithm) { register_algorithm(std::move(algorithm)); }
+  explicit AlgorithmRegistration(Algorithm algorithm);
 };
 
 }  // namespace sdnav::nets

@@ -8,12 +8,7 @@
 namespace sdnav::nets {
 namespace {
 
-// Made on first use, so a ControllerRegistration in another file's static initialisation finds
-// the built-in ones already there, whatever the order the program initialises its files in.
-base::Registry<Controller>& registry() {
-  static base::Registry<Controller> controllers(builtin_controllers(), "controller");
-  return controllers;
-}
+base::Registry<Controller>& registry() { return base::program_registry(builtin_controllers, "controller"); }
 
 }  // namespace
 

@@ -20,12 +20,7 @@ class PreviousAction final : public Memory {
   envs::Action previous_{};
 };
 
-// Made on first use, so a MemoryKindRegistration in another file's static initialisation finds
-// the built-in ones already there, whatever the order the program initialises its files in.
-base::Registry<MemoryKind>& registry() {
-  static base::Registry<MemoryKind> kinds(builtin_memory_kinds(), "memory kind");
-  return kinds;
-}
+base::Registry<MemoryKind>& registry() { return base::program_registry(builtin_memory_kinds, "memory kind"); }
 
 const MemoryKind& known_kind(std::string_view name) {
   const MemoryKind* kind = find_memory_kind(name);

@@ -102,11 +102,14 @@ sdnav_add_fuzzer(fuzz_scene SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp $
                  MAX_LEN 16384)
 
 # The settings reader over every section of a config file (`--config`); env.layout's check reads
-# the layout registry, which takes the scene generators along (envs_sources), and
-# agent.actor_memory's the memory kinds' (nets/memory/actor_memory.cpp).
+# the layout registry, which takes the scene generators along (envs_sources), agent.algorithm's
+# the algorithms' (nets/agent/algorithm.cpp and its files) and agent.actor_memory's the memory
+# kinds' (nets/memory/actor_memory.cpp).
+file(GLOB algorithm_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/nets/agent/algorithms/*.cpp)
 sdnav_add_fuzzer(fuzz_settings SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_settings.cpp ${base_sources}
                  ${envs_sources} ${PROJECT_SOURCE_DIR}/nets/training/run_config.cpp
                  ${PROJECT_SOURCE_DIR}/nets/agent/agent_config.cpp ${PROJECT_SOURCE_DIR}/nets/agent/recipe.cpp
+                 ${PROJECT_SOURCE_DIR}/nets/agent/algorithm.cpp ${algorithm_sources}
                  ${PROJECT_SOURCE_DIR}/nets/memory/actor_memory.cpp ${PROJECT_SOURCE_DIR}/nets/memory/local_map_memory.cpp
                  CORPUS ${PROJECT_SOURCE_DIR}/data/configs DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                  MAX_LEN 8192)

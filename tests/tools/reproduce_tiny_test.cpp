@@ -17,6 +17,8 @@
 #include <regex>
 #include <sstream>
 
+#include "nets/agent/recipe.h"
+#include "nets/training/run_config.h"
 #include "nets/training/run_directory.h"
 
 namespace {
@@ -60,12 +62,47 @@ TEST(ReproduceTiny, WritesEveryIndexedFileAndSkipsFinishedWorkOnRerun) {
   EXPECT_FALSE(fs::exists(dir / "best/eval/WALLS-SPARSE"));
   EXPECT_TRUE(fs::exists(dir / "sweeps/area/apf.csv"));
 
+  EXPECT_FALSE(fs::exists(dir / "eval/WALLS-SPARSE"));  // tiny flies no walls world
+  EXPECT_FALSE(fs::exists(dir / "tables/walls.md"));
+
+  // A model trained in a walls world with a local map, as --walls-models takes one.
+  const fs::path models = dir.string() + "_walls_models";
+  fs::create_directories(models);
+  sdnav::nets::RunConfig walls = sdnav::nets::RunConfig::defaults("sddpg");
+  walls.env_preset = "WALLS-SPARSE";
+  walls.env = sdnav::nets::recipe_training_world(walls.recipe, "WALLS-SPARSE");
+  walls.agent.actor_memory = "local_map";
+  std::ofstream(models / "config.json") << walls.to_json().dump();
+  const std::string train = std::string(SDNAV_BINARY) + " train --config " + (models / "config.json").string() +
+                            " --episodes 2 --quiet --out " + (models / "run").string() + " > " + dir.string() + ".stdout 2>&1";
+  ASSERT_EQ(std::system(train.c_str()), 0) << read(dir.string() + ".stdout");
+  fs::rename(models / "run/model.safetensors", models / "sddpg-WALLS-SPARSE-seed0.safetensors");
+  fs::remove_all(models / "run");
+  fs::remove(models / "config.json");
+
   const auto trained = fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv");
   const auto evaluated = fs::last_write_time(dir / "eval/ENV-III/ddpg_seed1.json");
   fs::remove(dir / "eval/ENV-II/straight.json");  // one missing result: only it is redone
-  const std::string again = std::string(SDNAV_BINARY) + " reproduce --budget tiny --out " + dir.string() + " > " +
-                            (dir.string() + ".stdout") + " 2>&1";
+  const std::string again = std::string(SDNAV_BINARY) + " reproduce --budget tiny --out " + dir.string() +
+                            " --walls-models " + models.string() + " > " + (dir.string() + ".stdout") + " 2>&1";
   ASSERT_EQ(std::system(again.c_str()), 0) << read(dir.string() + ".stdout");
+  // The walls model flies the walls worlds alone, under its memory's series, into their table.
+  for (const char* env : {"WALLS-SPARSE", "WALLS-DENSE", "WALLS-DYNAMIC"}) {
+    std::vector<std::string> flown;
+    for (const auto& f : fs::directory_iterator(dir / "eval" / env)) flown.push_back(f.path().filename().string());
+    EXPECT_EQ(flown, std::vector<std::string>{"sddpg-WALLS-SPARSE-seed0.json"}) << env;
+  }
+  EXPECT_FALSE(fs::exists(dir / "eval/ENV-I/sddpg-WALLS-SPARSE-seed0.json"));
+  EXPECT_NE(read(dir / "eval/WALLS-DENSE/sddpg-WALLS-SPARSE-seed0.json").find("\"series\": \"sddpg+local_map\""),
+            std::string::npos);
+  EXPECT_NE(read(dir / "tables/walls.md").find("SDDPG-NAV + local map"), std::string::npos) << read(dir / "tables/walls.md");
+  fs::remove_all(models);
+  const std::string none = std::string(SDNAV_BINARY) + " reproduce --budget tiny --out " + dir.string() +
+                           " --walls-models " + models.string() + " > " + (dir.string() + ".stdout") + " 2>&1";
+  const int refused = std::system(none.c_str());
+  ASSERT_TRUE(WIFEXITED(refused));
+  EXPECT_EQ(WEXITSTATUS(refused), 2) << read(dir.string() + ".stdout");
+  EXPECT_NE(read(dir.string() + ".stdout").find("--walls-models " + models.string()), std::string::npos);
   EXPECT_NE(read(dir.string() + ".stdout").find("train      nothing left to do"), std::string::npos);
   EXPECT_EQ(fs::last_write_time(dir / "runs/sddpg/seed_0/episodes.csv"), trained);
   EXPECT_EQ(fs::last_write_time(dir / "eval/ENV-III/ddpg_seed1.json"), evaluated);

@@ -61,6 +61,7 @@ struct ReproduceArgs {
   std::string scheduler = "local";
   tools::SlurmOptions slurm;
   bool no_wait = false;
+  std::string walls_models;  // a folder of models trained in the walls worlds, flown there (beyond the paper)
 };
 
 // The episodes a run has recorded so far.
@@ -93,9 +94,24 @@ struct Evaluee {
   bool flies_dynamic_task;          // the learned seed-0 models also fly Fig. 11's task
   bool walls_only = false;          // a controller flown in the walls worlds alone (tools::kWallBaselines)
   bool best_kept = false;           // a run's best.safetensors: ENV-I..IV alone, filed under best/ (layout.h)
+  bool trained_in_walls = false;    // a --walls-models model: the walls worlds alone, in any budget
 };
 
-std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
+// The model files of a --walls-models folder, in name order; refused in one line when the folder
+// holds no model.
+std::vector<fs::path> walls_model_files(const std::string& folder) {
+  if (folder.empty()) return {};
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.path().extension() == ".safetensors") files.push_back(fs::absolute(entry.path()));
+  if (ec) throw UsageError("--walls-models " + folder + ": " + ec.message());
+  if (files.empty()) throw UsageError("--walls-models " + folder + " holds no .safetensors model");
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b, const std::vector<fs::path>& walls_models) {
   std::vector<Evaluee> out;
   for (int seed = 0; seed < b.seeds; ++seed)
     for (const auto& algo : tools::kLearnedAlgorithms)
@@ -109,6 +125,10 @@ std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b) {
   for (const auto& p : tools::kBaselines) out.push_back({p, {"--policy", p}, true, false});
   if (b.walls)
     for (const auto& p : tools::kWallBaselines) out.push_back({p, {"--policy", p}, true, false, true});
+  // Models trained in the walls worlds fly them alone, under their model's series (an algorithm
+  // with a memory is its own: sddpg+local_map), so the paper's tables stay as they are.
+  for (const fs::path& m : walls_models)
+    out.push_back({m.stem().string(), {"--model", m.string()}, false, false, true, false, true});
   return out;
 }
 
@@ -142,17 +162,19 @@ void add_sweep_jobs(const std::string& self, const fs::path& root, const Budget&
   }
 }
 
-std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root, const Budget& b) {
+std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root, const Budget& b,
+                                  const std::vector<fs::path>& walls_models) {
   std::vector<tools::Job> jobs, sweeps;
   const std::vector<std::string> protocol = {"--scenes", std::to_string(b.scenes), "--missions", std::to_string(b.missions),
                                              "--seed", "1000", "--quiet"};
   std::vector<std::string> worlds = tools::kPaperEnvironments;
-  if (b.walls) worlds.insert(worlds.end(), tools::kWallEnvironments.begin(), tools::kWallEnvironments.end());
-  for (const Evaluee& e : evaluees(root, b)) {
+  if (b.walls || !walls_models.empty())
+    worlds.insert(worlds.end(), tools::kWallEnvironments.begin(), tools::kWallEnvironments.end());
+  for (const Evaluee& e : evaluees(root, b, walls_models)) {
     const fs::path results = e.best_kept ? tools::best_models_root(root) : root;
     for (const auto& env : worlds) {
       if (e.walls_only && !tools::is_wall_environment(env)) continue;
-      if (e.best_kept && tools::is_wall_environment(env)) continue;
+      if (tools::is_wall_environment(env) && (e.best_kept || (!b.walls && !e.trained_in_walls))) continue;
       const fs::path out = tools::eval_path(results, env, e.name);
       if (fs::exists(out)) continue;
       std::vector<std::string> argv = {self, "eval", "--env", env, "--out", out.string()};
@@ -296,7 +318,7 @@ void run_slurm(const ReproduceArgs& a, const Budget& b, const fs::path& root, co
   // this command with the local scheduler.
   fs::create_directories(root / "slurm");
   const base::FolderLock submitter((root / "slurm").string(), "reproduce --scheduler slurm");
-  std::vector<tools::Job> evals = eval_jobs(self, root, b);
+  std::vector<tools::Job> evals = eval_jobs(self, root, b, walls_model_files(a.walls_models));
   for (const auto& j : evals)  // sweep and trajectory folders: the tasks write into them
     for (size_t i = 0; i + 1 < j.argv.size(); ++i)
       if (j.argv[i] == "--out") fs::create_directories(fs::path(j.argv[i + 1]).parent_path());
@@ -347,7 +369,7 @@ void run(const ReproduceArgs& a) {
   const base::FolderLock owner(root.string(), "reproduce");
   const int parallel = a.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   run_phase(training_jobs(self, root, b, a.recipe), parallel, "train", a.quiet, training_work(root, b));
-  run_phase(eval_jobs(self, root, b), parallel, "evaluate", a.quiet);
+  run_phase(eval_jobs(self, root, b, walls_model_files(a.walls_models)), parallel, "evaluate", a.quiet);
   draw(b, a.recipe, root, a.out);
 }
 
@@ -370,6 +392,9 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--partition", a->slurm.partition, "slurm: partition for every job (default: the cluster's)");
   cmd->add_option("--time", a->slurm.time, "slurm: time limit per task, as sbatch --time takes it (e.g. 2:00:00)");
   cmd->add_option("--account", a->slurm.account, "slurm: account to charge");
+  cmd->add_option("--walls-models", a->walls_models,
+                  "a folder of models trained in the walls worlds (e.g. data/models/walls), flown there (beside every "
+                  "controller in the paper budget) into tables/walls.md under their own series");
   cmd->add_flag("--no-wait", a->no_wait, "slurm: submit, print the job ids and return; a later run waits and finishes");
   cmd->callback([a] { run(*a); });
 }

@@ -22,7 +22,8 @@ std::vector<IndexEntry> wall_table(const fs::path& root, const fs::path& out) {
   base::write_file_atomic((out / "tables/walls.md").string(), tables::markdown_metric_rows(t));
   base::write_file_atomic((out / "tables/walls.csv").string(), tables::csv_metric_rows(t));
   const std::string caption = "The walls worlds (beyond the paper): every policy's rates and path length";
-  return {{caption + " (Markdown)", "tables/walls.md", "the models trained in ENV-I, flown as they are"},
+  return {{caption + " (Markdown)", "tables/walls.md",
+           "the models trained in ENV-I, flown as they are, and those of --walls-models, trained in the walls worlds"},
           {caption + " (CSV)", "tables/walls.csv", ""}};
 }
 
