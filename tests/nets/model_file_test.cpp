@@ -479,7 +479,7 @@ TEST_F(ModelFileRules, NetworkNumbersAreReadStrictly) {
 // loader requires metadata_checksum; checked here by name too, so that the test says why).
 TEST(ShippedModels, EveryFileCarriesValidChecksumsAndLoads) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/models")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/models")) {
     if (entry.path().extension() != ".safetensors") continue;
     ++files;
     const std::string path = entry.path().string();
@@ -507,6 +507,25 @@ TEST(ShippedModels, LoadWithTheirMetadata) {
     EXPECT_EQ(model.info.goal_distance_limit, 1800.0) << path;
     EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset("ENV-I")), "") << path;
   }
+}
+
+// data/models/walls/ ships SDDPG-NAV actors trained in WALLS-SPARSE with a local map: each says so,
+// and fits every walls world's scales (reproduce --walls-models flies them in all three).
+TEST(ShippedModels, WallsModelsRememberALocalMapAndFitEveryWallsWorld) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/models/walls")) {
+    if (entry.path().extension() != ".safetensors") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    EXPECT_TRUE(entry.path().filename().string().starts_with("sddpg-WALLS-SPARSE-seed")) << path;
+    const LoadedModel model = load_model(path);
+    EXPECT_EQ(model.info.algorithm, "sddpg") << path;
+    EXPECT_EQ(model.info.actor_memory, "local_map") << path;
+    EXPECT_EQ(model.network->spec().kind, NetworkKind::sddpg_actor) << path;
+    for (const std::string_view world : envs::kWallEnvPresets)
+      EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset(world)), "") << path << " in " << world;
+  }
+  EXPECT_GE(files, 5);
 }
 
 }  // namespace
