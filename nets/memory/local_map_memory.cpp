@@ -1,8 +1,11 @@
 #include "nets/memory/local_map_memory.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
+#include <string>
+#include <vector>
 
 namespace sdnav::nets {
 namespace {
@@ -13,13 +16,16 @@ struct Point {
 
 class LocalMap final : public Memory {
  public:
-  explicit LocalMap(const envs::EnvConfig& world)
-      : scales_(world.observation_scales()), angles_(world.range_finder_angles) {}
+  LocalMap(LocalMapSize size, const envs::EnvConfig& world)
+      : size_(size),
+        scales_(world.observation_scales()),
+        angles_(world.range_finder_angles),
+        grid_(2 * size.cells * size.cells, 0.0f) {}
 
   void reset() override {
     hits_.clear();
     visited_.clear();
-    grid_.fill(0.0f);
+    std::fill(grid_.begin(), grid_.end(), 0.0f);
   }
 
   void append_to(std::vector<float>& row) const override { row.insert(row.end(), grid_.begin(), grid_.end()); }
@@ -31,9 +37,9 @@ class LocalMap final : public Memory {
     for (size_t i = 0; i < f.ranges.size(); ++i) {
       if (f.ranges[i] >= 0.999 * scales_.max_range) continue;  // nothing within range
       const double a = f.heading + angles_[i];
-      keep(hits_, {uav.x + f.ranges[i] * std::cos(a), uav.y + f.ranges[i] * std::sin(a)}, kRememberedHits);
+      keep(hits_, {uav.x + f.ranges[i] * std::cos(a), uav.y + f.ranges[i] * std::sin(a)}, size_.hits);
     }
-    keep(visited_, uav, kRememberedSteps);
+    keep(visited_, uav, size_.steps);
     draw(uav, f.heading);
   }
 
@@ -46,34 +52,40 @@ class LocalMap final : public Memory {
   }
 
   // The cell of `p` in the UAV's frame (ahead, left), or -1 outside the grid.
-  static int cell_of(Point p, Point uav, double cos_h, double sin_h) {
+  int cell_of(Point p, Point uav, double cos_h, double sin_h) const {
     const double dx = p.x - uav.x, dy = p.y - uav.y;
     const double ahead = cos_h * dx + sin_h * dy, left = -sin_h * dx + cos_h * dy;
-    const int r = static_cast<int>(std::floor(ahead / kMapCell + 0.5 * kMapCells));
-    const int c = static_cast<int>(std::floor(left / kMapCell + 0.5 * kMapCells));
-    return r >= 0 && r < kMapCells && c >= 0 && c < kMapCells ? r * kMapCells + c : -1;
+    const int n = size_.cells;
+    const int r = static_cast<int>(std::floor(ahead / size_.cell + 0.5 * n));
+    const int c = static_cast<int>(std::floor(left / size_.cell + 0.5 * n));
+    return r >= 0 && r < n && c >= 0 && c < n ? r * n + c : -1;
   }
 
   void draw(Point uav, double heading) {
-    grid_.fill(0.0f);
+    std::fill(grid_.begin(), grid_.end(), 0.0f);
     const double cos_h = std::cos(heading), sin_h = std::sin(heading);
     for (const Point& p : hits_)
       if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[k] = 1.0f;
     for (const Point& p : visited_)
-      if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[kMapCells * kMapCells + k] = 1.0f;
+      if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[size_.cells * size_.cells + k] = 1.0f;
   }
 
+  LocalMapSize size_;
   envs::ObservationScales scales_;
   std::array<double, envs::kRangeFinderCount> angles_;
   std::deque<Point> hits_, visited_;
-  std::array<float, 2 * kMapCells * kMapCells> grid_{};
+  std::vector<float> grid_;
 };
+
+MemoryKind map_kind(std::string name, LocalMapSize size) {
+  return {std::move(name), 2 * size.cells * size.cells,
+          [size](const envs::EnvConfig& world) { return std::make_unique<LocalMap>(size, world); }};
+}
 
 }  // namespace
 
-MemoryKind local_map_kind() {
-  return {"local_map", 2 * kMapCells * kMapCells,
-          [](const envs::EnvConfig& world) { return std::make_unique<LocalMap>(world); }};
-}
+MemoryKind local_map_kind() { return map_kind("local_map", kLocalMap); }
+
+MemoryKind wide_local_map_kind() { return map_kind("local_map_wide", kWideLocalMap); }
 
 }  // namespace sdnav::nets

@@ -1,12 +1,11 @@
-// The memory kind "local_map": a coarse map around the UAV built from its own range readings and
+// The memory kinds "local_map" and "local_map_wide": a coarse map around the UAV built from its own range readings and
 // motion, the learned answer to the walls worlds' dead ends (issue 37) that the paper's
 // observation cannot show (inside a courtyard and outside it look the same to 12 rays).
 //
 // Every step it decodes the observation with the world's scales into the UAV's pose relative to
 // the goal (goal distance, bearing and heading give it; no absolute position is needed) and keeps
-// the points its rays hit and the points it flew through (the last kRememberedHits and
-// kRememberedSteps of them). Its columns are two kMapCells x kMapCells grids of kMapCell-metre
-// cells centred on the UAV as it stood at the last step remembered, turned with its heading
+// the points its rays hit and the points it flew through (the last `hits` and `steps` of them,
+// LocalMapSize). Its columns are two `cells` x `cells` grids of `cell`-metre cells centred on the UAV as it stood at the last step remembered, turned with its heading
 // (rows ahead, columns to the left): 1 where a remembered hit lies in a cell, then 1 where the
 // UAV has been; zeros at a mission's first step. The map lags one step: it is built when the
 // step's observation is remembered, before the next is seen.
@@ -16,11 +15,23 @@
 
 namespace sdnav::nets {
 
-inline constexpr int kMapCells = 5;         // per side
-inline constexpr double kMapCell = 60.0;    // m: the 5 x 5 grid spans 300 m, the rays 2 x 100
-inline constexpr int kRememberedHits = 1200;
-inline constexpr int kRememberedSteps = 300;
+// A map's size: cells per side, a cell's side in metres, and how many hits and flown points it
+// remembers. A size is a kind of its own (its name says it), so a model file's kind rebuilds it.
+struct LocalMapSize {
+  int cells;
+  double cell;
+  int hits;
+  int steps;
+};
+// "local_map": 5 x 5 cells of 60 m, 300 m across (the rays reach 2 x 100 m), the last 1200 hits
+// and 300 steps.
+inline constexpr LocalMapSize kLocalMap{5, 60.0, 1200, 300};
+// "local_map_wide": 9 x 9 cells of 100 m, 900 m across, half the world's side, so that a wall the
+// UAV has followed stays on the map when it turns back along it; every hit (12 rays x 300 steps)
+// and step of a mission.
+inline constexpr LocalMapSize kWideLocalMap{9, 100.0, 3600, 300};
 
 MemoryKind local_map_kind();
+MemoryKind wide_local_map_kind();
 
 }  // namespace sdnav::nets

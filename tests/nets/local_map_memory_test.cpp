@@ -11,7 +11,7 @@
 namespace sdnav::nets {
 namespace {
 
-constexpr int kCells = kMapCells * kMapCells;
+constexpr int kCells = kLocalMap.cells * kLocalMap.cells;
 
 // The observation of a UAV `goal_distance` m from the goal, heading `heading`, the goal at
 // `bearing` from its heading, with ray 0 (straight ahead) reading `ahead` m and the rest nothing.
@@ -41,19 +41,19 @@ TEST(LocalMap, ARayHitAheadAndThePathLandInTheirCellsAndAResetForgetsThem) {
   // 500 m from the goal, heading +y, the goal ahead; a wall 70 m ahead.
   memory.remember(seen(world, 500, M_PI / 2, 0, 70), {});
   std::vector<float> map = map_of(memory);
-  const int centre = kMapCells / 2;
-  const int ahead_row = static_cast<int>(std::floor(70 / kMapCell + 0.5 * kMapCells));
-  EXPECT_EQ(map[ahead_row * kMapCells + centre], 1.0f);
-  EXPECT_EQ(map[kCells + centre * kMapCells + centre], 1.0f);  // where the UAV is: visited
+  const int centre = kLocalMap.cells / 2;
+  const int ahead_row = static_cast<int>(std::floor(70 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  EXPECT_EQ(map[ahead_row * kLocalMap.cells + centre], 1.0f);
+  EXPECT_EQ(map[kCells + centre * kLocalMap.cells + centre], 1.0f);  // where the UAV is: visited
   int occupied = 0;
   for (int k = 0; k < kCells; ++k) occupied += map[k] != 0.0f;
   EXPECT_EQ(occupied, 1);
   // 120 m on toward the goal, the same wall now 10 m behind the UAV: it moved two cells back.
   memory.remember(seen(world, 380, M_PI / 2, 0, world.range_finder_max_range), {});
   map = map_of(memory);
-  const int behind_row = static_cast<int>(std::floor(-50 / kMapCell + 0.5 * kMapCells));
-  EXPECT_EQ(map[behind_row * kMapCells + centre], 1.0f);
-  EXPECT_EQ(map[ahead_row * kMapCells + centre], 0.0f);
+  const int behind_row = static_cast<int>(std::floor(-50 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  EXPECT_EQ(map[behind_row * kLocalMap.cells + centre], 1.0f);
+  EXPECT_EQ(map[ahead_row * kLocalMap.cells + centre], 0.0f);
   memory.reset();
   EXPECT_EQ(map_of(memory), std::vector<float>(2 * kCells, 0.0f));
 }
@@ -66,9 +66,32 @@ TEST(LocalMap, TheMapIsInTheUavsFrame) {
   // Turned round on the spot: heading -x, the goal behind (bearing pi).
   memory.remember(seen(world, 500, M_PI, M_PI, world.range_finder_max_range), {});
   const std::vector<float> map = map_of(memory);
-  const int centre = kMapCells / 2;
-  const int behind_row = static_cast<int>(std::floor(-70 / kMapCell + 0.5 * kMapCells));
-  EXPECT_EQ(map[behind_row * kMapCells + centre], 1.0f);
+  const int centre = kLocalMap.cells / 2;
+  const int behind_row = static_cast<int>(std::floor(-70 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  EXPECT_EQ(map[behind_row * kLocalMap.cells + centre], 1.0f);
+}
+
+// The wide map keeps a wall the local one has lost: a hit seen 90 m ahead, then 300 m flown on
+// past it, lies 210 m behind the UAV: outside the 300 m of local_map, inside the 900 m of
+// local_map_wide, in the cell its size puts it.
+TEST(LocalMap, TheWideMapKeepsAWallTheLocalOneHasLost) {
+  const envs::EnvConfig world;
+  FlightMemory local("local_map", world), wide("local_map_wide", world);
+  const int wide_cells = kWideLocalMap.cells * kWideLocalMap.cells;
+  EXPECT_EQ(wide.input_width(), envs::kObservationSize + 2 * wide_cells);
+  for (FlightMemory* m : {&local, &wide}) {
+    m->remember(seen(world, 1000, M_PI / 2, 0, 90), {});
+    m->remember(seen(world, 700, M_PI / 2, 0, world.range_finder_max_range), {});
+  }
+  std::vector<float> map = map_of(local);
+  for (int k = 0; k < kCells; ++k) EXPECT_EQ(map[k], 0.0f) << "cell " << k;
+  map = map_of(wide);
+  const int centre = kWideLocalMap.cells / 2;
+  const int row = static_cast<int>(std::floor(-210 / kWideLocalMap.cell + 0.5 * kWideLocalMap.cells));
+  EXPECT_EQ(map[row * kWideLocalMap.cells + centre], 1.0f);
+  int occupied = 0;
+  for (int k = 0; k < wide_cells; ++k) occupied += map[k] != 0.0f;
+  EXPECT_EQ(occupied, 1);
 }
 
 }  // namespace
