@@ -76,6 +76,7 @@ struct ObservationScales {
   double max_range = 0;              // m, of the range finders
   double target_distance_scale = 0;  // m
   double max_goal_distance = 0;      // m: the farthest horizontal goal distance observed (see above)
+  bool operator==(const ObservationScales&) const = default;
 };
 
 // The closed interval [low[i], high[i]] of every entry, as documented above.

@@ -1,5 +1,6 @@
 #include "nets/training/run_config.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -31,6 +32,8 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("helper", c.helper);
   v("helper_episodes", c.helper_episodes, SettingRange::at_least(0));
   v("helper_share", c.helper_share, SettingRange::closed(0, 1));
+  v("curriculum_world", c.curriculum_world);  // "none" or a preset (RunConfig::validate)
+  v("curriculum_episodes", c.curriculum_episodes, SettingRange::at_least(0));
   v("validate_every", c.validate_every, kValidateEveryRange);
   v("validation_scenes", c.validation_scenes, SettingRange::closed(1, 1000).whole_numbers());
   v("validation_missions", c.validation_missions, SettingRange::closed(1, 10000).whole_numbers());
@@ -85,6 +88,10 @@ RunConfig RunConfig::from_json(const nlohmann::json& j) {
   return c;
 }
 
+envs::EnvConfig RunConfig::curriculum_world_config() const {
+  return recipe_training_world(recipe, train.curriculum_world);
+}
+
 RunConfig RunConfig::load(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("cannot read config file " + path);
   nlohmann::json j;
@@ -104,6 +111,14 @@ void RunConfig::validate() const {
   env.validate();
   agent.validate();
   train.validate();
+  if (train.curriculum_world != "none") {
+    const bool known = std::find(envs::kEnvPresets.begin(), envs::kEnvPresets.end(), train.curriculum_world) !=
+                       envs::kEnvPresets.end();
+    base::require_setting(known, "train.curriculum_world", "none or a preset", "'" + train.curriculum_world + "'");
+    const envs::EnvConfig first = curriculum_world_config();
+    base::require_setting(first.observation_scales() == env.observation_scales(), "train.curriculum_world",
+                          "a world with the training world's observation scales", "'" + train.curriculum_world + "'");
+  }
   // Potential-based shaping leaves the optimal policy unchanged only with the agent's own discount.
   const bool shaped_by_potential = env.target_reward == envs::TargetReward::potential ||
                                    env.obstacle_reward == envs::ObstacleReward::potential;

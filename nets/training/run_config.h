@@ -48,6 +48,12 @@ struct TrainSettings {
   std::string helper = "none";  // the name is checked by the trainer, which links the controllers
   int helper_episodes = 0;
   double helper_share = 1.0;
+  // A curriculum: the first curriculum_episodes episodes fly the training world of the preset
+  // curriculum_world under the run's recipe (e.g. ENV-I, before a walls world), the rest the
+  // config's world. "none" (the paper's): the config's world throughout. Both worlds must share
+  // the observation's scales, since one actor reads both.
+  std::string curriculum_world = "none";
+  int curriculum_episodes = 0;
   // Validation during training, as Stable-Baselines3's EvalCallback does: every validate_every
   // episodes the saved actor flies validation_scenes x validation_missions missions of
   // validation_seed in the training world, greedily; the scores go to validation.csv and the best
@@ -80,6 +86,8 @@ struct RunConfig {
   // default recipe and sddpg).
   static RunConfig from_json(const nlohmann::json& j);
   static RunConfig load(const std::string& path);  // errors name the file
+  // The world of train.curriculum_world under this run's recipe (not "none").
+  envs::EnvConfig curriculum_world_config() const;
   void validate() const;
 };
 

@@ -44,6 +44,8 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start, Validator v
     throw std::runtime_error("train.validate_every is " + std::to_string(config_.train.validate_every) +
                              " but this trainer was given no way to fly validation missions");
   // Any controller may help (apf, wallfollow, ...); the name is checked even when it never flies.
+  if (config_.train.curriculum_world != "none" && config_.train.curriculum_episodes > 0)  // the same world stream
+    curriculum_env_.emplace(config_.curriculum_world_config(), base::stream_seed(config_.train.seed, base::kWorldStream));
   if (config_.train.helper != "none") {
     if (!find_controller(config_.train.helper))
       throw std::runtime_error("config key train.helper must be none or one of " + controller_choices() + ", got '" +
@@ -129,7 +131,8 @@ EpisodeRecord Trainer::run_episode() {
   EpisodeRecord record;
   record.episode = episodes_done_ + 1;
   record.epsilon = agent_->epsilon();
-  envs::Observation obs = env_.reset().observation;
+  envs::UavEnv& env = curriculum_env_ && record.episode <= config_.train.curriculum_episodes ? *curriculum_env_ : env_;
+  envs::Observation obs = env.reset().observation;
   agent_->begin_episode();
   agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
@@ -144,7 +147,7 @@ EpisodeRecord Trainer::run_episode() {
     // in the actor's terms); the world gets what they command.
     const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
-    const envs::StepResult result = env_.step(world_action);
+    const envs::StepResult result = env.step(world_action);
     memory.remember(obs, actor_action);
     std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
     returns.step(seen, actor_action, result.reward, seen_next, result.terminated, result.truncated, replay_);
@@ -218,6 +221,7 @@ core::TensorFile Trainer::state() const {
   file.metadata["total_steps"] = std::to_string(total_steps_);
   file.metadata["wall_seconds"] = base::json_text(wall_offset_ + (now_seconds() - process_start_));
   file.metadata["env_rng"] = env_.rng_state();
+  if (curriculum_env_) file.metadata["curriculum_env_rng"] = curriculum_env_->rng_state();
   file.metadata["replay_rng"] = replay_rng_.state();
   agent_->save_state(file, "agent.");
   replay_.save_state(file, "replay.");
@@ -238,15 +242,17 @@ void Trainer::restore(const core::TensorFile& file) {
   buffer.load_state(file, "replay.");
   const auto total_steps = state.get<int64_t>("total_steps");
   const auto wall_seconds = state.get<double>("wall_seconds");
-  base::Rng env_rng, replay_rng;
+  base::Rng env_rng, replay_rng, curriculum_rng;
   env_rng.set_state(file.meta("env_rng"));
   replay_rng.set_state(file.meta("replay_rng"));
+  if (curriculum_env_) curriculum_rng.set_state(file.meta("curriculum_env_rng"));
 
   agent_ = std::move(agent);
   replay_ = std::move(buffer);
   total_steps_ = total_steps;
   wall_offset_ = wall_seconds;
   env_.set_rng_state(env_rng.state());
+  if (curriculum_env_) curriculum_env_->set_rng_state(curriculum_rng.state());
   replay_rng_ = replay_rng;
 }
 

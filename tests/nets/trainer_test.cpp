@@ -16,6 +16,7 @@
 #include "core/isa.h"
 #include "core/safetensors.h"
 #include "nets/policies/model_file.h"
+#include "nets/agent/recipe.h"
 #include "nets/policies/policy.h"
 #include "tests/nets/episodes_csv.h"
 #include "tests/nets/tiny_run.h"
@@ -149,6 +150,38 @@ TEST(Trainer, ResumeFromAMidRunCheckpointIsExact) {
   fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
   std::ofstream(dir / "episodes.csv", std::ios::app) << "7,12.5,3";  // a row cut by the kill
   EXPECT_EQ(train(tiny("td3", 6), dir, /*resume=*/true), uncut);
+}
+
+// A curriculum flies its world first: over every episode it is a plain run in that world, bit for
+// bit; over two of four, the first two rows are that run's and the rest the config's world's; and
+// a run cut after its curriculum resumes exactly.
+TEST(Trainer, ACurriculumFliesItsWorldFirstThenTheConfigsAndResumesExactly) {
+  RunConfig plain = tiny("td3", 4);  // ENV-I's training world, as the preset gives it
+  plain.env = recipe_training_world(plain.recipe, "ENV-I");
+  RunConfig walls = plain;
+  walls.env_preset = "WALLS-SPARSE";
+  walls.env = recipe_training_world(walls.recipe, "WALLS-SPARSE");
+  walls.train.curriculum_world = "ENV-I";
+  walls.train.curriculum_episodes = 4;
+  const std::string in_env_i = train(plain, fresh_dir("curriculum_plain"));
+  EXPECT_EQ(train(walls, fresh_dir("curriculum_all")), in_env_i);
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  walls.train.curriculum_episodes = 2;
+  const fs::path dir = fresh_dir("curriculum_half");
+  const std::string half = train(walls, dir);
+  const std::vector<std::string> a = lines(in_env_i), b = lines(half);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::vector<std::string>(a.begin(), a.begin() + 3), std::vector<std::string>(b.begin(), b.begin() + 3));
+  EXPECT_NE(a[3], b[3]);  // episode 3 flies the walls world
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+  EXPECT_EQ(train(walls, dir, /*resume=*/true), half);
+  walls.train.curriculum_world = "ENV-IX";
+  EXPECT_THROW(walls.validate(), std::runtime_error);
 }
 
 TEST(Trainer, ADamagedCheckpointIsSkippedForAnOlderOne) {
