@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <set>
@@ -475,21 +476,27 @@ TEST_F(ModelFileRules, NetworkNumbersAreReadStrictly) {
   rejected_with([](nlohmann::json& j) { j["inputs"][0][1] = 1 << 20; }, "input \"obs\" has width 1048576");
 }
 
+// The model files under data/<folder> (and its folders), in name order.
+std::vector<std::string> shipped_models(const std::string& folder) {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/" + folder))
+    if (entry.path().extension() == ".safetensors") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
 // data/models/ ships trained actors: every one carries both checksums, valid, and loads (the
 // loader requires metadata_checksum; checked here by name too, so that the test says why).
 TEST(ShippedModels, EveryFileCarriesValidChecksumsAndLoads) {
-  int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/models")) {
-    if (entry.path().extension() != ".safetensors") continue;
-    ++files;
-    const std::string path = entry.path().string();
+  const std::vector<std::string> paths = shipped_models("models");
+  for (const std::string& path : paths) {
     const core::TensorFile file = core::read_safetensors(path);  // verifies data_checksum
     ASSERT_TRUE(file.metadata.count(std::string(core::kChecksumKey))) << path;
     ASSERT_TRUE(file.metadata.count(std::string(kMetadataChecksumKey))) << path;
     EXPECT_EQ(file.meta(std::string(kMetadataChecksumKey)), metadata_checksum(file.metadata)) << path;
     EXPECT_NO_THROW(load_model(path)) << path;
   }
-  EXPECT_GE(files, 3);
+  EXPECT_GE(paths.size(), 3u);
 }
 
 // The seed-0 actors of every algorithm: their metadata says what they are (layout, format, the
@@ -512,12 +519,9 @@ TEST(ShippedModels, LoadWithTheirMetadata) {
 // data/models/walls/ ships SDDPG-NAV actors trained in WALLS-SPARSE with a local map: each says so,
 // and fits every walls world's scales (reproduce --walls-models flies them in all three).
 TEST(ShippedModels, WallsModelsRememberALocalMapAndFitEveryWallsWorld) {
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(SDNAV_SOURCE_DIR) + "/data/models/walls")) {
-    if (entry.path().extension() != ".safetensors") continue;
-    ++files;
-    const std::string path = entry.path().string();
-    EXPECT_TRUE(entry.path().filename().string().starts_with("sddpg-WALLS-SPARSE-seed")) << path;
+  const std::vector<std::string> paths = shipped_models("models/walls");
+  for (const std::string& path : paths) {
+    EXPECT_TRUE(std::filesystem::path(path).filename().string().starts_with("sddpg-WALLS-SPARSE-seed")) << path;
     const LoadedModel model = load_model(path);
     EXPECT_EQ(model.info.algorithm, "sddpg") << path;
     EXPECT_EQ(model.info.actor_memory, "local_map") << path;
@@ -525,7 +529,7 @@ TEST(ShippedModels, WallsModelsRememberALocalMapAndFitEveryWallsWorld) {
     for (const std::string_view world : envs::kWallEnvPresets)
       EXPECT_EQ(observation_scale_mismatch(model.info, envs::EnvConfig::preset(world)), "") << path << " in " << world;
   }
-  EXPECT_GE(files, 5);
+  EXPECT_GE(paths.size(), 5u);
 }
 
 }  // namespace
