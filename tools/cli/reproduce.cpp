@@ -92,9 +92,10 @@ struct Evaluee {
   std::vector<std::string> source;  // --model FILE or --policy NAME
   bool keeps_trajectories;          // seed 0 and the baselines draw the map figures
   bool flies_dynamic_task;          // the learned seed-0 models also fly Fig. 11's task
-  bool walls_only = false;          // a controller flown in the walls worlds alone (tools::kWallBaselines)
+  // Flown in the walls worlds alone: a controller of tools::kWallBaselines (budgets that fly the
+  // walls worlds), or a --walls-models model (any budget).
+  bool walls_only = false;
   bool best_kept = false;           // a run's best.safetensors: ENV-I..IV alone, filed under best/ (layout.h)
-  bool trained_in_walls = false;    // a --walls-models model: the walls worlds alone, in any budget
 };
 
 // The model files of a --walls-models folder, in name order; refused in one line when the folder
@@ -128,7 +129,7 @@ std::vector<Evaluee> evaluees(const fs::path& root, const Budget& b, const std::
   // Models trained in the walls worlds fly them alone, under their model's series (an algorithm
   // with a memory is its own: sddpg+local_map), so the paper's tables stay as they are.
   for (const fs::path& m : walls_models)
-    out.push_back({m.stem().string(), {"--model", m.string()}, false, false, true, false, true});
+    out.push_back({m.stem().string(), {"--model", m.string()}, false, false, true});
   return out;
 }
 
@@ -174,7 +175,7 @@ std::vector<tools::Job> eval_jobs(const std::string& self, const fs::path& root,
     const fs::path results = e.best_kept ? tools::best_models_root(root) : root;
     for (const auto& env : worlds) {
       if (e.walls_only && !tools::is_wall_environment(env)) continue;
-      if (tools::is_wall_environment(env) && (e.best_kept || (!b.walls && !e.trained_in_walls))) continue;
+      if (tools::is_wall_environment(env) && (e.best_kept || (!b.walls && !e.walls_only))) continue;
       const fs::path out = tools::eval_path(results, env, e.name);
       if (fs::exists(out)) continue;
       std::vector<std::string> argv = {self, "eval", "--env", env, "--out", out.string()};

@@ -7,16 +7,12 @@
 
 namespace sdnav::nets {
 
-namespace {
-
 void configure_ddpg(AgentConfig& c) {
   c.decomposed_actor = false;       // one MLP on the whole state (actor_hidden, 64-64)
   c.critic_loss = CriticLoss::mse;  // eq. (6)
   c.decay_epsilon = false;          // OU(0.15, 0.2) at a constant scale
   c.epsilon_start = 1.0;
 }
-
-}  // namespace
 
 Algorithm ddpg_algorithm() { return {"ddpg", "DDPG", 0xFF7F0E /* orange */, configure_ddpg}; }
 

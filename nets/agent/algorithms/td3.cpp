@@ -17,7 +17,7 @@ void take_td3_critic_side(AgentConfig& c) {
 namespace {
 
 void configure_td3(AgentConfig& c) {
-  ddpg_algorithm().configure(c);
+  configure_ddpg(c);
   c.noise = ExplorationNoise::gaussian;  // N(0, 0.1) at a constant scale
   c.gaussian_sigma = 0.1;
   take_td3_critic_side(c);
