@@ -34,6 +34,7 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("helper_share", c.helper_share, SettingRange::closed(0, 1));
   v("curriculum_world", c.curriculum_world);  // "none" or a preset (RunConfig::validate)
   v("curriculum_episodes", c.curriculum_episodes, SettingRange::at_least(0));
+  v("curriculum_revisit_every", c.curriculum_revisit_every, SettingRange::at_least(0));
   v("validate_every", c.validate_every, kValidateEveryRange);
   v("validation_scenes", c.validation_scenes, SettingRange::closed(1, 1000).whole_numbers());
   v("validation_missions", c.validation_missions, SettingRange::closed(1, 10000).whole_numbers());
@@ -59,6 +60,12 @@ void TrainSettings::validate() const {
   if (validation_seed == kProtocolSeed || validation_seed == kTuningSeed)
     throw std::runtime_error("config key train.validation_seed must be neither the evaluation protocol's seed 1000 "
                              "nor the tuning seed 777, got " + std::to_string(validation_seed));
+}
+
+bool TrainSettings::flies_curriculum_world(int episode) const {
+  if (curriculum_world == "none") return false;
+  if (episode <= curriculum_episodes) return true;
+  return curriculum_revisit_every > 0 && (episode - curriculum_episodes) % curriculum_revisit_every == 0;
 }
 
 nlohmann::json RunConfig::to_json() const {

@@ -51,9 +51,12 @@ struct TrainSettings {
   // A curriculum: the first curriculum_episodes episodes fly the training world of the preset
   // curriculum_world under the run's recipe (e.g. ENV-I, before a walls world), the rest the
   // config's world. "none" (the paper's): the config's world throughout. Both worlds must share
-  // the observation's scales, since one actor reads both.
+  // the observation's scales, since one actor reads both. After the curriculum, every
+  // curriculum_revisit_every-th episode flies its world again, so the first world is not forgotten
+  // (0: never; a departure of ours, the paper has no curriculum).
   std::string curriculum_world = "none";
   int curriculum_episodes = 0;
+  int curriculum_revisit_every = 0;
   // Validation during training, as Stable-Baselines3's EvalCallback does: every validate_every
   // episodes the saved actor flies validation_scenes x validation_missions missions of
   // validation_seed in the training world, greedily; the scores go to validation.csv and the best
@@ -69,6 +72,8 @@ struct TrainSettings {
   // Keys absent from `j` keep `defaults`' value; an unknown key or a bad value throws naming it.
   static TrainSettings from_json(const nlohmann::json& j, const TrainSettings& defaults);
   void validate() const;
+  // Whether episode `episode` (from 1) flies curriculum_world rather than the config's world.
+  bool flies_curriculum_world(int episode) const;
 };
 
 struct RunConfig {

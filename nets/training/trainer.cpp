@@ -43,9 +43,11 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start, Validator v
   if (config_.train.validate_every > 0 && !validator_)
     throw std::runtime_error("train.validate_every is " + std::to_string(config_.train.validate_every) +
                              " but this trainer was given no way to fly validation missions");
-  // Any controller may help (apf, wallfollow, ...); the name is checked even when it never flies.
-  if (config_.train.curriculum_world != "none" && config_.train.curriculum_episodes > 0)  // the same world stream
+  // The curriculum's world draws from the same world stream as the config's, in its own generator.
+  if (config_.train.curriculum_world != "none" &&
+      (config_.train.curriculum_episodes > 0 || config_.train.curriculum_revisit_every > 0))
     curriculum_env_.emplace(config_.curriculum_world_config(), base::stream_seed(config_.train.seed, base::kWorldStream));
+  // Any controller may help (apf, wallfollow, ...); the name is checked even when it never flies.
   if (config_.train.helper != "none") {
     if (!find_controller(config_.train.helper))
       throw std::runtime_error("config key train.helper must be none or one of " + controller_choices() + ", got '" +
@@ -131,7 +133,7 @@ EpisodeRecord Trainer::run_episode() {
   EpisodeRecord record;
   record.episode = episodes_done_ + 1;
   record.epsilon = agent_->epsilon();
-  envs::UavEnv& env = curriculum_env_ && record.episode <= config_.train.curriculum_episodes ? *curriculum_env_ : env_;
+  envs::UavEnv& env = curriculum_env_ && config_.train.flies_curriculum_world(record.episode) ? *curriculum_env_ : env_;
   envs::Observation obs = env.reset().observation;
   agent_->begin_episode();
   agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);

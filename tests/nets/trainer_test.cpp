@@ -154,7 +154,7 @@ TEST(Trainer, ResumeFromAMidRunCheckpointIsExact) {
 
 // A curriculum flies its world first: over every episode it is a plain run in that world, bit for
 // bit; over two of four, the first two rows are that run's and the rest the config's world's; and
-// a run cut after its curriculum resumes exactly.
+// a run cut after its curriculum resumes exactly; revisited, its world flies again every n-th episode.
 TEST(Trainer, ACurriculumFliesItsWorldFirstThenTheConfigsAndResumesExactly) {
   RunConfig plain = tiny("td3", 4);  // ENV-I's training world, as the preset gives it
   plain.env = recipe_training_world(plain.recipe, "ENV-I");
@@ -180,6 +180,18 @@ TEST(Trainer, ACurriculumFliesItsWorldFirstThenTheConfigsAndResumesExactly) {
   EXPECT_NE(a[3], b[3]);  // episode 3 flies the walls world
   fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
   EXPECT_EQ(train(walls, dir, /*resume=*/true), half);
+  // Revisited every episode after the first, ENV-I flies throughout: the plain run again; every
+  // second episode, episodes 1 and 3 fly ENV-I and 2 and 4 the walls world.
+  walls.train.curriculum_episodes = 1;
+  walls.train.curriculum_revisit_every = 1;
+  EXPECT_EQ(train(walls, fresh_dir("curriculum_revisited_always")), in_env_i);
+  walls.train.curriculum_revisit_every = 2;
+  EXPECT_TRUE(walls.train.flies_curriculum_world(3));
+  EXPECT_FALSE(walls.train.flies_curriculum_world(4));
+  const std::vector<std::string> revisited = lines(train(walls, fresh_dir("curriculum_revisited")));
+  ASSERT_EQ(revisited.size(), a.size());
+  EXPECT_EQ(revisited[1], a[1]);
+  EXPECT_NE(revisited[2], a[2]);  // episode 2 flies the walls world
   walls.train.curriculum_world = "ENV-IX";
   EXPECT_THROW(walls.validate(), std::runtime_error);
 }

@@ -23,3 +23,13 @@ foreach(test_file ${python_tests})
   add_test(NAME python_${name} COMMAND ${SDNAV_NUMPY_PYTHON} ${test_file})
   set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_env}" LABELS python)
 endforeach()
+
+# The toy memory kind through Python (toy_memory.py): the same bindings linked with
+# tests/tools/toy_memory.cpp, its one file, in a package of their own beside the plain one.
+if(TARGET sdnav_with_toys)
+  set(toys_package ${CMAKE_CURRENT_BINARY_DIR}/with_toys/sdnav)
+  sdnav_python_package(sdnav_python_with_toys ${toys_package} ${PROJECT_SOURCE_DIR}/tests/tools/toy_memory.cpp)
+  add_test(NAME python_toy_memory COMMAND ${SDNAV_NUMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/toy_memory.py)
+  set_tests_properties(python_toy_memory PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${toys_package}/..;SDNAV_PLAIN_PYTHONPATH=$<TARGET_FILE_DIR:sdnav_python>/..;SDNAV_BINARY=$<TARGET_FILE:sdnav_with_toys>;SDNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -7,8 +7,9 @@ if(NOT SDNAV_NUMPY_PYTHON)
   return()
 endif()
 set(Python_EXECUTABLE ${SDNAV_NUMPY_PYTHON})
-find_package(Python 3 COMPONENTS Interpreter Development.Module)
-find_package(pybind11 2.6 CONFIG QUIET)  # after Python: pybind11 then uses FindPython's choice
+# GLOBAL: tests/python builds a second package with the same function (sdnav_python_package).
+find_package(Python 3 COMPONENTS Interpreter Development.Module GLOBAL)
+find_package(pybind11 2.6 CONFIG QUIET GLOBAL)  # after Python: pybind11 then uses FindPython's choice
 if(NOT Python_FOUND OR NOT pybind11_FOUND)
   message(STATUS "sdnav Python module: not built (needs pybind11-dev and python3-dev)")
   return()
@@ -20,21 +21,24 @@ message(STATUS "sdnav Python module: for ${Python_EXECUTABLE} (Python ${Python_V
 # tools/ (CLI11, PNG codecs, evaluation) stays out of the module.
 set_target_properties(sdnav_base sdnav_core sdnav_envs ${SDNAV_NETS_LIBRARIES} sdnav_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/sdnav)
-file(GLOB SDNAV_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# Without pybind11's -flto: it would apply to these few binding files only (the static layers are
-# built without it), which gains nothing and makes lto-wrapper warn about serial compilation.
-# Defining the variable is what tells pybind11_add_module to leave link-time optimisation alone.
-set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-pybind11_add_module(sdnav_python MODULE ${SDNAV_PYTHON_BINDINGS})
-target_link_libraries(sdnav_python PRIVATE sdnav_nets sdnav_plot)
-set_target_properties(sdnav_python PROPERTIES OUTPUT_NAME _sdnav LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-
-file(GLOB SDNAV_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdnav/*.py)
-foreach(file ${SDNAV_PYTHON_FILES})
-  get_filename_component(name ${file} NAME)
-  configure_file(${file} ${package_dir}/${name} COPYONLY)
-endforeach()
+# The package in `package_dir`: the extension from the bindings plus any further sources given (a
+# test's registered toys, tests/python/CMakeLists.txt), and the pure-Python files beside it.
+function(sdnav_python_package target package_dir)
+  file(GLOB bindings CONFIGURE_DEPENDS ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/*.cpp)
+  file(GLOB python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/sdnav/*.py)
+  # Without pybind11's -flto: it would apply to these few binding files only (the static layers are
+  # built without it), which gains nothing and makes lto-wrapper warn about serial compilation.
+  # Defining the variable is what tells pybind11_add_module to leave link-time optimisation alone.
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+  pybind11_add_module(${target} MODULE ${bindings} ${ARGN})
+  target_link_libraries(${target} PRIVATE sdnav_nets sdnav_plot)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME _sdnav LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+  foreach(file ${python_files})
+    get_filename_component(name ${file} NAME)
+    configure_file(${file} ${package_dir}/${name} COPYONLY)
+  endforeach()
+endfunction()
+sdnav_python_package(sdnav_python ${CMAKE_CURRENT_BINARY_DIR}/sdnav)
 
 # Where `cmake --install` puts the package, relative to CMAKE_INSTALL_PREFIX: the interpreter's own
 # layout (Debian: lib/python3.X/dist-packages, which /usr/local/... puts on sys.path).
@@ -44,5 +48,6 @@ if(NOT SDNAV_PYTHON_INSTALL_DIR)
     OUTPUT_VARIABLE python_install_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(SDNAV_PYTHON_INSTALL_DIR ${python_install_dir} CACHE STRING "Install folder of the sdnav Python package, relative to the prefix")
 endif()
+file(GLOB SDNAV_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdnav/*.py)
 install(TARGETS sdnav_python LIBRARY DESTINATION ${SDNAV_PYTHON_INSTALL_DIR}/sdnav COMPONENT python)
 install(FILES ${SDNAV_PYTHON_FILES} DESTINATION ${SDNAV_PYTHON_INSTALL_DIR}/sdnav COMPONENT python)
