@@ -40,7 +40,7 @@ class LocalMap final : public Memory {
       keep(hits_, {uav.x + f.ranges[i] * std::cos(a), uav.y + f.ranges[i] * std::sin(a)}, size_.hits);
     }
     keep(visited_, uav, size_.steps);
-    draw(uav, f.heading);
+    draw(uav, size_.frame == MapFrame::uav ? f.heading : toward_goal);
   }
 
   std::unique_ptr<Memory> clone() const override { return std::make_unique<LocalMap>(*this); }
@@ -51,7 +51,7 @@ class LocalMap final : public Memory {
     if (static_cast<int>(points.size()) > limit) points.pop_front();
   }
 
-  // The cell of `p` in the UAV's frame (ahead, left), or -1 outside the grid.
+  // The cell of `p` in the map's frame (ahead, left of `uav` facing the frame's way), or -1 outside the grid.
   int cell_of(Point p, Point uav, double cos_h, double sin_h) const {
     const double dx = p.x - uav.x, dy = p.y - uav.y;
     const double ahead = cos_h * dx + sin_h * dy, left = -sin_h * dx + cos_h * dy;
@@ -61,9 +61,9 @@ class LocalMap final : public Memory {
     return r >= 0 && r < n && c >= 0 && c < n ? r * n + c : -1;
   }
 
-  void draw(Point uav, double heading) {
+  void draw(Point uav, double facing) {
     std::fill(grid_.begin(), grid_.end(), 0.0f);
-    const double cos_h = std::cos(heading), sin_h = std::sin(heading);
+    const double cos_h = std::cos(facing), sin_h = std::sin(facing);
     for (const Point& p : hits_)
       if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[k] = 1.0f;
     for (const Point& p : visited_)
@@ -87,5 +87,7 @@ MemoryKind map_kind(std::string name, LocalMapSize size) {
 MemoryKind local_map_kind() { return map_kind("local_map", kLocalMap); }
 
 MemoryKind wide_local_map_kind() { return map_kind("local_map_wide", kWideLocalMap); }
+
+MemoryKind goal_local_map_kind() { return map_kind("local_map_goal", kGoalLocalMap); }
 
 }  // namespace sdnav::nets

@@ -71,6 +71,23 @@ TEST(LocalMap, TheMapIsInTheUavsFrame) {
   EXPECT_EQ(map[behind_row * kLocalMap.cells + centre], 1.0f);
 }
 
+// The goal's frame does not turn with the UAV: the same wall, the UAV turned to face away from the
+// goal, still lies toward the goal, in the row where local_map had it before the turn.
+TEST(LocalMap, TheGoalFramedMapKeepsItsRowsTowardTheGoal) {
+  const envs::EnvConfig world;
+  FlightMemory memory("local_map_goal", world);
+  EXPECT_EQ(memory.input_width(), envs::kObservationSize + 2 * kCells);
+  memory.remember(seen(world, 500, 0.0, 0.0, 70), {});  // heading +x, goal ahead, wall ahead
+  memory.remember(seen(world, 500, M_PI, M_PI, world.range_finder_max_range), {});
+  const std::vector<float> map = map_of(memory);
+  const int centre = kLocalMap.cells / 2;
+  const int toward_goal_row = static_cast<int>(std::floor(70 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  EXPECT_EQ(map[toward_goal_row * kLocalMap.cells + centre], 1.0f);
+  int occupied = 0;
+  for (int k = 0; k < kCells; ++k) occupied += map[k] != 0.0f;
+  EXPECT_EQ(occupied, 1);
+}
+
 // The wide map keeps a wall the local one has lost: a hit seen 90 m ahead, then 300 m flown on
 // past it, lies 210 m behind the UAV: outside the 300 m of local_map, inside the 900 m of
 // local_map_wide, in the cell its size puts it.
