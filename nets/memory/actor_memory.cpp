@@ -35,7 +35,7 @@ std::vector<MemoryKind> builtin_memory_kinds() {
   return {{"none", 0, {}},
           {"previous_action", envs::kActionSize,
            [](const envs::EnvConfig&) { return std::make_unique<PreviousAction>(); }},
-          local_map_kind(), wide_local_map_kind(), goal_local_map_kind()};
+          local_map_kind(), wide_local_map_kind(), coarse_local_map_kind(), goal_local_map_kind()};
 }
 
 void register_memory_kind(MemoryKind kind) {

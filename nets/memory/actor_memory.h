@@ -9,9 +9,10 @@
 // memory enters where the branches' outputs are combined (docs/paper-notes.md, "Learning recipe").
 //
 // The kinds by name: "none", "previous_action" (the actor's own output in [-1, 1]^3 at the
-// previous step, zeros at a mission's first) and "local_map", "local_map_wide", "local_map_goal"
-// (nets/memory/local_map_memory.h: occupied and visited cells around the UAV) are the library's; another is one file that defines
-// its Memory and a MemoryKind, and one MemoryKindRegistration object (tests/tools/toy_memory.cpp).
+// previous step, zeros at a mission's first) and "local_map", "local_map_wide", "local_map_coarse",
+// "local_map_goal" (nets/memory/local_map_memory.h: occupied and visited cells around the UAV) are
+// the library's; another is one file that defines its Memory and a MemoryKind, and one
+// MemoryKindRegistration object (tests/tools/toy_memory.cpp).
 //
 // Like ActionMapping it is the policy's, not the world's: the trainer builds the rows the agent
 // sees (the replay buffer holds them, so the critic and its target see them too), the model file
@@ -51,7 +52,8 @@ struct MemoryKind {
   std::function<std::unique_ptr<Memory>(const envs::EnvConfig& world)> make;
 };
 
-// The library's own: none, previous_action, local_map, local_map_wide, local_map_goal.
+// The library's own: none, previous_action, local_map, local_map_wide, local_map_coarse,
+// local_map_goal.
 std::vector<MemoryKind> builtin_memory_kinds();
 // Adds a kind after the built-in ones; throws naming it when the name is taken or empty.
 void register_memory_kind(MemoryKind kind);

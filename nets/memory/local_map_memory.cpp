@@ -88,6 +88,8 @@ MemoryKind local_map_kind() { return map_kind("local_map", kLocalMap); }
 
 MemoryKind wide_local_map_kind() { return map_kind("local_map_wide", kWideLocalMap); }
 
+MemoryKind coarse_local_map_kind() { return map_kind("local_map_coarse", kCoarseLocalMap); }
+
 MemoryKind goal_local_map_kind() { return map_kind("local_map_goal", kGoalLocalMap); }
 
 }  // namespace sdnav::nets

@@ -1,6 +1,7 @@
-// The memory kinds "local_map", "local_map_wide" and "local_map_goal": a coarse map around the UAV built from its
-// own range readings and motion, the learned answer to the walls worlds' dead ends (issue 37) that
-// the paper's observation cannot show (inside a courtyard and outside it look the same to 12 rays).
+// The memory kinds "local_map", "local_map_wide", "local_map_coarse" and "local_map_goal": a coarse
+// map around the UAV built from its own range readings and motion, the learned answer to the walls
+// worlds' dead ends (issue 37) that the paper's observation cannot show (inside a courtyard and
+// outside it look the same to 12 rays).
 //
 // Every step it decodes the observation with the world's scales into the UAV's pose relative to
 // the goal (goal distance, bearing and heading give it; no absolute position is needed) and keeps
@@ -36,12 +37,16 @@ inline constexpr LocalMapSize kLocalMap{5, 60.0, 1200, 300};
 // UAV has followed stays on the map when it turns back along it; every hit (12 rays x 300 steps)
 // and step of a mission.
 inline constexpr LocalMapSize kWideLocalMap{9, 100.0, 3600, 300};
+// "local_map_coarse": local_map's 5 x 5 cells (its 50 columns) at twice the side, 600 m across, so
+// that a loop 300 m wide still lands on cells the UAV has flown; every hit and step of a mission.
+inline constexpr LocalMapSize kCoarseLocalMap{5, 120.0, 3600, 300};
 // "local_map_goal": local_map's size in the goal's frame, so that a wall between the UAV and the
 // goal lies in the same cells whichever way the UAV faces.
 inline constexpr LocalMapSize kGoalLocalMap{5, 60.0, 1200, 300, MapFrame::goal};
 
 MemoryKind local_map_kind();
 MemoryKind wide_local_map_kind();
+MemoryKind coarse_local_map_kind();
 MemoryKind goal_local_map_kind();
 
 }  // namespace sdnav::nets

@@ -111,5 +111,29 @@ TEST(LocalMap, TheWideMapKeepsAWallTheLocalOneHasLost) {
   EXPECT_EQ(occupied, 1);
 }
 
+// The coarse map keeps, in local_map's 50 columns, the path 200 m behind the UAV that local_map has
+// lost: flown from 700 m to 500 m from the goal, the start lies outside local_map's 150 m half-side
+// and inside the coarse map's 300, in the cell its 120 m cells put it.
+TEST(LocalMap, TheCoarseMapKeepsThePathTheLocalOneHasLost) {
+  const envs::EnvConfig world;
+  FlightMemory local("local_map", world), coarse("local_map_coarse", world);
+  EXPECT_EQ(coarse.input_width(), local.input_width());
+  for (FlightMemory* m : {&local, &coarse}) {
+    m->remember(seen(world, 700, M_PI / 2, 0, world.range_finder_max_range), {});
+    m->remember(seen(world, 500, M_PI / 2, 0, world.range_finder_max_range), {});
+  }
+  const int centre = kCoarseLocalMap.cells / 2;
+  auto visited = [&](const FlightMemory& m) {
+    int count = 0;
+    const std::vector<float> map = map_of(m);
+    for (int k = 0; k < kCells; ++k) count += map[kCells + k] != 0.0f;
+    return count;
+  };
+  EXPECT_EQ(visited(local), 1);  // only where the UAV is now
+  EXPECT_EQ(visited(coarse), 2);
+  const int behind_row = static_cast<int>(std::floor(-200 / kCoarseLocalMap.cell + 0.5 * kCoarseLocalMap.cells));
+  EXPECT_EQ(map_of(coarse)[kCells + behind_row * kCoarseLocalMap.cells + centre], 1.0f);
+}
+
 }  // namespace
 }  // namespace sdnav::nets

@@ -100,7 +100,7 @@ sed 's/"actor_memory": *"step_count"/"actor_memory": "nosuch"/' "$work/memory.js
 rc=0
 "$sdnav" train --config "$work/nosuch.json" --episodes 1 --out "$work/nosuch-run" 2>"$work/stderr" >/dev/null || rc=$?
 [ "$rc" -ne 0 ] || fail "an unknown memory kind was trained"
-grep -qF "one of none, previous_action, local_map, local_map_wide, local_map_goal, step_count" "$work/stderr" || fail "the refusal does not list the toy memory: $(cat "$work/stderr")"
+grep -qF "one of none, previous_action, local_map, local_map_wide, local_map_coarse, local_map_goal, step_count" "$work/stderr" || fail "the refusal does not list the toy memory: $(cat "$work/stderr")"
 # The td3-ou algorithm: its config is TD3's with OU noise and nothing else, it trains, its model
 # file and eval result name it, and an unknown algorithm is refused listing it.
 "$sdnav" config --algo td3-ou >"$work/td3-ou.json"
