@@ -16,11 +16,11 @@ struct Point {
 
 class LocalMap final : public Memory {
  public:
-  LocalMap(LocalMapSize size, const envs::EnvConfig& world)
-      : size_(size),
+  LocalMap(LocalMapShape shape, const envs::EnvConfig& world)
+      : shape_(shape),
         scales_(world.observation_scales()),
         angles_(world.range_finder_angles),
-        grid_(2 * size.cells * size.cells, 0.0f) {}
+        grid_(2 * shape.cells * shape.cells, 0.0f) {}
 
   void reset() override {
     hits_.clear();
@@ -37,10 +37,10 @@ class LocalMap final : public Memory {
     for (size_t i = 0; i < f.ranges.size(); ++i) {
       if (f.ranges[i] >= 0.999 * scales_.max_range) continue;  // nothing within range
       const double a = f.heading + angles_[i];
-      keep(hits_, {uav.x + f.ranges[i] * std::cos(a), uav.y + f.ranges[i] * std::sin(a)}, size_.hits);
+      keep(hits_, {uav.x + f.ranges[i] * std::cos(a), uav.y + f.ranges[i] * std::sin(a)}, shape_.hits);
     }
-    keep(visited_, uav, size_.steps);
-    draw(uav, size_.frame == MapFrame::uav ? f.heading : toward_goal);
+    keep(visited_, uav, shape_.steps);
+    draw(uav, shape_.frame == MapFrame::uav ? f.heading : toward_goal);
   }
 
   std::unique_ptr<Memory> clone() const override { return std::make_unique<LocalMap>(*this); }
@@ -51,13 +51,14 @@ class LocalMap final : public Memory {
     if (static_cast<int>(points.size()) > limit) points.pop_front();
   }
 
-  // The cell of `p` in the map's frame (ahead, left of `uav` facing the frame's way), or -1 outside the grid.
+  // The cell of `p` in the map's frame (ahead of and left of `uav` facing the frame's way), or -1
+  // outside the grid.
   int cell_of(Point p, Point uav, double cos_h, double sin_h) const {
     const double dx = p.x - uav.x, dy = p.y - uav.y;
     const double ahead = cos_h * dx + sin_h * dy, left = -sin_h * dx + cos_h * dy;
-    const int n = size_.cells;
-    const int r = static_cast<int>(std::floor(ahead / size_.cell + 0.5 * n));
-    const int c = static_cast<int>(std::floor(left / size_.cell + 0.5 * n));
+    const int n = shape_.cells;
+    const int r = static_cast<int>(std::floor(ahead / shape_.cell + 0.5 * n));
+    const int c = static_cast<int>(std::floor(left / shape_.cell + 0.5 * n));
     return r >= 0 && r < n && c >= 0 && c < n ? r * n + c : -1;
   }
 
@@ -67,19 +68,19 @@ class LocalMap final : public Memory {
     for (const Point& p : hits_)
       if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[k] = 1.0f;
     for (const Point& p : visited_)
-      if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[size_.cells * size_.cells + k] = 1.0f;
+      if (const int k = cell_of(p, uav, cos_h, sin_h); k >= 0) grid_[shape_.cells * shape_.cells + k] = 1.0f;
   }
 
-  LocalMapSize size_;
+  LocalMapShape shape_;
   envs::ObservationScales scales_;
   std::array<double, envs::kRangeFinderCount> angles_;
   std::deque<Point> hits_, visited_;
   std::vector<float> grid_;
 };
 
-MemoryKind map_kind(std::string name, LocalMapSize size) {
-  return {std::move(name), 2 * size.cells * size.cells,
-          [size](const envs::EnvConfig& world) { return std::make_unique<LocalMap>(size, world); }};
+MemoryKind map_kind(std::string name, LocalMapShape shape) {
+  return {std::move(name), 2 * shape.cells * shape.cells,
+          [shape](const envs::EnvConfig& world) { return std::make_unique<LocalMap>(shape, world); }};
 }
 
 }  // namespace

@@ -46,7 +46,8 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start, Validator v
   // The curriculum's world draws from the same world stream as the config's, in its own generator.
   if (config_.train.curriculum_world != "none" &&
       (config_.train.curriculum_episodes > 0 || config_.train.curriculum_revisit_every > 0))
-    curriculum_env_.emplace(config_.curriculum_world_config(), base::stream_seed(config_.train.seed, base::kWorldStream));
+    curriculum_env_.emplace(config_.curriculum_world_config(),
+                            base::stream_seed(config_.train.seed, base::kWorldStream));
   // Any controller may help (apf, wallfollow, ...); the name is checked even when it never flies.
   if (config_.train.helper != "none") {
     if (!find_controller(config_.train.helper))

@@ -100,7 +100,7 @@ class Trainer {
   RunDirectory run_dir_;
   base::FolderLock lock_;  // of run_dir_
   envs::UavEnv env_;
-  std::optional<envs::UavEnv> curriculum_env_;  // train.curriculum_world's, for the first episodes
+  std::optional<envs::UavEnv> curriculum_env_;  // train.curriculum_world's: its phase and revisits
   std::unique_ptr<Agent> agent_;
   ActionMapping mapping_;           // the actor's outputs -> the world's action
   ObservationMapping inputs_;       // the world's observation -> what the agent sees

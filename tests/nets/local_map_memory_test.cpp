@@ -26,6 +26,19 @@ envs::Observation seen(const envs::EnvConfig& world, double goal_distance, doubl
   return envs::encode(f, world.observation_scales());
 }
 
+// The row of a map of `shape` that holds a point `ahead` metres in front of the UAV (negative:
+// behind); the same formula gives a column from the metres to the UAV's left.
+int row_at(const LocalMapShape& shape, double ahead) {
+  return static_cast<int>(std::floor(ahead / shape.cell + 0.5 * shape.cells));
+}
+
+// How many of the `count` cells of `map` from `first` on are marked.
+int marked(const std::vector<float>& map, int first, int count) {
+  int n = 0;
+  for (int k = first; k < first + count; ++k) n += map[k] != 0.0f;
+  return n;
+}
+
 std::vector<float> map_of(const FlightMemory& memory) {
   const envs::Observation nothing{};
   std::vector<float> row = memory.input_row(nothing);
@@ -42,16 +55,14 @@ TEST(LocalMap, ARayHitAheadAndThePathLandInTheirCellsAndAResetForgetsThem) {
   memory.remember(seen(world, 500, M_PI / 2, 0, 70), {});
   std::vector<float> map = map_of(memory);
   const int centre = kLocalMap.cells / 2;
-  const int ahead_row = static_cast<int>(std::floor(70 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  const int ahead_row = row_at(kLocalMap, 70);
   EXPECT_EQ(map[ahead_row * kLocalMap.cells + centre], 1.0f);
   EXPECT_EQ(map[kCells + centre * kLocalMap.cells + centre], 1.0f);  // where the UAV is: visited
-  int occupied = 0;
-  for (int k = 0; k < kCells; ++k) occupied += map[k] != 0.0f;
-  EXPECT_EQ(occupied, 1);
+  EXPECT_EQ(marked(map, 0, kCells), 1);
   // 120 m on toward the goal, the same wall now 10 m behind the UAV: it moved two cells back.
   memory.remember(seen(world, 380, M_PI / 2, 0, world.range_finder_max_range), {});
   map = map_of(memory);
-  const int behind_row = static_cast<int>(std::floor(-50 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  const int behind_row = row_at(kLocalMap, -50);
   EXPECT_EQ(map[behind_row * kLocalMap.cells + centre], 1.0f);
   EXPECT_EQ(map[ahead_row * kLocalMap.cells + centre], 0.0f);
   memory.reset();
@@ -67,7 +78,7 @@ TEST(LocalMap, TheMapIsInTheUavsFrame) {
   memory.remember(seen(world, 500, M_PI, M_PI, world.range_finder_max_range), {});
   const std::vector<float> map = map_of(memory);
   const int centre = kLocalMap.cells / 2;
-  const int behind_row = static_cast<int>(std::floor(-70 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  const int behind_row = row_at(kLocalMap, -70);
   EXPECT_EQ(map[behind_row * kLocalMap.cells + centre], 1.0f);
 }
 
@@ -81,11 +92,9 @@ TEST(LocalMap, TheGoalFramedMapKeepsItsRowsTowardTheGoal) {
   memory.remember(seen(world, 500, M_PI, M_PI, world.range_finder_max_range), {});
   const std::vector<float> map = map_of(memory);
   const int centre = kLocalMap.cells / 2;
-  const int toward_goal_row = static_cast<int>(std::floor(70 / kLocalMap.cell + 0.5 * kLocalMap.cells));
+  const int toward_goal_row = row_at(kLocalMap, 70);
   EXPECT_EQ(map[toward_goal_row * kLocalMap.cells + centre], 1.0f);
-  int occupied = 0;
-  for (int k = 0; k < kCells; ++k) occupied += map[k] != 0.0f;
-  EXPECT_EQ(occupied, 1);
+  EXPECT_EQ(marked(map, 0, kCells), 1);
 }
 
 // The wide map keeps a wall the local one has lost: a hit seen 90 m ahead, then 300 m flown on
@@ -104,11 +113,9 @@ TEST(LocalMap, TheWideMapKeepsAWallTheLocalOneHasLost) {
   for (int k = 0; k < kCells; ++k) EXPECT_EQ(map[k], 0.0f) << "cell " << k;
   map = map_of(wide);
   const int centre = kWideLocalMap.cells / 2;
-  const int row = static_cast<int>(std::floor(-210 / kWideLocalMap.cell + 0.5 * kWideLocalMap.cells));
+  const int row = row_at(kWideLocalMap, -210);
   EXPECT_EQ(map[row * kWideLocalMap.cells + centre], 1.0f);
-  int occupied = 0;
-  for (int k = 0; k < wide_cells; ++k) occupied += map[k] != 0.0f;
-  EXPECT_EQ(occupied, 1);
+  EXPECT_EQ(marked(map, 0, wide_cells), 1);
 }
 
 // The coarse map keeps, in local_map's 50 columns, the path 200 m behind the UAV that local_map has
@@ -123,15 +130,9 @@ TEST(LocalMap, TheCoarseMapKeepsThePathTheLocalOneHasLost) {
     m->remember(seen(world, 500, M_PI / 2, 0, world.range_finder_max_range), {});
   }
   const int centre = kCoarseLocalMap.cells / 2;
-  auto visited = [&](const FlightMemory& m) {
-    int count = 0;
-    const std::vector<float> map = map_of(m);
-    for (int k = 0; k < kCells; ++k) count += map[kCells + k] != 0.0f;
-    return count;
-  };
-  EXPECT_EQ(visited(local), 1);  // only where the UAV is now
-  EXPECT_EQ(visited(coarse), 2);
-  const int behind_row = static_cast<int>(std::floor(-200 / kCoarseLocalMap.cell + 0.5 * kCoarseLocalMap.cells));
+  EXPECT_EQ(marked(map_of(local), kCells, kCells), 1);  // visited: only where the UAV is now
+  EXPECT_EQ(marked(map_of(coarse), kCells, kCells), 2);
+  const int behind_row = row_at(kCoarseLocalMap, -200);
   EXPECT_EQ(map_of(coarse)[kCells + behind_row * kCoarseLocalMap.cells + centre], 1.0f);
 }
 
