@@ -151,8 +151,20 @@ def run_layer(kind, activation, params, x):
     return centred / np.sqrt((centred * centred).mean(axis=1, keepdims=True) + LAYER_NORM_EPS) * w + b
 
 
-def forward(network, tensors, inputs):
-    """network: the "network" metadata as a dict; inputs: name -> (batch, width) float arrays."""
+def gru_cell(params, x, h):
+    """One step of torch.nn.GRUCell (core/gru.h): the gates' rows stacked r, z, n."""
+    w_ih, w_hh, b_ih, b_hh = (params(name).astype(np.float64) for name in ("weight_ih", "weight_hh", "bias_ih", "bias_hh"))
+    gi, gh, hidden = x @ w_ih.T + b_ih, h @ w_hh.T + b_hh, h.shape[1]
+    sigmoid = ACTIVATIONS["sigmoid"]
+    r = sigmoid(gi[:, :hidden] + gh[:, :hidden])
+    z = sigmoid(gi[:, hidden:2 * hidden] + gh[:, hidden:2 * hidden])
+    n = np.tanh(gi[:, 2 * hidden:] + r * gh[:, 2 * hidden:])
+    return (1.0 - z) * n + z * h
+
+
+def forward_all(network, tensors, inputs):
+    """network: the "network" metadata as a dict; inputs: name -> (batch, width) float arrays. Every
+    block's output by name (a recurrent actor's next state is its "state" block's)."""
     outputs = dict(inputs)
     for block in network["blocks"]:
         parts = []
@@ -160,11 +172,27 @@ def forward(network, tensors, inputs):
             x = outputs[ref["from"]]
             begin, end = ref.get("begin", -1), ref.get("end", -1)  # -1: from the first / to the last column
             parts.append(x[:, (0 if begin < 0 else begin):(x.shape[1] if end < 0 else end)])
+        name = block["name"]
+        if block.get("kind", "mlp") == "gru":  # the last input is the previous state
+            outputs[name] = gru_cell(lambda p: tensors["%s.%s" % (name, p)], np.concatenate(parts[:-1], axis=1), parts[-1])
+            continue
         x = np.concatenate(parts, axis=1)
         for index, kind, activation in block_layers(block):
-            x = run_layer(kind, activation, lambda name: tensors["%s.%d.%s" % (block["name"], index, name)], x)
-        outputs[block["name"]] = x
-    return outputs[network["output"]]
+            x = run_layer(kind, activation, lambda p: tensors["%s.%d.%s" % (name, index, p)], x)
+        outputs[name] = x
+    return outputs
+
+
+def forward(network, tensors, inputs):
+    return forward_all(network, tensors, inputs)[network["output"]]
+
+
+def state_width(network):
+    """A recurrent actor's state width (its "state" block's hidden size), 0 without one."""
+    for block in network["blocks"]:
+        if block["name"] == network.get("state"):
+            return block["sizes"][-1]
+    return 0
 
 
 def actor_inputs(metadata, states):
@@ -183,9 +211,10 @@ OBSERVATION_SIZE = 20
 ACTOR_MEMORY_WIDTHS = {"none": 0, "previous_action": 3}  # nets/memory/actor_memory.h
 
 
-def actor_input_width(metadata, network_width):
+def actor_input_width(metadata, network_width, state=0):
     """The columns of a states row: the observation's, then those of the memory the file records
-    (previous_action: the actor's output at the previous step, zeros at a mission's first step)."""
+    (previous_action: the actor's output at the previous step, zeros at a mission's first step),
+    then a recurrent actor's `state` columns."""
     memory = metadata.get("actor_memory", "none")
     if memory not in ACTOR_MEMORY_WIDTHS:
         raise ModelFileError("metadata 'actor_memory' is %r, a memory kind this reader does not know (it knows %s)"
@@ -194,10 +223,10 @@ def actor_input_width(metadata, network_width):
     if recorded is not None and recorded != str(ACTOR_MEMORY_WIDTHS[memory]):
         raise ModelFileError("metadata 'actor_memory_width' is %s, but a '%s' memory is %d columns wide"
                              % (recorded, memory, ACTOR_MEMORY_WIDTHS[memory]))
-    width = OBSERVATION_SIZE + ACTOR_MEMORY_WIDTHS[memory]
+    width = OBSERVATION_SIZE + ACTOR_MEMORY_WIDTHS[memory] + state
     if network_width != width:
-        raise ModelFileError("the actor reads %d columns, but the observation and actor_memory %s make %d"
-                             % (network_width, memory, width))
+        raise ModelFileError("the actor reads %d columns, but the observation, actor_memory %s and a state of %d make %d"
+                             % (network_width, memory, state, width))
     return width
 
 
@@ -247,18 +276,22 @@ def read_states(path, width):
 
 
 def episode_actions(metadata, network, tensors, rows):
-    """--episodes: rows of [episode number, observation...] in flight order. The memory is kept
-    here as a flight keeps it (previous_action: the actor's output at the episode's previous row,
-    zeros at its first), so a row holds no memory columns; the world's actions, one row each."""
+    """--episodes: rows of [episode number, observation...] in flight order. The memory and a
+    recurrent actor's state are kept here as a flight keeps them (previous_action: the actor's output
+    at the episode's previous row; the state: its "state" block's output there; zeros at its first),
+    so a row holds neither; the world's actions, one row each."""
     name, _ = network["inputs"][0]
-    width = ACTOR_MEMORY_WIDTHS[metadata.get("actor_memory", "none")]
-    actions, previous = [], np.zeros(width)
+    width, hidden = ACTOR_MEMORY_WIDTHS[metadata.get("actor_memory", "none")], state_width(network)
+    actions, previous, carried = [], np.zeros(width), np.zeros(hidden)
     for i, row in enumerate(rows):
         if i == 0 or row[0] != rows[i - 1][0]:
-            previous = np.zeros(width)  # a new episode
-        state = np.concatenate([row[1:], previous])[None, :]
-        output = np.clip(forward(network, tensors, {name: actor_inputs(metadata, state)}), -1.0, 1.0)
+            previous, carried = np.zeros(width), np.zeros(hidden)  # a new episode
+        state = np.concatenate([row[1:], previous, carried])[None, :]
+        outputs = forward_all(network, tensors, {name: actor_inputs(metadata, state)})
+        output = np.clip(outputs[network["output"]], -1.0, 1.0)
         previous = output[0, :width]
+        if hidden:
+            carried = outputs[network["state"]][0]
         actions.append(to_world_actions(metadata, state, output)[0])
     return np.array(actions)
 
@@ -291,7 +324,7 @@ def main(argv=None):
                         "previous_action, the observation then the previous action (docs/model-format.md)")
     parser.add_argument("--output", help="CSV of actions to write (needs --input)")
     parser.add_argument("--episodes", action="store_true", help="the rows are missions' steps in order, each "
-                        "first numbering its episode: the memory is kept through an episode (as sdnav act --episodes)")
+                        "first numbering its episode: the memory and a recurrent state are kept through an episode (as sdnav act --episodes)")
     parser.add_argument("--quiet", action="store_true", help="do not print the metadata and tensor table")
     args = parser.parse_args(argv)
     if args.output and not args.input:
@@ -309,7 +342,7 @@ def main(argv=None):
             if len(network["inputs"]) != 1:
                 raise ModelFileError("only single-input networks (actors) run on a states CSV")
             name, width = network["inputs"][0]
-            width = actor_input_width(metadata, width)
+            width = actor_input_width(metadata, width, state_width(network))
             if args.episodes:
                 actions = episode_actions(metadata, network, tensors, read_states(args.input, 1 + OBSERVATION_SIZE))
             else:

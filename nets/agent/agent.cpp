@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "core/base/random_streams.h"
@@ -15,9 +16,9 @@ namespace sdnav::nets {
 namespace {
 
 NetworkSpec actor_spec(const AgentConfig& c) {
-  const int width = actor_input_width(c.actor_memory);
-  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor, width, c.actor_norm)
-                            : mlp_actor_spec(c.actor_hidden, width, c.actor_norm);
+  const int width = c.input_width(), state = c.actor_recurrent_width;
+  return c.decomposed_actor ? sddpg_actor_spec(c.sddpg_actor, width, c.actor_norm, state)
+                            : mlp_actor_spec(c.actor_hidden, width, c.actor_norm, state);
 }
 
 core::Tensor row_tensor(std::span<const float> input) {
@@ -71,7 +72,7 @@ Agent::Agent(AgentConfig config, uint64_t seed)
       epsilon_(config_.epsilon_start) {
   actor_ = make_learner(std::make_shared<Network>(actor_spec(config_), init_rng_), config_.actor_lr);
   const int n_critics = config_.twin_critics ? 2 : 1;
-  const NetworkSpec critic = critic_spec(config_.critic_hidden, actor_input_width(config_.actor_memory), config_.critic_norm);
+  const NetworkSpec critic = critic_spec(config_.critic_hidden, config_.input_width(), config_.critic_norm);
   for (int i = 0; i < n_critics; ++i)
     critics_.push_back(make_learner(std::make_shared<Network>(critic, init_rng_), config_.critic_lr));
   // In float, as the target is computed: gamma^1 is exactly the float gamma of a one-step target.
@@ -79,16 +80,19 @@ Agent::Agent(AgentConfig config, uint64_t seed)
   for (int m = 0; m <= config_.n_step; ++m) bootstrap_discount_.push_back(std::pow(gamma, static_cast<float>(m)));
 }
 
-envs::Action Agent::act(std::span<const float> input) const {
+envs::Action Agent::act(std::span<const float> input, std::vector<float>* next_state) const {
   core::NoGradGuard no_grad;
-  const core::Matrix a = actor_.net->forward({row_tensor(input)}).value();
+  const Network::Step step = actor_.net->step({row_tensor(input)});
+  const core::Matrix& a = step.output.value();
   envs::Action action;
   for (int i = 0; i < envs::kActionSize; ++i) action[i] = a(0, i);
+  if (next_state && step.state.defined())
+    next_state->assign(step.state.value().data(), step.state.value().data() + step.state.value().size());
   return action;
 }
 
-envs::Action Agent::explore(std::span<const float> input) {
-  envs::Action action = act(input);
+envs::Action Agent::explore(std::span<const float> input, std::vector<float>* next_state) {
+  envs::Action action = act(input, next_state);
   const std::vector<double> noise = config_.noise == ExplorationNoise::ou ? ou_.sample(explore_rng_)
                                                           : gaussian_noise(envs::kActionSize, config_.gaussian_sigma,
                                                                            explore_rng_);
@@ -136,11 +140,43 @@ float Agent::critic_step(const Batch& batch, const core::Tensor& target) {
   return total / static_cast<float>(critics_.size());
 }
 
+core::Tensor Agent::actor_rows(const Batch& batch) {
+  const core::Tensor obs(batch.observation);
+  const int state_width = config_.actor_recurrent_width;
+  if (state_width == 0) return obs;
+  const auto seen = static_cast<core::Index>(config_.input_width() - state_width);
+  const auto rows = batch.observation.rows();
+  const auto steps = static_cast<int>(batch.history.size());
+  // The start: the state stored with each row's oldest history row, or with the row itself.
+  core::Matrix start(rows, state_width);
+  for (core::Index b = 0; b < rows; ++b) {
+    int oldest = 0;
+    while (oldest < steps && batch.in_flight(b, oldest) == 0.0f) ++oldest;
+    const core::Matrix& from = oldest < steps ? batch.history[oldest] : batch.observation;
+    start.row(b) = from.row(b).tail(state_width);
+  }
+  // Rows whose history begins later keep their start state until it does (in_flight is 0 before).
+  core::Tensor state(std::move(start));
+  for (int j = 0; j < steps; ++j) {
+    const core::Tensor row(batch.history[j]), in_flight(batch.in_flight.col(j));
+    std::optional<core::NoGradGuard> burn_in;
+    if (j < config_.actor_burn_in) burn_in.emplace();
+    const core::Tensor next = actor_.net->next_state({core::concat({core::slice_cols(row, 0, seen), state})});
+    state = next * in_flight + state * (1.0f - in_flight);
+  }
+  return core::concat({core::slice_cols(obs, 0, seen), state});
+}
+
 float Agent::actor_step(const Batch& batch) {
   const core::Tensor obs(batch.observation);
   const core::FrozenParameters frozen_critic(*critics_[0].net);  // only the actor learns here
-  const core::Tensor action = actor_.net->forward({obs});
-  core::Tensor loss = -core::mean(critics_[0].net->forward({obs, action}));
+  const core::Tensor rows = actor_rows(batch);
+  const core::Tensor action = actor_.net->forward({rows});
+  // The critic ranks the action on the recomputed state, as the flight would have it; only
+  // through the action does its gradient reach the cell, which must not learn states the critic
+  // merely likes better.
+  const core::Tensor seen = config_.actor_recurrent_width > 0 ? rows.detach() : obs;
+  core::Tensor loss = -core::mean(critics_[0].net->forward({seen, action}));
   if (config_.action_l2 > 0) loss = loss + core::mean(action * action) * static_cast<float>(config_.action_l2);
   actor_.optimizer->zero_grad();
   loss.backward();

@@ -33,10 +33,11 @@ class Agent {
   Agent(AgentConfig config, uint64_t seed);
 
   // The deterministic policy mu(s), in [-1, 1]^3, on one input row: the observation as the actor
-  // sees it, then what it remembers (actor_input_width(config().actor_memory) columns in all).
-  envs::Action act(std::span<const float> input) const;
+  // sees it, then what it remembers and a recurrent actor's state (config().input_width() columns
+  // in all). A recurrent actor's next state goes to `next_state` when given.
+  envs::Action act(std::span<const float> input, std::vector<float>* next_state = nullptr) const;
   // mu(s) + epsilon * N, clipped to [-1, 1]^3 (eq. 10).
-  envs::Action explore(std::span<const float> input);
+  envs::Action explore(std::span<const float> input, std::vector<float>* next_state = nullptr);
   void begin_episode();  // a fresh noise process
   void end_episode();    // epsilon <- max(epsilon - decay, min)
   // The learning rates of lr_schedule at `done` of the run's episodes finished (in [0, 1]); the
@@ -44,7 +45,10 @@ class Agent {
   void set_training_progress(double done);
 
   // One gradient step on a minibatch: critic(s), then (every policy_delay steps) actor and targets.
+  // A recurrent actor's batch carries each row's history (ReplayBuffer::sample's `history`,
+  // history_length() rows).
   UpdateStats update(const Batch& batch);
+  int history_length() const { return config_.actor_recurrent_width > 0 ? config_.actor_sequence_length : 0; }
 
   const AgentConfig& config() const { return config_; }
   double epsilon() const { return epsilon_; }
@@ -69,6 +73,10 @@ class Agent {
   core::Tensor q_target(const Batch& batch);
   float critic_step(const Batch& batch, const core::Tensor& target);
   float actor_step(const Batch& batch);
+  // The rows the actor's update reads: the batch's, with a recurrent actor's state recomputed by
+  // the cell over each row's history from the state stored with the oldest (gradients through all
+  // but the burn-in steps).
+  core::Tensor actor_rows(const Batch& batch);
   void soft_update_targets();
   static std::string critic_key(size_t i);  // "critic<i>": its parameters' and checkpoint entries' name
 

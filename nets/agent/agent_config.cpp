@@ -45,6 +45,9 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("speed_action", c.speed_action, kSpeedActionNames);
   v("goal_distance_limit", c.goal_distance_limit, kAtLeastZero);
   v("actor_memory", c.actor_memory);  // a registered memory kind (validate)
+  v("actor_recurrent_width", c.actor_recurrent_width, SettingRange::closed(0, 4096).whole_numbers());
+  v("actor_sequence_length", c.actor_sequence_length, SettingRange::closed(0, 1000).whole_numbers());
+  v("actor_burn_in", c.actor_burn_in, kAtLeastZero);
   v("actor_lr", c.actor_lr, kPositive);
   v("critic_lr", c.critic_lr, kPositive);
   v("lr_schedule", c.lr_schedule, kLearningRateScheduleNames);
@@ -113,6 +116,8 @@ void AgentConfig::validate() const {
                         "'" + algorithm + "'");
   base::require_setting(find_memory_kind(actor_memory) != nullptr, "agent.actor_memory", "one of " + memory_kind_choices(),
                         "'" + actor_memory + "'");
+  base::require_setting(actor_burn_in <= actor_sequence_length, "agent.actor_burn_in", "<= actor_sequence_length",
+                        std::to_string(actor_burn_in));
   if (!sddpg_actor.memory_hidden.empty()) {
     require_sizes(sddpg_actor.memory_hidden, "sddpg_actor.memory_hidden");
     base::require_setting(decomposed_actor && memory_width(actor_memory) > 0, "agent.sddpg_actor.memory_hidden",

@@ -65,6 +65,16 @@ struct AgentConfig {
   // What the actor and critic see besides the observation (nets/memory/actor_memory.h): "none" (the
   // paper) or "previous_action", the action the policy sent at the previous step.
   std::string actor_memory = "none";
+  // A recurrent actor (nets/agent/network.h): a GRU cell of this width before the actor's blocks,
+  // its state carried through a flight (nets/memory/actor_memory.h) and stored with the rows it
+  // was acted on; 0 = none, the paper's. Its update unrolls the cell over the
+  // actor_sequence_length rows of the flight before each sampled one (fewer at the episode's
+  // start), from the state stored with the first, the first actor_burn_in of them without gradient
+  // (R2D2's stored state and burn-in, Kapturowski et al. 2019). The critic reads the whole rows,
+  // the state included (nets/agent/network.h, critic_spec).
+  int actor_recurrent_width = 0;
+  int actor_sequence_length = 8;
+  int actor_burn_in = 0;
 
   // Optimisation (Table II).
   double actor_lr = 4e-4;
@@ -111,6 +121,9 @@ struct AgentConfig {
   // Keys absent from `j` keep `base`'s value; an unknown key or a bad value throws naming it.
   static AgentConfig from_json(const nlohmann::json& j, const AgentConfig& defaults);
   void validate() const;
+  // The columns of the rows the actor reads and the replay buffer stores: the observation, the
+  // memory's, then a recurrent actor's state.
+  int input_width() const { return actor_input_width(actor_memory) + actor_recurrent_width; }
 };
 
 }  // namespace sdnav::nets

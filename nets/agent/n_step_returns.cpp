@@ -17,7 +17,8 @@ void NStepReturns::push_oldest(const std::vector<float>& seen_next, bool termina
   }
   const Pending& oldest = pending_.front();
   replay.push({oldest.seen.data(), oldest.action.data(), static_cast<float>(discounted), seen_next.data(), terminated,
-               static_cast<int>(rewards_.size())});
+               static_cast<int>(rewards_.size()), !pushed_});
+  pushed_ = true;
   pending_.pop_front();
   rewards_.pop_front();
 }

@@ -5,7 +5,7 @@
 // terminated; a time limit ends them bootstrapping from the last observation). The target then
 // discounts the bootstrap by γ^m (nets/agent/agent.cpp). With n = 1 each step goes in as it is (its
 // reward rounded to float once), the paper's Algorithm 1. Nothing is pending between episodes, so checkpoints (at episode ends)
-// need not hold the window.
+// need not hold the window. One object serves one episode: its first push is the episode's start.
 #pragma once
 
 #include <deque>
@@ -38,6 +38,7 @@ class NStepReturns {
   double gamma_;
   std::deque<Pending> pending_;
   std::deque<double> rewards_;  // the pending steps' rewards, oldest first
+  bool pushed_ = false;         // a transition of this episode is in the buffer
 };
 
 }  // namespace sdnav::nets

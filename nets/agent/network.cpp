@@ -44,6 +44,8 @@ std::shared_ptr<core::Sequential> make_mlp(const BlockSpec& block, base::Rng* rn
       case LayerSpec::Kind::activation:
         seq->push_back(std::make_shared<core::ActivationModule>(core::activation_named(layer.activation)));
         break;
+      case LayerSpec::Kind::gru:  // a GRU block is its cell, never an MLP (Network::add_block)
+        throw std::logic_error("make_mlp: block \"" + block.name + "\" is a GRU cell");
     }
   }
   return seq;
@@ -85,14 +87,17 @@ BlockSpec block_from_json(const nlohmann::json& j, const std::string& where) {
   base::SettingsReader r(j, where);
   BlockSpec block;
   block.name = required<std::string>(r, j, "name", where);
+  if (j.contains("kind")) r.read_choice("kind", block.kind, kBlockKindNames);
   const nlohmann::json& inputs = r.child("inputs");
   if (!inputs.is_array()) fail(where + ".inputs must be a list, got " + inputs.dump());
   for (size_t i = 0; i < inputs.size(); ++i)
     block.inputs.push_back(input_from_json(inputs[i], where + ".inputs[" + std::to_string(i) + "]"));
   block.sizes = required<std::vector<int>>(r, j, "sizes", where);
-  block.hidden_activation = required<std::string>(r, j, "hidden_activation", where);
-  block.output_activation = required<std::string>(r, j, "output_activation", where);
-  if (j.contains("hidden_norm")) r.read_choice("hidden_norm", block.hidden_norm, kHiddenNormNames);
+  if (block.kind == BlockKind::mlp) {
+    block.hidden_activation = required<std::string>(r, j, "hidden_activation", where);
+    block.output_activation = required<std::string>(r, j, "output_activation", where);
+    if (j.contains("hidden_norm")) r.read_choice("hidden_norm", block.hidden_norm, kHiddenNormNames);
+  }
   r.finish();
   return block;
 }
@@ -105,6 +110,7 @@ std::string_view to_string(NetworkKind kind) { return base::name_of(kNetworkKind
 
 std::vector<LayerSpec> block_layers(const BlockSpec& block) {
   std::vector<LayerSpec> layers;
+  if (block.kind == BlockKind::gru) return {{LayerSpec::Kind::gru, 0, block.sizes.front(), block.sizes.back(), {}}};
   auto add = [&layers](LayerSpec::Kind kind, int in, int width, std::string activation = {}) {
     layers.push_back({kind, static_cast<int>(layers.size()), in, width, std::move(activation)});
   };
@@ -125,6 +131,7 @@ nlohmann::json NetworkSpec::to_json() const {
   j["inputs"] = nlohmann::json::array();
   for (const auto& [name, width] : inputs) j["inputs"].push_back({name, width});
   j["output"] = output;
+  if (!state.empty()) j["state"] = state;  // written only when there is one, as hidden_norm
   j["blocks"] = nlohmann::json::array();
   for (const BlockSpec& b : blocks) {
     nlohmann::json refs = nlohmann::json::array();
@@ -134,11 +141,14 @@ nlohmann::json NetworkSpec::to_json() const {
       if (r.end >= 0) ref["end"] = r.end;
       refs.push_back(ref);
     }
-    nlohmann::json block = {{"name", b.name},
-                            {"inputs", refs},
-                            {"sizes", b.sizes},
-                            {"hidden_activation", b.hidden_activation},
-                            {"output_activation", b.output_activation}};
+    nlohmann::json block = {{"name", b.name}, {"inputs", refs}, {"sizes", b.sizes}};
+    if (b.kind == BlockKind::gru) {
+      block["kind"] = base::name_of(kBlockKindNames, b.kind);
+      j["blocks"].push_back(block);
+      continue;
+    }
+    block["hidden_activation"] = b.hidden_activation;
+    block["output_activation"] = b.output_activation;
     // Written only when there is one, so the specs of networks without it stay as they were.
     if (b.hidden_norm != HiddenNorm::none) block["hidden_norm"] = base::name_of(kHiddenNormNames, b.hidden_norm);
     j["blocks"].push_back(block);
@@ -153,6 +163,7 @@ NetworkSpec NetworkSpec::from_json(const nlohmann::json& j) {
     if (!j.contains("kind")) fail("network has no \"kind\"");
     r.read_choice("kind", spec.kind, kNetworkKindNames);
     spec.output = required<std::string>(r, j, "output", "network");
+    if (j.contains("state")) r.read("state", spec.state);
     const nlohmann::json& inputs = r.child("inputs");
     if (!inputs.is_array()) fail("network.inputs must be a list of [name, width], got " + inputs.dump());
     for (size_t i = 0; i < inputs.size(); ++i) {
@@ -191,8 +202,11 @@ void NetworkSpec::validate() const {
     if (b.sizes.size() < 2) fail("block \"" + b.name + "\" needs at least an input and an output size");
     for (int s : b.sizes)
       if (s <= 0 || s > kMaxWidth) fail("block \"" + b.name + "\" has layer size " + std::to_string(s));
-    if (!core::find_activation(b.hidden_activation)) fail("unknown activation \"" + b.hidden_activation + "\"");
-    if (!core::find_activation(b.output_activation)) fail("unknown activation \"" + b.output_activation + "\"");
+    const bool gru = b.kind == BlockKind::gru;
+    if (gru && (b.sizes.size() != 2 || b.inputs.size() < 2))
+      fail("GRU block \"" + b.name + "\" needs sizes {in, hidden} and inputs x..., state");
+    if (!gru && !core::find_activation(b.hidden_activation)) fail("unknown activation \"" + b.hidden_activation + "\"");
+    if (!gru && !core::find_activation(b.output_activation)) fail("unknown activation \"" + b.output_activation + "\"");
     int width = 0;
     for (const InputRef& r : b.inputs) {
       auto it = widths.find(r.from);
@@ -201,7 +215,10 @@ void NetworkSpec::validate() const {
       if (begin >= end || end > it->second)
         fail("block \"" + b.name + "\" slices [" + std::to_string(begin) + ", " + std::to_string(end) +
              ") of \"" + r.from + "\" of width " + std::to_string(it->second));
-      width += end - begin;
+      if (gru && &r == &b.inputs.back() && end - begin != b.sizes.back())
+        fail("GRU block \"" + b.name + "\" reads a state of " + std::to_string(end - begin) + " columns but its hidden size is " +
+             std::to_string(b.sizes.back()));
+      if (!(gru && &r == &b.inputs.back())) width += end - begin;
     }
     if (width != b.sizes.front())
       fail("block \"" + b.name + "\" receives " + std::to_string(width) + " columns but sizes[0] is " +
@@ -211,6 +228,22 @@ void NetworkSpec::validate() const {
   bool found = false;
   for (const BlockSpec& b : blocks) found = found || b.name == output;
   if (!found) fail("output \"" + output + "\" is not a block");
+  if (state.empty()) return;
+  // The state block feeds itself through the input row's last columns, where a flight puts it.
+  const auto is_state = [this](const BlockSpec& b) { return b.name == state && b.kind == BlockKind::gru; };
+  const auto block = std::find_if(blocks.begin(), blocks.end(), is_state);
+  if (block == blocks.end()) fail("state \"" + state + "\" is not a GRU block");
+  const InputRef& fed = block->inputs.back();
+  const int row = inputs.front().second;
+  if (fed.from != inputs.front().first || fed.end != row || fed.begin != row - block->sizes.back())
+    fail("state block \"" + state + "\" must read its state from the last " + std::to_string(block->sizes.back()) +
+         " columns of \"" + inputs.front().first + "\"");
+}
+
+int NetworkSpec::state_width() const {
+  for (const BlockSpec& b : blocks)
+    if (!state.empty() && b.name == state) return b.sizes.back();
+  return 0;
 }
 
 int NetworkSpec::output_size() const {
@@ -221,23 +254,32 @@ int NetworkSpec::output_size() const {
 }
 
 Network::Network(NetworkSpec spec, base::Rng& rng) : Network(std::move(spec), Uninitialised{}) {
-  for (const BlockSpec& block : spec_.blocks) blocks_.push_back(register_module(block.name, make_mlp(block, &rng)));
+  for (const BlockSpec& block : spec_.blocks) add_block(block, &rng);
 }
 
 std::shared_ptr<Network> Network::zeros(NetworkSpec spec) {
   auto network = std::shared_ptr<Network>(new Network(std::move(spec), Uninitialised{}));
-  for (const BlockSpec& block : network->spec_.blocks)
-    network->blocks_.push_back(network->register_module(block.name, make_mlp(block, nullptr)));
+  for (const BlockSpec& block : network->spec_.blocks) network->add_block(block, nullptr);
   return network;
+}
+
+void Network::add_block(const BlockSpec& block, base::Rng* rng) {
+  if (block.kind == BlockKind::mlp) {
+    blocks_.push_back({register_module(block.name, make_mlp(block, rng)), nullptr});
+    return;
+  }
+  const int in = block.sizes.front(), hidden = block.sizes.back();
+  blocks_.push_back({nullptr, register_module(block.name, rng ? std::make_shared<core::GruCell>(in, hidden, *rng)
+                                                              : core::GruCell::zeros(in, hidden))});
 }
 
 Network::Network(NetworkSpec spec, Uninitialised) : spec_(std::move(spec)) { spec_.validate(); }
 
 
-core::Tensor Network::gather_inputs(const BlockSpec& block, const std::vector<core::Tensor>& inputs,
-                                    const std::vector<core::Tensor>& outputs) const {
+core::Tensor Network::gather(const std::vector<InputRef>& refs, const std::vector<core::Tensor>& inputs,
+                             const std::vector<core::Tensor>& outputs) const {
   std::vector<core::Tensor> parts;
-  for (const InputRef& ref : block.inputs) {
+  for (const InputRef& ref : refs) {
     core::Tensor source;
     for (size_t i = 0; i < spec_.inputs.size() && !source.defined(); ++i)
       if (spec_.inputs[i].first == ref.from) source = inputs[i];
@@ -250,7 +292,7 @@ core::Tensor Network::gather_inputs(const BlockSpec& block, const std::vector<co
   return parts.size() == 1 ? parts.front() : core::concat(parts);
 }
 
-core::Tensor Network::forward(const std::vector<core::Tensor>& inputs) {
+std::vector<core::Tensor> Network::run(const std::vector<core::Tensor>& inputs, const std::string& until) {
   if (inputs.size() != spec_.inputs.size())
     throw std::invalid_argument("Network::forward: expected " + std::to_string(spec_.inputs.size()) +
                                 " inputs, got " + std::to_string(inputs.size()));
@@ -261,13 +303,49 @@ core::Tensor Network::forward(const std::vector<core::Tensor>& inputs) {
                                   std::to_string(spec_.inputs[i].second));
   std::vector<core::Tensor> outputs;
   for (size_t i = 0; i < blocks_.size(); ++i) {
-    outputs.push_back(blocks_[i]->forward(gather_inputs(spec_.blocks[i], inputs, outputs)));
-    if (spec_.blocks[i].name == spec_.output) return outputs.back();
+    const std::vector<InputRef>& refs = spec_.blocks[i].inputs;
+    if (blocks_[i].mlp) {
+      outputs.push_back(blocks_[i].mlp->forward(gather(refs, inputs, outputs)));
+    } else {  // the last input is the state
+      const std::vector<InputRef> x(refs.begin(), refs.end() - 1);
+      outputs.push_back(blocks_[i].gru->forward(gather(x, inputs, outputs), gather({refs.back()}, inputs, outputs)));
+    }
+    if (spec_.blocks[i].name == until) break;
   }
-  return outputs.back();  // validate() guarantees the output block exists
+  return outputs;  // validate() guarantees the output and state blocks exist
 }
 
-NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width, HiddenNorm norm) {
+core::Tensor Network::forward(const std::vector<core::Tensor>& inputs) { return run(inputs, spec_.output).back(); }
+
+Network::Step Network::step(const std::vector<core::Tensor>& inputs) {
+  if (spec_.state.empty()) return {forward(inputs), {}};
+  const std::vector<core::Tensor> outputs = run(inputs, spec_.output);
+  for (size_t i = 0; i < outputs.size(); ++i)
+    if (spec_.blocks[i].name == spec_.state) return {outputs.back(), outputs[i]};
+  throw std::logic_error("Network::step: the state block runs after the output");
+}
+
+core::Tensor Network::next_state(const std::vector<core::Tensor>& inputs) {
+  if (spec_.state.empty()) throw std::logic_error("Network::next_state: the network has no state");
+  return run(inputs, spec_.state).back();
+}
+
+namespace {
+
+// A recurrent actor's first block: a GRU cell on the observation's columns, and the state, the
+// row's last. (On the memory's columns too it would cost its GEMMs 3.5 times as much for a local
+// map, whose columns the global network reads anyway.)
+BlockSpec recurrent_block(int input_width, int state_width) {
+  BlockSpec cell{"recurrent",
+                 {{"obs", 0, envs::kObservationSize}, {"obs", input_width - state_width, input_width}},
+                 {envs::kObservationSize, state_width}};
+  cell.kind = BlockKind::gru;
+  return cell;
+}
+
+}  // namespace
+
+NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width, HiddenNorm norm, int state_width) {
   const auto [r0, r1] = columns(envs::kRanges);
   const auto [t0, t1] = columns(envs::kTarget);
   const auto [i0, i1] = columns(envs::kInternal);
@@ -284,28 +362,41 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width, Hidd
     target.sizes.front() += i1 - i0;
   }
   std::vector<BlockSpec> blocks{obstacle, target};
-  BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs"}}, {}};
-  int global_in = 2 * sizes.branch_output + input_width;
-  if (!sizes.memory_hidden.empty() && input_width > envs::kObservationSize) {
-    const int memory_in = input_width - envs::kObservationSize;
-    blocks.push_back({"sub_memory", {{"obs", envs::kObservationSize, input_width}},
+  // What the global network reads of the row: all of it, or the columns before a recurrent state,
+  // whose next value it reads instead.
+  const int seen = input_width - state_width;
+  BlockSpec global{"global", {{"sub_obstacle"}, {"sub_target"}, {"obs", 0, seen}}, {}};
+  int global_in = 2 * sizes.branch_output + seen;
+  if (state_width == 0) global.inputs.back() = {"obs"};  // as before recurrent actors, in the spec too
+  if (!sizes.memory_hidden.empty() && seen > envs::kObservationSize) {
+    const int memory_in = seen - envs::kObservationSize;
+    blocks.push_back({"sub_memory", {{"obs", envs::kObservationSize, seen}},
                       mlp(memory_in, sizes.memory_hidden, sizes.memory_output)});
     global.inputs = {{"sub_obstacle"}, {"sub_target"}, {"sub_memory"}, {"obs", 0, envs::kObservationSize}};
     global_in += sizes.memory_output - memory_in;
   }
+  if (state_width > 0) {
+    blocks.insert(blocks.begin(), recurrent_block(input_width, state_width));
+    global.inputs.push_back({"recurrent"});
+    global_in += state_width;
+  }
   global.sizes = mlp(global_in, sizes.global_hidden, envs::kActionSize);
   blocks.push_back(global);
   for (BlockSpec& b : blocks) b.hidden_norm = norm;
-  return {NetworkKind::sddpg_actor, {{"obs", input_width}}, blocks, "global"};
+  return {NetworkKind::sddpg_actor, {{"obs", input_width}}, blocks, "global", state_width > 0 ? "recurrent" : ""};
 }
 
-NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm) {
+NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm, int state_width) {
   std::vector<int> sizes{input_width};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(envs::kActionSize);
   BlockSpec actor{"actor", {{"obs"}}, sizes};
   actor.hidden_norm = norm;
-  return {NetworkKind::mlp_actor, {{"obs", input_width}}, {actor}, "actor"};
+  if (state_width == 0) return {NetworkKind::mlp_actor, {{"obs", input_width}}, {actor}, "actor", ""};
+  // The MLP reads the row's columns before the state, then the next state.
+  actor.inputs = {{"obs", 0, input_width - state_width}, {"recurrent"}};
+  return {NetworkKind::mlp_actor, {{"obs", input_width}}, {recurrent_block(input_width, state_width), actor}, "actor",
+          "recurrent"};
 }
 
 NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm) {
@@ -313,7 +404,7 @@ NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width, HiddenN
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(1);
   BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity", norm};
-  return {NetworkKind::critic, {{"obs", input_width}, {"action", envs::kActionSize}}, {q}, "q"};
+  return {NetworkKind::critic, {{"obs", input_width}, {"action", envs::kActionSize}}, {q}, "q", ""};
 }
 
 }  // namespace sdnav::nets

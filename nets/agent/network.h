@@ -1,7 +1,7 @@
-// A network described by data: a small DAG of MLP blocks.
+// A network described by data: a small DAG of MLP blocks and, in a recurrent actor, one GRU cell.
 //
 // Every network of sdnav — the SDDPG-NAV actor (two sub-networks feeding a global network), the plain
-// DDPG/TD3 actor and the critics — is one NetworkSpec. The same spec builds the module for training,
+// DDPG/TD3 actor, their recurrent forms and the critics — is one NetworkSpec. The same spec builds the module for training,
 // is written into a model file's metadata, and rebuilds the module (or a numpy forward pass) from
 // that file alone, so there is exactly one description of each architecture.
 #pragma once
@@ -17,6 +17,7 @@
 
 #include "core/base/names.h"
 #include "core/base/rng.h"
+#include "core/gru.h"
 #include "core/module.h"
 #include "core/sequential.h"
 #include "core/tensor.h"
@@ -38,7 +39,14 @@ enum class HiddenNorm { none, layer_norm };
 inline constexpr base::NameTable<HiddenNorm, 2> kHiddenNormNames{
     {{"none", HiddenNorm::none}, {"layer_norm", HiddenNorm::layer_norm}}};
 
-// An MLP: sizes[0] is the width of the concatenated inputs, sizes.back() the output width.
+// What a block computes: an MLP, or one step of a GRU cell (core/gru.h) whose last input is the
+// previous step's state (absent in a spec means mlp: model files without it read as before).
+enum class BlockKind { mlp, gru };
+inline constexpr base::NameTable<BlockKind, 2> kBlockKindNames{{{"mlp", BlockKind::mlp}, {"gru", BlockKind::gru}}};
+
+// An MLP: sizes[0] is the width of the concatenated inputs, sizes.back() the output width. A GRU
+// block: sizes {x, H}, x the width of every input but the last, which is the H-wide state; its
+// activations and norm are the cell's own (the fields are not read).
 struct BlockSpec {
   std::string name;
   std::vector<InputRef> inputs;
@@ -46,13 +54,16 @@ struct BlockSpec {
   std::string hidden_activation = "relu";  // relu | tanh | sigmoid | identity
   std::string output_activation = "tanh";
   HiddenNorm hidden_norm = HiddenNorm::none;
+  BlockKind kind = BlockKind::mlp;
 };
 
 // One layer of a block as nn.Sequential would hold it: its index is its state-dict name
 // ("<block>.<index>.weight"). A layer with parameters has a weight and a bias: a Linear's
-// [width, in_width], a LayerNorm's [width] each.
+// [width, in_width], a LayerNorm's [width] each. A GRU block is one layer, the cell itself, whose
+// parameters are named as torch.nn.GRUCell's under the block ("<block>.weight_ih" [3 width, in_width],
+// "<block>.weight_hh" [3 width, width], "<block>.bias_ih" and "<block>.bias_hh" [3 width]).
 struct LayerSpec {
-  enum class Kind { linear, layer_norm, activation };
+  enum class Kind { linear, layer_norm, activation, gru };
   Kind kind;
   int index;
   int in_width;
@@ -75,11 +86,16 @@ struct NetworkSpec {
   std::vector<std::pair<std::string, int>> inputs;   // named inputs and their widths, in call order
   std::vector<BlockSpec> blocks;                     // in evaluation order
   std::string output;                                // the block whose output the network returns
+  // The GRU block whose output is the next step's state, for a recurrent actor: its state input is
+  // the last columns of the input row, and a flight feeds its output back there (Network::step).
+  // Empty: none (absent in a spec, as in every file written before recurrent actors).
+  std::string state;
 
   nlohmann::json to_json() const;
   static NetworkSpec from_json(const nlohmann::json& j);  // throws naming the malformed field
   void validate() const;                                  // widths, references, activations
   int output_size() const;
+  int state_width() const;  // the state block's width, 0 without one
   bool is_actor() const { return kind != NetworkKind::critic; }
 };
 
@@ -93,17 +109,31 @@ class Network : public core::Cloneable<Network> {
 
   // One tensor per spec input, in spec order, each batch x width.
   core::Tensor forward(const std::vector<core::Tensor>& inputs);
+  // A recurrent actor's step: the output and the next state (the spec's state block).
+  struct Step {
+    core::Tensor output, state;
+  };
+  Step step(const std::vector<core::Tensor>& inputs);
+  // The next state alone: only the blocks up to the state block run.
+  core::Tensor next_state(const std::vector<core::Tensor>& inputs);
   const NetworkSpec& spec() const { return spec_; }
   std::shared_ptr<core::Module> empty_like() const override { return zeros(spec_); }
 
  private:
   struct Uninitialised {};
   Network(NetworkSpec spec, Uninitialised);
-  core::Tensor gather_inputs(const BlockSpec& block, const std::vector<core::Tensor>& inputs,
-                             const std::vector<core::Tensor>& outputs) const;
+  std::vector<core::Tensor> run(const std::vector<core::Tensor>& inputs, const std::string& until);
+  core::Tensor gather(const std::vector<InputRef>& refs, const std::vector<core::Tensor>& inputs,
+                      const std::vector<core::Tensor>& outputs) const;
+  void add_block(const BlockSpec& block, base::Rng* rng);  // drawn from rng, or zeros without one
 
+  // One module per block: an MLP, or a GRU block's cell.
+  struct Block {
+    std::shared_ptr<core::Sequential> mlp;
+    std::shared_ptr<core::GruCell> gru;
+  };
   NetworkSpec spec_;
-  std::vector<std::shared_ptr<core::Sequential>> blocks_;
+  std::vector<Block> blocks_;
 };
 
 // SDDPG-NAV's actor (Fig. 4): sub-network 1 on the range finders, sub-network 2 on the target
@@ -124,13 +154,19 @@ struct SddpgActorSizes {
 // The specs below are laid out on envs/observation.h's blocks and action size (Network validates
 // a spec when it is built from one). Their input "obs" is `input_width` columns wide: the
 // observation, then what the policy remembers (nets/memory/actor_memory.h), which the SDDPG-NAV actor's
-// global network reads, or its memory sub-network when SddpgActorSizes::memory_hidden is set.
+// global network reads, or its memory sub-network when SddpgActorSizes::memory_hidden is set, then,
+// for a recurrent actor (`state_width` > 0), its previous state. A recurrent actor's first block,
+// "recurrent", is a GRU cell of state_width on the observation's columns (what a memory kind adds
+// reaches the global network as before); its output takes the state's place in what the global
+// network (or the MLP) reads, and is the spec's state.
 NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width = envs::kObservationSize,
-                             HiddenNorm norm = HiddenNorm::none);
+                             HiddenNorm norm = HiddenNorm::none, int state_width = 0);
 // DDPG's and TD3's actor: one MLP on the whole state, tanh output.
 NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize,
-                           HiddenNorm norm = HiddenNorm::none);
-// Q(s, a): one MLP on [s, a] with the global network's structure, linear output.
+                           HiddenNorm norm = HiddenNorm::none, int state_width = 0);
+// Q(s, a): one MLP on [s, a] with the global network's structure, linear output. s is the whole
+// row, a recurrent actor's state included: a critic blind to it would rank actions on what the
+// row shows alone, and the best actor for it would have no use for a memory.
 NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize,
                         HiddenNorm norm = HiddenNorm::none);
 

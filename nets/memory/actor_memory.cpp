@@ -1,5 +1,6 @@
 #include "nets/memory/actor_memory.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/base/registry.h"
@@ -52,11 +53,14 @@ int memory_width(std::string_view memory) { return known_kind(memory).width; }
 
 int actor_input_width(std::string_view memory) { return envs::kObservationSize + memory_width(memory); }
 
-FlightMemory::FlightMemory(std::string_view kind, const envs::EnvConfig& world)
-    : kind_(known_kind(kind)), memory_(kind_.make ? kind_.make(world) : nullptr) {}
+FlightMemory::FlightMemory(std::string_view kind, const envs::EnvConfig& world, int state_width)
+    : kind_(known_kind(kind)), memory_(kind_.make ? kind_.make(world) : nullptr) {
+  if (state_width < 0) throw std::invalid_argument("a recurrent state needs a width >= 0, got " + std::to_string(state_width));
+  state_.assign(static_cast<size_t>(state_width), 0.0f);
+}
 
 FlightMemory::FlightMemory(const FlightMemory& other)
-    : kind_(other.kind_), memory_(other.memory_ ? other.memory_->clone() : nullptr) {}
+    : kind_(other.kind_), memory_(other.memory_ ? other.memory_->clone() : nullptr), state_(other.state_) {}
 
 FlightMemory& FlightMemory::operator=(const FlightMemory& other) {
   if (this != &other) *this = FlightMemory(other);
@@ -65,16 +69,24 @@ FlightMemory& FlightMemory::operator=(const FlightMemory& other) {
 
 void FlightMemory::reset() {
   if (memory_) memory_->reset();
+  std::fill(state_.begin(), state_.end(), 0.0f);
 }
 
 std::vector<float> FlightMemory::input_row(const envs::Observation& seen) const {
   std::vector<float> row(seen.begin(), seen.end());
   if (memory_) memory_->append_to(row);
+  row.insert(row.end(), state_.begin(), state_.end());
   return row;
 }
 
-void FlightMemory::remember(const envs::Observation& observation, const envs::Action& action) {
+void FlightMemory::remember(const envs::Observation& observation, const envs::Action& action,
+                            std::span<const float> state) {
   if (memory_) memory_->remember(observation, action);
+  if (state_.empty()) return;
+  if (state.size() != state_.size())
+    throw std::invalid_argument("a recurrent state of " + std::to_string(state_.size()) + " values, got " +
+                                std::to_string(state.size()));
+  std::copy(state.begin(), state.end(), state_.begin());
 }
 
 }  // namespace sdnav::nets

@@ -14,6 +14,10 @@
 // the library's; another is one file that defines its Memory and a MemoryKind, and one
 // MemoryKindRegistration object (tests/tools/toy_memory.cpp).
 //
+// A recurrent actor (agent.actor_recurrent_width, nets/agent/network.h) keeps one more thing per
+// flight: its state, the GRU's output at the previous step (zeros at a mission's first), which
+// follows the memory's columns in the row and is what the actor hands back with each action.
+//
 // Like ActionMapping it is the policy's, not the world's: the trainer builds the rows the agent
 // sees (the replay buffer holds them, so the critic and its target see them too), the model file
 // records the kind and its width (`actor_memory`, `actor_memory_width`; a kind this build does not
@@ -23,6 +27,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,24 +79,29 @@ struct MemoryKindRegistration {
 // One flight's memory of a kind, by value: copies remember independently.
 class FlightMemory {
  public:
-  // `world`: the scales its observations have (the trained world's, for a model's memory).
-  explicit FlightMemory(std::string_view kind = "none", const envs::EnvConfig& world = {});
+  // `world`: the scales its observations have (the trained world's, for a model's memory);
+  // `state_width`: a recurrent actor's state, 0 for an actor without one.
+  explicit FlightMemory(std::string_view kind = "none", const envs::EnvConfig& world = {}, int state_width = 0);
   FlightMemory(const FlightMemory& other);
   FlightMemory& operator=(const FlightMemory& other);
   FlightMemory(FlightMemory&&) noexcept = default;
   FlightMemory& operator=(FlightMemory&&) noexcept = default;
 
   const std::string& kind() const { return kind_.name; }
-  int input_width() const { return envs::kObservationSize + kind_.width; }
+  int input_width() const { return envs::kObservationSize + kind_.width + static_cast<int>(state_.size()); }
+  int state_width() const { return static_cast<int>(state_.size()); }
   void reset();
-  // The actor's input row: `seen` (the observation as the actor sees it), then what is remembered.
+  // The actor's input row: `seen` (the observation as the actor sees it), then what is remembered,
+  // then the actor's state.
   std::vector<float> input_row(const envs::Observation& seen) const;
-  // This step's world observation, and `action` (the actor's output in [-1, 1]^3) sent on it.
-  void remember(const envs::Observation& observation, const envs::Action& action);
+  // This step's world observation, `action` (the actor's output in [-1, 1]^3) sent on it and the
+  // actor's next state (state_width() floats; ignored without one).
+  void remember(const envs::Observation& observation, const envs::Action& action, std::span<const float> state = {});
 
  private:
   MemoryKind kind_;                 // a copy: the registry's list may grow
   std::unique_ptr<Memory> memory_;  // null for "none"
+  std::vector<float> state_;        // a recurrent actor's, zeros at a mission's start
 };
 
 }  // namespace sdnav::nets

@@ -98,9 +98,9 @@ NetworkSpec network_entry(const core::TensorFile& file) {
 // A network on the observation must have been laid out on the same blocks as this build's env,
 // or its column slices would feed it the wrong features without any error.
 void check_observation_layout(const NetworkSpec& spec, const json& layout, const std::string& memory) {
-  const bool reads_observation = std::any_of(spec.inputs.begin(), spec.inputs.end(), [memory](const auto& in) {
-    return in.second == actor_input_width(memory);
-  });
+  const int width = actor_input_width(memory) + spec.state_width();
+  const bool reads_observation =
+      std::any_of(spec.inputs.begin(), spec.inputs.end(), [width](const auto& in) { return in.second == width; });
   if (reads_observation && layout != observation_layout_json()) {
     fail("observation_layout " + layout.dump() + " differs from this build's " + observation_layout_json().dump());
   }
@@ -121,6 +121,11 @@ std::vector<std::pair<std::string, std::vector<int64_t>>> expected_parameters(co
       } else if (layer.kind == LayerSpec::Kind::layer_norm) {
         out.push_back({prefix + ".weight", {layer.width}});
         out.push_back({prefix + ".bias", {layer.width}});
+      } else if (layer.kind == LayerSpec::Kind::gru) {  // torch.nn.GRUCell's names, under the block
+        out.push_back({block.name + ".weight_ih", {3 * layer.width, layer.in_width}});
+        out.push_back({block.name + ".weight_hh", {3 * layer.width, layer.width}});
+        out.push_back({block.name + ".bias_ih", {3 * layer.width}});
+        out.push_back({block.name + ".bias_hh", {3 * layer.width}});
       }
     }
   }

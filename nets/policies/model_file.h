@@ -99,6 +99,11 @@ struct LoadedModel {
   // The scales of the world it was trained in (the paper's where the file has none), with which
   // its memory decodes an observation (nets/memory/actor_memory.h).
   envs::EnvConfig scales;
+
+  // The columns of the rows its network reads: the observation, its memory's, a recurrent actor's state.
+  int input_width() const { return actor_input_width(info.actor_memory) + network->spec().state_width(); }
+  // What one flight of it keeps between steps (its memory and state), fresh.
+  FlightMemory flight_memory() const { return FlightMemory(info.actor_memory, scales, network->spec().state_width()); }
 };
 
 // The container image of a model, and back. from_tensor_file checks every metadata key and that

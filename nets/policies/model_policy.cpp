@@ -17,7 +17,7 @@ namespace {
 class ModelPolicy : public Policy {
  public:
   ModelPolicy(std::string path, LoadedModel model)
-      : path_(std::move(path)), model_(std::move(model)), memory_(model_.info.actor_memory, model_.scales) {}
+      : path_(std::move(path)), model_(std::move(model)), memory_(model_.flight_memory()) {}
 
   envs::Action act(const envs::Observation& observation) override {
     envs::Action action;
@@ -27,9 +27,13 @@ class ModelPolicy : public Policy {
 
   void reset() override { memory_.reset(); }
 
-  // A model with a memory is a variant of its algorithm, so its rows never join the memoryless ones.
+  // A model with a memory or a recurrent state is a variant of its algorithm, so its rows never
+  // join the memoryless ones.
   std::string series() const override {
-    return model_.info.actor_memory == "none" ? model_.info.algorithm : model_.info.algorithm + "+" + model_.info.actor_memory;
+    std::string series = model_.info.algorithm;
+    if (model_.info.actor_memory != "none") series += "+" + model_.info.actor_memory;
+    if (model_.network->spec().state_width() > 0) series += "+gru";
+    return series;
   }
 
   nlohmann::json describe() const override {
@@ -61,29 +65,31 @@ LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& pa
   if (!model.network->spec().is_actor())
     throw std::runtime_error(path + ": holds a critic, not an actor; a policy needs an actor model");
   const NetworkSpec& spec = model.network->spec();
-  const int width = actor_input_width(model.info.actor_memory);
+  const int width = model.input_width();
   if (spec.inputs.size() != 1 || spec.inputs[0].second != width || spec.output_size() != envs::kActionSize)
     throw std::runtime_error(path + ": the actor must map one input of " + std::to_string(width) +
-                             " columns (the observation, then actor_memory " +
-                             model.info.actor_memory + ") to " +
+                             " columns (the observation, then actor_memory " + model.info.actor_memory +
+                             (spec.state_width() > 0 ? ", then its recurrent state" : "") + ") to " +
                              std::to_string(envs::kActionSize) + " actions");
   return model;
 }
 
-void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, float* outputs) {
+void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, float* outputs, float* states) {
   core::NoGradGuard no_grad;
-  const int width = actor_input_width(actor.info.actor_memory);
+  const int width = actor.input_width();
   core::Matrix batch(rows, width);
   std::copy(inputs, inputs + static_cast<std::ptrdiff_t>(rows) * width, batch.data());
   for (int r = 0; r < rows; ++r) actor.inputs.to_actor(batch.row(r).data());  // the observation's columns
-  const core::Matrix a = actor.network->forward({core::Tensor(std::move(batch))}).value();
+  const Network::Step step = actor.network->step({core::Tensor(std::move(batch))});
+  const core::Matrix& a = step.output.value();
   for (int r = 0; r < rows; ++r)
     for (int i = 0; i < envs::kActionSize; ++i) outputs[r * envs::kActionSize + i] = clamp_unit(a(r, i));
+  if (states && step.state.defined()) std::copy_n(step.state.value().data(), step.state.value().size(), states);
 }
 
 void act_rows(const LoadedModel& actor, const float* inputs, int rows, float* actions) {
   actor_outputs(actor, inputs, rows, actions);
-  const int width = actor_input_width(actor.info.actor_memory);
+  const int width = actor.input_width();
   for (int r = 0; r < rows; ++r) actor.mapping.to_world(inputs + r * width, actions + r * envs::kActionSize);
 }
 
@@ -97,11 +103,13 @@ void act_remembering(const LoadedModel& actor, const float* observations, std::s
     const std::vector<float> row = memories[r].input_row(seen[r]);
     inputs.insert(inputs.end(), row.begin(), row.end());
   }
-  actor_outputs(actor, inputs.data(), rows, actions);
+  const int state_width = actor.network->spec().state_width();
+  std::vector<float> states(static_cast<size_t>(rows) * state_width);
+  actor_outputs(actor, inputs.data(), rows, actions, states.data());
   for (int r = 0; r < rows; ++r) {
     envs::Action sent;
     std::copy_n(actions + r * envs::kActionSize, envs::kActionSize, sent.begin());
-    memories[r].remember(seen[r], sent);
+    memories[r].remember(seen[r], sent, std::span<const float>(states).subspan(r * state_width, state_width));
     actor.mapping.to_world(observations + r * envs::kObservationSize, actions + r * envs::kActionSize);
   }
 }

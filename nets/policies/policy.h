@@ -48,17 +48,19 @@ LoadedModel load_actor_model_bytes(std::string_view bytes, const std::string& pa
 // The Policy of an actor load_actor_model returned (it shares the network).
 std::unique_ptr<Policy> make_model_policy(const std::string& path, LoadedModel actor);
 // The actor's outputs, clamped to [-1, 1], for `rows` input rows (row-major, each
-// actor_input_width(actor.info.actor_memory) floats: the world's observation, then what the policy
-// remembers, nets/memory/actor_memory.h) into `outputs` (rows x kActionSize): the actions in the actor's
-// terms, before its action mapping.
-void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, float* outputs);
+// actor.input_width() floats: the world's observation, then what the policy remembers,
+// nets/memory/actor_memory.h, then a recurrent actor's state) into `outputs` (rows x kActionSize):
+// the actions in the actor's terms, before its action mapping; a recurrent actor's next states
+// into `states` (rows x its state width) when given.
+void actor_outputs(const LoadedModel& actor, const float* inputs, int rows, float* outputs, float* states = nullptr);
 // The world actions for those input rows into `actions` (rows x kActionSize): the actor's outputs
 // through its action mapping (LoadedModel::mapping), clamped to [-1, 1]. For an actor without
 // memory the rows are observations, and one row is exactly what a model Policy's act() returns.
 void act_rows(const LoadedModel& actor, const float* inputs, int rows, float* actions);
 // The world actions of memories.size() flights at their observations (row-major, kObservationSize
 // each) into `actions`: each flight's memory completes its input row and is then told the action
-// sent. One flight is what a model Policy's act() does; reset a flight's memory at its mission's start.
+// sent (and a recurrent actor's next state). One flight is what a model Policy's act() does; make
+// each flight's memory with actor.flight_memory() and reset it at its mission's start.
 void act_remembering(const LoadedModel& actor, const float* observations, std::span<FlightMemory> memories,
                      float* actions);
 

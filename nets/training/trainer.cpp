@@ -37,7 +37,7 @@ Trainer::Trainer(RunConfig config, std::string out_dir, Start start, Validator v
       agent_(std::make_unique<Agent>(config_.agent, config_.train.seed)),
       mapping_(config_.agent.speed_action, config_.env),
       inputs_(config_.agent.goal_distance_limit, config_.env),
-      replay_(config_.agent.replay_capacity, actor_input_width(config_.agent.actor_memory), envs::kActionSize),
+      replay_(config_.agent.replay_capacity, config_.agent.input_width(), envs::kActionSize),
       replay_rng_(base::stream_seed(config_.train.seed, base::kReplayStream)),
       validator_(std::move(validator)) {
   if (config_.train.validate_every > 0 && !validator_)
@@ -140,7 +140,8 @@ EpisodeRecord Trainer::run_episode() {
   agent_->set_training_progress(static_cast<double>(episodes_done_) / config_.train.episodes);
   Policy* helper = helper_flies(record.episode) ? helper_.get() : nullptr;
   if (helper) helper->reset();
-  FlightMemory memory(config_.agent.actor_memory, config_.env);  // zeros at the episode's first step
+  // Zeros at the episode's first step, a recurrent actor's state too.
+  FlightMemory memory(config_.agent.actor_memory, config_.env, config_.agent.actor_recurrent_width);
   NStepReturns returns(config_.agent.n_step, config_.agent.gamma);
   LossSums losses;
   // The row the agent sees; each step's next row is the following step's row, built once.
@@ -148,10 +149,14 @@ EpisodeRecord Trainer::run_episode() {
   while (true) {
     // The replay buffer holds the rows the agent sees and the actor's outputs (a helper's action
     // in the actor's terms); the world gets what they command.
-    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen);
+    // A recurrent actor runs under the helper too, so that its state follows the flight.
+    std::vector<float> state;
+    const bool recurrent = config_.agent.actor_recurrent_width > 0;
+    if (helper && recurrent) agent_->act(seen, &state);
+    const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen, &state);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env.step(world_action);
-    memory.remember(obs, actor_action);
+    memory.remember(obs, actor_action, state);
     std::vector<float> seen_next = memory.input_row(inputs_.to_actor(result.observation));
     returns.step(seen, actor_action, result.reward, seen_next, result.terminated, result.truncated, replay_);
     ++total_steps_;
@@ -179,7 +184,7 @@ EpisodeRecord Trainer::run_episode() {
 // update of the agent.
 void Trainer::learn(LossSums& losses) {
   for (int u = 0; u < config_.agent.updates_per_step; ++u) {
-    replay_.sample(config_.agent.batch_size, replay_rng_, batch_);
+    replay_.sample(config_.agent.batch_size, replay_rng_, batch_, agent_->history_length());
     const UpdateStats stats = agent_->update(batch_);
     check_finite(stats.critic_loss, stats.actor_loss);
     losses.critic += stats.critic_loss;
@@ -241,7 +246,7 @@ void Trainer::restore(const core::TensorFile& file) {
   // read: a checkpoint that fails half-way leaves the trainer as it was.
   auto agent = std::make_unique<Agent>(config_.agent, config_.train.seed);
   agent->load_state(file, "agent.");
-  ReplayBuffer buffer(config_.agent.replay_capacity, actor_input_width(config_.agent.actor_memory), envs::kActionSize);
+  ReplayBuffer buffer(config_.agent.replay_capacity, config_.agent.input_width(), envs::kActionSize);
   buffer.load_state(file, "replay.");
   const auto total_steps = state.get<int64_t>("total_steps");
   const auto wall_seconds = state.get<double>("wall_seconds");

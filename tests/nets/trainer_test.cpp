@@ -480,6 +480,24 @@ TEST(Trainer, WithNStepReturnsResumeFromAMidRunCheckpointIsExact) {
   EXPECT_NE(uncut, train(n_step(tiny("sddpg", 6), 1), fresh_dir("one_step")));
 }
 
+// A recurrent actor's state travels with the rows (the replay's episode starts, its histories) and
+// through the checkpoint: a resumed run is the uncut one, and its model carries the state.
+TEST(Trainer, ARecurrentActorResumesExactlyAndItsModelHasTheState) {
+  auto recurrent = [](RunConfig c) {
+    c.agent.actor_recurrent_width = 4;
+    c.agent.actor_sequence_length = 3;
+    return c;
+  };
+  const std::string uncut = train(recurrent(tiny("sddpg", 6)), fresh_dir("recurrent_uncut"));
+  const fs::path dir = fresh_dir("recurrent_cut");
+  train(recurrent(tiny("sddpg", 6)), dir);
+  fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+  EXPECT_EQ(train(recurrent(tiny("sddpg", 6)), dir, /*resume=*/true), uncut);
+  EXPECT_NE(uncut, train(tiny("sddpg", 6), fresh_dir("not_recurrent")));
+  EXPECT_EQ(load_model((dir / "model.safetensors").string()).network->spec().state_width(), 4);
+}
+
 // A validator that scores a policy by its first output at one fixed observation (deterministic
 // in the network's bits), and remembers what it scored.
 struct FirstOutputValidator {

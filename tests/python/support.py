@@ -53,17 +53,19 @@ def scripted_actions(steps, n):
     return [np.stack([scheduled_action(t + 7 * i) for i in range(n)]) for t in range(steps)]
 
 
-def train_memory_model(folder, memory="previous_action"):
-    """A model with actor_memory `memory`, trained by `sdnav train` for a few short episodes in
-    ENV-I (speed_action change, so the action it remembers is the one the world is sent)."""
+def train_memory_model(folder, memory="previous_action", recurrent_width=0):
+    """A model with actor_memory `memory` (and a recurrent state of `recurrent_width`), trained by
+    `sdnav train` for a few short episodes in ENV-I (speed_action change, so the action it
+    remembers is the one the world is sent)."""
     config = json.loads(subprocess.run([SDNAV_BINARY, "config", "--algo", "sddpg", "--env", "ENV-I"], check=True,
                                        capture_output=True, text=True).stdout)
     config["agent"].update(actor_memory=memory, speed_action="change", batch_size=16, learning_starts=16,
-                           critic_hidden=[16, 16])
+                           critic_hidden=[16, 16], actor_recurrent_width=recurrent_width)
     config["agent"]["sddpg_actor"]["global_hidden"] = [16, 16]
     config["env"]["max_steps"] = 60
     config["train"].update(episodes=3, checkpoint_every=0)
-    config_path, run = os.path.join(folder, memory + "-config.json"), os.path.join(folder, memory + "-run")
+    name = memory + ("-gru%d" % recurrent_width if recurrent_width else "")
+    config_path, run = os.path.join(folder, name + "-config.json"), os.path.join(folder, name + "-run")
     with open(config_path, "w") as f:
         json.dump(config, f)
     subprocess.run([SDNAV_BINARY, "train", "--config", config_path, "--out", run, "--quiet"], check=True,

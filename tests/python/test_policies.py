@@ -197,15 +197,23 @@ class Memory(unittest.TestCase):
 
 
 class LocalMapMemory(unittest.TestCase):
-    """A memory of what the rays saw (actor_memory local_map) goes through the same seam in Python
-    as in `sdnav act --episodes`: one flight's actions agree, row by row."""
+    """A memory of what the rays saw (actor_memory local_map), and a recurrent actor's state, go
+    through the same seam in Python as in `sdnav act --episodes`: one flight's actions agree, row by
+    row."""
 
     def test_a_flight_acts_as_sdnav_act_with_episodes(self):
+        self.fly_as_sdnav_act("local_map", 0)
+
+    def test_a_recurrent_actors_flight_acts_as_sdnav_act_with_episodes(self):
+        self.fly_as_sdnav_act("none", 8)
+
+    def fly_as_sdnav_act(self, memory, recurrent_width):
         with tempfile.TemporaryDirectory() as tmp:
-            model = support.train_memory_model(tmp, "local_map")
+            model = support.train_memory_model(tmp, memory, recurrent_width)
             env = sdnav.UavEnv("ENV-II")
             policy = sdnav.load_policy(model, env)
-            self.assertEqual(policy.description["actor_memory"], "local_map")
+            self.assertEqual(policy.description["actor_memory"], memory)
+            self.assertTrue(policy.stateful)
             rows, actions = [], []
             for episode, seed in enumerate((5, 6)):
                 obs, _ = env.reset(seed=seed)
@@ -223,7 +231,7 @@ class LocalMapMemory(unittest.TestCase):
             subprocess.run([support.SDNAV_BINARY, "act", "--model", model, "--env", "ENV-II", "--input", states,
                             "--episodes", "--output", out], check=True, capture_output=True)
             np.testing.assert_allclose(np.loadtxt(out, delimiter=",", skiprows=1), np.array(actions), atol=1e-5)
-            # The map matters: the same rows acted on one by one, each a fresh flight, differ.
+            # The memory matters: the same rows acted on one by one, each a fresh flight, differ.
             forgetful = np.stack([(policy.reset(), policy(np.array(r[1:], dtype=np.float32)))[1] for r in rows])
             self.assertGreater(np.max(np.abs(forgetful - np.array(actions))), 1e-4)
 

@@ -78,7 +78,7 @@ if [ -z "$python" ] || ! "$python" -c "import numpy" 2>/dev/null; then
   echo "skipped: no python3 with numpy (configure with -DSDNAV_NUMPY_PYTHON=/path/to/python3)"
   exit 77
 fi
-for kind in sddpg_actor mlp_actor mapped_actor memory_actor layer_norm_actor; do
+for kind in sddpg_actor mlp_actor mapped_actor memory_actor layer_norm_actor recurrent_actor; do
   "$fixture" "$kind" "$work/$kind.safetensors" "$work/$kind-states.csv" 500 11
   "$sdnav" act --model "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-cli.csv"
   "$python" "$read_model" --quiet "$work/$kind.safetensors" --input "$work/$kind-states.csv" --output "$work/$kind-py.csv"
@@ -97,25 +97,28 @@ print("%s: %d actions, max |sdnav act - read_model.py| = %.3g" % (kind, cli.size
 sys.exit(0 if diff <= 1e-5 else 1)
 PY
 done
-# --episodes: both keep the memory through each episode's rows themselves (the previous action,
-# zeros where an episode starts), from rows that number the episode and hold the observation alone.
-"$python" - "$work/memory_actor-states.csv" "$work/episodes.csv" <<'PY'
+# --episodes: both keep the memory through each episode's rows themselves (the previous action, a
+# recurrent actor's state: zeros where an episode starts), from rows that number the episode and
+# hold the observation alone.
+for kind in memory_actor recurrent_actor; do
+"$python" - "$work/$kind-states.csv" "$work/episodes.csv" <<'PY'
 import sys
 rows = [line.strip().split(",")[:20] for line in open(sys.argv[1]) if line.strip() and line[0] not in "sv"]
 with open(sys.argv[2], "w") as out:
     for i, obs in enumerate(rows[:60]):
         out.write(",".join([str(i // 7)] + obs) + "\n")  # episodes of 7 steps
 PY
-"$sdnav" act --model "$work/memory_actor.safetensors" --input "$work/episodes.csv" --episodes --output "$work/episodes-cli.csv"
-"$python" "$read_model" --quiet "$work/memory_actor.safetensors" --input "$work/episodes.csv" --episodes --output "$work/episodes-py.csv"
-"$python" - "$work/episodes-cli.csv" "$work/episodes-py.csv" <<'PY'
+"$sdnav" act --model "$work/$kind.safetensors" --input "$work/episodes.csv" --episodes --output "$work/episodes-cli.csv"
+"$python" "$read_model" --quiet "$work/$kind.safetensors" --input "$work/episodes.csv" --episodes --output "$work/episodes-py.csv"
+"$python" - "$kind" "$work/episodes-cli.csv" "$work/episodes-py.csv" <<'PY'
 import sys
 import numpy as np
-cli_path, py_path = sys.argv[1:]
+kind, cli_path, py_path = sys.argv[1:]
 cli = np.loadtxt(cli_path, delimiter=",", skiprows=1, ndmin=2)
 py = np.loadtxt(py_path, delimiter=",", skiprows=1, ndmin=2)
 assert cli.shape == py.shape == (60, 3), (cli.shape, py.shape)
 diff = np.max(np.abs(cli - py))
-print("memory_actor --episodes: %d actions, max |sdnav act - read_model.py| = %.3g" % (cli.size, diff))
+print("%s --episodes: %d actions, max |sdnav act - read_model.py| = %.3g" % (kind, cli.size, diff))
 sys.exit(0 if diff <= 1e-4 else 1)
 PY
+done

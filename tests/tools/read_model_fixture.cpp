@@ -6,13 +6,15 @@
 // stoppable target speed and a 900 m goal distance limit, so both mappings are compared) |
 // memory_actor (an SDDPG-NAV actor with actor_memory previous_action and a target speed: its states
 // carry a previous action in [-1, 1]^3 after the observation) | layer_norm_actor (an SDDPG-NAV actor
-// with a LayerNorm after every hidden layer).
+// with a LayerNorm after every hidden layer) | recurrent_actor (an SDDPG-NAV actor with a GRU state of
+// kStateWidth: its states carry a state in [-1, 1] after the observation).
 // CEILING (m) writes the model as trained in a world of that ceiling: other observation scales.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/base/files.h"
 #include "core/base/rng.h"
@@ -26,12 +28,17 @@ namespace {
 
 using namespace sdnav;
 
+constexpr int kStateWidth = 8;
+
 // Each block of the observation in its documented range, and now and then well outside it,
-// so the comparison also covers saturated tanh units.
-std::string random_states_csv(base::Rng& rng, int rows, bool previous_action) {
+// so the comparison also covers saturated tanh units; then the `extra` columns (a memory's or a
+// state's) in [-1, 1].
+std::string random_states_csv(base::Rng& rng, int rows, const std::vector<std::string>& extra) {
   std::string out = "v,theta,omega,z";
   for (int i = 0; i < envs::kRangeFinderCount; ++i) out += ",range" + std::to_string(i);
-  out += previous_action ? ",d_h,d_v,bearing,elevation,a_speed,a_heading,a_climb\n" : ",d_h,d_v,bearing,elevation\n";
+  out += ",d_h,d_v,bearing,elevation";
+  for (const std::string& name : extra) out += "," + name;
+  out += "\n";
   char number[32];
   for (int r = 0; r < rows; ++r) {
     const double spread = (r % 10 == 9) ? 20.0 : 1.0;
@@ -43,7 +50,7 @@ std::string random_states_csv(base::Rng& rng, int rows, bool previous_action) {
       if (c) out += ",";
       out += number;
     }
-    for (int c = 0; previous_action && c < envs::kActionSize; ++c) {
+    for (size_t c = 0; c < extra.size(); ++c) {
       std::snprintf(number, sizeof number, ",%.9g", rng.uniform(-1.0, 1.0));
       out += number;
     }
@@ -62,16 +69,17 @@ int main(int argc, char** argv) {
   try {
     const std::string kind = argv[1];
     if (kind != "mlp_actor" && kind != "sddpg_actor" && kind != "critic" && kind != "mapped_actor" &&
-        kind != "memory_actor" && kind != "layer_norm_actor")
+        kind != "memory_actor" && kind != "layer_norm_actor" && kind != "recurrent_actor")
       throw std::runtime_error("unknown kind '" + kind + "'");
     const bool memory = kind == "memory_actor";
-    const int input_width = nets::actor_input_width(memory ? "previous_action" : "none");
+    const int state_width = kind == "recurrent_actor" ? kStateWidth : 0;
+    const int input_width = nets::actor_input_width(memory ? "previous_action" : "none") + state_width;
     base::Rng rng(std::strtoull(argv[5], nullptr, 10));
     // A critic is a valid model file that no policy may fly: the refusal is tested.
     const nets::HiddenNorm norm = kind == "layer_norm_actor" ? nets::HiddenNorm::layer_norm : nets::HiddenNorm::none;
     const nets::NetworkSpec spec = kind == "mlp_actor" ? nets::mlp_actor_spec({64, 64})
                                    : kind == "critic"  ? nets::critic_spec({16, 16})
-                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{}, input_width, norm);
+                                                       : nets::sddpg_actor_spec(nets::SddpgActorSizes{}, input_width, norm, state_width);
     nets::Network network(spec, rng);
     envs::EnvConfig trained_in;
     if (argc == 7) trained_in.ceiling = std::strtod(argv[6], nullptr);
@@ -83,7 +91,10 @@ int main(int argc, char** argv) {
     if (mapped) info.goal_distance_limit = 900;  // half of target_distance_scale: most states are clipped
     if (memory) info.actor_memory = "previous_action";
     nets::save_model(argv[2], network, info);
-    base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4]), memory));
+    std::vector<std::string> extra;
+    if (memory) extra = {"a_speed", "a_heading", "a_climb"};
+    for (int i = 0; i < state_width; ++i) extra.push_back("h" + std::to_string(i));
+    base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4]), extra));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
     return 1;

@@ -10,7 +10,7 @@
 // Rows are independent states by default: a controller starts afresh at each, and a model with a
 // memory (its `actor_memory` metadata, nets/memory/actor_memory.h) keeps none between rows, so each row
 // is its whole input, the observation followed by what it remembers (23 numbers for
-// previous_action). With --episodes the rows are the steps of missions in order, each starting
+// previous_action) and a recurrent actor's state. With --episodes the rows are the steps of missions in order, each starting
 // with its episode's number: the policy goes through the seam every flight does (reset where the
 // number changes, its memory kept between an episode's rows), so a row is the number and the
 // observation alone, whatever the memory. See docs/model-format.md.
@@ -187,7 +187,7 @@ void run_act(const ActOptions& options) {
     return;
   }
   const nets::LoadedModel model = actor_model(options, world);
-  const core::Matrix states = read_states_csv(options.input, nets::actor_input_width(model.info.actor_memory));
+  const core::Matrix states = read_states_csv(options.input, model.input_width());
   // The world actions, as eval flies them: the actor's outputs through its action mapping.
   core::Matrix actions(states.rows(), envs::kActionSize);
   nets::act_rows(model, states.data(), static_cast<int>(states.rows()), actions.data());

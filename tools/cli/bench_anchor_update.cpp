@@ -45,12 +45,12 @@ nets::NetworkSpec anchor_actor(int hidden) {
                          {kAnchorTarget, kBranchHidden1, kBranchHidden2, kBranchOutput}};
   nets::BlockSpec global{"glob", {{"sub_obstacle"}, {"sub_target"}, {"s"}},
                          {2 * kBranchOutput + kAnchorState, hidden, hidden, kAnchorAction}};
-  return {nets::NetworkKind::sddpg_actor, {{"s", kAnchorState}}, {obstacle, target, global}, "glob"};
+  return {nets::NetworkKind::sddpg_actor, {{"s", kAnchorState}}, {obstacle, target, global}, "glob", ""};
 }
 
 nets::NetworkSpec anchor_critic(int hidden) {
   nets::BlockSpec q{"q", {{"s"}, {"a"}}, {kAnchorState + kAnchorAction, hidden, hidden, 1}, "relu", "identity"};
-  return {nets::NetworkKind::critic, {{"s", kAnchorState}, {"a", kAnchorAction}}, {q}, "q"};
+  return {nets::NetworkKind::critic, {{"s", kAnchorState}, {"a", kAnchorAction}}, {q}, "q", ""};
 }
 
 Matrix random_normal(Index rows, Index cols, base::Rng& rng) {

@@ -115,7 +115,9 @@ class BatchPolicy {
     });
   }
 
-  bool stateful() const { return !model_ || model_->info.actor_memory != "none"; }
+  bool stateful() const {
+    return !model_ || model_->info.actor_memory != "none" || model_->network->spec().state_width() > 0;
+  }
   py::bytes model_bytes() const { return py::bytes(model_bytes_); }  // empty for a baseline
   const std::string& series() const { return series_; }
   std::string description() const { return describe_.dump(); }
@@ -133,7 +135,7 @@ class BatchPolicy {
 
   // A batch of another size means other UAVs: every row starts with an empty memory.
   void resize_memories(size_t rows) {
-    if (memories_.size() != rows) memories_.assign(rows, nets::FlightMemory(model_->info.actor_memory, model_->scales));
+    if (memories_.size() != rows) memories_.assign(rows, model_->flight_memory());
   }
 
   std::mutex mutex_;  // guards the controllers and memories (a model's forward pass is serialised too)
