@@ -72,7 +72,8 @@ Agent::Agent(AgentConfig config, uint64_t seed)
       epsilon_(config_.epsilon_start) {
   actor_ = make_learner(std::make_shared<Network>(actor_spec(config_), init_rng_), config_.actor_lr);
   const int n_critics = config_.twin_critics ? 2 : 1;
-  const NetworkSpec critic = critic_spec(config_.critic_hidden, config_.input_width(), config_.critic_norm);
+  const int unread = config_.critic_reads_actor_state ? 0 : config_.actor_recurrent_width;
+  const NetworkSpec critic = critic_spec(config_.critic_hidden, config_.input_width(), config_.critic_norm, unread);
   for (int i = 0; i < n_critics; ++i)
     critics_.push_back(make_learner(std::make_shared<Network>(critic, init_rng_), config_.critic_lr));
   // In float, as the target is computed: gamma^1 is exactly the float gamma of a one-step target.

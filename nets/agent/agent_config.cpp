@@ -48,6 +48,7 @@ const auto visit_settings = [](auto& c, auto& v) {
   v("actor_recurrent_width", c.actor_recurrent_width, SettingRange::closed(0, 4096).whole_numbers());
   v("actor_sequence_length", c.actor_sequence_length, SettingRange::closed(0, 1000).whole_numbers());
   v("actor_burn_in", c.actor_burn_in, kAtLeastZero);
+  v("critic_reads_actor_state", c.critic_reads_actor_state);
   v("actor_lr", c.actor_lr, kPositive);
   v("critic_lr", c.critic_lr, kPositive);
   v("lr_schedule", c.lr_schedule, kLearningRateScheduleNames);

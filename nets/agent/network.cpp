@@ -399,11 +399,12 @@ NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width, Hidd
           "recurrent"};
 }
 
-NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm) {
-  std::vector<int> sizes{input_width + envs::kActionSize};
+NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width, HiddenNorm norm, int unread) {
+  std::vector<int> sizes{input_width - unread + envs::kActionSize};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   sizes.push_back(1);
   BlockSpec q{"q", {{"obs"}, {"action"}}, sizes, "relu", "identity", norm};
+  if (unread > 0) q.inputs.front() = {"obs", 0, input_width - unread};
   return {NetworkKind::critic, {{"obs", input_width}, {"action", envs::kActionSize}}, {q}, "q", ""};
 }
 

@@ -164,10 +164,9 @@ NetworkSpec sddpg_actor_spec(const SddpgActorSizes& sizes, int input_width = env
 // DDPG's and TD3's actor: one MLP on the whole state, tanh output.
 NetworkSpec mlp_actor_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize,
                            HiddenNorm norm = HiddenNorm::none, int state_width = 0);
-// Q(s, a): one MLP on [s, a] with the global network's structure, linear output. s is the whole
-// row, a recurrent actor's state included: a critic blind to it would rank actions on what the
-// row shows alone, and the best actor for it would have no use for a memory.
+// Q(s, a): one MLP on [s, a] with the global network's structure, linear output. s is the row
+// but its last `unread` columns (a recurrent actor's state, when the critic is not to read it).
 NetworkSpec critic_spec(const std::vector<int>& hidden, int input_width = envs::kObservationSize,
-                        HiddenNorm norm = HiddenNorm::none);
+                        HiddenNorm norm = HiddenNorm::none, int unread = 0);
 
 }  // namespace sdnav::nets

@@ -95,6 +95,20 @@ TEST(RecurrentActor, TheCellReadsTheObservationAndTheStateOnly) {
   EXPECT_EQ(spec.blocks.back().inputs[2].end, envs::kObservationSize + memory);  // the global network's row
 }
 
+// The critic reads the state (agent.critic_reads_actor_state, the default), or is blind to it.
+TEST(RecurrentActor, TheCriticReadsTheStateUnlessToldNotTo) {
+  for (const int unread : {0, kState}) {
+    base::Rng rng(3);
+    Network critic(critic_spec({16}, kRow, HiddenNorm::none, unread), rng);
+    core::NoGradGuard no_grad;
+    core::Matrix rows = random_rows(4, kRow, 4);
+    const core::Tensor action(random_rows(4, envs::kActionSize, 5));
+    const core::Matrix q = critic.forward({core::Tensor(rows), action}).value();
+    rows.rightCols(kState).setRandom();
+    EXPECT_EQ(critic.forward({core::Tensor(rows), action}).value() == q, unread > 0) << "unread " << unread;
+  }
+}
+
 // Transitions whose observation's first column is their index.
 void push(ReplayBuffer& buffer, int index, bool episode_start) {
   const std::vector<float> obs(2, float(index)), next(2, float(index + 1)), action(1, 0.0f);
@@ -226,6 +240,14 @@ TEST(RecurrentActor, ActingHandsBackTheNextStateAndTheSettingsAreChecked) {
   ASSERT_EQ(next.size(), size_t(kState));
   std::copy(next.begin(), next.end(), row.end() - kState);
   EXPECT_NE(agent.act(row), a) << "the state it handed back changes the next action";
+  for (const bool reads : {true, false}) {
+    AgentConfig c = recurrent_config();
+    c.critic_reads_actor_state = reads;
+    for (const auto& [name, weight] : Agent(c, 10).all_parameters())
+      if (name == "critic0.q.0.weight") {
+        EXPECT_EQ(weight->cols(), kRow + envs::kActionSize - (reads ? 0 : kState));
+      }
+  }
   AgentConfig bad = recurrent_config();
   bad.actor_burn_in = 4;  // more than the sequence
   EXPECT_THROW(bad.validate(), std::runtime_error);

@@ -453,14 +453,20 @@ TEST(Trainer, WithMemoryTheAgentSeesTheActionOfTheStepBeforeAndZerosAtAnEpisodes
   EXPECT_EQ(model.network->spec().inputs.at(0).second, width);
 }
 
+// A 6-episode run of `config` into `dir`, its checkpoints of episodes 4 and 6 removed, then resumed
+// (from episode 2's): what the resumed run's episodes say.
+std::string resumed_from_episode_2(const RunConfig& config, const fs::path& dir) {
+  train(config, dir);
+  fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
+  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
+  return train(config, dir, /*resume=*/true);
+}
+
 TEST(Trainer, WithMemoryResumeFromAMidRunCheckpointIsExact) {
   for (const char* algo : {"sddpg", "td3"}) {
     const std::string uncut = train(with_memory(tiny(algo, 6)), fresh_dir(std::string("memory_uncut_") + algo));
-    const fs::path dir = fresh_dir(std::string("memory_cut_") + algo);
-    train(with_memory(tiny(algo, 6)), dir);
-    fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
-    fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
-    EXPECT_EQ(train(with_memory(tiny(algo, 6)), dir, /*resume=*/true), uncut) << algo;
+    EXPECT_EQ(resumed_from_episode_2(with_memory(tiny(algo, 6)), fresh_dir(std::string("memory_cut_") + algo)), uncut)
+        << algo;
     EXPECT_NE(uncut, train(tiny(algo, 6), fresh_dir(std::string("memoryless_") + algo))) << algo;
   }
 }
@@ -472,28 +478,19 @@ TEST(Trainer, WithNStepReturnsResumeFromAMidRunCheckpointIsExact) {
     return c;
   };
   const std::string uncut = train(n_step(tiny("sddpg", 6)), fresh_dir("n_step_uncut"));
-  const fs::path dir = fresh_dir("n_step_cut");
-  train(n_step(tiny("sddpg", 6)), dir);
-  fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
-  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
-  EXPECT_EQ(train(n_step(tiny("sddpg", 6)), dir, /*resume=*/true), uncut);
+  EXPECT_EQ(resumed_from_episode_2(n_step(tiny("sddpg", 6)), fresh_dir("n_step_cut")), uncut);
   EXPECT_NE(uncut, train(n_step(tiny("sddpg", 6), 1), fresh_dir("one_step")));
 }
 
 // A recurrent actor's state travels with the rows (the replay's episode starts, its histories) and
 // through the checkpoint: a resumed run is the uncut one, and its model carries the state.
 TEST(Trainer, ARecurrentActorResumesExactlyAndItsModelHasTheState) {
-  auto recurrent = [](RunConfig c) {
-    c.agent.actor_recurrent_width = 4;
-    c.agent.actor_sequence_length = 3;
-    return c;
-  };
-  const std::string uncut = train(recurrent(tiny("sddpg", 6)), fresh_dir("recurrent_uncut"));
+  RunConfig recurrent = tiny("sddpg", 6);
+  recurrent.agent.actor_recurrent_width = 4;
+  recurrent.agent.actor_sequence_length = 3;
+  const std::string uncut = train(recurrent, fresh_dir("recurrent_uncut"));
   const fs::path dir = fresh_dir("recurrent_cut");
-  train(recurrent(tiny("sddpg", 6)), dir);
-  fs::remove(dir / "checkpoints" / "episode-0000006.ckpt");
-  fs::remove(dir / "checkpoints" / "episode-0000004.ckpt");
-  EXPECT_EQ(train(recurrent(tiny("sddpg", 6)), dir, /*resume=*/true), uncut);
+  EXPECT_EQ(resumed_from_episode_2(recurrent, dir), uncut);
   EXPECT_NE(uncut, train(tiny("sddpg", 6), fresh_dir("not_recurrent")));
   EXPECT_EQ(load_model((dir / "model.safetensors").string()).network->spec().state_width(), 4);
 }

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     nets::save_model(argv[2], network, info);
     std::vector<std::string> extra;
     if (memory) extra = {"a_speed", "a_heading", "a_climb"};
-    for (int i = 0; i < state_width; ++i) extra.push_back("h" + std::to_string(i));
+    for (int i = 0; i < state_width; ++i) extra.push_back(std::string("h").append(std::to_string(i)));
     base::write_file_atomic(argv[3], random_states_csv(rng, std::atoi(argv[4]), extra));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "read_model_fixture: error: %s\n", e.what());
