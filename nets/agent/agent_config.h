@@ -70,14 +70,14 @@ struct AgentConfig {
   // was acted on; 0 = none, the paper's. Its update unrolls the cell over the
   // actor_sequence_length rows of the flight before each sampled one (fewer at the episode's
   // start), from the state stored with the first, the first actor_burn_in of them without gradient
-  // (R2D2's stored state and burn-in, Kapturowski et al. 2019). The critic reads the whole rows,
-  // the state included, unless critic_reads_actor_state is false: a critic blind to the state
-  // ranks actions on what the row shows alone (and the best actor for it has no use for a
-  // memory), one that reads it learns on states older actors made.
+  // (R2D2's stored state and burn-in, Kapturowski et al. 2019). The critic is blind to the state
+  // unless critic_reads_actor_state: one that reads it learns on states older actors made, and
+  // measured 15 points worse in WALLS-SPARSE (docs/results.md), though a blind one ranks actions
+  // on what the row shows alone.
   int actor_recurrent_width = 0;
   int actor_sequence_length = 8;
   int actor_burn_in = 0;
-  bool critic_reads_actor_state = true;
+  bool critic_reads_actor_state = false;
 
   // Optimisation (Table II).
   double actor_lr = 4e-4;
