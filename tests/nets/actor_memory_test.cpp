@@ -11,6 +11,7 @@
 #include "core/base/rng.h"
 #include "nets/policies/model_file.h"
 #include "nets/policies/policy.h"
+#include "tests/nets/test_folder.h"
 
 namespace sdnav::nets {
 namespace {
@@ -54,10 +55,6 @@ TEST(FlightMemory, ThePreviousActionFollowsTheObservationAndAResetClearsIt) {
 class ModelWithMemory : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("sdnav_actor_memory_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
     base::Rng rng(5);
     Network actor(sddpg_actor_spec(SddpgActorSizes{}, actor_input_width("previous_action")), rng);
     // A target speed: the world's action differs from the actor's, so the test sees which one
@@ -66,8 +63,7 @@ class ModelWithMemory : public ::testing::Test {
     info.actor_memory = "previous_action";
     save_model(path(), actor, info);
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path() const { return (dir_ / "memory.safetensors").string(); }
+  std::string path() const { return folder_.path("memory.safetensors"); }
 
   // What the actor outputs, and what the world is sent, for one input row.
   envs::Action outputs(const LoadedModel& model, const std::vector<float>& row) const {
@@ -82,7 +78,7 @@ class ModelWithMemory : public ::testing::Test {
   }
 
   envs::EnvConfig world_ = envs::EnvConfig::preset("ENV-I");
-  std::filesystem::path dir_;
+  testing_support::TestFolder folder_{"sdnav_actor_memory_test"};
 };
 
 // Step t's input holds the actor's output of step t-1 (not the world action it became), and a
@@ -164,7 +160,7 @@ TEST_F(ModelWithMemory, AWrongWordOrAWidthThatDoesNotFitTheMemoryIsRefused) {
   file.metadata.erase("actor_memory_width");
   file.metadata["actor_memory"] = "none";
   file.metadata[std::string(kMetadataChecksumKey)] = metadata_checksum(file.metadata);
-  const std::string edited = (dir_ / "edited.safetensors").string();
+  const std::string edited = folder_.path("edited.safetensors");
   core::write_safetensors_atomic(edited, file);
   EXPECT_THAT([&] { load_model_policy(edited, world_); },
               ThrowsMessage<std::runtime_error>(HasSubstr("the actor must map one input of 20 columns")));

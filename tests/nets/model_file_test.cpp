@@ -18,6 +18,7 @@
 #include "envs/observation.h"
 #include "nets/agent/agent_config.h"
 #include "nets/policies/policy.h"
+#include "tests/nets/test_folder.h"
 
 namespace sdnav::nets {
 namespace {
@@ -60,20 +61,11 @@ void expect_same_parameters(const Network& a, const Network& b) {
 
 class ModelFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           // pid: other build trees may run the same test at the same time.
-           ("sdnav_model_file_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return folder_.path(name); }
 
   base::Rng rng_{7};
   Network actor_{sddpg_actor_spec(SddpgActorSizes{}), rng_};
-  std::filesystem::path dir_;
+  testing_support::TestFolder folder_{"sdnav_model_file_test"};
 };
 
 TEST_F(ModelFileTest, SaveLoadRebuildsTheSameNetworkFromTheFileAlone) {

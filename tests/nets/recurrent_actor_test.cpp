@@ -15,6 +15,7 @@
 #include "nets/agent/replay_buffer.h"
 #include "nets/policies/model_file.h"
 #include "nets/policies/policy.h"
+#include "tests/nets/test_folder.h"
 
 namespace sdnav::nets {
 namespace {
@@ -257,19 +258,14 @@ TEST(RecurrentActor, ActingHandsBackTheNextStateAndTheSettingsAreChecked) {
 class RecurrentModel : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("sdnav_recurrent_actor_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
     base::Rng rng(11);
     const Network actor(sddpg_actor_spec(SddpgActorSizes{}, kRow, HiddenNorm::none, kState), rng);
     save_model(path(), actor, model_info_for(world_, "sddpg", SpeedAction::change, 1, 1));
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path() const { return (dir_ / "recurrent.safetensors").string(); }
+  std::string path() const { return folder_.path("recurrent.safetensors"); }
 
   envs::EnvConfig world_ = envs::EnvConfig::preset("ENV-I");
-  std::filesystem::path dir_;
+  testing_support::TestFolder folder_{"sdnav_recurrent_actor_test"};
 };
 
 // A flight's policy feeds the actor its own previous state: the same observation after another
