@@ -15,6 +15,7 @@ void check_sizes(Index in, Index hidden) {
                                 " and hidden " + std::to_string(hidden));
 }
 
+// U(-bound, bound) drawn from rng, or zeros without one.
 Matrix uniform_matrix(Index rows, Index cols, double bound, base::Rng* rng) {
   Matrix m = Matrix::Zero(rows, cols);
   if (rng)
@@ -24,25 +25,19 @@ Matrix uniform_matrix(Index rows, Index cols, double bound, base::Rng* rng) {
 
 }  // namespace
 
-GruCell::GruCell(Index in, Index hidden, base::Rng& rng) {
+GruCell::GruCell(Index in, Index hidden, base::Rng& rng) : GruCell(in, hidden, &rng) {}
+
+GruCell::GruCell(Index in, Index hidden, base::Rng* rng) {
   check_sizes(in, hidden);
   const double bound = 1.0 / std::sqrt(static_cast<double>(hidden));
-  weight_ih_ = register_parameter("weight_ih", uniform_matrix(3 * hidden, in, bound, &rng));
-  weight_hh_ = register_parameter("weight_hh", uniform_matrix(3 * hidden, hidden, bound, &rng));
-  bias_ih_ = register_parameter("bias_ih", uniform_matrix(1, 3 * hidden, bound, &rng), FileShape::vector);
-  bias_hh_ = register_parameter("bias_hh", uniform_matrix(1, 3 * hidden, bound, &rng), FileShape::vector);
-}
-
-GruCell::GruCell(Index in, Index hidden) {
-  check_sizes(in, hidden);
-  weight_ih_ = register_parameter("weight_ih", Matrix::Zero(3 * hidden, in));
-  weight_hh_ = register_parameter("weight_hh", Matrix::Zero(3 * hidden, hidden));
-  bias_ih_ = register_parameter("bias_ih", Matrix::Zero(1, 3 * hidden), FileShape::vector);
-  bias_hh_ = register_parameter("bias_hh", Matrix::Zero(1, 3 * hidden), FileShape::vector);
+  weight_ih_ = register_parameter("weight_ih", uniform_matrix(3 * hidden, in, bound, rng));
+  weight_hh_ = register_parameter("weight_hh", uniform_matrix(3 * hidden, hidden, bound, rng));
+  bias_ih_ = register_parameter("bias_ih", uniform_matrix(1, 3 * hidden, bound, rng), FileShape::vector);
+  bias_hh_ = register_parameter("bias_hh", uniform_matrix(1, 3 * hidden, bound, rng), FileShape::vector);
 }
 
 std::shared_ptr<GruCell> GruCell::zeros(Index in, Index hidden) {
-  return std::shared_ptr<GruCell>(new GruCell(in, hidden));
+  return std::shared_ptr<GruCell>(new GruCell(in, hidden, nullptr));
 }
 
 Tensor GruCell::forward(const Tensor& x, const Tensor& h) const {

@@ -32,7 +32,7 @@ class GruCell : public Cloneable<GruCell> {
   Index hidden_size() const { return weight_hh_.cols(); }
 
  private:
-  GruCell(Index in, Index hidden);  // zeros()
+  GruCell(Index in, Index hidden, base::Rng* rng);  // drawn from rng, or zeros without one
   Tensor weight_ih_, weight_hh_, bias_ih_, bias_hh_;
 };
 

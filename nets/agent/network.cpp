@@ -215,10 +215,11 @@ void NetworkSpec::validate() const {
       if (begin >= end || end > it->second)
         fail("block \"" + b.name + "\" slices [" + std::to_string(begin) + ", " + std::to_string(end) +
              ") of \"" + r.from + "\" of width " + std::to_string(it->second));
-      if (gru && &r == &b.inputs.back() && end - begin != b.sizes.back())
-        fail("GRU block \"" + b.name + "\" reads a state of " + std::to_string(end - begin) + " columns but its hidden size is " +
-             std::to_string(b.sizes.back()));
-      if (!(gru && &r == &b.inputs.back())) width += end - begin;
+      const bool state_input = gru && &r == &b.inputs.back();  // not part of sizes[0]
+      if (state_input && end - begin != b.sizes.back())
+        fail("GRU block \"" + b.name + "\" reads a state of " + std::to_string(end - begin) +
+             " columns but its hidden size is " + std::to_string(b.sizes.back()));
+      if (!state_input) width += end - begin;
     }
     if (width != b.sizes.front())
       fail("block \"" + b.name + "\" receives " + std::to_string(width) + " columns but sizes[0] is " +

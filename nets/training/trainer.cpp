@@ -151,8 +151,7 @@ EpisodeRecord Trainer::run_episode() {
     // in the actor's terms); the world gets what they command.
     // A recurrent actor runs under the helper too, so that its state follows the flight.
     std::vector<float> state;
-    const bool recurrent = config_.agent.actor_recurrent_width > 0;
-    if (helper && recurrent) agent_->act(seen, &state);
+    if (helper && config_.agent.actor_recurrent_width > 0) agent_->act(seen, &state);
     const envs::Action actor_action = helper ? mapping_.to_actor(obs, helper->act(obs)) : agent_->explore(seen, &state);
     const envs::Action world_action = mapping_.to_world(obs, actor_action);
     const envs::StepResult result = env.step(world_action);
